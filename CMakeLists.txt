@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(glossa VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "HTS/HTK-compatible toolchain for speech-driven 3D tongue animation")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLOSSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLOSSA_TESTS "Build the unit tests" ON)
+
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+if(GLOSSA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+
+# --- libraries, split by dependency -------------------------------------------------------
+# util: errors, atomic output files, byte order, command-line plumbing (no dependencies)
+add_library(glossa_util
+  src/util/error.cc
+  src/util/atomic_file.cc
+  src/util/text.cc
+  src/util/cli.cc)
+target_include_directories(glossa_util PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(glossa_util PUBLIC CLI11::CLI11)
+
+# io: HTK/HTS file formats and the EMA track readers (matio for MVIEW .mat files)
+add_library(glossa_io
+  src/io/param_kind.cc
+  src/io/htk_param.cc
+  src/io/raw_float.cc
+  src/io/label.cc
+  src/io/mlf.cc
+  src/io/script.cc
+  src/io/window.cc
+  src/io/textgrid.cc
+  src/io/track.cc
+  src/io/est_track.cc
+  src/io/txy_track.cc
+  src/io/table_track.cc
+  src/io/mview_track.cc
+  src/io/track_format.cc)
+target_link_libraries(glossa_io PUBLIC glossa_util PRIVATE PkgConfig::MATIO)
+
+# feat: feature processing (libsamplerate for the anti-aliased resampler)
+add_library(glossa_feat
+  src/feat/delta.cc
+  src/feat/gap_fill.cc
+  src/feat/resample.cc
+  src/feat/lowpass.cc
+  src/feat/normalise.cc
+  src/feat/channel_map.cc)
+target_link_libraries(glossa_feat PUBLIC glossa_io PRIVATE PkgConfig::SAMPLERATE)
+
+# --- programs: one .cc per program in tools/ ------------------------------------------------
+set(GLOSSA_PROGRAMS ema2feat lab2htk)
+foreach(prog IN LISTS GLOSSA_PROGRAMS)
+  add_executable(${prog} tools/${prog}.cc)
+  target_link_libraries(${prog} PRIVATE glossa_feat)
+endforeach()
+install(TARGETS ${GLOSSA_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# --- tests -----------------------------------------------------------------------------------
+if(GLOSSA_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

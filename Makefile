@@ -1,0 +1,47 @@
+# glossa — the front door. The real build is CMake; this file names the jobs.
+#
+#   make deps      install missing Debian packages (idempotent, quiet when all is there)
+#   make           build every program (Release: -O2, warnings on)
+#   make test      build, then run the C++ unit tests and the bats tests through ctest
+#   make asan      the same suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make bench     benchmarks against the reference tools (SPTK), reported as ratios
+#   make install   install programs, headers and docs under PREFIX (default /usr/local)
+#   make clean     remove the build trees
+
+PREFIX ?= /usr/local
+BUILD  ?= build
+JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+
+.PHONY: all deps build test asan bench install clean
+
+all: build
+
+deps:
+	@./scripts/install-deps.sh
+
+$(BUILD)/build.ninja:
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=$(PREFIX) $(CMAKE_FLAGS) >/dev/null
+
+build: $(BUILD)/build.ninja
+	@cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+build-asan/build.ninja:
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON >/dev/null
+
+asan: build-asan/build.ninja
+	@cmake --build build-asan -j $(JOBS)
+	@cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@./bench/run.sh $(BUILD)
+
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX)
+
+clean:
+	@rm -rf $(BUILD) build-asan

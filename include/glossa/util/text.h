@@ -1,0 +1,47 @@
+// Strict number parsing and line splitting for text formats.
+//
+// Every text reader in glossa goes through these, so "12abc", "", "1e999" and "nan" are rejected
+// (or accepted, where a format allows it) the same way everywhere.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glossa {
+
+// Whole-token parses: nullopt unless the entire token is a finite number in range.
+std::optional<double> parse_double(std::string_view token);
+std::optional<long long> parse_int(std::string_view token);
+// As parse_double, but "nan", "NaN", "NA" and "" also give NaN (for tracks with dropouts).
+std::optional<double> parse_double_or_nan(std::string_view token);
+
+// Splits on runs of blanks (space, tab, CR).
+std::vector<std::string_view> split_blanks(std::string_view line);
+// Splits on one separator character, keeping empty fields; strips CR and surrounding blanks.
+std::vector<std::string_view> split_on(std::string_view line, char sep);
+std::string_view trim(std::string_view s);
+
+// Iterates over the lines of a buffer, counting from 1; strips a trailing CR.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : text_(text) {}
+  bool next(std::string_view& line);
+  long number() const { return number_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  long number_ = 0;
+};
+
+bool ends_with_ci(std::string_view s, std::string_view suffix);
+std::string lower(std::string_view s);
+// File name extension without the dot, lower case ("" if none).
+std::string extension_of(std::string_view path);
+// File name without directory and without extension ("dir/utt.lab" -> "utt").
+std::string stem_of(std::string_view path);
+
+}  // namespace glossa

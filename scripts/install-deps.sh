@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Install the Debian packages glossa builds, tests and benchmarks with.
+# Idempotent: asks apt only for what is missing, and prints nothing when all is there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libcgal-dev libopenmesh-dev      # numerics and meshes
+  libsndfile1-dev libsamplerate0-dev libmatio-dev # audio, resampling, MATLAB files
+  libcli11-dev                                    # option parsing
+  googletest libgtest-dev                         # C++ unit tests
+  bats bats-support bats-assert                   # program tests
+  sptk                                            # reference tools for tests and benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = installed ] || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,104 @@
+#include "glossa/io/label.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::io {
+namespace {
+
+bool is_time(std::string_view token, long long& out) {
+  auto v = parse_int(token);
+  if (!v || *v < 0) return false;
+  out = *v;
+  return true;
+}
+
+std::string format_score(double s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", s);
+  return buf;
+}
+
+}  // namespace
+
+long long seconds_to_htk(double seconds) { return std::llround(seconds * 1e7); }
+
+Labels parse_htk_labels(std::string_view text, const std::string& name, long first_line) {
+  Labels out;
+  LineReader lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    const std::string place = at_line(first_line + lines.number() - 1);
+    auto tok = split_blanks(line);
+    if (tok.empty()) continue;
+    if (tok[0] == "///")
+      throw Error(name, place, "alternative transcriptions (///) are not supported");
+    Label lab;
+    std::size_t i = 0;
+    long long t = 0;
+    if (tok.size() > 1 && is_time(tok[0], t)) {
+      lab.start = t;
+      ++i;
+      if (tok.size() > 2 && is_time(tok[1], t)) {
+        lab.end = t;
+        ++i;
+      }
+    }
+    if (lab.start >= 0 && lab.end < 0)
+      throw Error(name, place, "expected 'start end name', found a start time without an end time");
+    if (lab.timed() && lab.end < lab.start)
+      throw Error(name, place, "label ends (" + std::to_string(lab.end) + ") before it starts (" +
+                                   std::to_string(lab.start) + ")");
+    lab.name = std::string(tok[i++]);
+    if (parse_double(lab.name))
+      throw Error(name, place, "expected a label name, found the number '" + lab.name + "'");
+    if (i < tok.size()) {
+      if (auto s = parse_double(tok[i])) {
+        lab.score = *s;
+        ++i;
+      }
+    }
+    while (i < tok.size()) {
+      AuxLabel aux{std::string(tok[i++]), std::nullopt};
+      if (parse_double(aux.name))
+        throw Error(name, place, "unexpected number '" + aux.name + "' after the label's score");
+      if (i < tok.size())
+        if (auto s = parse_double(tok[i])) {
+          aux.score = *s;
+          ++i;
+        }
+      lab.aux.push_back(std::move(aux));
+    }
+    out.push_back(std::move(lab));
+  }
+  return out;
+}
+
+Labels read_htk_labels(const std::string& path) { return parse_htk_labels(read_file(path), path); }
+
+std::string format_htk_labels(const Labels& labels) {
+  std::string out;
+  for (const Label& lab : labels) {
+    if (lab.timed()) out += std::to_string(lab.start) + " " + std::to_string(lab.end) + " ";
+    out += lab.name;
+    if (lab.score) out += " " + format_score(*lab.score);
+    for (const AuxLabel& a : lab.aux) {
+      out += " " + a.name;
+      if (a.score) out += " " + format_score(*a.score);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void write_htk_labels(const std::string& path, const Labels& labels) {
+  AtomicFile out(path, false);
+  out.write(format_htk_labels(labels));
+  out.commit();
+}
+
+}  // namespace glossa::io

@@ -1,0 +1,104 @@
+#include "glossa/io/mlf.h"
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::io {
+
+bool mlf_pattern_matches(std::string_view pattern, std::string_view path) {
+  // Iterative glob with backtracking to the last '*'.
+  std::size_t p = 0, s = 0, star = std::string_view::npos, mark = 0;
+  while (s < path.size()) {
+    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == '%' || pattern[p] == path[s])) {
+      ++p;
+      ++s;
+    } else if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      mark = s;
+    } else if (star != std::string_view::npos) {
+      p = star + 1;
+      s = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+const Labels* Mlf::find(const std::string& path, const std::string& label_ext) const {
+  std::string name = path;
+  auto slash = name.rfind('/');
+  auto dot = name.rfind('.');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) name.resize(dot);
+  name += "." + label_ext;
+  for (const MlfEntry& e : entries) {
+    if (mlf_pattern_matches(e.pattern, name)) return &e.labels;
+    // A bare "utt.lab" pattern names the file without its directory.
+    if (e.pattern.find('/') == std::string::npos && e.pattern.find('*') == std::string::npos) {
+      auto base = slash == std::string::npos ? name : name.substr(slash + 1);
+      if (mlf_pattern_matches(e.pattern, base)) return &e.labels;
+    }
+  }
+  return nullptr;
+}
+
+Mlf parse_mlf(std::string_view text, const std::string& name) {
+  Mlf mlf;
+  LineReader lines(text);
+  std::string_view line;
+  if (!lines.next(line) || trim(line) != "#!MLF!#")
+    throw Error(name, at_line(1), "expected '#!MLF!#' at the start of a master label file");
+  while (lines.next(line)) {
+    std::string_view t = trim(line);
+    if (t.empty()) continue;
+    const long header_line = lines.number();
+    if (t.size() < 2 || t.front() != '"')
+      throw Error(name, at_line(header_line), "expected a quoted file pattern, found '" + std::string(t) + "'");
+    auto close = t.find('"', 1);
+    if (close == std::string_view::npos)
+      throw Error(name, at_line(header_line), "file pattern has no closing quote");
+    MlfEntry entry;
+    entry.pattern = std::string(t.substr(1, close - 1));
+    std::string_view rest = trim(t.substr(close + 1));
+    if (!rest.empty())
+      throw Error(name, at_line(header_line),
+                  "sub-directory search ('" + std::string(rest) + "') is not supported; use immediate transcriptions");
+    std::string body;
+    bool ended = false;
+    while (lines.next(line)) {
+      if (trim(line) == ".") {
+        ended = true;
+        break;
+      }
+      body.append(line).push_back('\n');
+    }
+    if (!ended)
+      throw Error(name, at_line(lines.number()),
+                  "transcription for \"" + entry.pattern + "\" is not ended by a '.' line");
+    entry.labels = parse_htk_labels(body, name, header_line + 1);
+    mlf.entries.push_back(std::move(entry));
+  }
+  return mlf;
+}
+
+Mlf read_mlf(const std::string& path) { return parse_mlf(read_file(path), path); }
+
+std::string format_mlf(const Mlf& mlf) {
+  std::string out = "#!MLF!#\n";
+  for (const MlfEntry& e : mlf.entries) {
+    out += "\"" + e.pattern + "\"\n";
+    out += format_htk_labels(e.labels);
+    out += ".\n";
+  }
+  return out;
+}
+
+void write_mlf(const std::string& path, const Mlf& mlf) {
+  AtomicFile out(path, false);
+  out.write(format_mlf(mlf));
+  out.commit();
+}
+
+}  // namespace glossa::io

@@ -1,0 +1,63 @@
+#include "glossa/io/raw_float.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+
+namespace glossa::io {
+
+std::vector<float> read_raw_floats(const std::string& path, int dim) {
+  if (dim <= 0) throw Error(path, "", "frame dimension must be positive");
+  std::string bytes = read_file(path);
+  const std::size_t frame_bytes = 4 * static_cast<std::size_t>(dim);
+  if (bytes.size() % frame_bytes != 0)
+    throw Error(path, at_byte(static_cast<long long>(bytes.size() - bytes.size() % frame_bytes)),
+                "stream of " + std::to_string(bytes.size()) + " bytes is not a whole number of " +
+                    std::to_string(dim) + "-float frames");
+  std::vector<float> data(bytes.size() / 4);
+  std::memcpy(data.data(), bytes.data(), bytes.size());
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (!std::isfinite(data[i]))
+      throw Error(path, at_byte(static_cast<long long>(4 * i)),
+                  "value is not a finite number (frame " + std::to_string(i / dim) + ")");
+  return data;
+}
+
+void write_raw_floats(const std::string& path, const std::vector<float>& data) {
+  AtomicFile out(path);
+  out.write(data.data(), data.size() * sizeof(float));
+  out.commit();
+}
+
+RawFrameReader::RawFrameReader(const std::string& path, int dim) : path_(path), dim_(dim) {
+  if (dim <= 0) throw Error(path, "", "frame dimension must be positive");
+  file_ = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+  if (!file_) throw Error(path, "", std::string("cannot open: ") + std::strerror(errno));
+}
+
+RawFrameReader::~RawFrameReader() {
+  if (file_ && file_ != stdin) std::fclose(file_);
+}
+
+bool RawFrameReader::next(float* frame) {
+  const std::size_t want = static_cast<std::size_t>(dim_);
+  std::size_t got = std::fread(frame, sizeof(float), want, file_);
+  if (got == 0 && std::feof(file_)) return false;
+  if (got != want) {
+    if (std::ferror(file_)) throw Error(path_, "", "read error");
+    throw Error(path_, at_byte(frames_ * 4 * dim_),
+                "stream ends inside frame " + std::to_string(frames_) + " (" +
+                    std::to_string(got) + " of " + std::to_string(dim_) + " floats)");
+  }
+  for (std::size_t j = 0; j < want; ++j)
+    if (!std::isfinite(frame[j]))
+      throw Error(path_, at_byte((frames_ * dim_ + static_cast<long long>(j)) * 4),
+                  "value is not a finite number (frame " + std::to_string(frames_) + ")");
+  ++frames_;
+  return true;
+}
+
+}  // namespace glossa::io

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests mirror include/glossa/: tests/<domain>/<header>_test.cc
+file(GLOB_RECURSE GLOSSA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
+add_executable(glossa_unit_tests ${GLOSSA_UNIT_TESTS})
+target_link_libraries(glossa_unit_tests PRIVATE glossa_feat GTest::gtest_main)
+target_compile_definitions(glossa_unit_tests PRIVATE
+  GLOSSA_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+gtest_discover_tests(glossa_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Test-only helpers (not installed): numeric comparison of float streams.
+add_executable(aeq support/aeq.cc)
+target_link_libraries(aeq PRIVATE glossa_util)
+
+# Program tests: one bats file per program, run with the freshly built programs on PATH.
+find_program(BATS bats REQUIRED)
+file(GLOB GLOSSA_BATS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.bats)
+foreach(b IN LISTS GLOSSA_BATS)
+  get_filename_component(name ${b} NAME_WE)
+  add_test(NAME bats.${name} COMMAND ${BATS} ${b})
+  set_tests_properties(bats.${name} PROPERTIES
+    ENVIRONMENT "PATH=${CMAKE_BINARY_DIR}:${CMAKE_BINARY_DIR}/tests:/usr/libexec/sptk/bin:$ENV{PATH};GLOSSA_SOURCE=${CMAKE_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,199 @@
+// ema2feat — EMA tongue-sensor recordings to HTK feature files with velocity and acceleration.
+//
+// In:  an EMA track (EST/MOCHA .ema, XRMB .txy, Haskins .tsv/.csv, MVIEW .mat, HTK, raw float32).
+// Out: per frame the six statics T1x T1y T2x T2y T3x T3y (mm, x anterior +, y up +), then
+//      their deltas and delta-deltas (eq. 1-2 of the paper, or any HTS windows):
+//        dx_t  = 0.5 x_{t+1} - 0.5 x_{t-1}        d2x_t = x_{t+1} - 2 x_t + x_{t-1}
+//      with edge frames repeated. An HTK USER_D_A parameter file (18 floats a frame,
+//      sampPeriod 50000 at 200 Hz, big-endian unless --natural), or with --raw a float32
+//      stream in native order.
+// Steps: pick and scale channels -> bridge short gaps -> resample to --rate -> optional
+//        zero-phase low-pass -> optional normalisation -> windows.
+//
+// Example:
+//   ema2feat --corpus mocha fsew0_001.ema fsew0_001.htk
+//   ema2feat --corpus haskins --raw F01.tsv - | x2x +fa18 | head   # SPTK pipe
+#include <cmath>
+#include <optional>
+
+#include "glossa/feat/channel_map.h"
+#include "glossa/feat/delta.h"
+#include "glossa/feat/gap_fill.h"
+#include "glossa/feat/lowpass.h"
+#include "glossa/feat/normalise.h"
+#include "glossa/feat/resample.h"
+#include "glossa/io/htk_param.h"
+#include "glossa/io/raw_float.h"
+#include "glossa/io/script.h"
+#include "glossa/io/track_format.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+
+namespace {
+
+using namespace glossa;
+
+struct Options {
+  std::string in, out, script, format, corpus, channels, norm_out, norm_in;
+  std::vector<std::string> windows;
+  std::optional<double> scale;
+  bool flip_x = false, flip_y = false, natural_in = false, natural = false, crc = false;
+  bool raw = false, echo = false;
+  int dim = 0;
+  double source_rate = 0, rate = 200.0, max_gap = 0.05, lowpass = 0;
+};
+
+struct Job {
+  std::string in, out;
+};
+
+class Converter {
+ public:
+  explicit Converter(const Options& o) : o_(o) {
+    if (!o.corpus.empty()) {
+      const auto& p = feat::find_corpus_preset(o.corpus);
+      map_.sources = feat::parse_channel_list(p.channels);
+      map_.scale = p.scale;
+      map_.flip_x = p.flip_x;
+      map_.flip_y = p.flip_y;
+    }
+    if (!o.channels.empty()) map_.sources = feat::parse_channel_list(o.channels);
+    if (map_.sources.empty()) throw CLI::ValidationError("--channels", "give --channels or --corpus");
+    if (o.scale) map_.scale = *o.scale;
+    map_.flip_x = map_.flip_x != o.flip_x;  // an explicit flip toggles the preset's
+    map_.flip_y = map_.flip_y != o.flip_y;
+    if (o.windows.empty()) {
+      windows_ = io::default_windows();
+    } else {
+      for (const auto& w : o.windows) windows_.push_back(io::read_window(w));
+    }
+    read_.raw_channels = o.dim;
+    read_.source_rate = o.source_rate;
+    read_.htk_order = o.natural_in ? io::native_order() : io::ByteOrder::big;
+    if (!o.norm_in.empty()) stats_ = feat::read_stats(o.norm_in);
+  }
+
+  // Everything up to the statics at the output rate.
+  io::Track statics(const std::string& in) const {
+    const io::TrackFormat fmt =
+        o_.format.empty() ? io::track_format_from_path(in) : io::track_format_from_name(o_.format);
+    io::Track track = feat::map_channels(io::read_track(in, fmt, read_), map_, in);
+    feat::fill_gaps(track, o_.max_gap, in);
+    track = feat::resample(track, o_.rate);
+    if (o_.lowpass > 0) {
+      try {
+        feat::lowpass_zero_phase(track, o_.lowpass);
+      } catch (const Error& e) {
+        throw Error(in, "", e.what());
+      }
+    }
+    return track;
+  }
+
+  void set_stats(feat::ChannelStats s) { stats_ = std::move(s); }
+
+  void write(io::Track track, const std::string& out) const {
+    if (stats_) feat::normalise(track, *stats_, o_.norm_in.empty() ? o_.norm_out : o_.norm_in);
+    std::vector<float> x(track.data.begin(), track.data.end());
+    std::vector<float> feats = feat::apply_windows(x, 6, windows_);
+    if (o_.raw) {
+      io::write_raw_floats(out, feats);
+      return;
+    }
+    io::ParamFile p;
+    p.sample_period = static_cast<std::int32_t>(std::lround(1e7 / o_.rate));
+    p.kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)};
+    if (windows_.size() >= 2) p.kind = p.kind.with(io::qual::D);
+    if (windows_.size() == 3) p.kind = p.kind.with(io::qual::A);
+    if (windows_.size() > 3) p.kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)};
+    p.dim = static_cast<int>(6 * windows_.size());
+    p.data = std::move(feats);
+    io::write_param_file(out, p, {o_.natural ? io::native_order() : io::ByteOrder::big, o_.crc});
+  }
+
+ private:
+  const Options& o_;
+  feat::ChannelMap map_;
+  std::vector<io::Window> windows_;
+  io::TrackReadOptions read_;
+  std::optional<feat::ChannelStats> stats_;
+};
+
+int convert(const Options& o, int argc, char** argv) {
+  if (o.echo) cli::echo_command_line(argc, argv);
+  if (!o.norm_in.empty() && !o.norm_out.empty())
+    throw CLI::ValidationError("--norm-in", "use --norm-out on training data or --norm-in, not both");
+  std::vector<Job> jobs;
+  if (!o.script.empty()) {
+    if (!o.in.empty()) throw CLI::ValidationError("IN", "give IN OUT or -S list, not both");
+    for (const auto& e : io::read_script(o.script, io::ScriptColumns::two)) jobs.push_back({e.in, e.out});
+  } else {
+    if (o.in.empty() || o.out.empty()) throw CLI::ValidationError("IN OUT", "expected IN OUT (or -S list)");
+    jobs.push_back({o.in, o.out});
+  }
+  Converter conv(o);
+  cli::Batch batch("ema2feat");
+  if (o.norm_out.empty()) {
+    for (const Job& j : jobs) batch.item([&] { conv.write(conv.statics(j.in), j.out); });
+    return jobs.size() == 1 && batch.errors() ? 1 : batch.finish();
+  }
+  // Normalising from these files: statistics need every file before any is written.
+  std::vector<std::pair<const Job*, io::Track>> done;
+  feat::StatsAccumulator acc;
+  for (const Job& j : jobs)
+    batch.item([&] {
+      io::Track t = conv.statics(j.in);
+      acc.add(t);
+      done.emplace_back(&j, std::move(t));
+    });
+  if (done.empty()) return batch.finish();
+  feat::ChannelStats stats = acc.finish();
+  feat::write_stats(o.norm_out, stats);
+  conv.set_stats(stats);
+  cli::Batch writes("ema2feat");
+  for (auto& [job, track] : done) writes.item([&] { conv.write(std::move(track), job->out); });
+  std::cerr << "ema2feat: Done " << writes.done() << " files, " << batch.errors() + writes.errors()
+            << " with errors\n";
+  return writes.done() == 0 ? 1 : (jobs.size() == 1 && writes.errors() ? 1 : 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"EMA tongue-sensor tracks to HTK features: T1x T1y T2x T2y T3x T3y, deltas, "
+               "delta-deltas (eq. 1-3).\nUsage: ema2feat [options] IN OUT | ema2feat [options] -S list",
+               "ema2feat"};
+  app.add_option("IN", o.in, "input EMA track")->type_name("FILE");
+  app.add_option("OUT", o.out, "output feature file ('-' = stdout)")->type_name("FILE");
+  app.add_option("-S,--script", o.script, "script file of 'IN OUT' pairs")->type_name("FILE");
+  app.add_flag("-A", o.echo, "echo the command line to stderr");
+  app.add_option("-f,--format", o.format, "input format: est txy csv tsv mat htk raw [from extension]")
+      ->type_name("FMT");
+  app.add_option("--corpus", o.corpus, "known corpus settings: mocha xrmb haskins")->type_name("NAME");
+  app.add_option("-c,--channels", o.channels,
+                 "six source channels for T1x,T1y,T2x,T2y,T3x,T3y (names or 0-based indices; a|b = a, else b)")
+      ->type_name("LIST");
+  app.add_option("--scale", o.scale, "multiply input values by this to get mm [1, or the corpus']")
+      ->type_name("S");
+  app.add_flag("--flip-x", o.flip_x, "negate x (when the source's x grows towards the back)");
+  app.add_flag("--flip-y", o.flip_y, "negate y (when the source's y grows downwards)");
+  app.add_option("--dim", o.dim, "raw input: values per frame")->check(CLI::Range(1, 100000));
+  app.add_option("--source-rate", o.source_rate, "input frame rate in Hz (raw input, or to override the file)")
+      ->check(CLI::Range(0.001, 1e6));
+  app.add_flag("--natural-in", o.natural_in, "HTK input is in natural byte order");
+  app.add_option("--max-gap", o.max_gap, "longest run of missing samples to interpolate, seconds")
+      ->capture_default_str()->check(CLI::Range(0.0, 3600.0));
+  app.add_option("-r,--rate", o.rate, "output frame rate in Hz")->capture_default_str()->check(CLI::Range(1.0, 100000.0));
+  app.add_option("--lowpass", o.lowpass, "zero-phase low-pass cut-off in Hz (0 = none)")
+      ->capture_default_str()->check(CLI::Range(0.0, 50000.0));
+  app.add_option("--norm-out", o.norm_out, "compute per-channel mean/stddev over all inputs, write them here, normalise")
+      ->type_name("FILE");
+  app.add_option("--norm-in", o.norm_in, "normalise with statistics from --norm-out")->type_name("FILE");
+  app.add_option("-w,--window", o.windows, "HTS window file, repeatable, static window first [eq. 1-2]")
+      ->type_name("FILE");
+  app.add_flag("--natural", o.natural, "write the HTK file in natural (native) byte order");
+  app.add_flag("--crc", o.crc, "append HTK's _K checksum");
+  app.add_flag("--raw", o.raw, "write a float32 stream (native order, no header) instead of HTK");
+  return cli::run(app, argc, argv, [&] { return convert(o, argc, argv); });
+}
