@@ -47,6 +47,9 @@ add_library(glossa_io
   src/io/script.cc
   src/io/window.cc
   src/io/textgrid.cc
+  src/io/seconds_labels.cc
+  src/io/phone_map.cc
+  src/io/label_bounds.cc
   src/io/track.cc
   src/io/est_track.cc
   src/io/txy_track.cc

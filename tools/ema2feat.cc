@@ -191,6 +191,7 @@ int main(int argc, char** argv) {
       ->type_name("FILE");
   app.add_option("--norm-in", o.norm_in, "normalise with statistics from --norm-out")->type_name("FILE");
   app.add_option("-w,--window", o.windows, "HTS window file, repeatable, static window first [eq. 1-2]")
+      ->allow_extra_args(false)
       ->type_name("FILE");
   app.add_flag("--natural", o.natural, "write the HTK file in natural (native) byte order");
   app.add_flag("--crc", o.crc, "append HTK's _K checksum");
