@@ -79,7 +79,7 @@ class Converter {
         o_.format.empty() ? io::track_format_from_path(in) : io::track_format_from_name(o_.format);
     io::Track track = feat::map_channels(io::read_track(in, fmt, read_), map_, in);
     feat::fill_gaps(track, o_.max_gap, in);
-    track = feat::resample(track, o_.rate);
+    if (!feat::same_rate(track.rate, o_.rate)) track = feat::resample(track, o_.rate);
     if (o_.lowpass > 0) {
       try {
         feat::lowpass_zero_phase(track, o_.lowpass);

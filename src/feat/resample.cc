@@ -51,13 +51,15 @@ struct EdgeCubic {
 
 }  // namespace
 
+bool same_rate(double a, double b) { return std::abs(a - b) <= 1e-9 * b; }
+
 std::size_t resampled_length(std::size_t frames, double in_rate, double out_rate) {
   return static_cast<std::size_t>(std::llround(static_cast<double>(frames) * out_rate / in_rate));
 }
 
 io::Track resample(const io::Track& in, double out_rate) {
   if (!(in.rate > 0) || !(out_rate > 0)) throw Error("resample: rates must be positive");
-  if (std::abs(in.rate - out_rate) <= 1e-9 * out_rate) return in;
+  if (same_rate(in.rate, out_rate)) return in;
   const double ratio = out_rate / in.rate;
   if (ratio > 256.0 || ratio < 1.0 / 256.0)
     throw Error("resample: ratio " + std::to_string(ratio) + " is outside libsamplerate's 1/256..256");

@@ -13,6 +13,9 @@ namespace glossa::feat {
 // Returns the track unchanged when the rates agree to 1e-9. Throws glossa::Error on failure.
 io::Track resample(const io::Track& in, double out_rate);
 
+// Rates equal to 1e-9 relative: no conversion needed.
+bool same_rate(double a, double b);
+
 std::size_t resampled_length(std::size_t frames, double in_rate, double out_rate);
 
 }  // namespace glossa::feat

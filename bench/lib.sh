@@ -1,0 +1,21 @@
+# Helpers for bench/*.bench files.
+
+# best_time N CMD... -> prints the smallest wall time in seconds over N runs
+best_time() {
+  local n=$1; shift
+  local best=""
+  for _ in $(seq "$n"); do
+    local s e t
+    s=$(date +%s.%N)
+    "$@" >/dev/null 2>&1
+    e=$(date +%s.%N)
+    t=$(echo "$e - $s" | bc -l)
+    if [ -z "$best" ] || [ "$(echo "$t < $best" | bc -l)" -eq 1 ]; then best=$t; fi
+  done
+  printf '%.4f\n' "$best"
+}
+
+# report NAME OURS REF -> one line: both times and ours/ref
+report() {
+  printf '%-44s glossa %8.4f s   reference %8.4f s   ratio %.2f\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)"
+}
