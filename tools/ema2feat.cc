@@ -102,10 +102,10 @@ class Converter {
     }
     io::ParamFile p;
     p.sample_period = static_cast<std::int32_t>(std::lround(1e7 / o_.rate));
+    // HTK has names for up to two dynamic blocks; more windows are plain USER.
     p.kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)};
-    if (windows_.size() >= 2) p.kind = p.kind.with(io::qual::D);
-    if (windows_.size() == 3) p.kind = p.kind.with(io::qual::A);
-    if (windows_.size() > 3) p.kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)};
+    if (windows_.size() == 2) p.kind = p.kind.with(io::qual::D);
+    if (windows_.size() == 3) p.kind = p.kind.with(io::qual::D).with(io::qual::A);
     p.dim = static_cast<int>(6 * windows_.size());
     p.data = std::move(feats);
     io::write_param_file(out, p, {o_.natural ? io::native_order() : io::ByteOrder::big, o_.crc});

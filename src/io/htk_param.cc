@@ -229,9 +229,7 @@ void write_param_file(const std::string& path, const ParamFile& file,
   } catch (const Error& e) {
     throw Error(path, "", e.what());
   }
-  AtomicFile out(path);
-  out.write(bytes);
-  out.commit();
+  write_file(path, bytes);
 }
 
 }  // namespace glossa::io

@@ -96,9 +96,7 @@ std::string format_htk_labels(const Labels& labels) {
 }
 
 void write_htk_labels(const std::string& path, const Labels& labels) {
-  AtomicFile out(path, false);
-  out.write(format_htk_labels(labels));
-  out.commit();
+  write_file(path, format_htk_labels(labels));
 }
 
 }  // namespace glossa::io

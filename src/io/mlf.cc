@@ -96,9 +96,7 @@ std::string format_mlf(const Mlf& mlf) {
 }
 
 void write_mlf(const std::string& path, const Mlf& mlf) {
-  AtomicFile out(path, false);
-  out.write(format_mlf(mlf));
-  out.commit();
+  write_file(path, format_mlf(mlf));
 }
 
 }  // namespace glossa::io

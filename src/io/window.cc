@@ -47,9 +47,7 @@ std::string format_window(const Window& w) {
 }
 
 void write_window(const std::string& path, const Window& w) {
-  AtomicFile out(path, false);
-  out.write(format_window(w));
-  out.commit();
+  write_file(path, format_window(w));
 }
 
 std::vector<Window> default_windows() {

@@ -65,6 +65,12 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
+void write_file(const std::string& path, std::string_view bytes) {
+  AtomicFile out(path);
+  out.write(bytes);
+  out.commit();
+}
+
 std::string read_file(const std::string& path) {
   std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
   if (!f) throw Error(path, "", std::string("cannot open: ") + std::strerror(errno));

@@ -36,6 +36,9 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Writes bytes to path atomically ("-" = stdout).
+void write_file(const std::string& path, std::string_view bytes);
+
 // Reads a whole file ("-" = stdin) into memory; throws glossa::Error naming the file.
 std::string read_file(const std::string& path);
 
