@@ -42,6 +42,13 @@ TEST(EstTrack, BinaryBothOrders) {
   }
 }
 
+TEST(EstTrack, AbsurdHeaderCountsAreRejectedBeforeAllocating) {
+  EXPECT_GLOSSA_ERROR(parse_est_track("EST_File Track\nDataType binary\nNumFrames 4000000000000000000\n"
+                                      "NumChannels 3000000000\nEST_Header_End\n",
+                                      "huge.ema"),
+                      "cannot fit a file of");
+}
+
 TEST(EstTrack, HeaderlessRowsAndErrors) {
   Track t = parse_est_track("0.000 1 1 2 3\n0.010 1 4 5 6\n", "m.ema");
   EXPECT_EQ(t.names, (std::vector<std::string>{"0", "1", "2"}));
