@@ -89,6 +89,10 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
     if (!ended) throw Error(name, at_line(lines.number()), "header has no EST_Header_End");
     if (channels < 0 || frames < 0)
       throw Error(name, "header", "NumFrames and NumChannels are required");
+    if (frames > static_cast<long long>(bytes.size()) || channels > static_cast<long long>(bytes.size()))
+      throw Error(name, "header", "NumFrames " + std::to_string(frames) + " and NumChannels " +
+                                      std::to_string(channels) + " cannot fit a file of " +
+                                      std::to_string(bytes.size()) + " bytes");
     track.names.resize(static_cast<std::size_t>(channels));
     for (std::size_t c = 0; c < track.names.size(); ++c) track.names[c] = std::to_string(c);
     for (auto& [idx, n] : named) {
@@ -101,10 +105,6 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
       std::size_t at = bytes.find(marker);
       std::size_t start = bytes.find('\n', at);
       start = start == std::string_view::npos ? bytes.size() : start + 1;
-      if (frames > static_cast<long long>(bytes.size()) || channels > static_cast<long long>(bytes.size()))
-        throw Error(name, "header", "NumFrames " + std::to_string(frames) + " and NumChannels " +
-                                        std::to_string(channels) + " cannot fit a file of " +
-                                        std::to_string(bytes.size()) + " bytes");
       const std::size_t width = static_cast<std::size_t>(channels) + 2;
       const std::size_t want = static_cast<std::size_t>(frames) * width * 4;
       if (bytes.size() - start != want)
