@@ -19,3 +19,16 @@ best_time() {
 report() {
   printf '%-44s glossa %8.4f s   reference %8.4f s   ratio %.2f\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)"
 }
+
+# instructions CMD... -> instructions executed (valgrind callgrind): repeatable where wall
+# time is not. Prints nothing if valgrind is missing.
+instructions() {
+  command -v valgrind >/dev/null || return 0
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null | awk '/Collected/ { print $NF }'
+}
+
+# report_instructions NAME OURS REF
+report_instructions() {
+  [ -n "$2" ] && [ -n "$3" ] || return 0
+  printf '%-44s glossa %8.3g ins   reference %8.3g ins   ratio %.2f\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)"
+}
