@@ -55,7 +55,8 @@ add_library(glossa_io
   src/io/txy_track.cc
   src/io/table_track.cc
   src/io/mview_track.cc
-  src/io/track_format.cc)
+  src/io/track_format.cc
+  src/io/htk_config.cc)
 target_link_libraries(glossa_io PUBLIC glossa_util PRIVATE PkgConfig::MATIO)
 
 # feat: feature processing (libsamplerate for the anti-aliased resampler)
@@ -68,11 +69,32 @@ add_library(glossa_feat
   src/feat/channel_map.cc)
 target_link_libraries(glossa_feat PUBLIC glossa_io PRIVATE PkgConfig::SAMPLERATE)
 
+# hmm: model sets, MMFs, Baum-Welch training (no Eigen, CGAL or audio libraries)
+add_library(glossa_hmm
+  src/hmm/model_set.cc
+  src/hmm/mmf.cc
+  src/hmm/training_data.cc
+  src/hmm/segments.cc
+  src/hmm/accumulators.cc
+  src/hmm/forward_backward.cc
+  src/hmm/model_update.cc
+  src/hmm/initialise.cc
+  src/hmm/reestimate.cc
+  src/hmm/train_options.cc)
+find_package(Threads REQUIRED)
+target_link_libraries(glossa_hmm PUBLIC glossa_io Threads::Threads)
+
 # --- programs: one .cc per program in tools/ ------------------------------------------------
-set(GLOSSA_PROGRAMS ema2feat lab2htk)
-foreach(prog IN LISTS GLOSSA_PROGRAMS)
+set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
+set(GLOSSA_HMM_PROGRAMS hmminit hmmrest)
+set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS})
+foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
   target_link_libraries(${prog} PRIVATE glossa_feat)
+endforeach()
+foreach(prog IN LISTS GLOSSA_HMM_PROGRAMS)
+  add_executable(${prog} tools/${prog}.cc)
+  target_link_libraries(${prog} PRIVATE glossa_hmm)
 endforeach()
 install(TARGETS ${GLOSSA_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,47 @@
+// Initial estimates for HMMs.
+//
+// segmental_kmeans — HInit: a phone's segments are cut uniformly among the emitting states,
+// then re-aligned by Viterbi and re-estimated until the log likelihood per frame changes by
+// less than epsilon (relative) or max_iterations pass. Means, variances and transitions.
+//
+// flat_start — HCompV: every state of every model gets the global mean and variance of the
+// data, and the set gets a ~v "varFloor1" macro at floor_fraction times the global variance.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glossa/hmm/model_set.h"
+#include "glossa/hmm/segments.h"
+
+namespace glossa::hmm {
+
+struct InitOptions {
+  int max_iterations = 20;     // HInit -i
+  double epsilon = 1e-4;       // HInit -e
+  int min_examples = 3;        // HInit -m
+  double min_variance = 0;     // -v, beside varFloor1
+};
+
+struct InitReport {
+  int iterations = 0;
+  double log_likelihood_per_frame = 0;
+  long long frames = 0;
+  int segments = 0;
+  std::vector<std::string> warnings;  // skipped segments
+};
+
+// Re-estimates model `model` (its states and transitions must be its own). Segments too short
+// for the model are skipped with a warning; fewer than min_examples usable ones is an error.
+InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>& segments,
+                            const InitOptions& options);
+
+struct GlobalStats {
+  std::vector<double> mean, var;
+  long long frames = 0;
+};
+
+GlobalStats global_stats(const std::vector<const io::ParamFile*>& data);
+void flat_start(ModelSet& set, const GlobalStats& stats, double floor_fraction);
+
+}  // namespace glossa::hmm

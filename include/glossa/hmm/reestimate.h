@@ -1,0 +1,41 @@
+// Baum-Welch re-estimation drivers.
+//
+// accumulate_embedded — HERest: statistics over whole utterances from their label sequences,
+// split among threads in contiguous shares merged in order (so the result does not depend on
+// scheduling). An utterance with no path within the beam is retried with a wider beam
+// (HERest's -t f i l) and skipped with a warning if none works.
+//
+// isolated_reestimate — HRest: one model re-estimated on its own segments until the log
+// likelihood per frame changes by less than epsilon (relative).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glossa/hmm/accumulators.h"
+#include "glossa/hmm/model_update.h"
+#include "glossa/hmm/segments.h"
+#include "glossa/hmm/training_data.h"
+
+namespace glossa::hmm {
+
+struct Beam {
+  double width = 0;  // log units; 0 = no pruning
+  double inc = 0;    // widen by this on failure ...
+  double limit = 0;  // ... up to this
+};
+
+Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam,
+                                 int threads, std::vector<std::string>& warnings);
+
+struct IsolatedReport {
+  int iterations = 0;
+  double log_likelihood_per_frame = 0;
+  long long frames = 0;
+  std::vector<std::string> warnings;
+};
+
+IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments,
+                                   const UpdateOptions& update, int max_iterations, double epsilon, const Beam& beam);
+
+}  // namespace glossa::hmm

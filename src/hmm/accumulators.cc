@@ -1,0 +1,132 @@
+#include "glossa/hmm/accumulators.h"
+
+#include <cstring>
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+
+namespace glossa::hmm {
+
+Accumulators::Accumulators(const ModelSet& set) {
+  const std::size_t D = static_cast<std::size_t>(set.vecsize());
+  states.resize(set.states.size());
+  for (StateAcc& s : states) {
+    s.sum.assign(D, 0.0);
+    s.sq.assign(D, 0.0);
+  }
+  for (const Transitions& t : set.transitions) trans.emplace_back(t.a.size(), 0.0);
+  examples.assign(set.models.size(), 0.0);
+}
+
+void Accumulators::add(const Accumulators& o) {
+  if (o.states.size() != states.size() || o.trans.size() != trans.size() || o.examples.size() != examples.size())
+    throw Error("accumulators are for different model sets");
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (o.states[i].sum.size() != states[i].sum.size()) throw Error("accumulators have different vector sizes");
+    states[i].occ += o.states[i].occ;
+    for (std::size_t d = 0; d < states[i].sum.size(); ++d) {
+      states[i].sum[d] += o.states[i].sum[d];
+      states[i].sq[d] += o.states[i].sq[d];
+    }
+  }
+  for (std::size_t i = 0; i < trans.size(); ++i) {
+    if (o.trans[i].size() != trans[i].size()) throw Error("accumulators have different transition matrices");
+    for (std::size_t k = 0; k < trans[i].size(); ++k) trans[i][k] += o.trans[i][k];
+  }
+  for (std::size_t i = 0; i < examples.size(); ++i) examples[i] += o.examples[i];
+  log_likelihood += o.log_likelihood;
+  frames += o.frames;
+  utterances += o.utterances;
+  failed += o.failed;
+}
+
+namespace {
+
+constexpr char kMagic[8] = {'G', 'L', 'O', 'S', 'A', 'C', 'C', '1'};
+
+void put(std::string& out, const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
+
+class Reader {
+ public:
+  Reader(std::string bytes, const std::string& name) : b_(std::move(bytes)), name_(name) {}
+  template <class T>
+  T get() {
+    T v{};
+    if (pos_ + sizeof(T) > b_.size()) throw Error(name_, at_byte(static_cast<long long>(pos_)), "accumulator file ends early");
+    std::memcpy(&v, b_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  void expect(std::uint64_t want, const char* what) {
+    const std::size_t at = pos_;
+    auto got = get<std::uint64_t>();
+    if (got != want)
+      throw Error(name_, at_byte(static_cast<long long>(at)),
+                  std::string("accumulators are for another model set: ") + what + " " + std::to_string(got) +
+                      ", the models have " + std::to_string(want));
+  }
+  bool done() const { return pos_ == b_.size(); }
+  void skip(std::size_t n) { pos_ += n; }
+  std::size_t pos() const { return pos_; }
+  const std::string& bytes() const { return b_; }
+
+ private:
+  std::string b_;
+  const std::string& name_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+void write_accumulators(const std::string& path, const Accumulators& acc) {
+  std::string out;
+  put(out, kMagic, sizeof kMagic);
+  auto u64 = [&](std::uint64_t v) { put(out, &v, 8); };
+  auto f64 = [&](double v) { put(out, &v, 8); };
+  u64(acc.states.size());
+  u64(acc.states.empty() ? 0 : acc.states[0].sum.size());
+  u64(acc.trans.size());
+  u64(acc.examples.size());
+  for (const auto& t : acc.trans) u64(t.size());
+  f64(acc.log_likelihood);
+  u64(static_cast<std::uint64_t>(acc.frames));
+  u64(static_cast<std::uint64_t>(acc.utterances));
+  u64(static_cast<std::uint64_t>(acc.failed));
+  for (const StateAcc& s : acc.states) {
+    f64(s.occ);
+    for (double v : s.sum) f64(v);
+    for (double v : s.sq) f64(v);
+  }
+  for (const auto& t : acc.trans)
+    for (double v : t) f64(v);
+  for (double v : acc.examples) f64(v);
+  write_file(path, out);
+}
+
+Accumulators read_accumulators(const std::string& path, const ModelSet& set) {
+  Reader r(read_file(path), path);
+  if (r.bytes().compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) throw Error(path, at_byte(0), "not a glossa accumulator file");
+  r.skip(sizeof kMagic);
+  Accumulators acc(set);
+  r.expect(acc.states.size(), "states");
+  r.expect(static_cast<std::uint64_t>(set.vecsize()), "vector size");
+  r.expect(acc.trans.size(), "transition matrices");
+  r.expect(acc.examples.size(), "models");
+  for (const auto& t : acc.trans) r.expect(t.size(), "transition matrix entries");
+  acc.log_likelihood = r.get<double>();
+  acc.frames = static_cast<long long>(r.get<std::uint64_t>());
+  acc.utterances = static_cast<long long>(r.get<std::uint64_t>());
+  acc.failed = static_cast<long long>(r.get<std::uint64_t>());
+  for (StateAcc& s : acc.states) {
+    s.occ = r.get<double>();
+    for (double& v : s.sum) v = r.get<double>();
+    for (double& v : s.sq) v = r.get<double>();
+  }
+  for (auto& t : acc.trans)
+    for (double& v : t) v = r.get<double>();
+  for (double& v : acc.examples) v = r.get<double>();
+  if (!r.done()) throw Error(path, at_byte(static_cast<long long>(r.pos())), "trailing data after the accumulators");
+  return acc;
+}
+
+}  // namespace glossa::hmm

@@ -1,0 +1,406 @@
+#include "glossa/hmm/mmf.h"
+
+#include <charconv>
+#include <cctype>
+#include <map>
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::hmm {
+namespace {
+
+struct Token {
+  enum Kind { tag, macro, word, end } kind;
+  std::string text;  // tags upper-cased without <>, macro letter, word/quoted string
+  long line;
+};
+
+std::vector<Token> tokenize(std::string_view s, const std::string& name) {
+  std::vector<Token> out;
+  long line = 1;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    char c = s[i];
+    if (c == '\n') { ++line; ++i; continue; }
+    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    if (c == '<') {
+      std::size_t j = s.find('>', i);
+      if (j == std::string_view::npos) throw Error(name, at_line(line), "tag has no closing '>'");
+      std::string t(s.substr(i + 1, j - i - 1));
+      for (char& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      out.push_back({Token::tag, t, line});
+      i = j + 1;
+      continue;
+    }
+    if (c == '~' && i + 1 < s.size()) {
+      out.push_back({Token::macro, std::string(1, static_cast<char>(std::tolower(static_cast<unsigned char>(s[i + 1])))), line});
+      i += 2;
+      continue;
+    }
+    if (c == '"') {
+      std::size_t j = i + 1;
+      std::string w;
+      while (j < s.size() && s[j] != '"') {
+        if (s[j] == '\\' && j + 1 < s.size()) ++j;
+        if (s[j] == '\n') throw Error(name, at_line(line), "string has no closing quote");
+        w += s[j++];
+      }
+      if (j >= s.size()) throw Error(name, at_line(line), "string has no closing quote");
+      out.push_back({Token::word, w, line});
+      i = j + 1;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '<' && s[j] != '~' && s[j] != '"') ++j;
+    out.push_back({Token::word, std::string(s.substr(i, j - i)), line});
+    i = j;
+  }
+  out.push_back({Token::end, "", line});
+  return out;
+}
+
+class Parser {
+ public:
+  Parser(std::vector<Token> t, const std::string& name, ModelSet& set) : t_(std::move(t)), name_(name), set_(set) {
+    for (std::size_t i = 0; i < set_.states.size(); ++i)
+      if (!set_.states[i].macro.empty()) state_macros_[set_.states[i].macro] = static_cast<int>(i);
+    for (std::size_t i = 0; i < set_.transitions.size(); ++i)
+      if (!set_.transitions[i].macro.empty()) trans_macros_[set_.transitions[i].macro] = static_cast<int>(i);
+  }
+
+  void run() {
+    while (peek().kind != Token::end) {
+      const Token& m = take();
+      if (m.kind == Token::tag && m.text == "BEGINHMM") {  // a bare definition file: model named later
+        --i_;
+        parse_hmm("");
+        continue;
+      }
+      if (m.kind != Token::macro) fail(m, "expected a macro (~o, ~h, ~s, ~t, ~v, ~u), found '" + m.text + "'");
+      const std::string kind = m.text;
+      if (kind == "o") { parse_options(); continue; }
+      const std::string macro = word("a macro name");
+      if (kind == "h") parse_hmm(macro);
+      else if (kind == "s") define_state(macro);
+      else if (kind == "t") define_trans(macro);
+      else if (kind == "v") { expect_tag("VARIANCE"); set_.variance_floors[macro] = vector(); }
+      else if (kind == "u") { expect_tag("MEAN"); means_[macro] = vector(); }
+      else fail(m, "macro type ~" + kind + " is not supported (mixtures, streams and full covariances are not)");
+    }
+  }
+
+ private:
+  const Token& peek() const { return t_[i_]; }
+  const Token& take() { return t_[i_ < t_.size() - 1 ? i_++ : i_]; }
+  [[noreturn]] void fail(const Token& t, const std::string& msg) const { throw Error(name_, at_line(t.line), msg); }
+  bool peek_tag(const char* tag) const { return peek().kind == Token::tag && peek().text == tag; }
+  void expect_tag(const char* tag) {
+    const Token& t = take();
+    if (t.kind != Token::tag || t.text != tag) fail(t, std::string("expected <") + tag + ">, found '" + t.text + "'");
+  }
+  std::string word(const char* what) {
+    const Token& t = take();
+    if (t.kind != Token::word) fail(t, std::string("expected ") + what + ", found '" + t.text + "'");
+    return t.text;
+  }
+  double number() {
+    const Token& t = take();
+    auto v = t.kind == Token::word ? parse_double(t.text) : std::nullopt;
+    if (!v) fail(t, "expected a number, found '" + t.text + "'");
+    return *v;
+  }
+  int count(const char* what) {
+    const Token& t = peek();
+    double v = number();
+    if (v < 0 || v != static_cast<int>(v) || v > 1e7) fail(t, std::string("expected ") + what + ", found '" + t.text + "'");
+    return static_cast<int>(v);
+  }
+  std::vector<double> vector() {
+    const Token& t = peek();
+    int n = count("a vector size");
+    if (set_.options.vecsize && n != set_.options.vecsize)
+      fail(t, "vector of size " + std::to_string(n) + " in a set of vector size " + std::to_string(set_.options.vecsize));
+    std::vector<double> v(static_cast<std::size_t>(n));
+    for (double& x : v) x = number();
+    return v;
+  }
+
+  // Global options, in ~o or at the start of a model definition.
+  void parse_options() {
+    for (;;) {
+      if (peek().kind != Token::tag) return;
+      const Token& t = peek();
+      const std::string& tag = t.text;
+      if (tag == "STREAMINFO") {
+        take();
+        int n = count("a number of streams");
+        if (n != 1) fail(t, "only single-stream models are supported, found " + std::to_string(n) + " streams");
+        count("a stream width");
+      } else if (tag == "MSDINFO") {
+        take();
+        int n = count("a number of streams");
+        for (int k = 0; k < n; ++k)
+          if (count("an MSD flag") != 0) fail(t, "multi-space (MSD) streams are not supported");
+      } else if (tag == "VECSIZE") {
+        take();
+        int n = count("a vector size");
+        if (set_.options.vecsize && set_.options.vecsize != n)
+          fail(t, "<VECSIZE> " + std::to_string(n) + " disagrees with the set's " + std::to_string(set_.options.vecsize));
+        set_.options.vecsize = n;
+      } else if (tag == "NULLD" || tag == "POISSOND" || tag == "GAMMAD" || tag == "GEND") {
+        take();
+        if (tag != "NULLD") fail(t, "duration models are not supported");
+        set_.options.durkind = tag;
+      } else if (tag == "DIAGC" || tag == "INVDIAGC" || tag == "FULLC" || tag == "LLTC" || tag == "XFORMC") {
+        take();
+        if (tag != "DIAGC") fail(t, "only diagonal covariances (<DIAGC>) are supported, found <" + tag + ">");
+      } else if (tag == "HMMSETID") {
+        take();
+        word("an HMM set identifier");
+      } else if (is_kind(tag)) {
+        take();
+        set_.options.kind = tag;
+      } else {
+        return;  // <BEGINHMM>, <NUMSTATES>: the caller's
+      }
+    }
+  }
+
+  static bool is_kind(const std::string& tag) {
+    static const char* const kinds[] = {"WAVEFORM", "LPC", "LPREFC", "LPCEPSTRA", "LPDELCEP", "IREFC", "MFCC",
+                                        "FBANK", "MELSPEC", "USER", "DISCRETE", "PLP", "ANON"};
+    std::string base = tag.substr(0, tag.find('_'));
+    for (const char* k : kinds)
+      if (base == k) return true;
+    return false;
+  }
+
+  // The body of a state: mixture header, mean, variance, gconst.
+  State state_body() {
+    State s;
+    if (peek_tag("NUMMIXES")) {
+      const Token& t = take();
+      if (count("a number of mixtures") != 1) fail(t, "only one Gaussian per state is supported");
+    }
+    if (peek_tag("SWEIGHTS")) {
+      take();
+      int n = count("a number of stream weights");
+      for (int k = 0; k < n; ++k) number();
+    }
+    if (peek_tag("STREAM")) {
+      const Token& t = take();
+      if (count("a stream number") != 1) fail(t, "only single-stream models are supported");
+    }
+    if (peek_tag("MIXTURE")) {
+      take();
+      count("a mixture index");
+      number();
+    }
+    if (peek().kind == Token::macro && peek().text == "u") {
+      take();
+      std::string m = word("a mean macro name");
+      auto it = means_.find(m);
+      if (it == means_.end()) fail(peek(), "~u \"" + m + "\" is used before it is defined");
+      s.mean = it->second;
+    } else {
+      expect_tag("MEAN");
+      s.mean = vector();
+    }
+    if (peek().kind == Token::macro && peek().text == "v") {
+      take();
+      std::string m = word("a variance macro name");
+      auto it = set_.variance_floors.find(m);
+      if (it == set_.variance_floors.end()) fail(peek(), "~v \"" + m + "\" is used before it is defined");
+      s.var = it->second;
+    } else {
+      expect_tag("VARIANCE");
+      s.var = vector();
+    }
+    for (double v : s.var)
+      if (!(v > 0)) fail(peek(), "variance must be positive, found " + std::to_string(v));
+    if (peek_tag("GCONST")) {
+      take();
+      number();  // recomputed from the variances
+    }
+    return s;
+  }
+
+  int define_state(const std::string& macro) {
+    const Token& at = peek();
+    if (state_macros_.count(macro)) fail(at, "~s \"" + macro + "\" is defined twice");
+    State s = state_body();
+    s.macro = macro;
+    set_.states.push_back(std::move(s));
+    return state_macros_[macro] = static_cast<int>(set_.states.size() - 1);
+  }
+
+  Transitions trans_body() {
+    expect_tag("TRANSP");
+    const Token& t = peek();
+    int n = count("a number of states");
+    if (n < 2) fail(t, "a transition matrix needs at least 2 states");
+    Transitions tr;
+    tr.n = n;
+    tr.a.resize(static_cast<std::size_t>(n * n));
+    for (double& x : tr.a) {
+      x = number();
+      if (x < 0 || x > 1.0 + 1e-6) fail(t, "transition probability " + std::to_string(x) + " is outside [0, 1]");
+    }
+    return tr;
+  }
+
+  int define_trans(const std::string& macro) {
+    const Token& at = peek();
+    if (trans_macros_.count(macro)) fail(at, "~t \"" + macro + "\" is defined twice");
+    Transitions tr = trans_body();
+    tr.macro = macro;
+    set_.transitions.push_back(std::move(tr));
+    return trans_macros_[macro] = static_cast<int>(set_.transitions.size() - 1);
+  }
+
+  void parse_hmm(const std::string& macro) {
+    const Token& begin = peek();
+    expect_tag("BEGINHMM");
+    parse_options();
+    expect_tag("NUMSTATES");
+    const Token& nt = peek();
+    int n = count("a number of states");
+    if (n < 3) fail(nt, "a model needs at least 3 states (entry, one emitting, exit)");
+    Model m;
+    m.name = macro.empty() ? name_.substr(name_.rfind('/') + 1) : macro;
+    if (set_.find(m.name)) fail(begin, "model \"" + m.name + "\" is defined twice");
+    m.states.assign(static_cast<std::size_t>(n - 2), -1);
+    while (peek_tag("STATE")) {
+      const Token& st = take();
+      int i = count("a state number");
+      if (i < 2 || i > n - 1) fail(st, "state " + std::to_string(i) + " is not an emitting state of a " + std::to_string(n) + "-state model");
+      if (m.states[static_cast<std::size_t>(i - 2)] >= 0) fail(st, "state " + std::to_string(i) + " is defined twice");
+      int idx;
+      if (peek().kind == Token::macro && peek().text == "s") {
+        take();
+        std::string sm = word("a state macro name");
+        auto it = state_macros_.find(sm);
+        if (it == state_macros_.end()) fail(st, "~s \"" + sm + "\" is used before it is defined");
+        idx = it->second;
+      } else {
+        set_.states.push_back(state_body());
+        idx = static_cast<int>(set_.states.size() - 1);
+      }
+      m.states[static_cast<std::size_t>(i - 2)] = idx;
+    }
+    for (std::size_t k = 0; k < m.states.size(); ++k)
+      if (m.states[k] < 0) fail(peek(), "model \"" + m.name + "\" has no state " + std::to_string(k + 2));
+    if (peek().kind == Token::macro && peek().text == "t") {
+      take();
+      std::string tm = word("a transition macro name");
+      auto it = trans_macros_.find(tm);
+      if (it == trans_macros_.end()) fail(peek(), "~t \"" + tm + "\" is used before it is defined");
+      m.trans = it->second;
+    } else {
+      set_.transitions.push_back(trans_body());
+      m.trans = static_cast<int>(set_.transitions.size() - 1);
+    }
+    if (set_.transitions[static_cast<std::size_t>(m.trans)].n != n)
+      fail(peek(), "model \"" + m.name + "\" has " + std::to_string(n) + " states but its transition matrix " +
+                       std::to_string(set_.transitions[static_cast<std::size_t>(m.trans)].n));
+    expect_tag("ENDHMM");
+    set_.models.push_back(std::move(m));
+  }
+
+  std::vector<Token> t_;
+  std::size_t i_ = 0;
+  const std::string& name_;
+  ModelSet& set_;
+  std::map<std::string, int> state_macros_, trans_macros_;
+  std::map<std::string, std::vector<double>> means_;
+};
+
+std::string num(double v) {
+  char buf[40];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  return std::string(buf, r.ptr);
+}
+
+void put_vector(std::string& out, const char* tag, const std::vector<double>& v) {
+  out += "<" + std::string(tag) + "> " + std::to_string(v.size()) + "\n";
+  for (double x : v) out += " " + num(x);
+  out += "\n";
+}
+
+void put_state(std::string& out, const State& s) {
+  put_vector(out, "MEAN", s.mean);
+  put_vector(out, "VARIANCE", s.var);
+  out += "<GCONST> " + num(s.gconst()) + "\n";
+}
+
+void put_trans(std::string& out, const Transitions& t) {
+  out += "<TRANSP> " + std::to_string(t.n) + "\n";
+  for (int i = 0; i < t.n; ++i) {
+    for (int j = 0; j < t.n; ++j) out += " " + num(t.at(i, j));
+    out += "\n";
+  }
+}
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+}  // namespace
+
+void parse_mmf(std::string_view text, const std::string& name, ModelSet& set) {
+  Parser(tokenize(text, name), name, set).run();
+  try {
+    set.check();
+  } catch (const Error& e) {
+    throw Error(name, "", e.what());
+  }
+}
+
+void load_mmf(const std::string& path, ModelSet& set) { parse_mmf(read_file(path), path, set); }
+
+ModelSet read_mmfs(const std::vector<std::string>& paths) {
+  ModelSet set;
+  for (const auto& p : paths) load_mmf(p, set);
+  return set;
+}
+
+std::string format_mmf(const ModelSet& set) {
+  std::string out = "~o\n<STREAMINFO> 1 " + std::to_string(set.options.vecsize) + "\n<VECSIZE> " +
+                    std::to_string(set.options.vecsize) + "<" + set.options.durkind + "><" + set.options.kind + "><" +
+                    set.options.covkind + ">\n";
+  for (const auto& [name, v] : set.variance_floors) {
+    out += "~v " + quoted(name) + "\n";
+    put_vector(out, "VARIANCE", v);
+  }
+  for (const State& s : set.states)
+    if (!s.macro.empty()) {
+      out += "~s " + quoted(s.macro) + "\n";
+      put_state(out, s);
+    }
+  for (const Transitions& t : set.transitions)
+    if (!t.macro.empty()) {
+      out += "~t " + quoted(t.macro) + "\n";
+      put_trans(out, t);
+    }
+  for (const Model& m : set.models) {
+    out += "~h " + quoted(m.name) + "\n<BEGINHMM>\n<NUMSTATES> " + std::to_string(m.num_states()) + "\n";
+    for (std::size_t k = 0; k < m.states.size(); ++k) {
+      out += "<STATE> " + std::to_string(k + 2) + "\n";
+      const State& s = set.states[static_cast<std::size_t>(m.states[k])];
+      if (s.macro.empty()) put_state(out, s);
+      else out += "~s " + quoted(s.macro) + "\n";
+    }
+    const Transitions& t = set.transitions[static_cast<std::size_t>(m.trans)];
+    if (t.macro.empty()) put_trans(out, t);
+    else out += "~t " + quoted(t.macro) + "\n";
+    out += "<ENDHMM>\n";
+  }
+  return out;
+}
+
+void write_mmf(const std::string& path, const ModelSet& set) {
+  set.check();
+  write_file(path, format_mmf(set));
+}
+
+}  // namespace glossa::hmm

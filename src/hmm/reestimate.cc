@@ -1,0 +1,90 @@
+#include "glossa/hmm/reestimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "glossa/hmm/forward_backward.h"
+#include "glossa/util/error.h"
+
+namespace glossa::hmm {
+namespace {
+
+// Tries the beam, then wider ones; nullopt if no path survives any of them.
+std::optional<double> with_beam(const ForwardBackward& fb, const io::ParamFile& f, std::size_t first, std::size_t last,
+                                const std::vector<int>& models, const Beam& beam, Accumulators& acc) {
+  double width = beam.width;
+  for (;;) {
+    if (auto ll = fb.accumulate(f, first, last, models, width, acc)) return ll;
+    if (width <= 0 || beam.inc <= 0 || width + beam.inc > beam.limit) return std::nullopt;
+    width += beam.inc;
+  }
+}
+
+}  // namespace
+
+Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam,
+                                 int threads, std::vector<std::string>& warnings) {
+  const ForwardBackward fb(set);
+  const std::size_t jobs = static_cast<std::size_t>(std::clamp<int>(threads, 1, std::max<int>(1, static_cast<int>(data.size()))));
+  std::vector<Accumulators> acc(jobs, Accumulators(set));
+  std::vector<std::vector<std::string>> notes(jobs);
+  auto work = [&](std::size_t j) {
+    const std::size_t from = data.size() * j / jobs, to = data.size() * (j + 1) / jobs;
+    for (std::size_t u = from; u < to; ++u) {
+      const Utterance& x = data[u];
+      if (!with_beam(fb, x.feats, 0, x.feats.frames(), x.models, beam, acc[j])) {
+        acc[j].failed += 1;
+        notes[j].push_back(x.path + ": no alignment of its " + std::to_string(x.models.size()) + " labels to its " +
+                           std::to_string(x.feats.frames()) + " frames" + (beam.width > 0 ? " within the beam" : "") +
+                           "; skipped");
+      }
+    }
+  };
+  if (jobs == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(work, j);
+    for (auto& t : pool) t.join();
+  }
+  for (std::size_t j = 1; j < jobs; ++j) acc[0].add(acc[j]);
+  for (auto& n : notes) warnings.insert(warnings.end(), n.begin(), n.end());
+  return std::move(acc[0]);
+}
+
+IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments,
+                                   const UpdateOptions& update, int max_iterations, double epsilon, const Beam& beam) {
+  IsolatedReport r;
+  const Model& m = set.models[static_cast<std::size_t>(model)];
+  const int need = std::max(1, min_duration(set.transitions[static_cast<std::size_t>(m.trans)]));
+  std::vector<Segment> usable;
+  for (const Segment& s : segments) {
+    if (static_cast<int>(s.length()) < need)
+      r.warnings.push_back(s.where + ": segment of " + std::to_string(s.length()) + " frames is shorter than the " +
+                           std::to_string(need) + " model " + m.name + " needs: skipped");
+    else
+      usable.push_back(s);
+  }
+  if (static_cast<int>(usable.size()) < update.min_examples)
+    throw Error("phone " + m.name + ": " + std::to_string(usable.size()) + " usable examples, fewer than the " +
+                std::to_string(update.min_examples) + " required (-m)");
+  const std::vector<int> seq{model};
+  double previous = 0;
+  for (int it = 1; it <= max_iterations; ++it) {
+    const ForwardBackward fb(set);
+    Accumulators acc(set);
+    for (const Segment& s : usable)
+      if (!with_beam(fb, *s.feats, s.first, s.last, seq, beam, acc)) acc.failed += 1;
+    if (acc.frames == 0) throw Error("phone " + m.name + ": no segment aligns to the model");
+    update_models(set, acc, update);
+    r.iterations = it;
+    r.frames = acc.frames;
+    r.log_likelihood_per_frame = acc.log_likelihood / static_cast<double>(acc.frames);
+    if (it > 1 && std::abs(r.log_likelihood_per_frame - previous) <= epsilon * std::abs(previous)) break;
+    previous = r.log_likelihood_per_frame;
+  }
+  return r;
+}
+
+}  // namespace glossa::hmm

@@ -1,0 +1,37 @@
+#include "glossa/hmm/segments.h"
+
+#include <limits>
+
+#include "glossa/util/text.h"
+
+namespace glossa::hmm {
+
+std::vector<Segment> segments_of(const std::vector<Utterance>& data, const std::string& phone) {
+  std::vector<Segment> out;
+  for (const Utterance& u : data)
+    for (std::size_t k = 0; k < u.labels.size(); ++k) {
+      if (u.labels[k].name != phone) continue;
+      auto [first, last] = u.frames_of(k);
+      out.push_back({&u.feats, first, last, u.label_source + ": label " + std::to_string(k + 1) + " of " + stem_of(u.path)});
+    }
+  return out;
+}
+
+int min_duration(const Transitions& t) {
+  // Shortest path in emitting states from entry (0) to exit (n-1): Bellman-Ford on a small graph.
+  const int n = t.n, inf = std::numeric_limits<int>::max() / 2;
+  std::vector<int> d(static_cast<std::size_t>(n), inf);
+  d[0] = 0;
+  for (int round = 0; round < n; ++round)
+    for (int i = 0; i < n - 1; ++i) {
+      if (d[static_cast<std::size_t>(i)] >= inf) continue;
+      for (int j = 1; j < n; ++j)
+        if (j != i && t.at(i, j) > 0) {
+          const int cost = d[static_cast<std::size_t>(i)] + (j < n - 1 ? 1 : 0);
+          if (cost < d[static_cast<std::size_t>(j)]) d[static_cast<std::size_t>(j)] = cost;
+        }
+    }
+  return d[static_cast<std::size_t>(n - 1)] >= inf ? -1 : d[static_cast<std::size_t>(n - 1)];
+}
+
+}  // namespace glossa::hmm

@@ -1,0 +1,98 @@
+#include "glossa/hmm/training_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::hmm {
+
+LabelSource::LabelSource(const std::string& mlf, const std::string& label_dir, const std::string& label_ext)
+    : mlf_path_(mlf), dir_(label_dir), ext_(label_ext) {
+  if (!mlf.empty()) mlf_ = io::read_mlf(mlf);
+}
+
+io::Labels LabelSource::labels_for(const std::string& feature_path, std::string& source) const {
+  const std::string stem = stem_of(feature_path);
+  if (!dir_.empty()) {
+    std::string p = (std::filesystem::path(dir_) / (stem + "." + ext_)).string();
+    if (std::filesystem::exists(p)) {
+      source = p;
+      return io::read_htk_labels(p);
+    }
+  }
+  if (mlf_) {
+    if (const io::Labels* l = mlf_->find(feature_path, ext_)) {
+      source = mlf_path_;
+      return *l;
+    }
+  }
+  if (!mlf_ && dir_.empty()) {
+    // HTK's default: the label file beside the feature file.
+    std::string p = (std::filesystem::path(feature_path).parent_path() / (stem + "." + ext_)).string();
+    source = p;
+    return io::read_htk_labels(p);
+  }
+  throw Error(feature_path, "", "no labels for this file in " + (mlf_ ? mlf_path_ : dir_));
+}
+
+std::pair<std::size_t, std::size_t> Utterance::frames_of(std::size_t k) const {
+  const double p = feats.sample_period;
+  const io::Label& l = labels[k];
+  auto first = static_cast<std::size_t>(std::llround(static_cast<double>(l.start) / p));
+  auto last = static_cast<std::size_t>(std::llround(static_cast<double>(l.end) / p));
+  last = std::min(last, feats.frames());
+  return {std::min(first, last), last};
+}
+
+ModelList::ModelList(const ModelSet& set, const std::vector<HmmListEntry>& list) {
+  for (const HmmListEntry& e : list) {
+    const Model* m = set.find(e.physical);
+    if (!m) throw Error("model '" + e.physical + "' of the HMM list is not in the loaded models");
+    const int i = static_cast<int>(m - set.models.data());
+    index_[e.logical] = i;
+    if (std::find(models_.begin(), models_.end(), i) == models_.end()) models_.push_back(i);
+  }
+}
+
+ModelList::ModelList(const ModelSet& set) {
+  for (std::size_t i = 0; i < set.models.size(); ++i) {
+    index_[set.models[i].name] = static_cast<int>(i);
+    models_.push_back(static_cast<int>(i));
+  }
+}
+
+int ModelList::find(const std::string& logical) const {
+  auto it = index_.find(logical);
+  return it == index_.end() ? -1 : it->second;
+}
+
+Utterance load_utterance(const std::string& path, const LabelSource& labels, const ModelSet& set,
+                         const ModelList& list, io::ByteOrder order) {
+  Utterance u;
+  u.path = path;
+  u.feats = io::read_param_file(path, {order});
+  if (u.feats.dim != set.vecsize())
+    throw Error(path, at_byte(8), "frames have " + std::to_string(u.feats.dim) + " values, the models " +
+                                      std::to_string(set.vecsize()));
+  if (u.feats.frames() == 0) throw Error(path, at_byte(0), "no frames");
+  u.labels = labels.labels_for(path, u.label_source);
+  if (u.labels.empty()) throw Error(u.label_source, "", "no labels for " + path);
+  const long long end = static_cast<long long>(u.feats.frames()) * u.feats.sample_period;
+  for (std::size_t k = 0; k < u.labels.size(); ++k) {
+    const io::Label& l = u.labels[k];
+    const std::string place = "label " + std::to_string(k + 1) + " of " + stem_of(path);
+    const int m = list.find(l.name);
+    if (m < 0) throw Error(u.label_source, place, "phone '" + l.name + "' is not in the HMM list");
+    u.models.push_back(m);
+    if (l.timed() && l.end > end + u.feats.sample_period)
+      throw Error(u.label_source, place,
+                  "label '" + l.name + "' ends at " + std::to_string(static_cast<double>(l.end) * 1e-7) +
+                      " s, past the end of the features (" + std::to_string(static_cast<double>(end) * 1e-7) + " s)");
+  }
+  return u;
+}
+
+}  // namespace glossa::hmm

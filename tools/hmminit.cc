@@ -1,0 +1,164 @@
+// hmminit — initial HMMs from data: HInit's segmental k-means, or HCompV's flat start.
+//
+// In:  HTK feature files (-S), their labels (-I MLF or -L folder), a prototype (-H, an HTK
+//      definition file) or prototype options (--states, --kind; the vector size comes from
+//      the data), and the phones to initialise: -l PHONE, or an HMM list.
+// Out: in -M DIR an HTK text MMF: DIR/PHONE (with -l; -o renames the model) or DIR/hmmdefs
+//      (every phone of the list), and DIR/vFloors, the ~v "varFloor1" macro at -f times the
+//      global variance (HCompV's file; hmmdefs carries the same macro).
+//
+//   default  HInit: each phone's labelled segments are cut uniformly among its emitting
+//            states, then re-aligned by Viterbi and re-estimated until the log likelihood
+//            per frame changes by less than -e (relative) or -i iterations pass. A phone with
+//            fewer than -m usable examples keeps the flat start, with a warning.
+//   --flat   HCompV: the global mean and variance in every state of every model.
+//
+// Example (the paper's 5-state models on 18-dimensional articulatory features):
+//   hmminit --states 5 -S train.scp -I train.mlf -M hmm0 monophones
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "glossa/hmm/initialise.h"
+#include "glossa/hmm/mmf.h"
+#include "glossa/hmm/train_options.h"
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+
+namespace {
+
+using namespace glossa;
+using namespace glossa::hmm;
+
+struct Options {
+  DataOptions data;
+  std::string proto, out_dir, label, out_name, list, mmf_name = "hmmdefs", kind = "USER";
+  int states = 5, max_iterations = 20, min_examples = 3, trace = 0;
+  double epsilon = 1e-4, min_variance = 0, floor_fraction = 0.01, self_loop = 0.6;
+  bool flat = false, echo = false;
+};
+
+// A copy of the prototype's one model under a new name, with its own states and transitions.
+void add_model(ModelSet& set, const ModelSet& proto, const std::string& name) {
+  const Model& p = proto.models.front();
+  Model m;
+  m.name = name;
+  for (int s : p.states) {
+    State st = proto.states[static_cast<std::size_t>(s)];
+    st.macro.clear();
+    set.states.push_back(std::move(st));
+    m.states.push_back(static_cast<int>(set.states.size() - 1));
+  }
+  Transitions t = proto.transitions[static_cast<std::size_t>(p.trans)];
+  t.macro.clear();
+  set.transitions.push_back(std::move(t));
+  m.trans = static_cast<int>(set.transitions.size() - 1);
+  set.models.push_back(std::move(m));
+}
+
+int run(Options& o, int argc, char** argv) {
+  if (o.echo) cli::echo_command_line(argc, argv);
+  const auto started = std::chrono::steady_clock::now();
+  if (o.label.empty() == o.list.empty()) throw CLI::ValidationError("-l/HMMLIST", "give -l PHONE or an HMM list, not both");
+  if (!o.out_name.empty() && o.label.empty()) throw CLI::ValidationError("-o", "-o names the model of -l");
+
+  // The phones, and a prototype whose vector size the data decide if no file gives it.
+  std::vector<std::string> phones;
+  if (!o.label.empty()) phones.push_back(o.label);
+  else for (const auto& e : read_hmm_list(o.list)) phones.push_back(e.physical);
+  std::sort(phones.begin(), phones.end());
+  phones.erase(std::unique(phones.begin(), phones.end()), phones.end());
+
+  const io::ByteOrder order = o.data.byte_order();
+  const std::vector<std::string> files = o.data.feature_files();
+  ModelSet proto;
+  if (!o.proto.empty()) {
+    load_mmf(o.proto, proto);
+    if (proto.models.size() != 1) throw Error(o.proto, "", "a prototype file must define exactly one model");
+  } else {
+    int vecsize = io::read_param_file(files.front(), {order}).dim;
+    proto = make_prototype("proto", o.states, vecsize, o.kind, o.self_loop);
+  }
+
+  ModelSet set;
+  set.options = proto.options;
+  for (const auto& p : phones) add_model(set, proto, p);
+  const ModelList list(set);
+  std::vector<Utterance> data = o.data.load(set, list, "hmminit");
+
+  std::vector<const io::ParamFile*> feats;
+  for (const Utterance& u : data) feats.push_back(&u.feats);
+  const GlobalStats g = global_stats(feats);
+  flat_start(set, g, o.floor_fraction);
+  if (o.floor_fraction <= 0) set.variance_floors.erase("varFloor1");
+  std::cerr << "hmminit: global mean and variance from " << g.frames << " frames of " << data.size() << " files\n";
+
+  int kept = 0;
+  if (!o.flat) {
+    InitOptions io;
+    io.max_iterations = o.max_iterations;
+    io.epsilon = o.epsilon;
+    io.min_examples = o.min_examples;
+    io.min_variance = o.min_variance;
+    for (std::size_t i = 0; i < set.models.size(); ++i) {
+      const std::string& name = set.models[i].name;
+      try {
+        InitReport r = segmental_kmeans(set, static_cast<int>(i), segments_of(data, name), io);
+        for (const auto& w : r.warnings) cli::warn("hmminit", "warning: " + w);
+        std::fprintf(stderr, "hmminit: %s: %d segments, %lld frames, %d iterations, log likelihood per frame %.4f\n",
+                     name.c_str(), r.segments, r.frames, r.iterations, r.log_likelihood_per_frame);
+      } catch (const Error& e) {
+        cli::warn("hmminit", std::string("warning: ") + e.what() + "; it keeps the flat start");
+        ++kept;
+      }
+    }
+  }
+  if (!o.out_name.empty()) set.models.front().name = o.out_name;
+
+  std::filesystem::create_directories(o.out_dir);
+  const std::string out = (std::filesystem::path(o.out_dir) / (o.label.empty() ? o.mmf_name : set.models.front().name)).string();
+  write_mmf(out, set);
+  if (auto* f = set.variance_floor()) {
+    ModelSet floors;
+    floors.options = set.options;
+    floors.variance_floors["varFloor1"] = *f;
+    write_file((std::filesystem::path(o.out_dir) / "vFloors").string(), format_mmf(floors));
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::fprintf(stderr, "hmminit: wrote %s: %zu models%s, %.2f s\n", out.c_str(), set.models.size(),
+               kept ? (", " + std::to_string(kept) + " left at the flat start").c_str() : "", secs);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"Initial HMMs: HInit's segmental k-means per phone, or HCompV's flat start (--flat).\n"
+               "Usage: hmminit [options] -S train.scp -M DIR {-l PHONE | HMMLIST}",
+               "hmminit"};
+  o.data.add_to(app);
+  app.add_option("HMMLIST", o.list, "HMM list: initialise every model in it")->type_name("FILE");
+  app.add_option("-H", o.proto, "prototype HMM definition file")->type_name("FILE");
+  app.add_option("-M", o.out_dir, "output folder")->type_name("DIR")->required();
+  app.add_option("-l", o.label, "initialise only this phone (from its segments)")->type_name("PHONE");
+  app.add_option("-o", o.out_name, "name of the model written with -l")->type_name("NAME");
+  app.add_option("--mmf", o.mmf_name, "file name of the MMF written for a list")->capture_default_str();
+  app.add_option("--states", o.states, "emitting states of the prototype (without -H)")
+      ->capture_default_str()->check(CLI::Range(1, 100));
+  app.add_option("--kind", o.kind, "parameter kind of the prototype (without -H)")->capture_default_str();
+  app.add_option("--self-loop", o.self_loop, "initial self-loop probability (without -H)")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.99));
+  app.add_flag("--flat", o.flat, "HCompV flat start: the global mean and variance everywhere");
+  app.add_option("-f", o.floor_fraction, "variance floor macro at this fraction of the global variance (0: none)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("-i", o.max_iterations, "maximum Viterbi iterations")->capture_default_str()->check(CLI::Range(0, 1000));
+  app.add_option("-e", o.epsilon, "convergence: relative change of log likelihood per frame")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("-m", o.min_examples, "minimum examples of a phone")->capture_default_str()->check(CLI::Range(1, 1000000));
+  app.add_option("-v", o.min_variance, "variance floor (beside varFloor1)")->capture_default_str()->check(CLI::Range(0.0, 1e30));
+  app.add_option("-T", o.trace, "trace level")->capture_default_str();
+  app.add_flag("-A", o.echo, "echo the command line to stderr");
+  return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
+}

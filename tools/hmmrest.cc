@@ -1,0 +1,163 @@
+// hmmrest — Baum-Welch re-estimation: HERest's embedded training, or HRest's isolated one.
+//
+// In:  models (-H, repeatable: an MMF and, e.g., vFloors), HTK feature files (-S) with their
+//      labels (-I MLF or -L folder), an HMM list of the models to train.
+// Out: -M DIR/<name of the first -H file>: the re-estimated MMF; with -s a statistics file
+//      (HERest's: "index "name" examples occupancy-per-state", for clustering).
+//
+//   default     HERest: one pass over whole utterances, each aligned to its label sequence
+//               by forward-backward (labels' times are ignored); -t f [i l] prunes.
+//   --isolated  HRest: each listed phone re-estimated on its labelled segments alone, until
+//               the log likelihood per frame changes by less than -e or -i passes.
+//   -p N (N>0)  accumulate this job's share (its own -S list) into DIR/HERN.acc, no update;
+//   -p 0        merge the accumulator files given after the HMM list and update.
+//   -j N        threads splitting the utterances of this job.
+//
+// Reports per pass: log likelihood per frame, frames, utterances, seconds.
+//
+// Example:
+//   hmmrest -H hmm0/hmmdefs -S train.scp -I train.mlf -M hmm1 -s hmm1/stats monophones
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "glossa/hmm/mmf.h"
+#include "glossa/hmm/reestimate.h"
+#include "glossa/hmm/train_options.h"
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+
+namespace {
+
+using namespace glossa;
+using namespace glossa::hmm;
+
+struct Options {
+  DataOptions data;
+  UpdateSwitches update;
+  BeamSwitch beam;
+  std::vector<std::string> mmfs, rest;  // rest: HMMLIST [ACC...]
+  std::string out_dir, stats, label;
+  int part = -1, threads = 1, max_iterations = 20, trace = 0;
+  double epsilon = 1e-4;
+  bool isolated = false, echo = false;
+};
+
+void write_stats(const std::string& path, const ModelSet& set, const ModelList& list, const Accumulators& acc) {
+  std::string out;
+  char buf[64];
+  int index = 0;
+  for (int mi : list.models()) {
+    const Model& m = set.models[static_cast<std::size_t>(mi)];
+    std::snprintf(buf, sizeof buf, "%4d ", ++index);
+    out += buf;
+    out += "\"" + m.name + "\"";
+    std::snprintf(buf, sizeof buf, " %4.0f", acc.examples[static_cast<std::size_t>(mi)]);
+    out += buf;
+    for (int s : m.states) {
+      std::snprintf(buf, sizeof buf, " %.6f", acc.states[static_cast<std::size_t>(s)].occ);
+      out += buf;
+    }
+    out += "\n";
+  }
+  write_file(path, out);
+}
+
+void report(const UpdateReport& r) {
+  for (const auto& k : r.kept) cli::warn("hmmrest", "warning: " + k);
+  if (r.floored) cli::warn("hmmrest", std::to_string(r.floored) + " variance components raised to the floor");
+}
+
+int run(Options& o, int argc, char** argv) {
+  if (o.echo) cli::echo_command_line(argc, argv);
+  const auto started = std::chrono::steady_clock::now();
+  if (o.rest.empty()) throw CLI::ValidationError("HMMLIST", "expected an HMM list");
+  const std::string list_path = o.rest.front();
+  const std::vector<std::string> acc_files(o.rest.begin() + 1, o.rest.end());
+  if (!acc_files.empty() && o.part != 0) throw CLI::ValidationError("ACC", "accumulator files go with -p 0");
+  if (o.part == 0 && acc_files.empty()) throw CLI::ValidationError("-p 0", "expected accumulator files after the HMM list");
+  if (o.isolated && o.part >= 0) throw CLI::ValidationError("-p", "parallel jobs are for embedded training");
+
+  ModelSet set = read_mmfs(o.mmfs);
+  const ModelList list(set, read_hmm_list(list_path));
+  const UpdateOptions update = o.update.options();
+  const Beam beam = o.beam.beam();
+  std::filesystem::create_directories(o.out_dir);
+  const std::string out = (std::filesystem::path(o.out_dir) / std::filesystem::path(o.mmfs.front()).filename()).string();
+
+  if (o.isolated) {
+    std::vector<Utterance> data = o.data.load(set, list, "hmmrest");
+    int failed = 0;
+    for (int mi : list.models()) {
+      const std::string name = set.models[static_cast<std::size_t>(mi)].name;
+      if (!o.label.empty() && name != o.label) continue;
+      try {
+        IsolatedReport r = isolated_reestimate(set, mi, segments_of(data, name), update, o.max_iterations, o.epsilon, beam);
+        for (const auto& w : r.warnings) cli::warn("hmmrest", "warning: " + w);
+        std::fprintf(stderr, "hmmrest: %s: %d iterations, log likelihood per frame %.4f over %lld frames\n",
+                     name.c_str(), r.iterations, r.log_likelihood_per_frame, r.frames);
+      } catch (const Error& e) {
+        cli::warn("hmmrest", std::string("warning: ") + e.what() + "; not re-estimated");
+        ++failed;
+      }
+    }
+    write_mmf(out, set);
+    std::fprintf(stderr, "hmmrest: wrote %s (%d phones not re-estimated), %.2f s\n", out.c_str(), failed,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    return 0;
+  }
+
+  Accumulators acc(set);
+  if (o.part == 0) {
+    for (const auto& f : acc_files) acc.add(read_accumulators(f, set));
+  } else {
+    std::vector<Utterance> data = o.data.load(set, list, "hmmrest");
+    std::vector<std::string> warnings;
+    acc = accumulate_embedded(set, data, beam, o.threads, warnings);
+    for (const auto& w : warnings) cli::warn("hmmrest", "warning: " + w);
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (acc.frames == 0) throw Error(o.data.script, "", "no utterance could be aligned; models not updated");
+  std::fprintf(stderr, "hmmrest: log likelihood per frame %.6f over %lld frames, %lld utterances (%lld skipped), %.2f s (%.0f frames/s)\n",
+               acc.log_likelihood / static_cast<double>(acc.frames), acc.frames, acc.utterances, acc.failed, secs,
+               static_cast<double>(acc.frames) / std::max(secs, 1e-9));
+  if (o.part > 0) {
+    const std::string path = (std::filesystem::path(o.out_dir) / ("HER" + std::to_string(o.part) + ".acc")).string();
+    write_accumulators(path, acc);
+    std::fprintf(stderr, "hmmrest: wrote %s\n", path.c_str());
+    return 0;
+  }
+  if (!o.stats.empty()) write_stats(o.stats, set, list, acc);
+  report(update_models(set, acc, update));
+  write_mmf(out, set);
+  std::fprintf(stderr, "hmmrest: wrote %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"Baum-Welch re-estimation: HERest's embedded training, or HRest's isolated (--isolated).\n"
+               "Usage: hmmrest [options] -H MMF -S train.scp -M DIR HMMLIST [ACC... with -p 0]",
+               "hmmrest"};
+  o.data.add_to(app);
+  o.update.add_to(app);
+  o.beam.add_to(app);
+  app.add_option("HMMLIST", o.rest, "HMM list, then with -p 0 the accumulator files")->type_name("FILE")->required();
+  app.add_option("-H", o.mmfs, "model file (MMF), repeatable")->type_name("MMF")->required()->allow_extra_args(false);
+  app.add_option("-M", o.out_dir, "output folder")->type_name("DIR")->required();
+  app.add_option("-s", o.stats, "write state occupancy statistics (HERest's format)")->type_name("FILE");
+  app.add_option("-p", o.part, "parallel job: N > 0 writes DIR/HERN.acc; 0 merges ACC files")
+      ->check(CLI::Range(0, 100000));
+  app.add_option("-j", o.threads, "threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_flag("--isolated", o.isolated, "HRest: each phone on its own labelled segments");
+  app.add_option("-l", o.label, "with --isolated: only this phone")->type_name("PHONE");
+  app.add_option("-i", o.max_iterations, "with --isolated: maximum iterations")->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("-e", o.epsilon, "with --isolated: convergence threshold")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("-T", o.trace, "trace level")->capture_default_str();
+  app.add_flag("-A", o.echo, "echo the command line to stderr");
+  return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
+}
