@@ -84,7 +84,8 @@ int run(Options& o, int argc, char** argv) {
   ModelSet set;
   set.options = proto.options;
   for (const auto& p : phones) add_model(set, proto, p);
-  const ModelList list(set);
+  ModelList list(set);
+  if (!o.label.empty()) list.allow_unknown();
   std::vector<Utterance> data = o.data.load(set, list, "hmminit");
 
   std::vector<const io::ParamFile*> feats;
@@ -109,6 +110,7 @@ int run(Options& o, int argc, char** argv) {
         std::fprintf(stderr, "hmminit: %s: %d segments, %lld frames, %d iterations, log likelihood per frame %.4f\n",
                      name.c_str(), r.segments, r.frames, r.iterations, r.log_likelihood_per_frame);
       } catch (const Error& e) {
+        if (!o.label.empty()) throw;  // the one phone asked for cannot be initialised
         cli::warn("hmminit", std::string("warning: ") + e.what() + "; it keeps the flat start");
         ++kept;
       }

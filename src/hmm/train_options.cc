@@ -39,10 +39,10 @@ std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& l
     try {
       out.push_back(load_utterance(f, labels, set, list, order));
     } catch (const Error& e) {
-      std::cerr << program << ": " << e.what() << "\n";
-      ++bad;
+      if (++bad <= 10) std::cerr << program << ": " << e.what() << "\n";
     }
   }
+  if (bad > 10) std::cerr << program << ": ... and " << bad - 10 << " more\n";
   if (bad) throw Error(script, "", std::to_string(bad) + " of " + std::to_string(bad + out.size()) + " files failed to load (above)");
   return out;
 }

@@ -85,7 +85,8 @@ Utterance load_utterance(const std::string& path, const LabelSource& labels, con
     const io::Label& l = u.labels[k];
     const std::string place = "label " + std::to_string(k + 1) + " of " + stem_of(path);
     const int m = list.find(l.name);
-    if (m < 0) throw Error(u.label_source, place, "phone '" + l.name + "' is not in the HMM list");
+    if (m < 0 && !list.allows_unknown())
+      throw Error(u.label_source, place, "phone '" + l.name + "' is not in the HMM list");
     u.models.push_back(m);
     if (l.timed() && l.end > end + u.feats.sample_period)
       throw Error(u.label_source, place,

@@ -44,6 +44,9 @@ class ModelList {
  public:
   ModelList(const ModelSet& set, const std::vector<HmmListEntry>& list);  // throws if a model is missing
   explicit ModelList(const ModelSet& set);
+  // Labels naming other models are let through (index -1): HInit's -l looks at one phone.
+  ModelList& allow_unknown() { allow_unknown_ = true; return *this; }
+  bool allows_unknown() const { return allow_unknown_; }
   // Model index for a label name, or -1.
   int find(const std::string& logical) const;
   // Physical models in list order, each once.
@@ -52,6 +55,7 @@ class ModelList {
  private:
   std::map<std::string, int> index_;
   std::vector<int> models_;
+  bool allow_unknown_ = false;
 };
 
 // Loads and checks one utterance: vector size against the set's, every label a model of the

@@ -1,0 +1,115 @@
+#!/usr/bin/env bats
+# hmminit: HInit-style segmental k-means and HCompV-style flat start, on data sampled from a
+# known model set.
+
+load test_helper
+load hmm_helper
+
+setup_file() {
+  export PATH
+  make_hmm_data
+}
+
+@test "segmental k-means recovers the generating models" {
+  make_hmm_data
+  run hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$T/hmm0" "$D/list"
+  assert_success
+  assert_output --partial "sil: 400 segments"
+  # Means within 0.25 standard deviations, variances within 35%, transitions within 0.08.
+  run mmfcmp --mean 0.25 --var 0.35 --trans 0.08 "$T/hmm0/hmmdefs" "$D/truth.mmf"
+  assert_success
+  assert_output --partial "6 models"
+  grep -q '<NUMSTATES> 7' "$T/hmm0/hmmdefs"
+  grep -q '~v "varFloor1"' "$T/hmm0/vFloors"
+}
+
+@test "flat start: the global mean and variance everywhere, a floor at -f of it" {
+  make_hmm_data
+  hmminit --flat -f 0.02 -S "$D/train.scp" -I "$D/train.mlf" -M "$T/flat" "$D/list"
+  [ "$(grep -c '^<MEAN>' "$T/flat/hmmdefs")" -eq 30 ]
+  [ "$(grep -A1 '^<MEAN>' "$T/flat/hmmdefs" | grep -v '^<MEAN>\|^--' | sort -u | wc -l)" -eq 1 ]
+  var=$(grep -A1 '^<VARIANCE>' "$T/flat/hmmdefs" | sed -n 5p | awk '{ print $1 }')
+  floor=$(grep -A1 '^<VARIANCE>' "$T/flat/vFloors" | tail -1 | awk '{ print $1 }')
+  awk -v v="$var" -v f="$floor" 'BEGIN { r = f / v; exit !(r > 0.0199999 && r < 0.0200001) }'
+}
+
+@test "-l and -o: one phone into its own file; a prototype file sets the topology" {
+  make_hmm_data
+  hmminit -l p3 -o p3_init -S "$D/train.scp" -I "$D/train.mlf" -M "$T/one"
+  [ "$(grep -c '^~h' "$T/one/p3_init")" -eq 1 ]
+  grep -q '~h "p3_init"' "$T/one/p3_init"
+  cat > "$T/proto" <<'P'
+~o <VECSIZE> 3 <USER>
+~h "proto"
+<BeginHMM> <NumStates> 5
+<State> 2 <Mean> 3 0 0 0 <Variance> 3 1 1 1
+<State> 3 <Mean> 3 0 0 0 <Variance> 3 1 1 1
+<State> 4 <Mean> 3 0 0 0 <Variance> 3 1 1 1
+<TransP> 5
+0 1 0 0 0  0 .6 .4 0 0  0 0 .6 .4 0  0 0 0 .6 .4  0 0 0 0 0
+<EndHMM>
+P
+  hmminit -H "$T/proto" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/p" "$D/list"
+  [ "$(grep -c '<NUMSTATES> 5' "$T/p/hmmdefs")" -eq 6 ]
+}
+
+@test "too few examples: an error for -l, a warning and the flat start in a list" {
+  make_hmm_data
+  printf '#!MLF!#\n"*/u0000.lab"\n0 650000 sil\n650000 3800000 p4\n.\n' > "$T/few.mlf"
+  head -1 "$D/train.scp" > "$T/one.scp"
+  run --separate-stderr hmminit -l p4 -S "$T/one.scp" -I "$T/few.mlf" -M "$T/few"
+  assert_failure 1
+  [[ "$stderr" == *"phone p4: 1 usable examples, fewer than the 3 required (-m)"* ]]
+  [ ! -e "$T/few/p4" ]
+  printf 'sil\np4\n' > "$T/list2"
+  run hmminit -S "$T/one.scp" -I "$T/few.mlf" -M "$T/few" "$T/list2"
+  assert_success
+  assert_output --partial "warning: phone p4: 1 usable examples"
+  assert_output --partial "2 left at the flat start"
+}
+
+@test "a zero-length segment is skipped with a warning" {
+  make_hmm_data
+  sed '0,/^650000 1450000 p4$/s//650000 650000 p4\n650000 1450000 p4/' "$D/train.mlf" > "$T/zero.mlf"
+  run hmminit -S "$D/train.scp" -I "$T/zero.mlf" -M "$T/z" "$D/list"
+  assert_success
+  assert_output --partial "segment of 0 frames is shorter than the 5 model p4 needs: skipped"
+}
+
+@test "bad data: missing phone, label past the end, wrong vector size, NaN" {
+  make_hmm_data
+  sed 's/ p4$/ p9/' "$D/train.mlf" > "$T/p9.mlf"
+  run --separate-stderr hmminit -S "$D/train.scp" -I "$T/p9.mlf" -M "$T/o" "$D/list"
+  assert_failure 1
+  [[ "$stderr" == *"p9.mlf: label 2 of u0000: phone 'p9' is not in the HMM list"* ]]
+  [ ! -e "$T/o/hmmdefs" ]
+
+  awk '/^"\*\/u0000.lab"/ { f = 1 } f && /^\.$/ { print "99999990 99999999 sil"; f = 0 } { print }' "$D/train.mlf" > "$T/late.mlf"
+  run --separate-stderr hmminit -S "$D/train.scp" -I "$T/late.mlf" -M "$T/o" "$D/list"
+  assert_failure 1
+  [[ "$stderr" == *"past the end of the features"* ]]
+
+  hmmsample --truth 2 --dim 4 --states 5 --seed 1 -M "$T/d4"
+  run --separate-stderr hmminit -H "$T/d4/truth.mmf" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/o" "$D/list"
+  assert_failure 1
+  [[ "$stderr" == *"frames have 3 values, the models 4"* ]] || [[ "$stderr" == *"exactly one model"* ]]
+
+  cp "$D/u0001.htk" "$T/nan.htk"
+  printf '\x7f\xc0\x00\x00' | dd of="$T/nan.htk" bs=1 seek=20 conv=notrunc status=none
+  { echo "$T/nan.htk"; head -5 "$D/train.scp"; } > "$T/nan.scp"
+  sed 's|"\*/u0001.lab"|"*/nan.lab"|' "$D/train.mlf" > "$T/nan.mlf"
+  run --separate-stderr hmminit -S "$T/nan.scp" -I "$T/nan.mlf" -M "$T/o" "$D/list"
+  assert_failure 1
+  [[ "$stderr" == *"nan.htk: byte 20: value is not a finite number"* ]]
+}
+
+@test "usage errors exit 2" {
+  run hmminit
+  assert_failure 2
+  run hmminit -S x -M y
+  assert_failure 2
+  run hmminit -S x -M y -l a list
+  assert_failure 2
+  run hmminit --states 0 -S x -M y list
+  assert_failure 2
+}

@@ -1,0 +1,138 @@
+#!/usr/bin/env bats
+# hmmrest: embedded (HERest) and isolated (HRest) Baum-Welch on data sampled from known models.
+
+load test_helper
+load hmm_helper
+
+setup_file() {
+  make_hmm_data
+  hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm0" "$D/list" 2>/dev/null
+  hmminit --flat -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/flat0" "$D/list" 2>/dev/null
+}
+
+H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
+
+@test "embedded re-estimation: the likelihood rises to that of the generating models; they are recovered" {
+  make_hmm_data
+  prev="$H0"
+  for i in 1 2 3; do
+    hmmrest -H "$prev" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/hmm$i" "$D/list" 2> "$T/log$i"
+    prev="$T/hmm$i/hmmdefs"
+  done
+  hmmrest -H "$D/truth.mmf" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/truth" -p 1 "$D/list" 2> "$T/truth.log"
+  truth=$(ll "$T/truth.log"); last=$(ll "$T/log3")
+  # Trained on the data itself, the models may fit it a little better than the truth does.
+  awk -v a="$last" -v t="$truth" 'BEGIN { d = (a - t) / -t; exit !(d > -0.005 && d < 0.005) }' ||
+    fail "log likelihood per frame $last, generating models $truth"
+  run mmfcmp --mean 0.25 --var 0.35 --trans 0.08 "$T/hmm3/hmmdefs" "$D/truth.mmf"
+  assert_success
+  grep -q '<NUMSTATES> 7' "$T/hmm3/hmmdefs"
+}
+
+@test "the log likelihood never decreases across iterations, from a flat start too" {
+  make_hmm_data
+  prev="$BATS_FILE_TMPDIR/flat0/hmmdefs"
+  last=""
+  for i in 1 2 3 4 5 6; do
+    hmmrest -H "$prev" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/f$i" "$D/list" 2> "$T/log"
+    now=$(ll "$T/log")
+    if [ -n "$last" ]; then
+      awk -v a="$now" -v b="$last" 'BEGIN { exit !(a >= b - 1e-6 * (b < 0 ? -b : b)) }' || fail "iteration $i: $now after $last"
+    fi
+    last=$now
+    prev="$T/f$i/hmmdefs"
+  done
+}
+
+@test "split and merge (-p) and threads (-j) give the model of one job" {
+  make_hmm_data
+  hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/one" -s "$T/one.stats" "$D/list" 2>/dev/null
+  head -70 "$D/train.scp" > "$T/a.scp"; sed -n '71,140p' "$D/train.scp" > "$T/b.scp"; tail -60 "$D/train.scp" > "$T/c.scp"
+  for p in 1 2 3; do
+    s=$(echo abc | cut -c$p)
+    hmmrest -H "$H0" -S "$T/$s.scp" -I "$D/train.mlf" -M "$T/par" -p $p "$D/list" 2>/dev/null
+  done
+  run hmmrest -H "$H0" -M "$T/par" -p 0 -s "$T/par.stats" "$D/list" "$T"/par/HER1.acc "$T"/par/HER2.acc "$T"/par/HER3.acc
+  assert_success
+  assert_output --partial "over 21054 frames, 200 utterances"
+  run mmfcmp --relative --mean 1e-6 --var 1e-6 --trans 1e-6 "$T/par/hmmdefs" "$T/one/hmmdefs"
+  assert_success
+  cmp "$T/par.stats" "$T/one.stats"
+  hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/j2" -j 2 "$D/list" 2>/dev/null
+  run mmfcmp --relative --mean 1e-6 --var 1e-6 --trans 1e-6 "$T/j2/hmmdefs" "$T/one/hmmdefs"
+  assert_success
+}
+
+@test "-s writes HERest's statistics: index, name, examples, occupancy per state" {
+  make_hmm_data
+  hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/s" -s "$T/stats" "$D/list" 2>/dev/null
+  [ "$(wc -l < "$T/stats")" -eq 6 ]
+  run awk 'NF != 8 || $2 !~ /^"/ { bad++ } { for (i = 4; i <= 8; i++) occ += $i } END { printf "%d %.0f", bad, occ }' "$T/stats"
+  assert_output "0 21054"
+  grep -q '^   1 "sil"  400' "$T/stats"
+}
+
+@test "isolated re-estimation (HRest) on each phone's segments" {
+  make_hmm_data
+  run hmmrest --isolated -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/iso" "$D/list"
+  assert_success
+  assert_output --partial "p4: "
+  run mmfcmp --mean 0.25 --var 0.35 --trans 0.08 "$T/iso/hmmdefs" "$D/truth.mmf"
+  assert_success
+}
+
+@test "a beam too narrow skips utterances with a warning; -t f i l widens it until they fit" {
+  make_hmm_data
+  run hmmrest -t 1e-9 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/b" "$D/list"
+  assert_success
+  assert_output --partial "within the beam; skipped"
+  run hmmrest -t 1e-9 20 400 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/b" "$D/list"
+  assert_success
+  assert_output --partial "200 utterances (0 skipped)"
+}
+
+@test "models with too few examples keep their parameters and are reported" {
+  make_hmm_data
+  run hmmrest -m 1000 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/m" "$D/list"
+  assert_success
+  assert_output --partial "warning: model p2 not updated"
+  run mmfcmp --relative --mean 0 --var 0 --trans 0 "$T/m/hmmdefs" "$H0"
+  assert_success
+}
+
+@test "bad input: missing phone, wrong vector size, foreign accumulators; nothing written" {
+  make_hmm_data
+  sed 's/ p4$/ p9/' "$D/train.mlf" > "$T/p9.mlf"
+  run --separate-stderr hmmrest -H "$H0" -S "$D/train.scp" -I "$T/p9.mlf" -M "$T/o" "$D/list"
+  assert_failure 1
+  [[ "$stderr" == *"phone 'p9' is not in the HMM list"* ]]
+  [ ! -e "$T/o/hmmdefs" ]
+
+  hmmsample --truth 6 --dim 4 --states 5 --seed 1 -M "$T/d4"
+  run --separate-stderr hmmrest -H "$T/d4/truth.mmf" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/o" "$D/list"
+  assert_failure 1
+  [[ "$stderr" == *"frames have 3 values, the models 4"* ]]
+
+  [ ! -e "$T/o/hmmdefs" ]
+  hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/acc" -p 1 "$D/list" 2>/dev/null
+  hmmsample --truth 6 --dim 3 --states 3 --seed 1 -M "$T/s3"
+  run --separate-stderr hmmrest -H "$T/s3/truth.mmf" -M "$T/o" -p 0 "$D/list" "$T/acc/HER1.acc"
+  assert_failure 1
+  [[ "$stderr" == *"HER1.acc: byte 8: accumulators are for another model set"* ]]
+
+  printf 'sil\np2\nnope\n' > "$T/badlist"
+  run --separate-stderr hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/o" "$T/badlist"
+  assert_failure 1
+  [[ "$stderr" == *"model 'nope' of the HMM list is not in the loaded models"* ]]
+}
+
+@test "usage errors exit 2" {
+  run hmmrest
+  assert_failure 2
+  run hmmrest -H x -M y
+  assert_failure 2
+  run hmmrest -H "$H0" -M "$T/u" -p 0 list
+  assert_failure 2
+  run hmmrest -H "$H0" -M "$T/u" -u xyz -S s list
+  assert_failure 2
+}

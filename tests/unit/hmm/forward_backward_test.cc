@@ -1,0 +1,142 @@
+// Forward-backward against brute force: every state path of a small composite model summed
+// by hand must give the same likelihood, occupancies and transition counts.
+#include "glossa/hmm/forward_backward.h"
+
+#include <cmath>
+#include <functional>
+
+#include "../test_util.h"
+#include "glossa/hmm/model_update.h"
+
+namespace glossa::hmm {
+namespace {
+
+// Two 2-state models and a 1-state tee model ("sp": entry may go straight to exit).
+ModelSet small_set() {
+  ModelSet s;
+  s.options.vecsize = 1;
+  auto add = [&](const std::string& name, std::vector<std::pair<double, double>> st, std::vector<double> a) {
+    Model m;
+    m.name = name;
+    for (auto [mu, var] : st) {
+      s.states.push_back({{mu}, {var}, ""});
+      m.states.push_back(static_cast<int>(s.states.size() - 1));
+    }
+    Transitions t;
+    t.n = static_cast<int>(st.size()) + 2;
+    t.a = std::move(a);
+    s.transitions.push_back(t);
+    m.trans = static_cast<int>(s.transitions.size() - 1);
+    s.models.push_back(m);
+  };
+  add("a", {{0.0, 1.0}, {2.0, 0.5}}, {0, 0.8, 0.2, 0,  0, 0.6, 0.3, 0.1,  0, 0, 0.7, 0.3,  0, 0, 0, 0});
+  add("sp", {{1.0, 2.0}}, {0, 0.4, 0.6,  0, 0.5, 0.5,  0, 0, 0});
+  add("b", {{-1.0, 1.5}, {3.0, 1.0}}, {0, 1, 0, 0,  0, 0.5, 0.5, 0,  0, 0, 0.4, 0.6,  0, 0, 0, 0});
+  return s;
+}
+
+struct Brute {
+  double total = 0;
+  std::vector<double> occ;                // per pool state
+  std::vector<std::vector<double>> trans; // per matrix, unnormalised by total
+};
+
+// Enumerates every path through the composite: at each frame one emitting state; between
+// models through exits and entries, with tees skipped in zero time.
+Brute brute_force(const ModelSet& set, const std::vector<int>& seq, const std::vector<float>& x) {
+  Brute b;
+  b.occ.assign(set.states.size(), 0);
+  for (const auto& t : set.transitions) b.trans.emplace_back(t.a.size(), 0.0);
+  struct Step { int q, i, j; };  // transition i->j (model-local, 0 = entry, n-1 = exit) in model q
+  std::vector<Step> steps;
+  std::vector<std::pair<int, int>> visits;  // (q, local state) per frame
+  std::function<void(std::size_t, int, int, double)> walk = [&](std::size_t t, int q, int i, double p) {
+    // At model q, local state i (0 = entry), having emitted frames < t.
+    const Model& m = set.models[static_cast<std::size_t>(seq[static_cast<std::size_t>(q)])];
+    const Transitions& tr = set.transitions[static_cast<std::size_t>(m.trans)];
+    const int n = tr.n;
+    for (int j = 1; j < n; ++j) {
+      const double a = tr.at(i, j);
+      if (a == 0) continue;
+      steps.push_back({q, i, j});
+      if (j == n - 1) {  // exit
+        if (static_cast<std::size_t>(q) + 1 == seq.size()) {
+          if (t == x.size()) {
+            const double w = p * a;
+            b.total += w;
+            for (auto [vq, vs] : visits)
+              b.occ[static_cast<std::size_t>(set.models[static_cast<std::size_t>(seq[static_cast<std::size_t>(vq)])].states[static_cast<std::size_t>(vs - 1)])] += w;
+            for (const Step& s : steps) {
+              const Model& mm = set.models[static_cast<std::size_t>(seq[static_cast<std::size_t>(s.q)])];
+              const int nn = set.transitions[static_cast<std::size_t>(mm.trans)].n;
+              b.trans[static_cast<std::size_t>(mm.trans)][static_cast<std::size_t>(s.i * nn + s.j)] += w;
+            }
+          }
+        } else {
+          walk(t, q + 1, 0, p * a);
+        }
+      } else if (t < x.size()) {
+        const State& st = set.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(j - 1)])];
+        visits.push_back({q, j});
+        walk(t + 1, q, j, p * a * std::exp(st.log_density(&x[t])));
+        visits.pop_back();
+      }
+      steps.pop_back();
+    }
+  };
+  walk(0, 0, 0, 1.0);
+  return b;
+}
+
+TEST(ForwardBackward, MatchesBruteForceWithTeeModels) {
+  ModelSet set = small_set();
+  io::ParamFile f;
+  f.dim = 1;
+  f.data = {0.3f, 1.9f, 2.2f, 1.0f, -0.8f, 2.9f, 3.1f};
+  for (std::vector<int> seq : {std::vector<int>{0, 1, 2}, std::vector<int>{0, 2}, std::vector<int>{1, 0, 1, 2, 1}}) {
+    Brute b = brute_force(set, seq, f.data);
+    ASSERT_GT(b.total, 0);
+    ForwardBackward fb(set);
+    Accumulators acc(set);
+    auto ll = fb.accumulate(f, 0, f.frames(), seq, 0, acc);
+    ASSERT_TRUE(ll);
+    EXPECT_NEAR(*ll, std::log(b.total), 1e-10);
+    for (std::size_t s = 0; s < set.states.size(); ++s) EXPECT_NEAR(acc.states[s].occ, b.occ[s] / b.total, 1e-10) << s;
+    for (std::size_t m = 0; m < set.transitions.size(); ++m)
+      for (std::size_t k = 0; k < b.trans[m].size(); ++k)
+        EXPECT_NEAR(acc.trans[m][k], b.trans[m][k] / b.total, 1e-10) << "matrix " << m << " entry " << k;
+  }
+}
+
+TEST(ForwardBackward, ImpossibleAlignmentIsReportedNotGuessed) {
+  ModelSet set = small_set();
+  io::ParamFile f;
+  f.dim = 1;
+  f.data = {0.0f, 1.0f};  // a needs at least 1 frame and b 2
+  ForwardBackward fb(set);
+  Accumulators acc(set);
+  EXPECT_FALSE(fb.accumulate(f, 0, 2, {0, 2}, 0, acc));
+  EXPECT_EQ(acc.frames, 0);
+}
+
+TEST(ModelUpdate, FloorsMinimumExamplesAndKeptStates) {
+  ModelSet set = small_set();
+  set.variance_floors["varFloor1"] = {0.3};
+  Accumulators acc(set);
+  acc.examples = {5, 1, 5};
+  acc.states[0] = {2.0, {2.0}, {2.02}};  // mean 1, variance 0.01 -> floored to 0.3
+  acc.states[1] = {0.0, {0.0}, {0.0}};   // no occupancy -> kept
+  UpdateOptions o;
+  UpdateReport r = update_models(set, acc, o);
+  EXPECT_DOUBLE_EQ(set.states[0].mean[0], 1.0);
+  EXPECT_DOUBLE_EQ(set.states[0].var[0], 0.3);
+  EXPECT_EQ(r.floored, 1);
+  EXPECT_DOUBLE_EQ(set.states[1].mean[0], 2.0);
+  bool sp_kept = false;
+  for (const auto& k : r.kept) sp_kept |= k.find("model sp not updated: 1 examples") != std::string::npos;
+  EXPECT_TRUE(sp_kept);
+  EXPECT_DOUBLE_EQ(set.states[2].mean[0], 1.0);  // sp's state, too few examples
+}
+
+}  // namespace
+}  // namespace glossa::hmm

@@ -1,0 +1,147 @@
+#include "glossa/hmm/mmf.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "../test_util.h"
+
+namespace glossa::hmm {
+namespace {
+
+// What HTK 3.4.1's HHEd writes after tying (upper-case tags, %e numbers, macros first) and
+// what HTS 2.3 adds (<MSDINFO>, <STREAM>, <SWEIGHTS>), mixed with a prototype's lower case.
+const char* kHandWritten = R"(~o
+<STREAMINFO> 1 2
+<MSDINFO> 1 0
+<VECSIZE> 2<NULLD><USER><DIAGC>
+~v "varFloor1"
+<VARIANCE> 2
+ 1.000000e-02 2.000000e-02
+~s "shared_s2"
+<MEAN> 2
+ 1.000000e+00 -1.000000e+00
+<VARIANCE> 2
+ 5.000000e-01 2.500000e-01
+<GCONST> 1.000000e+00
+~t "T_lr"
+<TRANSP> 4
+ 0.000000e+00 1.000000e+00 0.000000e+00 0.000000e+00
+ 0.000000e+00 6.000000e-01 4.000000e-01 0.000000e+00
+ 0.000000e+00 0.000000e+00 7.000000e-01 3.000000e-01
+ 0.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00
+~h "a-b+c"
+<BEGINHMM>
+<NUMSTATES> 4
+<STATE> 2
+~s "shared_s2"
+<STATE> 3
+<SWEIGHTS> 1
+ 1.000000e+00
+<STREAM> 1
+<MEAN> 2
+ 3.000000e+00 4.000000e+00
+<VARIANCE> 2
+ 1.000000e+00 1.000000e+00
+<GCONST> 3.675754e+00
+~t "T_lr"
+<ENDHMM>
+~h "x-b+y"
+<BeginHMM>
+  <NumStates> 4
+  <State> 2 ~s "shared_s2"
+  <State> 3 <NumMixes> 1 <Mixture> 1 1.0
+    <Mean> 2
+      0.0 0.0
+    ~v "varFloor1"
+  ~t "T_lr"
+<EndHMM>
+)";
+
+TEST(Mmf, HandWrittenHtkAndHtsSyntaxWithTiedStatesLoads) {
+  ModelSet set;
+  parse_mmf(kHandWritten, "hand.mmf", set);
+  EXPECT_EQ(set.vecsize(), 2);
+  ASSERT_EQ(set.models.size(), 2u);
+  const Model* a = set.find("a-b+c");
+  const Model* x = set.find("x-b+y");
+  ASSERT_TRUE(a && x);
+  EXPECT_EQ(a->states[0], x->states[0]);  // tied through ~s
+  EXPECT_EQ(a->trans, x->trans);          // tied through ~t
+  EXPECT_EQ(set.states[static_cast<std::size_t>(a->states[0])].macro, "shared_s2");
+  EXPECT_EQ(set.states[static_cast<std::size_t>(x->states[1])].var, (std::vector<double>{0.01, 0.02}));
+  EXPECT_DOUBLE_EQ(set.transitions[static_cast<std::size_t>(a->trans)].at(1, 2), 0.4);
+  ASSERT_NE(set.variance_floor(), nullptr);
+  // GCONST is D ln 2pi + sum ln var, whatever the file said.
+  const State& s3 = set.states[static_cast<std::size_t>(a->states[1])];
+  EXPECT_NEAR(s3.gconst(), 2 * std::log(2 * std::numbers::pi), 1e-12);
+}
+
+TEST(Mmf, RoundTripIsExact) {
+  ModelSet set;
+  parse_mmf(kHandWritten, "hand.mmf", set);
+  set.states[0].mean[0] = 1.0 / 3.0;  // a value %e would not keep
+  set.transitions[0].at(1, 1) = 0.1 + 0.2;
+  set.transitions[0].at(1, 2) = 1 - (0.1 + 0.2);
+  std::string text = format_mmf(set);
+  ModelSet back;
+  parse_mmf(text, "back.mmf", back);
+  EXPECT_EQ(format_mmf(back), text);
+  ASSERT_EQ(back.states.size(), set.states.size());
+  for (std::size_t i = 0; i < set.states.size(); ++i) {
+    EXPECT_EQ(back.states[i].mean, set.states[i].mean);
+    EXPECT_EQ(back.states[i].var, set.states[i].var);
+    EXPECT_EQ(back.states[i].macro, set.states[i].macro);
+  }
+  EXPECT_EQ(back.transitions[0].a, set.transitions[0].a);
+  EXPECT_NE(text.find("<GCONST>"), std::string::npos);
+  EXPECT_NE(text.find("<VECSIZE> 2<NULLD><USER><DIAGC>"), std::string::npos);
+}
+
+TEST(Mmf, PrototypeFileAndSeveralFiles) {
+  test::TempDir dir;
+  ModelSet proto = make_prototype("proto", 5, 18, "USER");
+  write_mmf(dir.file("proto"), proto);
+  ModelSet floors;
+  floors.options = proto.options;
+  floors.variance_floors["varFloor1"] = std::vector<double>(18, 0.01);
+  write_mmf(dir.file("vFloors"), floors);
+  ModelSet both = read_mmfs({dir.file("proto"), dir.file("vFloors")});
+  EXPECT_EQ(both.models.size(), 1u);
+  EXPECT_EQ(both.models[0].num_states(), 7);
+  EXPECT_NE(both.variance_floor(), nullptr);
+}
+
+TEST(Mmf, ErrorsNameTheLine) {
+  ModelSet s1;
+  EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 2 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<MEAN> 3\n", "m", s1),
+                      "m: line 6: vector of size 3 in a set of vector size 2");
+  ModelSet s2;
+  EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n~s \"nope\"\n", "m", s2),
+                      "~s \"nope\" is used before it is defined");
+  ModelSet s3;
+  EXPECT_GLOSSA_ERROR(parse_mmf("~o <STREAMINFO> 2 1 1 <VECSIZE> 2\n", "m", s3), "only single-stream");
+  ModelSet s4;
+  EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<NUMMIXES> 2\n", "m", s4),
+                      "m: line 6: only one Gaussian per state");
+  ModelSet s5;
+  EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<MEAN> 1 0\n<VARIANCE> 1 -1\n", "m", s5),
+                      "variance must be positive");
+  ModelSet s6;
+  EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<MEAN> 1 0\n<VARIANCE> 1 1\n<TRANSP> 4\n"
+                                "0 1 0 0 0 .5 .5 0 0 0 .5 .5 0 0 0 0\n<ENDHMM>\n", "m", s6),
+                      "has 3 states but its transition matrix 4");
+}
+
+TEST(HmmList, LogicalAndPhysicalNames) {
+  test::TempDir dir;
+  std::FILE* f = std::fopen(dir.file("list").c_str(), "w");
+  std::fputs("a\nb-a+c a\n\n", f);
+  std::fclose(f);
+  auto l = read_hmm_list(dir.file("list"));
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[1].logical, "b-a+c");
+  EXPECT_EQ(l[1].physical, "a");
+}
+
+}  // namespace
+}  // namespace glossa::hmm
