@@ -10,12 +10,14 @@ examples_of() {  # FILE -> the example command lines
 
 @test "docs/tools examples run" {
   need_data
-  cp "$EMA"/mocha/fsew0_001.* "$EMA"/xrmb/jw11_tp005.* "$EMA"/haskins/F01_B01_S01_R01_N.* "$T/"
   n=0
   for page in "$GLOSSA_SOURCE"/docs/tools/*.md; do
+    dir="$T/$(basename "$page" .md)"   # each page starts from a fresh copy of the samples
+    mkdir "$dir"
+    cp "$EMA"/mocha/fsew0_001.* "$EMA"/xrmb/jw11_tp005.* "$EMA"/haskins/* "$dir/"
     while IFS= read -r line; do
       n=$((n + 1))
-      run bash -euo pipefail -c "cd '$T' && $line"
+      run bash -euo pipefail -c "cd '$dir' && $line"
       [ "$status" -eq 0 ] || fail "$(basename "$page"): '$line' failed ($status): $output"
     done < <(examples_of "$page")
   done
