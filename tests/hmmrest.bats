@@ -100,6 +100,23 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
   assert_success
 }
 
+@test "-T 1 traces every utterance" {
+  make_hmm_data
+  run hmmrest -T 1 -j 2 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/t" "$D/list"
+  assert_success
+  [ "$(grep -c 'u0[0-9]*.htk: [0-9]* frames, log likelihood per frame' <<< "$output")" -eq 200 ]
+}
+
+@test "a list with models the data never show (unseen triphones) trains the rest, no crash" {
+  make_hmm_data
+  hmmsample --truth 7 --dim 3 --states 5 --seed 3 -M "$T/seven"   # p7 never occurs in the data
+  run hmmrest -H "$T/seven/truth.mmf" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/u" -s "$T/u.stats" "$T/seven/list"
+  assert_success
+  assert_output --partial "warning: model p7 not updated: no examples"
+  grep -q '"p7"    0' "$T/u.stats"
+  grep -q '~h "p7"' "$T/u/truth.mmf"
+}
+
 @test "bad input: missing phone, wrong vector size, foreign accumulators; nothing written" {
   make_hmm_data
   sed 's/ p4$/ p9/' "$D/train.mlf" > "$T/p9.mlf"

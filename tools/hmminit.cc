@@ -107,6 +107,9 @@ int run(Options& o, int argc, char** argv) {
       try {
         InitReport r = segmental_kmeans(set, static_cast<int>(i), segments_of(data, name), io);
         for (const auto& w : r.warnings) cli::warn("hmminit", "warning: " + w);
+        if (o.trace > 0)
+          for (std::size_t k = 0; k < r.history.size(); ++k)
+            std::fprintf(stderr, "hmminit: %s: iteration %zu: log likelihood per frame %.6f\n", name.c_str(), k + 1, r.history[k]);
         std::fprintf(stderr, "hmminit: %s: %d segments, %lld frames, %d iterations, log likelihood per frame %.4f\n",
                      name.c_str(), r.segments, r.frames, r.iterations, r.log_likelihood_per_frame);
       } catch (const Error& e) {
@@ -160,7 +163,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("-m", o.min_examples, "minimum examples of a phone")->capture_default_str()->check(CLI::Range(1, 1000000));
   app.add_option("-v", o.min_variance, "variance floor (beside varFloor1)")->capture_default_str()->check(CLI::Range(0.0, 1e30));
-  app.add_option("-T", o.trace, "trace level")->capture_default_str();
+  app.add_option("-T", o.trace, "trace level: 1 = each iteration of each phone")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
 }

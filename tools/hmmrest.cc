@@ -18,6 +18,7 @@
 // Example:
 //   hmmrest -H hmm0/hmmdefs -S train.scp -I train.mlf -M hmm1 -s hmm1/stats monophones
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -96,6 +97,9 @@ int run(Options& o, int argc, char** argv) {
       try {
         IsolatedReport r = isolated_reestimate(set, mi, segments_of(data, name), update, o.max_iterations, o.epsilon, beam);
         for (const auto& w : r.warnings) cli::warn("hmmrest", "warning: " + w);
+        if (o.trace > 0)
+          for (std::size_t k = 0; k < r.history.size(); ++k)
+            std::fprintf(stderr, "hmmrest: %s: iteration %zu: log likelihood per frame %.6f\n", name.c_str(), k + 1, r.history[k]);
         std::fprintf(stderr, "hmmrest: %s: %d iterations, log likelihood per frame %.4f over %lld frames\n",
                      name.c_str(), r.iterations, r.log_likelihood_per_frame, r.frames);
       } catch (const Error& e) {
@@ -115,8 +119,13 @@ int run(Options& o, int argc, char** argv) {
   } else {
     std::vector<Utterance> data = o.data.load(set, list, "hmmrest");
     std::vector<std::string> warnings;
-    acc = accumulate_embedded(set, data, beam, o.threads, warnings);
+    std::vector<double> per_utt;
+    acc = accumulate_embedded(set, data, beam, o.threads, warnings, o.trace > 0 ? &per_utt : nullptr);
     for (const auto& w : warnings) cli::warn("hmmrest", "warning: " + w);
+    for (std::size_t u = 0; u < per_utt.size(); ++u)
+      if (!std::isnan(per_utt[u]))
+        std::fprintf(stderr, "hmmrest: %s: %zu frames, log likelihood per frame %.6f\n", data[u].path.c_str(),
+                     data[u].feats.frames(), per_utt[u] / static_cast<double>(data[u].feats.frames()));
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (acc.frames == 0) throw Error(o.data.script, "", "no utterance could be aligned; models not updated");
@@ -157,7 +166,7 @@ int main(int argc, char** argv) {
   app.add_option("-l", o.label, "with --isolated: only this phone")->type_name("PHONE");
   app.add_option("-i", o.max_iterations, "with --isolated: maximum iterations")->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("-e", o.epsilon, "with --isolated: convergence threshold")->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  app.add_option("-T", o.trace, "trace level")->capture_default_str();
+  app.add_option("-T", o.trace, "trace level: 1 = each utterance (each iteration with --isolated)")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
 }

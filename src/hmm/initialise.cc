@@ -152,6 +152,7 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
     estimate(set, m, usable, paths, o);
     r.iterations = it;
     r.log_likelihood_per_frame = total / static_cast<double>(r.frames);
+    r.history.push_back(r.log_likelihood_per_frame);
     if (previous != kNegInf && std::abs(r.log_likelihood_per_frame - previous) <= o.epsilon * std::abs(previous)) break;
     previous = r.log_likelihood_per_frame;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "glossa/hmm/forward_backward.h"
@@ -24,16 +25,20 @@ std::optional<double> with_beam(const ForwardBackward& fb, const io::ParamFile& 
 }  // namespace
 
 Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam,
-                                 int threads, std::vector<std::string>& warnings) {
+                                 int threads, std::vector<std::string>& warnings,
+                                 std::vector<double>* per_utterance) {
   const ForwardBackward fb(set);
   const std::size_t jobs = static_cast<std::size_t>(std::clamp<int>(threads, 1, std::max<int>(1, static_cast<int>(data.size()))));
   std::vector<Accumulators> acc(jobs, Accumulators(set));
   std::vector<std::vector<std::string>> notes(jobs);
+  if (per_utterance) per_utterance->assign(data.size(), std::numeric_limits<double>::quiet_NaN());
   auto work = [&](std::size_t j) {
     const std::size_t from = data.size() * j / jobs, to = data.size() * (j + 1) / jobs;
     for (std::size_t u = from; u < to; ++u) {
       const Utterance& x = data[u];
-      if (!with_beam(fb, x.feats, 0, x.feats.frames(), x.models, beam, acc[j])) {
+      auto ll = with_beam(fb, x.feats, 0, x.feats.frames(), x.models, beam, acc[j]);
+      if (ll && per_utterance) (*per_utterance)[u] = *ll;  // each thread writes its own slots
+      if (!ll) {
         acc[j].failed += 1;
         notes[j].push_back(x.path + ": no alignment of its " + std::to_string(x.models.size()) + " labels to its " +
                            std::to_string(x.feats.frames()) + " frames" + (beam.width > 0 ? " within the beam" : "") +
@@ -81,6 +86,7 @@ IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<S
     r.iterations = it;
     r.frames = acc.frames;
     r.log_likelihood_per_frame = acc.log_likelihood / static_cast<double>(acc.frames);
+    r.history.push_back(r.log_likelihood_per_frame);
     if (it > 1 && std::abs(r.log_likelihood_per_frame - previous) <= epsilon * std::abs(previous)) break;
     previous = r.log_likelihood_per_frame;
   }

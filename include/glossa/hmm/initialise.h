@@ -28,6 +28,7 @@ struct InitReport {
   double log_likelihood_per_frame = 0;
   long long frames = 0;
   int segments = 0;
+  std::vector<double> history;        // log likelihood per frame of each Viterbi pass
   std::vector<std::string> warnings;  // skipped segments
 };
 

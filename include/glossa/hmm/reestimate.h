@@ -25,13 +25,16 @@ struct Beam {
   double limit = 0;  // ... up to this
 };
 
+// per_utterance, if given, receives each utterance's log likelihood (NaN if skipped).
 Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam,
-                                 int threads, std::vector<std::string>& warnings);
+                                 int threads, std::vector<std::string>& warnings,
+                                 std::vector<double>* per_utterance = nullptr);
 
 struct IsolatedReport {
   int iterations = 0;
   double log_likelihood_per_frame = 0;
   long long frames = 0;
+  std::vector<double> history;  // log likelihood per frame after each iteration
   std::vector<std::string> warnings;
 };
 

@@ -97,6 +97,20 @@ TEST(Mmf, RoundTripIsExact) {
   EXPECT_NE(text.find("<VECSIZE> 2<NULLD><USER><DIAGC>"), std::string::npos);
 }
 
+TEST(Mmf, PrototypeWithoutModelMacroAndOldExponents) {
+  // A shell-made HTS prototype: options in any order, <BeginHMM> without ~h (named after the
+  // file), numbers with three-digit exponents as old Windows HTK builds print them.
+  ModelSet set;
+  parse_mmf("~o\n<VecSize> 2 <USER>\n<MSDINFO> 1 0\n<StreamInfo> 1 2\n<BeginHMM>\n<NumStates> 3\n"
+            "<State> 2\n<Mean> 2\n -1.000000e+001 2.5e-001\n<Variance> 2\n 1.0e+000 1.0e+000\n"
+            "<TransP> 3\n 0 1 0\n 0 0.9 0.1\n 0 0 0\n<EndHMM>\n",
+            "dir/proto", set);
+  ASSERT_EQ(set.models.size(), 1u);
+  EXPECT_EQ(set.models[0].name, "proto");
+  EXPECT_DOUBLE_EQ(set.states[0].mean[0], -10.0);
+  EXPECT_DOUBLE_EQ(set.states[0].mean[1], 0.25);
+}
+
 TEST(Mmf, PrototypeFileAndSeveralFiles) {
   test::TempDir dir;
   ModelSet proto = make_prototype("proto", 5, 18, "USER");
