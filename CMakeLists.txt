@@ -32,6 +32,7 @@ add_library(glossa_util
   src/util/error.cc
   src/util/atomic_file.cc
   src/util/text.cc
+  src/util/glob.cc
   src/util/cli.cc)
 target_include_directories(glossa_util PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
@@ -80,13 +81,23 @@ add_library(glossa_hmm
   src/hmm/model_update.cc
   src/hmm/initialise.cc
   src/hmm/reestimate.cc
-  src/hmm/train_options.cc)
+  src/hmm/train_options.cc
+  src/hmm/stats_file.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(glossa_hmm PUBLIC glossa_io Threads::Threads)
 
+# tree: decision trees, state clustering and the HHEd edit commands
+add_library(glossa_tree
+  src/tree/decision_tree.cc
+  src/tree/cluster.cc
+  src/tree/hhed_script.cc
+  src/tree/hhed_editor.cc
+  src/tree/context.cc)
+target_link_libraries(glossa_tree PUBLIC glossa_hmm)
+
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
-set(GLOSSA_HMM_PROGRAMS hmminit hmmrest)
+set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri)
 set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS})
 foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
@@ -94,7 +105,7 @@ foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
 endforeach()
 foreach(prog IN LISTS GLOSSA_HMM_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
-  target_link_libraries(${prog} PRIVATE glossa_hmm)
+  target_link_libraries(${prog} PRIVATE glossa_tree)
 endforeach()
 install(TARGETS ${GLOSSA_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

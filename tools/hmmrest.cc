@@ -25,6 +25,7 @@
 
 #include "glossa/hmm/mmf.h"
 #include "glossa/hmm/reestimate.h"
+#include "glossa/hmm/stats_file.h"
 #include "glossa/hmm/train_options.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/cli.h"
@@ -45,26 +46,6 @@ struct Options {
   double epsilon = 1e-4;
   bool isolated = false, echo = false;
 };
-
-void write_stats(const std::string& path, const ModelSet& set, const ModelList& list, const Accumulators& acc) {
-  std::string out;
-  char buf[64];
-  int index = 0;
-  for (int mi : list.models()) {
-    const Model& m = set.models[static_cast<std::size_t>(mi)];
-    std::snprintf(buf, sizeof buf, "%4d ", ++index);
-    out += buf;
-    out += "\"" + m.name + "\"";
-    std::snprintf(buf, sizeof buf, " %4.0f", acc.examples[static_cast<std::size_t>(mi)]);
-    out += buf;
-    for (int s : m.states) {
-      std::snprintf(buf, sizeof buf, " %.6f", acc.states[static_cast<std::size_t>(s)].occ);
-      out += buf;
-    }
-    out += "\n";
-  }
-  write_file(path, out);
-}
 
 void report(const UpdateReport& r) {
   for (const auto& k : r.kept) cli::warn("hmmrest", "warning: " + k);
@@ -138,7 +119,7 @@ int run(Options& o, int argc, char** argv) {
     std::fprintf(stderr, "hmmrest: wrote %s\n", path.c_str());
     return 0;
   }
-  if (!o.stats.empty()) write_stats(o.stats, set, list, acc);
+  if (!o.stats.empty()) write_stats_file(o.stats, set, list.models(), acc);
   report(update_models(set, acc, update));
   write_mmf(out, set);
   std::fprintf(stderr, "hmmrest: wrote %s\n", out.c_str());

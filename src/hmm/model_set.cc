@@ -69,6 +69,44 @@ void ModelSet::check() const {
   }
 }
 
+void ModelSet::compact() {
+  std::vector<int> smap(states.size(), -1), tmap(transitions.size(), -1);
+  for (const Model& m : models) {
+    for (int s : m.states) smap[static_cast<std::size_t>(s)] = 0;
+    tmap[static_cast<std::size_t>(m.trans)] = 0;
+  }
+  std::vector<State> ns;
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (smap[i] == 0) {
+      smap[i] = static_cast<int>(ns.size());
+      ns.push_back(std::move(states[i]));
+    }
+  std::vector<Transitions> nt;
+  for (std::size_t i = 0; i < transitions.size(); ++i)
+    if (tmap[i] == 0) {
+      tmap[i] = static_cast<int>(nt.size());
+      nt.push_back(std::move(transitions[i]));
+    }
+  for (Model& m : models) {
+    for (int& s : m.states) s = smap[static_cast<std::size_t>(s)];
+    m.trans = tmap[static_cast<std::size_t>(m.trans)];
+  }
+  states = std::move(ns);
+  transitions = std::move(nt);
+}
+
+int ModelSet::state_macro(const std::string& macro) const {
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (states[i].macro == macro) return static_cast<int>(i);
+  return -1;
+}
+
+int ModelSet::transitions_macro(const std::string& macro) const {
+  for (std::size_t i = 0; i < transitions.size(); ++i)
+    if (transitions[i].macro == macro) return static_cast<int>(i);
+  return -1;
+}
+
 ModelSet make_prototype(const std::string& name, int emitting_states, int vecsize,
                         const std::string& kind, double self_loop) {
   if (emitting_states < 1) throw Error("prototype needs at least one emitting state");

@@ -2,30 +2,12 @@
 
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
+#include "glossa/util/glob.h"
 #include "glossa/util/text.h"
 
 namespace glossa::io {
 
-bool mlf_pattern_matches(std::string_view pattern, std::string_view path) {
-  // Iterative glob with backtracking to the last '*'.
-  std::size_t p = 0, s = 0, star = std::string_view::npos, mark = 0;
-  while (s < path.size()) {
-    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == '%' || pattern[p] == path[s])) {
-      ++p;
-      ++s;
-    } else if (p < pattern.size() && pattern[p] == '*') {
-      star = p++;
-      mark = s;
-    } else if (star != std::string_view::npos) {
-      p = star + 1;
-      s = ++mark;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
-}
+bool mlf_pattern_matches(std::string_view pattern, std::string_view path) { return glob_match(pattern, path); }
 
 const Labels* Mlf::find(const std::string& path, const std::string& label_ext) const {
   std::string name = path;

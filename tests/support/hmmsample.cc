@@ -6,6 +6,9 @@
 //   hmmsample -H MMF --list LIST --utts U --seed S -M DIR     writes DIR/uNNNN.htk (USER),
 //       DIR/train.scp and DIR/train.mlf with the true phone boundaries: each utterance is
 //       sil, 3..8 random phones, sil.
+//   --plant-centres a,b --plant-right c,d --plant-state N --plant-shift S: a planted context
+//       effect — when phone a or b is followed by c or d, state N's mean moves by S standard
+//       deviations in every dimension (for testing decision-tree clustering).
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -22,7 +25,9 @@ using namespace glossa;
 int main(int argc, char** argv) {
   int truth = 0, dim = 3, states = 5, utts = 50;
   unsigned long seed = 1;
-  std::string mmf, list, dir;
+  std::string mmf, list, dir, plant_centres, plant_right;
+  int plant_state = 0;
+  double plant_shift = 0;
   CLI::App app{"sample data from HMMs (test helper)", "hmmsample"};
   app.add_option("--truth", truth, "make a random model set of this many phones");
   app.add_option("--dim", dim);
@@ -32,6 +37,10 @@ int main(int argc, char** argv) {
   app.add_option("-H", mmf);
   app.add_option("--list", list);
   app.add_option("-M", dir)->required();
+  app.add_option("--plant-centres", plant_centres);
+  app.add_option("--plant-right", plant_right);
+  app.add_option("--plant-state", plant_state);
+  app.add_option("--plant-shift", plant_shift);
   return cli::run(app, argc, argv, [&] {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -92,8 +101,14 @@ int main(int argc, char** argv) {
       f.dim = D;
       f.sample_period = 50000;
       io::Labels labels;
-      for (int q : seq) {
+      auto in_list = [](const std::string& csv, const std::string& name) {
+        return ("," + csv + ",").find("," + name + ",") != std::string::npos;
+      };
+      for (std::size_t k = 0; k < seq.size(); ++k) {
+        const int q = seq[k];
         const hmm::Model& m = set.models[static_cast<std::size_t>(q)];
+        const bool planted = plant_state > 0 && k + 1 < seq.size() && in_list(plant_centres, m.name) &&
+                             in_list(plant_right, set.models[static_cast<std::size_t>(seq[k + 1])].name);
         const hmm::Transitions& t = set.transitions[static_cast<std::size_t>(m.trans)];
         const long long start = static_cast<long long>(f.frames()) * f.sample_period;
         int state = 0;
@@ -107,8 +122,10 @@ int main(int argc, char** argv) {
           if (next == t.n - 1) break;
           state = next;
           const hmm::State& s = set.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(state - 1)])];
+          const double shift = planted && state + 1 == plant_state ? plant_shift : 0.0;
           for (int d = 0; d < D; ++d)
-            f.data.push_back(static_cast<float>(s.mean[static_cast<std::size_t>(d)] + std::sqrt(s.var[static_cast<std::size_t>(d)]) * N(rng)));
+            f.data.push_back(static_cast<float>(s.mean[static_cast<std::size_t>(d)] +
+                                                std::sqrt(s.var[static_cast<std::size_t>(d)]) * (N(rng) + shift)));
         }
         labels.push_back({start, static_cast<long long>(f.frames()) * f.sample_period, m.name, std::nullopt, {}});
       }

@@ -58,6 +58,11 @@ struct ModelSet {
   const std::vector<double>* variance_floor() const;
   // Throws glossa::Error if sizes disagree anywhere (vecsize, matrix sizes, indices).
   void check() const;
+  // Drops pooled states and matrices no model uses, keeping the order of the rest.
+  void compact();
+  // Pool index of the state or matrix with this macro name, or -1.
+  int state_macro(const std::string& macro) const;
+  int transitions_macro(const std::string& macro) const;
 };
 
 // A left-to-right prototype without skips: emitting states 2..N-1 with the given mean and

@@ -1,0 +1,60 @@
+#include "glossa/hmm/stats_file.h"
+
+#include <cstdio>
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::hmm {
+
+void write_stats_file(const std::string& path, const ModelSet& set, const std::vector<int>& models,
+                      const Accumulators& acc) {
+  std::string out;
+  char buf[64];
+  int index = 0;
+  for (int mi : models) {
+    const Model& m = set.models[static_cast<std::size_t>(mi)];
+    std::snprintf(buf, sizeof buf, "%4d ", ++index);
+    out += buf;
+    out += "\"" + m.name + "\"";
+    std::snprintf(buf, sizeof buf, " %4.0f", acc.examples[static_cast<std::size_t>(mi)]);
+    out += buf;
+    for (int s : m.states) {
+      std::snprintf(buf, sizeof buf, " %.6f", acc.states[static_cast<std::size_t>(s)].occ);
+      out += buf;
+    }
+    out += "\n";
+  }
+  write_file(path, out);
+}
+
+StatsTable read_stats_file(const std::string& path) {
+  std::string text = read_file(path);
+  StatsTable t;
+  LineReader lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    auto tok = split_blanks(line);
+    if (tok.empty()) continue;
+    const std::string place = at_line(lines.number());
+    if (tok.size() < 4 || !parse_int(tok[0]))
+      throw Error(path, place, "expected 'index \"name\" examples occupancy...'");
+    std::string name(tok[1]);
+    if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+    ModelStats s;
+    auto ex = parse_double(tok[2]);
+    if (!ex || *ex < 0) throw Error(path, place, "expected a number of examples, found '" + std::string(tok[2]) + "'");
+    s.examples = *ex;
+    for (std::size_t i = 3; i < tok.size(); ++i) {
+      auto v = parse_double(tok[i]);
+      if (!v || *v < 0) throw Error(path, place, "expected an occupancy, found '" + std::string(tok[i]) + "'");
+      s.occupancy.push_back(*v);
+    }
+    if (!t.emplace(name, std::move(s)).second) throw Error(path, place, "model \"" + name + "\" is listed twice");
+  }
+  if (t.empty()) throw Error(path, "", "no statistics in the file");
+  return t;
+}
+
+}  // namespace glossa::hmm

@@ -1,0 +1,264 @@
+#include "glossa/tree/hhed_editor.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "glossa/tree/context.h"
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/glob.h"
+#include "glossa/util/text.h"
+
+namespace glossa::tree {
+namespace {
+
+std::vector<std::string> read_names(const std::string& path) {
+  std::vector<std::string> out;
+  for (const auto& e : hmm::read_hmm_list(path)) out.push_back(e.logical);
+  return out;
+}
+
+}  // namespace
+
+HhedEditor::HhedEditor(hmm::ModelSet& set, std::vector<hmm::HmmListEntry> list, EditorOptions options, std::ostream& log)
+    : set_(set), list_(std::move(list)), options_(options), log_(log) {
+  std::vector<hmm::Model> keep;
+  std::set<std::string> seen;
+  for (const auto& e : list_) {
+    const hmm::Model* m = set_.find(e.physical);
+    if (!m) throw Error("model '" + e.physical + "' of the HMM list is not in the loaded models");
+    if (seen.insert(e.physical).second) keep.push_back(*m);
+  }
+  set_.models = std::move(keep);
+  set_.compact();
+}
+
+void HhedEditor::run(const std::vector<Command>& commands, const std::string& script) {
+  for (const Command& c : commands) {
+    try {
+      apply(c);
+    } catch (const Error& e) {
+      throw Error(script, at_line(c.line), c.name + ": " + e.what());
+    }
+  }
+}
+
+std::vector<int> HhedEditor::matching(const ItemList& items) const {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < set_.models.size(); ++i)
+    for (const auto& p : items.patterns)
+      if (glob_match(p, set_.models[i].name)) {
+        out.push_back(static_cast<int>(i));
+        break;
+      }
+  return out;
+}
+
+void HhedEditor::apply(const Command& c) {
+  auto number = [&](const std::string& s) {
+    auto v = parse_double(s);
+    if (!v) throw Error("expected a number, found '" + s + "'");
+    return *v;
+  };
+  if (c.name == "CL") clone(c.args[0]);
+  else if (c.name == "TI") tie(c.args[0], c.items);
+  else if (c.name == "LS") stats_ = hmm::read_stats_file(c.args[0]);
+  else if (c.name == "RO") {
+    min_occupancy_ = number(c.args[0]);
+    if (c.args.size() > 1) stats_ = hmm::read_stats_file(c.args[1]);
+  } else if (c.name == "QS") {
+    if (trees_.find_question(c.args[0]) >= 0) throw Error("question '" + c.args[0] + "' is defined twice");
+    if (c.items.target != ItemList::Target::model) throw Error("a question's patterns name models, not states");
+    trees_.questions.push_back({c.args[0], c.items.patterns});
+  } else if (c.name == "TB") tree_cluster(number(c.args[0]), c.args[1], c.items);
+  else if (c.name == "AU") add_unseen(c.args[0]);
+  else if (c.name == "CO") compact_list(c.args[0]);
+  else if (c.name == "ST") write_trees(c.args[0], trees_);
+  else if (c.name == "LT") trees_ = read_trees(c.args[0]);
+  else if (c.name == "SH") show();
+  else if (c.name == "TR") options_.trace = static_cast<int>(number(c.args[0]));
+}
+
+void HhedEditor::clone(const std::string& list_path) {
+  std::vector<hmm::Model> models;
+  std::set<std::string> done;
+  for (const std::string& name : read_names(list_path)) {
+    if (!done.insert(name).second) continue;
+    if (const hmm::Model* m = set_.find(name)) {
+      models.push_back(*m);
+      continue;
+    }
+    const std::string centre = centre_phone(name);
+    const hmm::Model* src = set_.find(centre);
+    if (!src) throw Error(list_path + ": no model '" + centre + "' to clone '" + name + "' from");
+    hmm::Model m;
+    m.name = name;
+    for (int s : src->states) {
+      hmm::State st = set_.states[static_cast<std::size_t>(s)];
+      st.macro.clear();
+      set_.states.push_back(std::move(st));
+      m.states.push_back(static_cast<int>(set_.states.size() - 1));
+    }
+    // A tied (named) matrix stays shared by the clones, as in HHEd; an untied one is copied.
+    if (!set_.transitions[static_cast<std::size_t>(src->trans)].macro.empty()) {
+      m.trans = src->trans;
+    } else {
+      set_.transitions.push_back(set_.transitions[static_cast<std::size_t>(src->trans)]);
+      m.trans = static_cast<int>(set_.transitions.size() - 1);
+    }
+    models.push_back(std::move(m));
+  }
+  set_.models = std::move(models);
+  set_.compact();
+  list_.clear();
+  for (const auto& m : set_.models) list_.push_back({m.name, m.name});
+  log_ << "hhed-cluster: CL: " << set_.models.size() << " models\n";
+}
+
+void HhedEditor::tie(const std::string& macro, const ItemList& items) {
+  const std::vector<int> ms = matching(items);
+  if (ms.empty()) throw Error("the item list matches no model");
+  if (items.target == ItemList::Target::transitions) {
+    if (set_.transitions_macro(macro) >= 0) throw Error("macro ~t \"" + macro + "\" already exists");
+    const int t = set_.models[static_cast<std::size_t>(ms.front())].trans;
+    const int n = set_.transitions[static_cast<std::size_t>(t)].n;
+    for (int mi : ms) {
+      if (set_.models[static_cast<std::size_t>(mi)].num_states() != n)
+        throw Error("cannot tie transition matrices of different sizes (" + set_.models[static_cast<std::size_t>(mi)].name + ")");
+      set_.models[static_cast<std::size_t>(mi)].trans = t;
+    }
+    set_.transitions[static_cast<std::size_t>(t)].macro = macro;
+  } else if (items.target == ItemList::Target::state) {
+    if (items.states.size() != 1) throw Error("TI ties one state position at a time");
+    if (set_.state_macro(macro) >= 0) throw Error("macro ~s \"" + macro + "\" already exists");
+    const int s = items.states.front();
+    int first = -1;
+    for (int mi : ms) {
+      hmm::Model& m = set_.models[static_cast<std::size_t>(mi)];
+      if (s < 2 || s > m.num_states() - 1) throw Error("model " + m.name + " has no state " + std::to_string(s));
+      int& slot = m.states[static_cast<std::size_t>(s - 2)];
+      if (first < 0) first = slot;
+      slot = first;
+    }
+    set_.states[static_cast<std::size_t>(first)].macro = macro;
+  } else {
+    throw Error("TI ties .transP or .state[N] items");
+  }
+  set_.compact();
+}
+
+void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const ItemList& items) {
+  if (stats_.empty()) throw Error("no statistics loaded: TB needs LS (or RO with a file) first");
+  if (items.target != ItemList::Target::state || items.states.size() != 1)
+    throw Error("TB clusters one state position per tree: {(...).state[N]}");
+  const int s = items.states.front();
+  const std::vector<int> ms = matching(items);
+  if (ms.empty()) throw Error("the item list matches no model");
+  std::vector<ClusterItem> ci;
+  std::vector<std::vector<int>> owners;  // models per item (a state may already be tied)
+  std::map<int, std::size_t> by_pool;
+  for (int mi : ms) {
+    const hmm::Model& m = set_.models[static_cast<std::size_t>(mi)];
+    if (s < 2 || s > m.num_states() - 1) throw Error("model " + m.name + " has no state " + std::to_string(s));
+    const int pool = m.states[static_cast<std::size_t>(s - 2)];
+    auto [it, fresh] = by_pool.emplace(pool, ci.size());
+    if (fresh) {
+      const hmm::State& st = set_.states[static_cast<std::size_t>(pool)];
+      double occ = 0;
+      if (auto f = stats_.find(m.name); f != stats_.end() && f->second.occupancy.size() > static_cast<std::size_t>(s - 2))
+        occ = f->second.occupancy[static_cast<std::size_t>(s - 2)];
+      ci.push_back({m.name, occ, st.mean, st.var});
+      owners.emplace_back();
+    }
+    owners[it->second].push_back(mi);
+  }
+  if (set_.state_macro(prefix + "1") >= 0)  // leaf names must be new
+    throw Error("macros ~s \"" + prefix + "1\"... already exist: give TB another prefix");
+  ClusterOptions co;
+  co.threshold = threshold;
+  co.mdl = options_.mdl;
+  co.mdl_factor = options_.mdl_factor;
+  co.min_occupancy = min_occupancy_;
+  if (const auto* vf = set_.variance_floor()) co.var_floor = std::max(co.var_floor, *std::min_element(vf->begin(), vf->end()));
+  std::vector<std::string> patterns = items.patterns;
+  ClusterResult r = cluster(ci, trees_.questions, co, prefix, patterns, s);
+  for (std::size_t leaf = 0; leaf < r.members.size(); ++leaf) {
+    set_.states.push_back(r.leaf_states[leaf]);
+    const int pool = static_cast<int>(set_.states.size() - 1);
+    for (std::size_t item : r.members[leaf])
+      for (int mi : owners[item]) set_.models[static_cast<std::size_t>(mi)].states[static_cast<std::size_t>(s - 2)] = pool;
+  }
+  set_.compact();
+  trees_.trees.push_back(std::move(r.tree));
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "hhed-cluster: TB %s: %zu states -> %zu leaves, log likelihood %.1f -> %.1f\n",
+                prefix.c_str(), ci.size(), r.members.size(), r.log_likelihood_root, r.log_likelihood_leaves);
+  log_ << buf;
+}
+
+void HhedEditor::add_unseen(const std::string& list_path) {
+  std::size_t added = 0;
+  std::vector<hmm::HmmListEntry> list;
+  for (const std::string& name : read_names(list_path)) {
+    list.push_back({name, name});
+    if (set_.find(name)) continue;
+    const std::string centre = centre_phone(name);
+    const hmm::Model* like = nullptr;
+    for (const hmm::Model& m : set_.models)
+      if (centre_phone(m.name) == centre) {
+        like = &m;
+        break;
+      }
+    if (!like) throw Error(list_path + ": no model with centre phone '" + centre + "' to build '" + name + "' like");
+    hmm::Model m;
+    m.name = name;
+    m.trans = like->trans;
+    for (int s = 2; s < like->num_states(); ++s) {
+      const std::string* leaf = trees_.leaf_for(name, s);
+      if (!leaf) throw Error(list_path + ": no tree covers state " + std::to_string(s) + " of '" + name + "'");
+      const int pool = set_.state_macro(*leaf);
+      if (pool < 0) throw Error("tree leaf ~s \"" + *leaf + "\" is not in the models (load the clustered MMF with the trees)");
+      m.states.push_back(pool);
+    }
+    const hmm::Model copy = m;
+    set_.models.push_back(copy);
+    ++added;
+  }
+  list_ = std::move(list);
+  log_ << "hhed-cluster: AU: " << added << " models synthesised from the trees, " << set_.models.size() << " in all\n";
+}
+
+void HhedEditor::compact_list(const std::string& list_path) {
+  std::map<std::pair<std::vector<int>, int>, std::string> physical;
+  std::map<std::string, std::string> physical_of;
+  std::vector<hmm::Model> keep;
+  for (const hmm::Model& m : set_.models) {
+    auto [it, fresh] = physical.emplace(std::make_pair(m.states, m.trans), m.name);
+    physical_of[m.name] = it->second;
+    if (fresh) keep.push_back(m);
+  }
+  std::string out;
+  std::vector<hmm::HmmListEntry> list;
+  for (const auto& e : list_) {
+    auto it = physical_of.find(e.physical);
+    const std::string& p = it == physical_of.end() ? e.physical : it->second;
+    list.push_back({e.logical, p});
+    out += e.logical == p ? e.logical + "\n" : e.logical + " " + p + "\n";
+  }
+  set_.models = std::move(keep);
+  set_.compact();
+  list_ = std::move(list);
+  write_file(list_path, out);
+  log_ << "hhed-cluster: CO: " << list_.size() << " logical models, " << set_.models.size() << " physical\n";
+}
+
+void HhedEditor::show() const {
+  std::size_t named = 0;
+  for (const auto& s : set_.states) named += !s.macro.empty();
+  log_ << "hhed-cluster: SH: " << set_.models.size() << " models, " << set_.states.size() << " states (" << named
+       << " tied macros), " << set_.transitions.size() << " transition matrices, " << trees_.questions.size()
+       << " questions, " << trees_.trees.size() << " trees\n";
+}
+
+}  // namespace glossa::tree
