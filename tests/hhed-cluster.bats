@@ -124,3 +124,11 @@ root_question() {  # TREES PHONE STATE -> the root question, or "leaf"
   run hhed-cluster -H x -w y -M z a.hed list
   assert_failure 2
 }
+
+@test "the Mandarin question set parses: 3 x (40 classes + 60 phones) questions" {
+  { cat "$GLOSSA_SOURCE/recipes/mandarin/conf/questions.hed"; echo "SH"; } > "$T/q.hed"
+  run hhed-cluster -H "$D/mono2/hmmdefs" -w "$T/q.mmf" "$T/q.hed" "$D/list"
+  assert_success
+  assert_output --partial "300 questions"
+  [ "$(wc -l < "$GLOSSA_SOURCE/recipes/mandarin/conf/monophones")" -eq 61 ]
+}
