@@ -62,7 +62,8 @@ root_question() {  # TREES PHONE STATE -> the root question, or "leaf"
     if [ $mode = mdl ]; then tree_script 0 "$T/$mode" > "$T/$mode.hed"; opt=-m; else tree_script 50 "$T/$mode" > "$T/$mode.hed"; opt=; fi
     run hhed-cluster $opt -H "$D/tri2/hmmdefs" -M "$T/$mode" "$T/$mode.hed" "$D/tri.list"
     assert_success
-    assert_output --partial "leaves"
+    assert_output --partial "clustered state 2: "
+    assert_output --partial ", state 6: "
     [ "$(root_question "$T/$mode/trees" p4 4)" = R-Class ]
     hmmrest -H "$T/$mode/hmmdefs" -S "$D/train.scp" -I "$D/tri.mlf" -M "$T/$mode/re" "$T/$mode/tied.list" 2> "$T/$mode.log"
     awk -v t="$(ll "$T/$mode.log")" -v m="$(ll "$D/mono2.log")" 'BEGIN { exit !(t > m) }' ||

@@ -37,6 +37,7 @@ int run(const Options& o, int argc, char** argv) {
   hmm::ModelSet set = hmm::read_mmfs(o.mmfs);
   tree::HhedEditor editor(set, hmm::read_hmm_list(o.list), {o.mdl, o.alpha, o.trace}, std::cerr);
   editor.run(commands, o.script);
+  if (const std::string l = editor.leaves_per_state(); !l.empty()) std::cerr << "hhed-cluster: clustered " << l << "\n";
   std::string out = o.out_file;
   if (out.empty()) {
     std::filesystem::create_directories(o.out_dir);

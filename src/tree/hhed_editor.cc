@@ -190,6 +190,8 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
       for (int mi : owners[item]) set_.models[static_cast<std::size_t>(mi)].states[static_cast<std::size_t>(s - 2)] = pool;
   }
   set_.compact();
+  clustered_[s].first += ci.size();
+  clustered_[s].second += r.members.size();
   trees_.trees.push_back(std::move(r.tree));
   char buf[200];
   std::snprintf(buf, sizeof buf, "hhed-cluster: TB %s: %zu states -> %zu leaves, log likelihood %.1f -> %.1f\n",
@@ -253,12 +255,21 @@ void HhedEditor::compact_list(const std::string& list_path) {
   log_ << "hhed-cluster: CO: " << list_.size() << " logical models, " << set_.models.size() << " physical\n";
 }
 
+std::string HhedEditor::leaves_per_state() const {
+  std::string out;
+  for (const auto& [state, n] : clustered_)
+    out += (out.empty() ? "" : ", ") + std::string("state ") + std::to_string(state) + ": " + std::to_string(n.second) +
+           " leaves from " + std::to_string(n.first) + " states";
+  return out;
+}
+
 void HhedEditor::show() const {
   std::size_t named = 0;
   for (const auto& s : set_.states) named += !s.macro.empty();
   log_ << "hhed-cluster: SH: " << set_.models.size() << " models, " << set_.states.size() << " states (" << named
        << " tied macros), " << set_.transitions.size() << " transition matrices, " << trees_.questions.size()
        << " questions, " << trees_.trees.size() << " trees\n";
+  if (!clustered_.empty()) log_ << "hhed-cluster: SH: " << leaves_per_state() << "\n";
 }
 
 }  // namespace glossa::tree

@@ -30,6 +30,8 @@ class HhedEditor {
 
   const std::vector<hmm::HmmListEntry>& list() const { return list_; }
   const TreeSet& trees() const { return trees_; }
+  // "state 2: 40 leaves from 700 states, ..." over the TB commands run so far ("" if none).
+  std::string leaves_per_state() const;
 
  private:
   void apply(const Command& c);
@@ -48,6 +50,7 @@ class HhedEditor {
   TreeSet trees_;
   hmm::StatsTable stats_;
   double min_occupancy_ = 0;
+  std::map<int, std::pair<std::size_t, std::size_t>> clustered_;  // state -> (states in, leaves out)
 };
 
 }  // namespace glossa::tree
