@@ -95,9 +95,16 @@ add_library(glossa_tree
   src/tree/context.cc)
 target_link_libraries(glossa_tree PUBLIC glossa_hmm)
 
+# gen: trajectory generation from models (MLPG, durations, global variance)
+add_library(glossa_gen
+  src/gen/mlpg.cc
+  src/gen/global_variance.cc
+  src/gen/model_sequence.cc)
+target_link_libraries(glossa_gen PUBLIC glossa_tree)
+
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
-set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri)
+set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg)
 set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS})
 foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
@@ -105,7 +112,7 @@ foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
 endforeach()
 foreach(prog IN LISTS GLOSSA_HMM_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
-  target_link_libraries(${prog} PRIVATE glossa_tree)
+  target_link_libraries(${prog} PRIVATE glossa_gen)
 endforeach()
 install(TARGETS ${GLOSSA_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

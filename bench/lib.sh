@@ -17,7 +17,7 @@ best_time() {
 
 # report NAME OURS REF -> one line: both times and ours/ref
 report() {
-  printf '%-44s glossa %8.4f s   reference %8.4f s   ratio %.2f\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)"
+  printf '%-44s glossa %8.4f s   reference %8.4f s   ratio %.3g\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)"
 }
 
 # instructions CMD... -> instructions executed (valgrind callgrind): repeatable where wall

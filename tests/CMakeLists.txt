@@ -4,7 +4,7 @@ include(GoogleTest)
 # Unit tests mirror include/glossa/: tests/<domain>/<header>_test.cc
 file(GLOB_RECURSE GLOSSA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
 add_executable(glossa_unit_tests ${GLOSSA_UNIT_TESTS})
-target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_tree GTest::gtest_main)
+target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_gen GTest::gtest_main)
 target_compile_definitions(glossa_unit_tests PRIVATE
   GLOSSA_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(glossa_unit_tests DISCOVERY_TIMEOUT 60)

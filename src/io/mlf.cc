@@ -15,8 +15,10 @@ const Labels* Mlf::find(const std::string& path, const std::string& label_ext) c
   auto dot = name.rfind('.');
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) name.resize(dot);
   name += "." + label_ext;
+  // A file given without a folder is in "./": "*/utt.lab" should find it.
+  const std::string here = slash == std::string::npos ? "./" + name : name;
   for (const MlfEntry& e : entries) {
-    if (mlf_pattern_matches(e.pattern, name)) return &e.labels;
+    if (mlf_pattern_matches(e.pattern, name) || mlf_pattern_matches(e.pattern, here)) return &e.labels;
     // A bare "utt.lab" pattern names the file without its directory.
     if (e.pattern.find('/') == std::string::npos && e.pattern.find('*') == std::string::npos) {
       auto base = slash == std::string::npos ? name : name.substr(slash + 1);

@@ -58,6 +58,7 @@ TEST(Mlf, ParsesFindsAndRoundTrips) {
   EXPECT_EQ(m.find("feat/utt1.htk")->at(1).name, "b");
   ASSERT_NE(m.find("other/dir/utt2.htk"), nullptr);
   EXPECT_EQ(m.find("utt3.htk"), nullptr);
+  ASSERT_NE(m.find("utt1.htk"), nullptr);  // no folder: "./utt1.lab" matches "*/utt1.lab"
   EXPECT_EQ(format_mlf(m), "#!MLF!#\n\"*/utt1.lab\"\n0 100 a\n100 200 b\n.\n\"utt2.lab\"\n0 300 c\n.\n");
 }
 

@@ -1,0 +1,35 @@
+// Maximum-likelihood parameter generation (eq. 4 of the paper; Tokuda et al. 2000).
+//
+// Given per frame t a Gaussian over the observation o_t = [w_0 * c, w_1 * c, ...]_t (static
+// and dynamic features of the static sequence c; W windows of M static dimensions), the c
+// that maximises the likelihood solves  (W' U^-1 W) c = W' U^-1 mu  per dimension. The
+// matrix is banded (half-width 2L for windows of half-width L), so it is factored as
+// L D L' in O(T (2L)^2). HTS's edge rule: a dynamic row whose window has a non-zero
+// coefficient past either end of the sequence gets zero precision.
+#pragma once
+
+#include <vector>
+
+#include "glossa/io/window.h"
+
+namespace glossa::gen {
+
+// Per frame, for each window k and static dimension m, mean and precision (1/variance; 0 =
+// no information) of element k*M + m.
+struct PdfSequence {
+  int frames = 0, static_dim = 0, windows = 0;
+  std::vector<double> mean, precision;  // frames x (windows * static_dim)
+
+  std::size_t width() const { return static_cast<std::size_t>(windows) * static_cast<std::size_t>(static_dim); }
+  double& mean_at(int t, int k, int m) { return mean[static_cast<std::size_t>(t) * width() + static_cast<std::size_t>(k * static_dim + m)]; }
+  double& prec_at(int t, int k, int m) { return precision[static_cast<std::size_t>(t) * width() + static_cast<std::size_t>(k * static_dim + m)]; }
+};
+
+// Returns frames x static_dim. Throws glossa::Error if the windows do not match the pdfs or
+// the normal equations are singular (a static dimension with no information at some frame).
+std::vector<double> mlpg(const PdfSequence& pdfs, const std::vector<io::Window>& windows);
+
+// SPTK's regression windows (-r): delta of half-width l1, delta-delta of half-width l2.
+std::vector<io::Window> regression_windows(int count, int l1, int l2);
+
+}  // namespace glossa::gen

@@ -1,0 +1,164 @@
+#include "glossa/gen/model_sequence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "glossa/tree/context.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::gen {
+
+ModelResolver::ModelResolver(const hmm::ModelSet& set, const std::vector<hmm::HmmListEntry>* list,
+                             const tree::TreeSet* trees)
+    : set_(set), list_(list), trees_(trees) {}
+
+ModelResolver::Resolved ModelResolver::resolve(const std::string& name) const {
+  auto from_model = [](const hmm::Model& m) { return Resolved{m.states, m.trans}; };
+  if (const hmm::Model* m = set_.find(name)) return from_model(*m);
+  if (list_)
+    for (const auto& e : *list_)
+      if (e.logical == name) {
+        if (const hmm::Model* m = set_.find(e.physical)) return from_model(*m);
+        throw Error("the HMM list maps '" + name + "' to '" + e.physical + "', which the models lack");
+      }
+  if (trees_) {
+    const std::string centre = tree::centre_phone(name);
+    const hmm::Model* like = nullptr;
+    for (const hmm::Model& m : set_.models)
+      if (tree::centre_phone(m.name) == centre) {
+        like = &m;
+        break;
+      }
+    if (like) {
+      Resolved r{{}, like->trans};
+      for (int s = 2; s < like->num_states(); ++s) {
+        const std::string* leaf = trees_->leaf_for(name, s);
+        const int pool = leaf ? set_.state_macro(*leaf) : -1;
+        if (pool < 0) throw Error("no model '" + name + "', and the trees " + (leaf ? "lead state " + std::to_string(s) + " to ~s \"" + *leaf + "\", which the models lack" : "do not cover its state " + std::to_string(s)));
+        r.states.push_back(pool);
+      }
+      return r;
+    }
+  }
+  throw Error("no model '" + name + "'" + (list_ ? " in the models or the HMM list" : " in the models") +
+              (trees_ ? ", and no model with its centre phone for the trees" : ""));
+}
+
+std::vector<double> expected_durations(const hmm::Transitions& t) {
+  std::vector<double> d;
+  for (int i = 1; i < t.n - 1; ++i) {
+    const double stay = t.at(i, i);
+    d.push_back(stay < 1.0 ? 1.0 / (1.0 - stay) : 1e6);
+  }
+  return d;
+}
+
+std::vector<int> split_frames(int frames, const std::vector<double>& weights) {
+  const int n = static_cast<int>(weights.size());
+  std::vector<int> out(weights.size(), 0);
+  if (n == 0 || frames <= 0) return out;
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+  std::vector<std::pair<double, int>> rem;
+  int given = 0;
+  for (int i = 0; i < n; ++i) {
+    const double share = total > 0 ? frames * weights[static_cast<std::size_t>(i)] / total : static_cast<double>(frames) / n;
+    const int whole = static_cast<int>(std::floor(share));
+    out[static_cast<std::size_t>(i)] = whole;
+    given += whole;
+    rem.emplace_back(share - whole, -i);  // ties go to the earlier state
+  }
+  std::sort(rem.begin(), rem.end(), std::greater<>());
+  for (int k = 0; k < frames - given; ++k) out[static_cast<std::size_t>(-rem[static_cast<std::size_t>(k)].second)] += 1;
+  // A left-to-right model without skips visits every state: give each at least one frame,
+  // taken from the longest, when the phone is long enough.
+  if (frames >= n)
+    for (int i = 0; i < n; ++i)
+      while (out[static_cast<std::size_t>(i)] == 0) {
+        auto longest = std::max_element(out.begin(), out.end());
+        --*longest;
+        ++out[static_cast<std::size_t>(i)];
+      }
+  return out;
+}
+
+namespace {
+
+// "name[3]" -> ("name", 3); state -1 if the name has no [k] suffix.
+std::pair<std::string, int> state_name(const std::string& n) {
+  if (n.size() > 3 && n.back() == ']') {
+    const std::size_t open = n.rfind('[');
+    if (open != std::string::npos)
+      if (auto k = parse_int(std::string_view(n).substr(open + 1, n.size() - open - 2))) return {n.substr(0, open), static_cast<int>(*k)};
+  }
+  return {n, -1};
+}
+
+int frames_of(long long start, long long end, long long period) {
+  return static_cast<int>(std::llround(static_cast<double>(end) / static_cast<double>(period)) -
+                          std::llround(static_cast<double>(start) / static_cast<double>(period)));
+}
+
+}  // namespace
+
+std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set,
+                                     long long period, const std::string& source) {
+  std::vector<StateSpan> out;
+  const bool state_level = !labels.empty() && std::all_of(labels.begin(), labels.end(), [](const io::Label& l) {
+    return state_name(l.name).second >= 0 && l.timed();
+  });
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const io::Label& l = labels[k];
+    const std::string place = "label " + std::to_string(k + 1);
+    auto [name, state] = state_name(l.name);
+    ModelResolver::Resolved r;
+    try {
+      r = resolver.resolve(state_level ? name : l.name);
+    } catch (const Error& e) {
+      throw Error(source, place, e.what());
+    }
+    const hmm::Transitions& tr = set.transitions[static_cast<std::size_t>(r.trans)];
+    if (state_level) {
+      if (state < 2 || state > static_cast<int>(r.states.size()) + 1)
+        throw Error(source, place, "model '" + name + "' has no state " + std::to_string(state));
+      out.push_back({k, state, r.states[static_cast<std::size_t>(state - 2)], frames_of(l.start, l.end, period)});
+      continue;
+    }
+    const std::vector<double> expected = expected_durations(tr);
+    std::vector<int> split;
+    if (l.timed()) {
+      const int frames = frames_of(l.start, l.end, period);
+      if (frames < 0) throw Error(source, place, "label ends before it starts");
+      split = split_frames(frames, expected);
+    } else {
+      for (double d : expected) split.push_back(std::max(1, static_cast<int>(std::lround(d))));
+    }
+    for (std::size_t s = 0; s < r.states.size(); ++s)
+      out.push_back({k, static_cast<int>(s) + 2, r.states[s], split[s]});
+  }
+  return out;
+}
+
+PdfSequence pdfs_of(const std::vector<StateSpan>& spans, const hmm::ModelSet& set, int windows) {
+  const int D = set.vecsize();
+  if (windows <= 0 || D % windows != 0)
+    throw Error("models of vector size " + std::to_string(D) + " do not split into " + std::to_string(windows) + " windows");
+  PdfSequence p;
+  p.windows = windows;
+  p.static_dim = D / windows;
+  for (const StateSpan& s : spans) p.frames += s.frames;
+  p.mean.reserve(static_cast<std::size_t>(p.frames) * static_cast<std::size_t>(D));
+  p.precision.reserve(p.mean.capacity());
+  for (const StateSpan& s : spans) {
+    const hmm::State& st = set.states[static_cast<std::size_t>(s.pool)];
+    for (int f = 0; f < s.frames; ++f)
+      for (int d = 0; d < D; ++d) {
+        p.mean.push_back(st.mean[static_cast<std::size_t>(d)]);
+        p.precision.push_back(1.0 / st.var[static_cast<std::size_t>(d)]);
+      }
+  }
+  return p;
+}
+
+}  // namespace glossa::gen

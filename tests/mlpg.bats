@@ -1,0 +1,135 @@
+#!/usr/bin/env bats
+# mlpg: exact MLPG, SPTK's interface, and generation from trained models.
+
+load test_helper
+load hmm_helper
+
+setup_file() {
+  make_hmm_data
+  hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm0" "$D/list" 2>/dev/null
+  hmmrest -H "$BATS_FILE_TMPDIR/hmm0/hmmdefs" -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm1" "$D/list" 2>/dev/null
+}
+
+H1="$BATS_FILE_TMPDIR/hmm1/hmmdefs"
+
+# random_pdfs T L W TYPE > file: smooth random means, variances in 0.05..1.05 (fixed seed)
+random_pdfs() {
+  perl -e 'my ($T, $L, $W, $type) = @ARGV; srand(5); for my $t (0 .. $T - 1) {
+    my @m = map { sin($t / 9 + $_) * 2 + rand() - 0.5 } 1 .. $L * $W;
+    my @v = map { 0.05 + rand() } 1 .. $L * $W;
+    if ($type == 1) { @v = map { 1 / $_ } @v }
+    if ($type == 2) { @v = map { 1 / $_ } @v; @m = map { $m[$_] * $v[$_] } 0 .. $#m }
+    print pack("f*", @m, @v) }' "$@"
+}
+
+@test "pdf mode equals SPTK mlpg -s 60 (T > 60) for each input type and window form" {
+  for type in 0 1 2; do
+    random_pdfs 300 4 3 $type > "$T/p$type.f32"
+    mlpg -l 4 -i $type -d -0.5 0 0.5 -d 1 -2 1 "$T/p$type.f32" > "$T/ours.f32"
+    /usr/libexec/sptk/bin/mlpg -l 4 -i $type -d -0.5 0 0.5 -d 1 -2 1 -s 60 "$T/p$type.f32" > "$T/sptk.f32"
+    run aeq -a 1e-5 "$T/ours.f32" "$T/sptk.f32"
+    assert_success
+  done
+  # -m, -r, coefficient files and stdin give the same numbers
+  printf '%s\n' -0.5 0 0.5 | x2x +af > "$T/d1"; printf '%s\n' 1 -2 1 | x2x +af > "$T/d2"
+  mlpg -m 3 -r 2 1 1 < "$T/p0.f32" > "$T/r.f32"
+  mlpg -l 4 -d "$T/d1" -d "$T/d2" -s 60 "$T/p0.f32" > "$T/f.f32"
+  mlpg -l 4 -d -0.5 0 0.5 -d 1 -2 1 "$T/p0.f32" > "$T/o.f32"
+  cmp "$T/r.f32" "$T/o.f32"
+  cmp "$T/f.f32" "$T/o.f32"
+  # Wider windows: SPTK mlpg's own -r disagrees with its -d for widths above 1, so the
+  # reference is -d with the coefficients SPTK's delta -r uses (read off an impulse).
+  random_pdfs 200 2 3 0 > "$T/w.f32"
+  printf '0 0 0 1 0 0 0\n' | tr ' ' '\n' | x2x +af | delta -m 0 -r 2 2 3 | x2x +fa3 > "$T/impulse"
+  d1=$(awk 'NR >= 2 && NR <= 6 { printf "%s ", -$2 }' "$T/impulse")
+  d2=$(awk 'NR >= 1 && NR <= 7 { printf "%s ", $3 }' "$T/impulse")
+  mlpg -l 2 -r 2 2 3 "$T/w.f32" > "$T/ours.f32"
+  /usr/libexec/sptk/bin/mlpg -l 2 -d $d1 -d $d2 -s 60 "$T/w.f32" > "$T/sptk.f32"
+  run aeq -a 1e-5 "$T/ours.f32" "$T/sptk.f32"
+  assert_success
+}
+
+@test "model mode: durations keep each phone's frames, in proportion to expected durations" {
+  printf '0 1000000 sil\n1000000 1850000 p2\n1850000 2300000 p4\n2300000 3000000 sil\n' > "$T/u.lab"
+  mlpg -H "$H1" --state-labels "$T/states.lab" "$T/u.lab" > "$T/u.f32"
+  [ "$(stat -c %s "$T/u.f32")" -eq $((60 * 4)) ]   # 60 frames of 1 static (3 = 1 x 3 windows)
+  # per phone, the state frames add up to the phone's frames (20, 17, 9, 14)
+  run awk '{ n = $3; sub(/\[.*/, "", n); f[n NR] = 0 } { d = ($2 - $1) / 50000; split($3, a, "["); if ($3 ~ /\[2\]/) k++; sum[k] += d }
+           END { for (i = 1; i <= k; i++) printf "%d ", sum[i] }' "$T/states.lab"
+  assert_output "20 17 9 14 "
+  [ "$(wc -l < "$T/states.lab")" -eq 20 ]
+}
+
+@test "model mode: a static-only window reproduces the state means exactly" {
+  echo "1 1.0" > "$T/win1"
+  printf '0 1000000 p3\n' > "$T/one.lab"
+  mlpg -H "$H1" -w "$T/win1" --text --state-labels "$T/st.lab" "$T/one.lab" > "$T/out.txt"
+  # the means of p3's five states, in order, as %.7g
+  awk '/^~h "p3"/ { on = 1 } on && /^<MEAN>/ { getline; printf "%.7g %.7g %.7g\n", $1, $2, $3; n++ } n == 5 { exit }' "$H1" > "$T/means"
+  awk '{ d = ($2 - $1) / 50000; for (i = 0; i < d; i++) print NR }' "$T/st.lab" > "$T/state_of_frame"
+  paste -d' ' "$T/state_of_frame" "$T/out.txt" | while read -r s a b c; do
+    [ "$a $b $c" = "$(sed -n "${s}p" "$T/means")" ] || fail "frame of state $s: $a $b $c"
+  done
+  [ "$(wc -l < "$T/out.txt")" -eq 20 ]
+}
+
+@test "model mode: labels without times use the expected durations; HTK output" {
+  printf 'sil\np2\nsil\n' > "$T/nt.lab"
+  mlpg -H "$H1" --htk -o "$T/nt.htk" "$T/nt.lab"
+  run htk_header "$T/nt.htk"
+  assert_output --regexp '^[0-9]+ 50000 4 9$'
+}
+
+@test "triphones through the trees, unseen ones included" {
+  make_hmm_data
+  local P="$BATS_FILE_TMPDIR/tri"
+  mkdir -p "$P"
+  mono2tri -i "$P/tri.mlf" -l "$P/tri.list" --phones "$D/list" --full-list "$P/full.list" "$D/train.mlf" 2>/dev/null
+  { echo "CL $P/tri.list"; for p in p2 p3 p4 p5 p6; do echo "TI \"T_$p\" {(*-$p+*).transP}"; done; } > "$P/mk.hed"
+  hhed-cluster -H "$H1" -M "$P/t0" "$P/mk.hed" "$D/list" 2>/dev/null
+  hmmrest -H "$P/t0/hmmdefs" -S "$D/train.scp" -I "$P/tri.mlf" -M "$P/t1" -s "$P/stats" "$P/tri.list" 2>/dev/null
+  { echo "RO 2 $P/stats"; for p in sil p2 p3 p4 p5 p6; do echo "QS \"R-$p\" { *+$p }"; echo "QS \"L-$p\" { $p-* }"; done
+    for p in p2 p3 p4 p5 p6; do for s in 2 3 4 5 6; do echo "TB 20 \"${p}_s${s}_\" {(*-$p+*).state[$s]}"; done; done
+    echo "ST $P/trees"; } > "$P/tree.hed"
+  hhed-cluster -H "$P/t1/hmmdefs" -M "$P/c" "$P/tree.hed" "$P/tri.list" 2>/dev/null
+  # a phone sequence whose triphones the data may never have shown
+  printf '0 500000 sil\n500000 1000000 p6\n1000000 1500000 p6\n1500000 2000000 p6\n2000000 2500000 sil\n' > "$T/u.lab"
+  run mlpg -H "$P/c/hmmdefs" --tree "$P/trees" --triphones -o "$T/u.f32" "$T/u.lab"
+  assert_success
+  [ "$(stat -c %s "$T/u.f32")" -eq $((50 * 4)) ]
+  printf '0 500000 sil\n500000 1000000 zz\n' > "$T/bad.lab"
+  run --separate-stderr mlpg -H "$P/c/hmmdefs" --tree "$P/trees" --triphones -o "$T/bad.f32" "$T/bad.lab"
+  assert_failure 1
+  [[ "$stderr" == *"bad.lab: label 2: no model 'sil-zz'"* ]]
+  [ ! -e "$T/bad.f32" ]
+}
+
+@test "bad input: zero variance, non-finite values, a window with the wrong count, a missing model" {
+  random_pdfs 80 2 3 0 > "$T/p.f32"
+  perl -e 'open F, "+<", $ARGV[0]; binmode F; seek F, 4 * (12 + 6 + 1), 0; print F pack("f", 0)' "$T/p.f32"
+  run --separate-stderr mlpg -l 2 -d -0.5 0 0.5 -d 1 -2 1 -o "$T/o.f32" "$T/p.f32"
+  assert_failure 1
+  [[ "$stderr" == *"p.f32: frame 1, element 1: variance must be positive"* ]]
+  [ ! -e "$T/o.f32" ]
+  random_pdfs 80 2 3 0 > "$T/n.f32"
+  perl -e 'open F, "+<", $ARGV[0]; binmode F; seek F, 40, 0; print F pack("f", 9**9**9)' "$T/n.f32"
+  run --separate-stderr mlpg -l 2 -d -0.5 0 0.5 -d 1 -2 1 "$T/n.f32"
+  assert_failure 1
+  [[ "$stderr" == *"n.f32: byte 40: value is not a finite number"* ]]
+  echo "3 -0.5 0.5" > "$T/win"
+  run --separate-stderr mlpg -H "$H1" -w "$T/win" "$T/p.f32"
+  assert_failure 1
+  [[ "$stderr" == *"win: line 1: window declares 3 coefficients but has 2"* ]]
+  printf '0 500000 sil\n500000 900000 p9\n' > "$T/m.lab"
+  run --separate-stderr mlpg -H "$H1" "$T/m.lab"
+  assert_failure 1
+  [[ "$stderr" == *"m.lab: label 2: no model 'p9'"* ]]
+  run mlpg -l 2 -d 0.5 0.5 "$T/p.f32"
+  assert_failure 2
+}
+
+@test "SIGPIPE ends it quietly" {
+  random_pdfs 5000 4 3 0 > "$T/big.f32"
+  run bash -c "mlpg -l 4 -d -0.5 0 0.5 -d 1 -2 1 '$T/big.f32' 2> '$T/err' | head -c 8 > /dev/null; echo \${PIPESTATUS[0]}"
+  [ ! -s "$T/err" ]
+}

@@ -1,0 +1,250 @@
+// mlpg — maximum-likelihood trajectory generation (eq. 4 of the paper), from models and a
+// label, or as a drop-in for SPTK 3.9's mlpg on a pdf stream.
+//
+// Model mode (-H given):
+//   mlpg -H MMF [--tree TREES | --list TIEDLIST] [-w WIN]... LABEL > trajectory
+//   The label's models (directly, through the tied list, or through the trees) are joined;
+//   state durations come from a state-level label, else the phone's duration shared among its
+//   states by expected duration, else expected durations; then the static trajectory that
+//   maximises the likelihood of [c, dc, d2c] is solved exactly.
+// Pdf mode (SPTK's interface):
+//   mlpg [-m M | -l L] [-d COEF... | -d FILE]... [-r N T1 [T2]] [-i 0|1|2] [-s S] [PDFS] > params
+//   Each input frame: L*W means then L*W variances (-i 0), inverse variances (-i 1), or
+//   mean/variance and inverse variances (-i 2), float32 native order. -s is accepted and
+//   ignored: the solution here is exact, not SPTK's recursive approximation.
+//
+// Out: float32, frames x static dimension, native order (SPTK's layout); --htk an HTK USER
+//      parameter file; --text one frame per line. SIGPIPE (mlpg ... | head) ends it quietly.
+//
+// Solution: per dimension, the banded normal equations W'U^-1W c = W'U^-1 mu by L D L',
+// O(T w^2), with HTS's edge rule (a dynamic row whose window reaches past an end is dropped).
+//
+// Examples:
+//   mlpg -H tied/hmmdefs --tree tied/trees --triphones utt.lab > utt.f32
+//   nrand -l 1200 | ... | mlpg -l 6 -d -0.5 0 0.5 -d 1 -2 1 > params.f32
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "glossa/gen/global_variance.h"
+#include "glossa/gen/mlpg.h"
+#include "glossa/gen/model_sequence.h"
+#include "glossa/hmm/mmf.h"
+#include "glossa/io/htk_param.h"
+#include "glossa/io/raw_float.h"
+#include "glossa/tree/context.h"
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace {
+
+using namespace glossa;
+
+struct Options {
+  // model mode
+  std::vector<std::string> mmfs, window_files;
+  std::string tree_file, list_file, label, state_labels, gv_file, ci = "sil,sp", skip = "sp";
+  long long period = 50000;
+  bool triphones = false;
+  int gv_iterations = 20;
+  // pdf mode
+  int order = 25, length = 0, input_type = 0, sptk_range = 30;
+  std::string pdf_file;
+  std::vector<io::Window> sptk_windows;  // from -d / -r
+  // output
+  std::string out = "-";
+  bool htk = false, text = false;
+};
+
+void write_output(const Options& o, const std::vector<double>& c, int dim) {
+  if (o.htk) {
+    io::ParamFile p;
+    p.sample_period = static_cast<std::int32_t>(o.period);
+    p.kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)};
+    p.dim = dim;
+    p.data.assign(c.begin(), c.end());
+    io::write_param_file(o.out, p);
+    return;
+  }
+  AtomicFile f(o.out, !o.text);
+  if (o.text) {
+    char buf[40];
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%.7g%c", c[i], (i + 1) % static_cast<std::size_t>(dim) ? ' ' : '\n');
+      f.write(buf);
+    }
+  } else {
+    std::vector<float> v(c.begin(), c.end());
+    f.write(v.data(), v.size() * sizeof(float));
+  }
+  f.commit();
+}
+
+int model_mode(const Options& o) {
+  if (o.label.empty()) throw CLI::ValidationError("LABEL", "model mode needs a label file");
+  hmm::ModelSet set = hmm::read_mmfs(o.mmfs);
+  std::vector<hmm::HmmListEntry> list;
+  if (!o.list_file.empty()) list = hmm::read_hmm_list(o.list_file);
+  tree::TreeSet trees;
+  if (!o.tree_file.empty()) trees = tree::read_trees(o.tree_file);
+  std::vector<io::Window> windows;
+  for (const auto& w : o.window_files) windows.push_back(io::read_window(w));
+  if (windows.empty()) windows = io::default_windows();
+
+  io::Labels labels = io::read_htk_labels(o.label);
+  if (labels.empty()) throw Error(o.label, "", "no labels");
+  if (o.triphones) {
+    tree::ContextOptions co;
+    co.independent.clear();
+    co.skip.clear();
+    for (auto f : split_on(o.ci, ',')) if (!f.empty()) co.independent.emplace(f);
+    for (auto f : split_on(o.skip, ',')) if (!f.empty()) co.skip.emplace(f);
+    labels = tree::expand_triphones(labels, co);
+  }
+  const gen::ModelResolver resolver(set, o.list_file.empty() ? nullptr : &list, o.tree_file.empty() ? nullptr : &trees);
+  const auto spans = gen::assign_states(labels, resolver, set, o.period, o.label);
+  const gen::PdfSequence pdfs = gen::pdfs_of(spans, set, static_cast<int>(windows.size()));
+  if (pdfs.frames == 0) throw Error(o.label, "", "the labels last no frames");
+  std::vector<double> c = gen::mlpg(pdfs, windows);
+  if (!o.gv_file.empty()) gen::apply_global_variance(pdfs, windows, gen::read_global_variance(o.gv_file), c, o.gv_iterations);
+  if (!o.state_labels.empty()) {
+    io::Labels st;
+    long long t = 0;
+    for (const auto& s : spans) {
+      const std::string name = labels[s.label].name + "[" + std::to_string(s.state) + "]";
+      io::Label l{t * o.period, (t + s.frames) * o.period, name, std::nullopt, {}};
+      if (s.state == 2) l.aux.push_back({labels[s.label].name, std::nullopt});
+      st.push_back(std::move(l));
+      t += s.frames;
+    }
+    io::write_htk_labels(o.state_labels, st);
+  }
+  write_output(o, c, pdfs.static_dim);
+  return 0;
+}
+
+int pdf_mode(const Options& o) {
+  const int L = o.length > 0 ? o.length : o.order + 1;
+  std::vector<io::Window> windows = o.sptk_windows;
+  windows.insert(windows.begin(), io::Window{{1.0}});
+  const int W = static_cast<int>(windows.size());
+  const std::string in = o.pdf_file.empty() ? "-" : o.pdf_file;
+  const int frame = 2 * L * W;
+  std::vector<float> raw = io::read_raw_floats(in, frame);
+  gen::PdfSequence p;
+  p.frames = static_cast<int>(raw.size() / static_cast<std::size_t>(frame));
+  p.static_dim = L;
+  p.windows = W;
+  p.mean.resize(static_cast<std::size_t>(p.frames) * p.width());
+  p.precision.resize(p.mean.size());
+  for (int t = 0; t < p.frames; ++t)
+    for (std::size_t j = 0; j < p.width(); ++j) {
+      const double a = raw[static_cast<std::size_t>(t) * static_cast<std::size_t>(frame) + j];
+      const double b = raw[static_cast<std::size_t>(t) * static_cast<std::size_t>(frame) + p.width() + j];
+      const std::size_t e = static_cast<std::size_t>(t) * p.width() + j;
+      auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
+      if (o.input_type == 0) {
+        if (!(b > 0)) throw Error(in, where(), "variance must be positive, found " + std::to_string(b));
+        p.mean[e] = a;
+        p.precision[e] = 1.0 / b;
+      } else {
+        if (b < 0) throw Error(in, where(), "inverse variance must not be negative, found " + std::to_string(b));
+        p.precision[e] = b;
+        p.mean[e] = o.input_type == 1 ? a : (b > 0 ? a / b : 0.0);
+      }
+    }
+  write_output(o, gen::mlpg(p, windows), L);
+  return 0;
+}
+
+// SPTK's -d takes a run of numbers (negative ones too) or a file of float32 coefficients, and
+// -r takes 2 or 3 numbers: both are taken out of argv before CLI11 sees it.
+std::vector<char*> take_sptk_windows(int argc, char** argv, Options& o) {
+  std::vector<char*> rest{argv[0]};
+  bool have_r = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-d") {
+      io::Window w;
+      if (i + 1 < argc && !parse_double(argv[i + 1])) {
+        const std::string bytes = read_file(argv[++i]);
+        if (bytes.empty() || bytes.size() % 4) throw Error(argv[i], "", "a coefficient file holds float32 values");
+        std::vector<float> f(bytes.size() / 4);
+        std::memcpy(f.data(), bytes.data(), bytes.size());
+        w.coef.assign(f.begin(), f.end());
+      } else {
+        while (i + 1 < argc && parse_double(argv[i + 1])) w.coef.push_back(*parse_double(argv[++i]));
+      }
+      if (w.coef.empty() || w.coef.size() % 2 == 0)
+        throw CLI::ValidationError("-d", "a window needs an odd number of coefficients, got " + std::to_string(w.coef.size()));
+      o.sptk_windows.push_back(std::move(w));
+    } else if (a == "-r") {
+      std::vector<long long> v;
+      while (i + 1 < argc && v.size() < 3 && parse_int(argv[i + 1])) v.push_back(*parse_int(argv[++i]));
+      if (v.size() < 2 || v[0] < 1 || v[0] > 2 || (v[0] == 2 && v.size() < 3) || v[1] < 1 || (v.size() == 3 && v[2] < 1))
+        throw CLI::ValidationError("-r", "expected -r 1 T1 or -r 2 T1 T2 (positive widths)");
+      auto r = gen::regression_windows(static_cast<int>(v[0]), static_cast<int>(v[1]), v.size() == 3 ? static_cast<int>(v[2]) : 1);
+      o.sptk_windows.insert(o.sptk_windows.end(), r.begin() + 1, r.end());
+      have_r = true;
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  if (have_r && o.sptk_windows.size() > 2) throw CLI::ValidationError("-d/-r", "-d and -r cannot be used together");
+  return rest;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"Maximum-likelihood parameter generation: from models and a label (-H), or from a pdf stream "
+               "(SPTK mlpg's interface; -d and -r as in SPTK).",
+               "mlpg"};
+  app.add_option("-H", o.mmfs, "model file (MMF), repeatable: model mode")->type_name("MMF")->allow_extra_args(false);
+  app.add_option("--tree", o.tree_file, "decision trees (HHEd ST format) for models the MMF lacks")->type_name("FILE");
+  app.add_option("--list", o.list_file, "tied HMM list (logical physical)")->type_name("FILE");
+  app.add_option("-w,--window", o.window_files, "HTS window file, repeatable [eq. 1-2]")->type_name("FILE")->allow_extra_args(false);
+  app.add_flag("--triphones", o.triphones, "expand monophone labels to triphones first (mono2tri's convention)");
+  app.add_option("--ci", o.ci, "with --triphones: context-independent phones")->capture_default_str();
+  app.add_option("--skip", o.skip, "with --triphones: phones context looks through")->capture_default_str();
+  app.add_option("--period", o.period, "frame period in 100 ns (label times to frames; HTK output)")
+      ->capture_default_str()->check(CLI::Range(1LL, 100000000LL));
+  app.add_option("--state-labels", o.state_labels, "write the state durations used, as HSMMAlign labels")->type_name("FILE");
+  app.add_option("--gv", o.gv_file, "global variance pdf (one-state MMF or 'mean variance' lines): off unless given")
+      ->type_name("FILE");
+  app.add_option("--gv-iterations", o.gv_iterations, "global variance iterations")->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("-m", o.order, "pdf mode: order of vector")->capture_default_str()->check(CLI::Range(0, 100000));
+  app.add_option("-l", o.length, "pdf mode: length of vector [m+1]")->check(CLI::Range(1, 100000));
+  app.add_option("-i", o.input_type, "pdf mode: input (0: mean, var; 1: mean, 1/var; 2: mean/var, 1/var)")
+      ->capture_default_str()->check(CLI::Range(0, 2));
+  app.add_option("-s", o.sptk_range, "pdf mode: SPTK's recursion range, accepted and ignored (exact solution)")
+      ->capture_default_str();
+  app.add_option("INPUT", o.label, "model mode: label file; pdf mode: pdf stream [stdin]")->type_name("FILE");
+  app.add_option("-o", o.out, "output file")->capture_default_str();
+  app.add_flag("--htk", o.htk, "write an HTK USER parameter file");
+  app.add_flag("--text", o.text, "write text, one frame per line");
+  std::vector<char*> args;
+  try {
+    args = take_sptk_windows(argc, argv, o);
+  } catch (const CLI::ValidationError& e) {
+    std::fprintf(stderr, "mlpg: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mlpg: %s\n", e.what());
+    return 1;
+  }
+  return cli::run(app, static_cast<int>(args.size()), args.data(), [&] {
+    if (o.htk && o.text) throw CLI::ValidationError("--htk/--text", "choose one output form");
+    if (o.mmfs.empty()) {
+      o.pdf_file = o.label;
+      if (o.sptk_windows.empty() && !o.window_files.empty())
+        for (std::size_t k = 1; k < o.window_files.size(); ++k) o.sptk_windows.push_back(io::read_window(o.window_files[k]));
+      return pdf_mode(o);
+    }
+    if (!o.sptk_windows.empty()) throw CLI::ValidationError("-d/-r", "model mode takes windows with -w");
+    return model_mode(o);
+  });
+}
