@@ -102,19 +102,50 @@ add_library(glossa_gen
   src/gen/model_sequence.cc)
 target_link_libraries(glossa_gen PUBLIC glossa_tree)
 
+# mesh: contours, meshes, key vertices (CGAL, which only this library and the mesh programs see)
+find_package(CGAL CONFIG REQUIRED)
+add_library(glossa_mesh
+  src/mesh/contour_stack.cc
+  src/mesh/surface_mesh.cc
+  src/mesh/loft.cc
+  src/mesh/mesh_check.cc
+  src/mesh/slicing.cc
+  src/mesh/key_vertices.cc
+  src/mesh/remesh.cc)
+target_link_libraries(glossa_mesh PUBLIC glossa_util CGAL::CGAL)
+
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
 set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg)
-set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS})
+set(GLOSSA_MESH_PROGRAMS mrcontour2mesh mesh2contours)
+set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS} ${GLOSSA_MESH_PROGRAMS})
 foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
   target_link_libraries(${prog} PRIVATE glossa_feat)
+endforeach()
+foreach(prog IN LISTS GLOSSA_MESH_PROGRAMS)
+  add_executable(${prog} tools/${prog}.cc)
+  target_link_libraries(${prog} PRIVATE glossa_mesh)
 endforeach()
 foreach(prog IN LISTS GLOSSA_HMM_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
   target_link_libraries(${prog} PRIVATE glossa_gen)
 endforeach()
 install(TARGETS ${GLOSSA_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The default tongue: built from the committed contours (data/tongue/SOURCES.md).
+set(GLOSSA_TONGUE_DIR ${CMAKE_BINARY_DIR}/share/glossa)
+add_custom_command(
+  OUTPUT ${GLOSSA_TONGUE_DIR}/tongue.off ${GLOSSA_TONGUE_DIR}/tongue.keys
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLOSSA_TONGUE_DIR}
+  COMMAND mrcontour2mesh ${CMAKE_SOURCE_DIR}/data/tongue/badin_tongue.contours
+          ${GLOSSA_TONGUE_DIR}/tongue.off ${GLOSSA_TONGUE_DIR}/tongue.keys
+  DEPENDS mrcontour2mesh ${CMAKE_SOURCE_DIR}/data/tongue/badin_tongue.contours
+  COMMENT "Building the default tongue mesh")
+add_custom_target(default_tongue ALL DEPENDS ${GLOSSA_TONGUE_DIR}/tongue.off)
+install(FILES ${GLOSSA_TONGUE_DIR}/tongue.off ${GLOSSA_TONGUE_DIR}/tongue.keys
+              data/tongue/badin_tongue.contours data/tongue/SOURCES.md data/tongue/ARTISYNTH_MODELS_LICENSE
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/glossa)
 install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

@@ -17,7 +17,7 @@ examples_of() {  # FILE -> the example command lines
     cp "$EMA"/mocha/fsew0_001.* "$EMA"/xrmb/jw11_tp005.* "$EMA"/haskins/* "$dir/"
     while IFS= read -r line; do
       n=$((n + 1))
-      run bash -euo pipefail -c "cd '$dir' && $line"
+      run bash -euo pipefail -c "export GLOSSA_SOURCE='$GLOSSA_SOURCE' GLOSSA_TONGUE='$GLOSSA_TONGUE'; cd '$dir' && $line"
       [ "$status" -eq 0 ] || fail "$(basename "$page"): '$line' failed ($status): $output"
     done < <(examples_of "$page")
   done

@@ -1,0 +1,30 @@
+// From a contour stack to a closed triangle mesh (section 4.1 of the paper).
+//
+// Each contour is resampled to the same number of points by arc length (a contour that already
+// has that many points is kept as it is); each is turned so
+// that its points follow those of the previous contour with the least twist (the cyclic
+// shift with the smallest summed squared distance); neighbouring contours are joined by the
+// band of triangles whose diagonals are shortest in sum; the ends are closed by fans to their
+// apexes (or the contours' centroids). Faces point outwards.
+#pragma once
+
+#include "glossa/mesh/contour_stack.h"
+#include "glossa/mesh/surface_mesh.h"
+
+namespace glossa::mesh {
+
+// n points equally spaced by arc length around the closed polygon, starting at its first point.
+std::vector<Vec3> resample_closed(const std::vector<Vec3>& polygon, int n);
+// n of the polygon's own points, starting with its first, chosen so that the n-gon through them
+// keeps closest to the polygon (least summed squared distance of the dropped points; dynamic
+// programming): corners and crests are kept where even spacing would cut them.
+std::vector<Vec3> simplify_closed(const std::vector<Vec3>& polygon, int n);
+
+// Throws glossa::Error (naming `name` and the contour) on a self-intersecting contour, one
+// whose direction of travel is the opposite of its neighbour's, or fewer than 2 contours.
+Mesh loft_contours(const ContourStack& stack, int points, const std::string& name);
+
+// Newell's normal of a closed polygon (length = twice the area of its projection).
+Vec3 polygon_normal(const std::vector<Vec3>& p);
+
+}  // namespace glossa::mesh

@@ -1,0 +1,20 @@
+// The checks every closed tongue mesh must pass, through CGAL's Polygon Mesh Processing:
+// triangles only, valid and manifold, closed, no degenerate faces, no self intersection,
+// outward orientation, positive volume.
+#pragma once
+
+#include <string>
+
+#include "glossa/mesh/surface_mesh.h"
+
+namespace glossa::mesh {
+
+struct MeshReport {
+  std::size_t vertices = 0, faces = 0;
+  double volume = 0, area = 0;
+};
+
+// Throws glossa::Error naming `name` and what failed.
+MeshReport check_closed_mesh(const Mesh& mesh, const std::string& name);
+
+}  // namespace glossa::mesh

@@ -1,0 +1,85 @@
+#include "glossa/mesh/contour_stack.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::mesh {
+
+ContourStack parse_contours(std::string_view text, const std::string& name) {
+  ContourStack out;
+  std::vector<Contour>& stack = out.contours;
+  std::vector<long> starts;
+  bool apex_after = false;
+  LineReader lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    auto t = trim(line);
+    if (t.empty() || t.front() == '#') continue;
+    auto tok = split_blanks(t);
+    if (tok[0] == "apex") {
+      auto x = tok.size() == 4 ? parse_double(tok[1]) : std::nullopt, y = tok.size() == 4 ? parse_double(tok[2]) : std::nullopt,
+           z = tok.size() == 4 ? parse_double(tok[3]) : std::nullopt;
+      if (!x || !y || !z) throw Error(name, at_line(lines.number()), "expected 'apex x y z' in mm");
+      if (stack.empty()) out.first_apex = Vec3{*x, *y, *z};
+      else out.last_apex = Vec3{*x, *y, *z};
+      apex_after = !stack.empty();
+      continue;
+    }
+    if (apex_after) throw Error(name, at_line(lines.number()), "an apex line after the last contour must end the file");
+    if (tok[0] == "contour") {
+      std::string label;
+      for (std::size_t i = 1; i < tok.size(); ++i) label += (i > 1 ? " " : "") + std::string(tok[i]);
+      stack.push_back({label, {}});
+      starts.push_back(lines.number());
+      continue;
+    }
+    if (stack.empty()) throw Error(name, at_line(lines.number()), "points before the first 'contour' line");
+    if (tok.size() != 3) throw Error(name, at_line(lines.number()), "expected 'x y z' in mm");
+    Vec3 p;
+    double* xyz[3] = {&p.x, &p.y, &p.z};
+    for (int k = 0; k < 3; ++k) {
+      auto v = parse_double(tok[static_cast<std::size_t>(k)]);
+      if (!v) throw Error(name, at_line_column(lines.number(), k + 1), "expected a finite number, found '" + std::string(tok[static_cast<std::size_t>(k)]) + "'");
+      *xyz[k] = *v;
+    }
+    stack.back().points.push_back(p);
+  }
+  if (stack.empty()) throw Error(name, at_line(1), "empty contour stack: no 'contour' blocks");
+  for (std::size_t i = 0; i < stack.size(); ++i)
+    if (stack[i].points.size() < 3)
+      throw Error(name, at_line(starts[i]), "contour " + std::to_string(i + 1) + " has " +
+                                                std::to_string(stack[i].points.size()) + " points, fewer than 3");
+  return out;
+}
+
+ContourStack read_contours(const std::string& path) { return parse_contours(read_file(path), path); }
+
+std::string format_contours(const ContourStack& all) {
+  std::string out = "# glossa contour stack: mm, x anterior +, y up +, z lateral\n";
+  char buf[96];
+  const auto& stack = all.contours;
+  if (all.first_apex) {
+    std::snprintf(buf, sizeof buf, "apex %.6f %.6f %.6f\n", all.first_apex->x, all.first_apex->y, all.first_apex->z);
+    out += buf;
+  }
+  for (std::size_t i = 0; i < stack.size(); ++i) {
+    out += "contour " + (stack[i].label.empty() ? std::to_string(i + 1) : stack[i].label) + "\n";
+    for (const Vec3& p : stack[i].points) {
+      std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f\n", p.x, p.y, p.z);
+      out += buf;
+    }
+  }
+  if (all.last_apex) {
+    std::snprintf(buf, sizeof buf, "apex %.6f %.6f %.6f\n", all.last_apex->x, all.last_apex->y, all.last_apex->z);
+    out += buf;
+  }
+  return out;
+}
+
+void write_contours(const std::string& path, const ContourStack& stack) { write_file(path, format_contours(stack)); }
+
+}  // namespace glossa::mesh

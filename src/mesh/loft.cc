@@ -1,0 +1,212 @@
+#include "glossa/mesh/loft.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+
+#include "glossa/util/error.h"
+
+namespace glossa::mesh {
+namespace {
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+double dist2(const Vec3& a, const Vec3& b) { Vec3 d = sub(a, b); return dot(d, d); }
+
+// Does the polygon, projected onto the plane of its normal, cross itself?
+bool self_intersects(const std::vector<Vec3>& p, const Vec3& n) {
+  // A 2D frame in the plane.
+  Vec3 u = std::abs(n.x) < 0.9 * norm(n) ? cross(n, {1, 0, 0}) : cross(n, {0, 1, 0});
+  Vec3 v = cross(n, u);
+  const std::size_t N = p.size();
+  std::vector<std::pair<double, double>> q(N);
+  for (std::size_t i = 0; i < N; ++i) q[i] = {dot(p[i], u), dot(p[i], v)};
+  auto orient = [](std::pair<double, double> a, std::pair<double, double> b, std::pair<double, double> c) {
+    const double d = (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
+    return (d > 0) - (d < 0);
+  };
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = i + 1; j < N; ++j) {
+      if (j == i + 1 || (i == 0 && j == N - 1)) continue;  // neighbouring edges share a point
+      auto a = q[i], b = q[(i + 1) % N], c = q[j], d = q[(j + 1) % N];
+      if (orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+Vec3 polygon_normal(const std::vector<Vec3>& p) {
+  Vec3 n;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    n.x += (a.y - b.y) * (a.z + b.z);
+    n.y += (a.z - b.z) * (a.x + b.x);
+    n.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return n;
+}
+
+std::vector<Vec3> resample_closed(const std::vector<Vec3>& p, int n) {
+  const std::size_t N = p.size();
+  std::vector<double> cum(N + 1, 0.0);
+  for (std::size_t i = 0; i < N; ++i) cum[i + 1] = cum[i] + std::sqrt(dist2(p[i], p[(i + 1) % N]));
+  const double total = cum[N];
+  std::vector<Vec3> out;
+  std::size_t seg = 0;
+  for (int k = 0; k < n; ++k) {
+    const double s = total * k / n;
+    while (seg + 1 < N && cum[seg + 1] < s) ++seg;
+    const double len = cum[seg + 1] - cum[seg];
+    const double f = len > 0 ? (s - cum[seg]) / len : 0.0;
+    const Vec3& a = p[seg];
+    const Vec3& b = p[(seg + 1) % N];
+    out.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.z + f * (b.z - a.z)});
+  }
+  return out;
+}
+
+std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
+  const std::size_t N = p.size();
+  if (static_cast<std::size_t>(n) >= N) return resample_closed(p, n);
+  auto at = [&](std::size_t i) -> const Vec3& { return p[i % N]; };
+  auto seg_d2 = [](const Vec3& q, const Vec3& a, const Vec3& b) {
+    const Vec3 ab = sub(b, a), aq = sub(q, a);
+    const double L = dot(ab, ab);
+    const double t = L > 0 ? std::clamp(dot(aq, ab) / L, 0.0, 1.0) : 0.0;
+    const Vec3 c{a.x + t * ab.x, a.y + t * ab.y, a.z + t * ab.z};
+    return dist2(q, c);
+  };
+  // err[i][j]: cost of the chord from point i to point j (j <= N, N = back to the start).
+  std::vector<double> err((N + 1) * (N + 1), 0.0);
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = i + 2; j <= N; ++j) {
+      double e = 0;
+      for (std::size_t m = i + 1; m < j; ++m) e += seg_d2(at(m), at(i), at(j));
+      err[i * (N + 1) + j] = e;
+    }
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::size_t K = static_cast<std::size_t>(n);
+  // best[c][j]: least cost of reaching point j with c chords from point 0.
+  std::vector<double> best((K + 1) * (N + 1), inf);
+  std::vector<std::size_t> from((K + 1) * (N + 1), 0);
+  best[0] = 0;
+  for (std::size_t c = 1; c <= K; ++c)
+    for (std::size_t j = c; j <= N; ++j)
+      for (std::size_t i = c - 1; i < j; ++i) {
+        const double v = best[(c - 1) * (N + 1) + i] + err[i * (N + 1) + j];
+        if (v < best[c * (N + 1) + j]) {
+          best[c * (N + 1) + j] = v;
+          from[c * (N + 1) + j] = i;
+        }
+      }
+  std::vector<std::size_t> idx(K);
+  std::size_t j = N;
+  for (std::size_t c = K; c > 0; --c) {
+    j = from[c * (N + 1) + j];
+    idx[c - 1] = j;
+  }
+  std::vector<Vec3> out;
+  for (std::size_t i : idx) out.push_back(at(i));
+  return out;
+}
+
+Mesh loft_contours(const ContourStack& all, int points, const std::string& name) {
+  const auto& stack = all.contours;
+  if (stack.size() < 2) throw Error(name, "", "a mesh needs at least 2 contours, found " + std::to_string(stack.size()));
+  if (points < 3) throw Error(name, "", "contours need at least 3 points");
+  const std::size_t n = static_cast<std::size_t>(points);
+  std::vector<std::vector<Vec3>> rings;
+  Vec3 previous_normal;
+  for (std::size_t k = 0; k < stack.size(); ++k) {
+    const auto& c = stack[k].points;
+    const std::string which = "contour " + std::to_string(k + 1);
+    Vec3 nrm = polygon_normal(c);
+    if (norm(nrm) < 1e-12) throw Error(name, which, "encloses no area");
+    if (self_intersects(c, nrm)) throw Error(name, which, "intersects itself");
+    if (k > 0 && dot(nrm, previous_normal) < 0)
+      throw Error(name, which, "runs the other way round from contour " + std::to_string(k) + " (inconsistent orientation)");
+    previous_normal = nrm;
+    std::vector<Vec3> r = c.size() == n ? c : resample_closed(c, points);
+    if (!rings.empty()) {  // least twist against the previous ring
+      const auto& prev = rings.back();
+      double best = std::numeric_limits<double>::infinity();
+      std::size_t shift = 0;
+      for (std::size_t s = 0; s < n; ++s) {
+        double d = 0;
+        for (std::size_t i = 0; i < n; ++i) d += dist2(prev[i], r[(i + s) % n]);
+        if (d < best) { best = d; shift = s; }
+      }
+      std::vector<Vec3> turned(n);
+      for (std::size_t i = 0; i < n; ++i) turned[i] = r[(i + shift) % n];
+      r = std::move(turned);
+    }
+    rings.push_back(std::move(r));
+  }
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  for (const auto& ring : rings)
+    for (const Vec3& p : ring) v.push_back(m.add_vertex(Point(p.x, p.y, p.z)));
+  auto at = [&](std::size_t k, std::size_t i) { return v[k * n + (i % n)]; };
+  // Between neighbouring rings: the band of triangles whose diagonals are shortest in sum
+  // (a monotone path from the aligned pair (0, 0) to (n, n); each step adds one triangle and
+  // one diagonal), so rings sampled unevenly need not pair point for point.
+  for (std::size_t k = 0; k + 1 < rings.size(); ++k) {
+    const auto& A = rings[k];
+    const auto& Bv = rings[k + 1];
+    const std::size_t W = n + 1;
+    std::vector<double> cost(W * W, std::numeric_limits<double>::infinity());
+    std::vector<char> came(W * W, 0);  // 1: from (i-1, j), 2: from (i, j-1)
+    cost[0] = 0;
+    auto diag = [&](std::size_t i, std::size_t j) { return std::sqrt(dist2(A[i % n], Bv[j % n])); };
+    for (std::size_t i = 0; i <= n; ++i)
+      for (std::size_t j = 0; j <= n; ++j) {
+        if (i == 0 && j == 0) continue;
+        double best = std::numeric_limits<double>::infinity();
+        char how = 0;
+        if (i > 0 && cost[(i - 1) * W + j] + diag(i, j) < best) { best = cost[(i - 1) * W + j] + diag(i, j); how = 1; }
+        if (j > 0 && cost[i * W + j - 1] + diag(i, j) < best) { best = cost[i * W + j - 1] + diag(i, j); how = 2; }
+        cost[i * W + j] = best;
+        came[i * W + j] = how;
+      }
+    std::vector<char> steps;
+    for (std::size_t i = n, j = n; i > 0 || j > 0;) {
+      const char how = came[i * W + j];
+      steps.push_back(how);
+      if (how == 1) --i; else --j;
+    }
+    std::size_t i = 0, j = 0;
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+      if (*it == 1) {
+        m.add_face(at(k, i), at(k, i + 1), at(k + 1, j));
+        ++i;
+      } else {
+        m.add_face(at(k, i), at(k + 1, j + 1), at(k + 1, j));
+        ++j;
+      }
+    }
+  }
+  auto centroid = [&](const std::vector<Vec3>& ring) {
+    Vec3 c;
+    for (const Vec3& p : ring) c = {c.x + p.x, c.y + p.y, c.z + p.z};
+    return Point(c.x / n, c.y / n, c.z / n);
+  };
+  auto apex = [](const std::optional<Vec3>& a, Point fallback) { return a ? Point(a->x, a->y, a->z) : fallback; };
+  const auto first = m.add_vertex(apex(all.first_apex, centroid(rings.front())));
+  const auto last = m.add_vertex(apex(all.last_apex, centroid(rings.back())));
+  for (std::size_t i = 0; i < n; ++i) {
+    m.add_face(first, at(0, i + 1), at(0, i));
+    m.add_face(last, at(rings.size() - 1, i), at(rings.size() - 1, i + 1));
+  }
+  if (CGAL::Polygon_mesh_processing::volume(m) < 0) CGAL::Polygon_mesh_processing::reverse_face_orientations(m);
+  return m;
+}
+
+}  // namespace glossa::mesh

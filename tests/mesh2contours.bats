@@ -1,0 +1,35 @@
+#!/usr/bin/env bats
+# mesh2contours: MR-like contours from a closed mesh, parallel or in a fan.
+
+load test_helper
+
+@test "parallel slices of the default tongue rebuild it" {
+  mesh2contours --slices 30 -n 24 "$GLOSSA_TONGUE/tongue.off" "$T/c"
+  [ "$(grep -c '^contour' "$T/c")" -eq 30 ]
+  [ "$(grep -c '^apex' "$T/c")" -eq 2 ]
+  mrcontour2mesh -n 24 "$T/c" "$T/m.off" "$T/k"
+  run meshcmp --hausdorff 3 --mean 0.5 --volume 0.03 "$T/m.off" "$GLOSSA_TONGUE/tongue.off"
+  echo "$output" >&3
+  assert_success
+}
+
+@test "a fan of planes about the lateral axis gives closed contours around it" {
+  # planes through the line x = -75, y = 80 along z, turning from -60 to 60 degrees
+  run mesh2contours --fan --axis 0,0,1 --centre=-90,85,0 --fan-from -30 --fan-to 30 --slices 7 -n 18 "$GLOSSA_TONGUE/tongue.off" "$T/f"
+  assert_success
+  [ "$(grep -c '^contour' "$T/f")" -eq 7 ]
+  [ "$(grep -vc '^contour\|^#\|^apex' "$T/f")" -eq $((7 * 18)) ]
+}
+
+@test "errors: a plane that misses, a bad axis list, an unreadable mesh" {
+  run --separate-stderr mesh2contours --fan --axis 0,0,1 --centre=500,500,0 --slices 3 "$GLOSSA_TONGUE/tongue.off" "$T/x"
+  assert_failure 1
+  [[ "$stderr" == *"misses the mesh"* ]]
+  [ ! -e "$T/x" ]
+  run mesh2contours --axes=x,x,y "$GLOSSA_TONGUE/tongue.off" "$T/x"
+  assert_failure 2
+  printf 'OFF\n3 1 0\n0 0 0\n' > "$T/bad.off"
+  run --separate-stderr mesh2contours "$T/bad.off" "$T/x"
+  assert_failure 1
+  [[ "$stderr" == *"bad.off: cannot read a polygon mesh"* ]]
+}

@@ -1,0 +1,93 @@
+#include <cmath>
+#include <numbers>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include "../test_util.h"
+#include "glossa/mesh/contour_stack.h"
+#include "glossa/mesh/key_vertices.h"
+#include "glossa/mesh/loft.h"
+#include "glossa/mesh/mesh_check.h"
+
+namespace glossa::mesh {
+namespace {
+
+// A stack of circles of radius r along x: lofted, a cylinder capped by two cones to the apexes.
+ContourStack cylinder(int rings, int points, double r, double length) {
+  ContourStack s;
+  for (int k = 0; k < rings; ++k) {
+    Contour c;
+    const double x = length * k / (rings - 1);
+    for (int i = 0; i < points; ++i) {
+      const double a = 2 * std::numbers::pi * i / points;
+      c.points.push_back({x, r * std::cos(a), r * std::sin(a)});
+    }
+    s.contours.push_back(c);
+  }
+  s.first_apex = Vec3{-2, 0, 0};
+  s.last_apex = Vec3{length + 2, 0, 0};
+  return s;
+}
+
+TEST(Loft, CylinderIsClosedOutwardAndHasTheRightVolume) {
+  Mesh m = loft_contours(cylinder(11, 64, 5.0, 20.0), 64, "cyl");
+  MeshReport r = check_closed_mesh(m, "cyl");
+  // polygon area (64-gon) x length + two cones of height 2
+  const double area = 0.5 * 64 * 25 * std::sin(2 * std::numbers::pi / 64);
+  EXPECT_NEAR(r.volume, area * 20 + 2 * area * 2 / 3, 1e-6 * r.volume);
+  EXPECT_EQ(r.vertices, 11u * 64 + 2);
+}
+
+TEST(Loft, SimplifyKeepsCorners) {
+  // A square outline with 10 points per side: the best 4 points are its corners.
+  std::vector<Vec3> sq;
+  for (int i = 0; i < 40; ++i) {
+    const double t = (i % 10) / 10.0;
+    const int side = i / 10;
+    const double x = side == 0 ? t : side == 1 ? 1 : side == 2 ? 1 - t : 0;
+    const double y = side == 0 ? 0 : side == 1 ? t : side == 2 ? 1 : 1 - t;
+    sq.push_back({0, x, y});
+  }
+  auto s = simplify_closed(sq, 4);
+  ASSERT_EQ(s.size(), 4u);
+  for (const Vec3& p : s) {
+    EXPECT_TRUE(std::abs(p.y) < 1e-12 || std::abs(p.y - 1) < 1e-12);
+    EXPECT_TRUE(std::abs(p.z) < 1e-12 || std::abs(p.z - 1) < 1e-12);
+  }
+  auto e = resample_closed(sq, 8);
+  EXPECT_EQ(e.size(), 8u);
+  EXPECT_NEAR(e[1].y, 0.5, 1e-12);  // half a side along
+}
+
+TEST(Contours, FormatRoundTripsAndErrors) {
+  ContourStack s = cylinder(3, 5, 1.0, 2.0);
+  ContourStack back = parse_contours(format_contours(s), "c");
+  ASSERT_EQ(back.size(), 3u);
+  ASSERT_TRUE(back.first_apex && back.last_apex);
+  EXPECT_NEAR(back.contours[1].points[2].y, s.contours[1].points[2].y, 1e-6);
+  EXPECT_GLOSSA_ERROR(parse_contours("0 0 0\n", "c"), "c: line 1: points before the first 'contour' line");
+  EXPECT_GLOSSA_ERROR(parse_contours("contour\n0 0 0\n0 1\n", "c"), "c: line 3: expected 'x y z'");
+  EXPECT_GLOSSA_ERROR(parse_contours("contour\n1 2 3\n1 2 4\n1 3 3\napex 0 0 0\ncontour\n", "c"), "line 6: an apex line after the last contour");
+}
+
+TEST(Keys, RoundTripAndRange) {
+  test::TempDir dir;
+  KeyVertices k;
+  k.index = {5, 7, 9};
+  k.position = {Vec3{1, 2, 3}, Vec3{4, 5, 6}, Vec3{7, 8, 9}};
+  write_keys(dir.file("k"), k);
+  KeyVertices r = read_keys(dir.file("k"), 10);
+  EXPECT_EQ(r.index, k.index);
+  EXPECT_DOUBLE_EQ(r.position[2].z, 9);
+  EXPECT_GLOSSA_ERROR(read_keys(dir.file("k"), 8), "vertex 9 is out of range (the mesh has 8)");
+}
+
+TEST(MeshCheck, OpenMeshIsRefused) {
+  Mesh m = loft_contours(cylinder(4, 12, 2.0, 5.0), 12, "c");
+  CGAL::Euler::remove_face(m.halfedge(*m.faces().begin()), m);
+  m.collect_garbage();
+  EXPECT_GLOSSA_ERROR(check_closed_mesh(m, "open"), "open: the mesh is open (3 border edges): its volume is undefined");
+}
+
+}  // namespace
+}  // namespace glossa::mesh
