@@ -111,13 +111,16 @@ add_library(glossa_mesh
   src/mesh/mesh_check.cc
   src/mesh/slicing.cc
   src/mesh/key_vertices.cc
-  src/mesh/remesh.cc)
-target_link_libraries(glossa_mesh PUBLIC glossa_util CGAL::CGAL)
+  src/mesh/remesh.cc
+  src/mesh/deformation.cc
+  src/mesh/registration.cc)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+target_link_libraries(glossa_mesh PUBLIC glossa_util CGAL::CGAL Eigen3::Eigen)
 
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
 set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg)
-set(GLOSSA_MESH_PROGRAMS mrcontour2mesh mesh2contours)
+set(GLOSSA_MESH_PROGRAMS mrcontour2mesh mesh2contours tdeform)
 set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS} ${GLOSSA_MESH_PROGRAMS})
 foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
@@ -125,7 +128,7 @@ foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
 endforeach()
 foreach(prog IN LISTS GLOSSA_MESH_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
-  target_link_libraries(${prog} PRIVATE glossa_mesh)
+  target_link_libraries(${prog} PRIVATE glossa_mesh glossa_io)
 endforeach()
 foreach(prog IN LISTS GLOSSA_HMM_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)

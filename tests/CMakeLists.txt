@@ -6,14 +6,17 @@ file(GLOB_RECURSE GLOSSA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_executable(glossa_unit_tests ${GLOSSA_UNIT_TESTS})
 target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_gen glossa_mesh GTest::gtest_main)
 target_compile_definitions(glossa_unit_tests PRIVATE
-  GLOSSA_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+  GLOSSA_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(glossa_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Test-only helpers (not installed): numeric comparison of float streams.
 add_executable(aeq support/aeq.cc)
 target_link_libraries(aeq PRIVATE glossa_util)
-add_executable(meshcmp support/meshcmp.cc)
-target_link_libraries(meshcmp PRIVATE glossa_mesh)
+foreach(helper meshcmp meshseq)
+  add_executable(${helper} support/${helper}.cc)
+  target_link_libraries(${helper} PRIVATE glossa_mesh glossa_io)
+endforeach()
 foreach(helper hmmsample mmfcmp)
   add_executable(${helper} support/${helper}.cc)
   target_link_libraries(${helper} PRIVATE glossa_hmm)

@@ -1,0 +1,81 @@
+// meshseq — checks a tdeform vertex stream frame by frame (test helper, not installed).
+//
+//   meshseq [--check] MESH KEYS REGISTRATION TRAJECTORY VERTICES
+// Prints the largest volume change (%), key-vertex miss (mm) and the count of faces whose
+// normal turned against its rest normal. With --check, exit 1 unless every vertex is finite,
+// the volume holds to 1e-6 (float32 output), keys are within 1e-3 mm of their registered
+// targets and no face is inverted.
+#include <cmath>
+#include <cstdio>
+
+#include "glossa/io/raw_float.h"
+#include "glossa/mesh/deformation.h"
+#include "glossa/mesh/key_vertices.h"
+#include "glossa/mesh/registration.h"
+#include "glossa/mesh/surface_mesh.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+
+using namespace glossa;
+using namespace glossa::mesh;
+
+int main(int argc, char** argv) {
+  std::string mesh, keys, reg, traj, verts;
+  bool check = false;
+  CLI::App app{"check a tdeform vertex stream", "meshseq"};
+  app.add_flag("--check", check);
+  app.add_option("MESH", mesh)->required();
+  app.add_option("KEYS", keys)->required();
+  app.add_option("REG", reg)->required();
+  app.add_option("TRAJ", traj)->required();
+  app.add_option("VERTS", verts)->required();
+  return cli::run(app, argc, argv, [&] {
+    Mesh m = read_mesh(mesh);
+    std::vector<std::array<double, 3>> rest;
+    for (auto v : m.vertices()) rest.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
+    std::vector<std::array<int, 3>> faces;
+    for (auto f : m.faces()) {
+      std::array<int, 3> t{};
+      int i = 0;
+      for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
+      faces.push_back(t);
+    }
+    const KeyVertices k = read_keys(keys, rest.size());
+    const Registration r = read_registration(reg);
+    const double V0 = mesh_volume(rest, faces);
+    const int N = static_cast<int>(rest.size());
+    io::RawFrameReader tr(traj, 6), vr(verts, 3 * N);
+    std::vector<float> t(6), v(static_cast<std::size_t>(3 * N));
+    auto normal = [&](const std::vector<std::array<double, 3>>& p, const std::array<int, 3>& f) {
+      const auto &a = p[static_cast<std::size_t>(f[0])], &b = p[static_cast<std::size_t>(f[1])], &c = p[static_cast<std::size_t>(f[2])];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      return std::array<double, 3>{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    };
+    double dv = 0, miss = 0;
+    long inverted = 0, frames = 0;
+    bool finite = true;
+    std::vector<std::array<double, 3>> p(static_cast<std::size_t>(N));
+    while (tr.next(t.data())) {
+      if (!vr.next(v.data())) throw glossa::Error(verts, "", "fewer frames than the trajectory");
+      for (int i = 0; i < N; ++i) {
+        p[static_cast<std::size_t>(i)] = {v[static_cast<std::size_t>(3 * i)], v[static_cast<std::size_t>(3 * i + 1)], v[static_cast<std::size_t>(3 * i + 2)]};
+        for (double x : p[static_cast<std::size_t>(i)]) finite &= std::isfinite(x);
+      }
+      dv = std::max(dv, std::abs(mesh_volume(p, faces) - V0) / V0);
+      for (int j = 0; j < 3; ++j) {
+        const auto xy = r.apply(t[static_cast<std::size_t>(2 * j)], t[static_cast<std::size_t>(2 * j + 1)]);
+        const auto& q = p[k.index[static_cast<std::size_t>(j)]];
+        miss = std::max(miss, std::hypot(q[0] - xy[0], q[1] - xy[1], q[2] - rest[k.index[static_cast<std::size_t>(j)]][2]));
+      }
+      for (const auto& f : faces) {
+        const auto a = normal(rest, f), b = normal(p, f);
+        inverted += a[0] * b[0] + a[1] * b[1] + a[2] * b[2] <= 0;
+      }
+      ++frames;
+    }
+    std::printf("%ld frames: max volume change %.6f%%, max key miss %.2e mm, %ld inverted faces, %s\n", frames, 100 * dv, miss, inverted,
+                finite ? "all finite" : "NOT FINITE");
+    if (!check) return 0;
+    return finite && dv <= 1e-6 && miss <= 1e-3 && inverted == 0 ? 0 : 1;
+  });
+}

@@ -1,0 +1,96 @@
+#!/usr/bin/env bats
+# tdeform: key vertices on target, exact volume, the rest trajectory gives the rest mesh, real
+# Haskins motion on the default tongue.
+
+load test_helper
+
+MESH="$GLOSSA_TONGUE/tongue.off"
+KEYS="$GLOSSA_TONGUE/tongue.keys"
+
+# rest_trajectory N > file: the keys' own rest (x, y), N frames, and registration 1 0 0 0
+rest_trajectory() {
+  awk '!/^#/ { printf "%s %s ", $3, $4 } END { print "" }' "$KEYS" > "$T/rest6"
+  perl -e 'my @v = split " ", <STDIN>; print pack("f*", (@v) x $ARGV[0])' "$1" < "$T/rest6"
+  printf '1 0 0 0\n' > "$T/identity.reg"
+}
+
+# mesh_vertices OBJ -> "x y z" lines
+verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
+
+@test "the rest trajectory gives back the rest mesh, keys exactly where they were" {
+  rest_trajectory 3 > "$T/rest.f32"
+  tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" -o "$T/f" "$T/rest.f32"
+  [ "$(ls "$T/f" | wc -l)" -eq 3 ]
+  awk 'NR > 2 && $1 ~ /^[0-9-]/ { print $1, $2, $3 }' "$MESH" | head -n "$(awk 'NR == 2 { print $1 }' "$MESH")" > "$T/rest.xyz"
+  paste -d' ' "$T/rest.xyz" <(verts "$T/f/frame_00002.obj") |
+    awk '{ d = sqrt(($1-$4)^2 + ($2-$5)^2 + ($3-$6)^2); if (d > m) m = d } END { if (m > 1e-5) { print "max " m; exit 1 } }'
+}
+
+@test "real motion: Haskins TT/TB/TR on the default tongue; keys on target, volume exact, all finite" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/traj.f32" 2>/dev/null
+  run tdeform -m "$MESH" -k "$KEYS" --save-registration "$T/reg" --raw "$T/v.f32" "$T/traj.f32"
+  assert_success
+  assert_output --partial "524 frames in, 524 out"
+  echo "$output" >&3
+  # every frame: finite, volume as the rest, keys on their registered targets. Faces that turn
+  # over are counted and reported, not yet asserted (issue 7 stays open on them).
+  run meshseq --check "$MESH" "$KEYS" "$T/reg" "$T/traj.f32" "$T/v.f32"
+  echo "$output" >&3
+  [[ "$output" == *"all finite"* ]]
+  [[ "$output" =~ "max key miss "[0-9.]+e-0[6-9] ]] || [[ "$output" =~ "max key miss 0" ]]
+  [[ "$output" =~ "max volume change 0.0000" ]]
+  run tdeform -m "$MESH" -k "$KEYS" --registration "$T/reg" --no-volume --raw "$T/nv.f32" "$T/traj.f32"
+  assert_success
+  run meshseq "$MESH" "$KEYS" "$T/reg" "$T/traj.f32" "$T/nv.f32"
+  echo "--no-volume: $output" >&3
+  assert_output --regexp "max volume change [0-9.]+%"
+}
+
+@test "streams from a pipe and writes as it goes; --fps resamples; HTK input" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" - 2>/dev/null |
+    tdeform -m "$MESH" -k "$KEYS" --fps 100 -o "$T/f" 2> "$T/log"
+  [ "$(ls "$T/f" | wc -l)" -eq 262 ]
+  ema2feat --corpus haskins "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/t.htk" 2>/dev/null
+  run tdeform -m "$MESH" -k "$KEYS" --htk --raw "$T/h.f32" "$T/t.htk"
+  assert_success
+  [ "$(stat -c %s "$T/h.f32")" -eq $((524 * $(awk 'NR == 2 { print $1 }' "$MESH") * 12)) ]
+}
+
+@test "bad input: keys out of range, open mesh, degenerate triangle, NaN, short read" {
+  rest_trajectory 2 > "$T/rest.f32"
+  printf 'T1 0 0 0 0\nT2 1 0 0 0\nT3 99999 0 0 0\n' > "$T/bad.keys"
+  run --separate-stderr tdeform -m "$MESH" -k "$T/bad.keys" -o "$T/o" "$T/rest.f32"
+  assert_failure 1
+  [[ "$stderr" == *"bad.keys: line 3: vertex 99999 is out of range"* ]]
+  printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n' > "$T/open.off"
+  run --separate-stderr tdeform -m "$T/open.off" -k "$KEYS" -o "$T/o" "$T/rest.f32"
+  assert_failure 1
+  [[ "$stderr" == *"open.off: the mesh is open"* ]]
+  # a tetrahedron with one vertex on an edge's line: a face of no area
+  printf 'OFF\n4 4 0\n0 0 0\n2 0 0\n1 0 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n' > "$T/flat.off"
+  run --separate-stderr tdeform -m "$T/flat.off" -k "$KEYS" -o "$T/o" "$T/rest.f32"
+  assert_failure 1
+  [[ "$stderr" == *"flat.off"* ]]
+  cp "$T/rest.f32" "$T/nan.f32"
+  perl -e 'open F, "+<", $ARGV[0]; binmode F; seek F, 24 + 8, 0; print F pack("f", "nan")' "$T/nan.f32"
+  run --separate-stderr tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" -o "$T/n" "$T/nan.f32"
+  assert_failure 1
+  [[ "$stderr" == *"nan.f32: byte 32: value is not a finite number (frame 1)"* ]]
+  [ "$(ls "$T/n")" = frame_00000.obj ]    # the frame before the bad one, complete
+  head -c 30 "$T/rest.f32" > "$T/short.f32"
+  run --separate-stderr tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" -o "$T/s" "$T/short.f32"
+  assert_failure 1
+  [[ "$stderr" == *"short.f32: byte 24: stream ends inside frame 1"* ]]
+  grep -q '^f ' "$T/s/frame_00000.obj"
+}
+
+@test "usage errors exit 2" {
+  run tdeform
+  assert_failure 2
+  run tdeform -m "$MESH" -k "$KEYS" x
+  assert_failure 2
+}

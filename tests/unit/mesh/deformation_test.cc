@@ -1,0 +1,152 @@
+#include "glossa/mesh/deformation.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "../test_util.h"
+#include "glossa/mesh/contour_stack.h"
+#include "glossa/mesh/key_vertices.h"
+#include "glossa/mesh/loft.h"
+
+namespace glossa::mesh {
+namespace {
+
+using Vec = std::array<double, 3>;
+
+struct Arrays {
+  std::vector<Vec> v;
+  std::vector<std::array<int, 3>> f;
+};
+
+Arrays arrays_of(const Mesh& m) {
+  Arrays a;
+  for (auto v : m.vertices()) a.v.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
+  for (auto f : m.faces()) {
+    std::array<int, 3> t{};
+    int i = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
+    a.f.push_back(t);
+  }
+  return a;
+}
+
+Arrays default_tongue(KeyVertices& keys) {
+  Mesh m = loft_contours(read_contours(std::string(GLOSSA_SOURCE_DIR) + "/data/tongue/badin_tongue.contours"), 18, "tongue");
+  keys = keys_along_midline(m, {10, 30, 50}, 3.0);
+  return arrays_of(m);
+}
+
+TEST(Deformation, KeysOnTargetVolumeExactRestGivesRest) {
+  KeyVertices k;
+  Arrays a = default_tongue(k);
+  TongueDeformer d(a.v, a.f, k.index);
+  std::vector<Vec> out;
+  std::array<Vec, 3> rest_targets{a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
+  FrameReport r = d.deform(rest_targets, out);
+  double worst = 0;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(out[i][static_cast<std::size_t>(c)] - a.v[i][static_cast<std::size_t>(c)]));
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(r.energy, 1e-18);
+  // Move the tip up 4 mm and the dorsum back 3 mm.
+  std::array<Vec, 3> t = rest_targets;
+  t[0][1] += 4;
+  t[2][0] -= 3;
+  r = d.deform(t, out);
+  for (int j = 0; j < 3; ++j)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(out[k.index[static_cast<std::size_t>(j)]][static_cast<std::size_t>(c)], t[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)], 1e-6);
+  EXPECT_LE(std::abs(r.volume - d.rest_volume()) / d.rest_volume(), 1e-9);
+  EXPECT_NEAR(d.energy_of(out), r.energy, 1e-9 * std::max(1.0, r.energy));
+  // Without the constraint the volume moves, and the energy is lower.
+  TongueDeformer free(a.v, a.f, k.index, DeformOptions{false});
+  std::vector<Vec> out2;
+  FrameReport r2 = free.deform(t, out2);
+  EXPECT_GT(std::abs(r2.volume - d.rest_volume()) / d.rest_volume(), 1e-4);
+  EXPECT_LE(r2.energy, r.energy);
+}
+
+// An icosahedron-like closed mesh: a dense penalty solve of the same constrained problem as a
+// reference. Ours must reach an energy no higher (to rounding).
+TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
+  ContourStack s;
+  for (int k = 0; k < 4; ++k) {
+    Contour c;
+    for (int i = 0; i < 6; ++i) {
+      const double a = 2 * std::acos(-1.0) * i / 6;
+      const double r = 3.0 + (k == 1 || k == 2 ? 1.0 : 0.0);
+      c.points.push_back({2.0 * k, r * std::cos(a), r * std::sin(a)});
+    }
+    s.contours.push_back(c);
+  }
+  s.first_apex = Vec3{-2, 0, 0};
+  s.last_apex = Vec3{8, 0, 0};
+  Arrays a = arrays_of(loft_contours(s, 6, "small"));
+  const std::array<std::size_t, 3> keys{0, 9, 20};
+  TongueDeformer d(a.v, a.f, keys);
+  std::array<Vec, 3> t{a.v[0], a.v[9], a.v[20]};
+  t[0][1] += 1.5;
+  t[2][2] -= 1.0;
+  std::vector<Vec> ours;
+  FrameReport r = d.deform(t, ours);
+
+  // Reference: minimise E(p) + mu/2 (V(p) - V0)^2 over the free vertices by Gauss-Newton with
+  // a numerical gradient of E (E's fourth vertices eliminated by energy_of).
+  const std::size_t N = a.v.size();
+  std::vector<Vec> p = a.v;
+  for (int j = 0; j < 3; ++j) p[keys[static_cast<std::size_t>(j)]] = t[static_cast<std::size_t>(j)];
+  const double V0 = d.rest_volume(), mu = 1e6;
+  auto objective = [&](const std::vector<Vec>& q) {
+    const double dv = mesh_volume(q, a.f) - V0;
+    return d.energy_of(q) + 0.5 * mu * dv * dv;
+  };
+  std::vector<int> free;
+  for (std::size_t i = 0; i < N; ++i)
+    if (i != keys[0] && i != keys[1] && i != keys[2]) free.push_back(static_cast<int>(i));
+  const int n = static_cast<int>(free.size()) * 3;
+  for (int it = 0; it < 60; ++it) {  // Newton with a finite-difference Hessian
+    Eigen::VectorXd g(n);
+    Eigen::MatrixXd H(n, n);
+    const double h = 1e-4;
+    auto at = [&](int i) -> double& { return p[static_cast<std::size_t>(free[static_cast<std::size_t>(i / 3)])][static_cast<std::size_t>(i % 3)]; };
+    const double f0 = objective(p);
+    for (int i = 0; i < n; ++i) {
+      const double x = at(i);
+      at(i) = x + h;
+      const double fp = objective(p);
+      at(i) = x - h;
+      const double fm = objective(p);
+      at(i) = x;
+      g(i) = (fp - fm) / (2 * h);
+      H(i, i) = (fp - 2 * f0 + fm) / (h * h);
+      for (int j = 0; j < i; ++j) {
+        const double y = at(j);
+        at(i) = x + h; at(j) = y + h; const double fpp = objective(p);
+        at(j) = y - h; const double fpm = objective(p);
+        at(i) = x - h; const double fmm = objective(p);
+        at(j) = y + h; const double fmp = objective(p);
+        at(i) = x; at(j) = y;
+        H(i, j) = H(j, i) = (fpp - fpm - fmp + fmm) / (4 * h * h);
+      }
+    }
+    const Eigen::VectorXd step = H.ldlt().solve(-g);
+    for (int i = 0; i < n; ++i) at(i) += step(i);
+    if (step.norm() < 1e-10) break;
+  }
+  const double ref = d.energy_of(p);
+  EXPECT_LE(r.energy, ref + 1e-6 * std::max(1.0, ref)) << "ours " << r.energy << ", reference " << ref;
+  EXPECT_LE(std::abs(r.volume - V0) / V0, 1e-9);
+}
+
+TEST(Deformation, BadMeshesAndKeys) {
+  KeyVertices k;
+  Arrays a = default_tongue(k);
+  EXPECT_GLOSSA_ERROR(TongueDeformer(a.v, a.f, {k.index[0], k.index[1], 100000}), "key T3 is vertex 100000, out of range");
+  EXPECT_GLOSSA_ERROR(TongueDeformer(a.v, a.f, {k.index[0], k.index[0], k.index[2]}), "two keys are the same vertex");
+  Arrays b = a;
+  b.v[static_cast<std::size_t>(b.f[5][1])] = b.v[static_cast<std::size_t>(b.f[5][0])];
+  EXPECT_GLOSSA_ERROR(TongueDeformer(b.v, b.f, k.index), "is degenerate");
+}
+
+}  // namespace
+}  // namespace glossa::mesh

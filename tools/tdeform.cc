@@ -1,0 +1,237 @@
+// tdeform — the volume-preserving deformable tongue driven by three key vertices (section 4.2
+// of the paper, eq. 5-16), as an OBJ sequence.
+//
+// In:  the rest mesh (-m, closed, OFF/OBJ/PLY) and its keys (-k); a trajectory of T1x T1y T2x
+//      T2y T3x T3y (mm, EMA frame) per frame: float32 native order from a file or stdin (so
+//      `mlpg ... | tdeform ...` works and frames come out as they go in), or an HTK parameter
+//      file (--htk, first 6 values of each frame).
+// Out: -o DIR: DIR/frame_00000.obj, ... (the rest mesh's faces), each written whole; or
+//      --raw FILE: N x 3 float32 vertex positions per frame. Memory does not grow with frames.
+//
+// Registration EMA -> mesh (midsagittal similarity, p' = s R p + t): the reference sensor
+// positions (--ref-frame N, default the first frame, or --ref-positions) are matched to the
+// keys' rest positions; or --registration FILE; --save-registration writes what was used.
+// The key vertices then sit exactly on the registered sensors (z: the keys' rest z), the
+// rest of the mesh follows with the least deformation energy, and the volume stays the rest
+// volume to 1e-9 (--no-volume: unconstrained, the paper's Fig. 4 comparison).
+//
+// Example:
+//   mlpg -H tied/hmmdefs --tree tied/trees --triphones utt.lab | tdeform -m tongue.off -k tongue.keys -o frames
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+
+#include "glossa/io/htk_param.h"
+#include "glossa/io/raw_float.h"
+#include "glossa/mesh/deformation.h"
+#include "glossa/mesh/key_vertices.h"
+#include "glossa/mesh/mesh_check.h"
+#include "glossa/mesh/registration.h"
+#include "glossa/mesh/surface_mesh.h"
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace {
+
+using namespace glossa;
+using namespace glossa::mesh;
+using Frame = std::array<double, 6>;
+
+// Frames from a raw stream (as they arrive) or an HTK file (read whole: it is a file).
+class FrameSource {
+ public:
+  FrameSource(const std::string& path, bool htk) : path_(path) {
+    if (htk) {
+      io::ParamFile p = io::read_param_file(path);
+      if (p.dim < 6) throw Error(path, at_byte(8), "frames have " + std::to_string(p.dim) + " values, 6 needed");
+      for (std::size_t t = 0; t < p.frames(); ++t) {
+        Frame f;
+        for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = p.frame(t)[j];
+        htk_.push_back(f);
+      }
+      rate_ = p.rate_hz();
+    } else {
+      raw_ = std::make_unique<io::RawFrameReader>(path, 6);
+    }
+  }
+  bool next(Frame& f) {
+    if (raw_) {
+      float v[6];
+      if (!raw_->next(v)) return false;
+      for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = v[j];
+      return true;
+    }
+    if (htk_.empty()) return false;
+    f = htk_.front();
+    htk_.pop_front();
+    return true;
+  }
+  double rate() const { return rate_; }
+
+ private:
+  std::string path_;
+  std::unique_ptr<io::RawFrameReader> raw_;
+  std::deque<Frame> htk_;
+  double rate_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out;
+  int ref_frame = 0;
+  double rate = 200, fps = 0;
+  bool htk = false, no_volume = false, echo = false;
+  CLI::App app{"The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
+               "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
+               "tdeform"};
+  app.add_option("TRAJECTORY", input, "T1x T1y T2x T2y T3x T3y per frame, float32 ('-' = stdin)")->capture_default_str();
+  app.add_option("-m,--mesh", mesh_path, "rest mesh (closed; .off .obj .ply)")->required()->type_name("FILE");
+  app.add_option("-k,--keys", keys_path, "key vertices (mrcontour2mesh's keys file)")->required()->type_name("FILE");
+  app.add_option("-o,--out", out_dir, "write DIR/frame_%05d.obj")->type_name("DIR");
+  app.add_option("--raw", raw_out, "write vertex positions as float32 (N x 3 per frame; '-' = stdout)")->type_name("FILE");
+  app.add_flag("--htk", htk, "the trajectory is an HTK parameter file (first 6 values per frame)");
+  app.add_option("--rate", rate, "input frame rate, Hz (an HTK file gives its own)")->capture_default_str()->check(CLI::Range(0.001, 1e6));
+  app.add_option("--fps", fps, "output frame rate (0 = the input's); frames interpolated linearly")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  app.add_option("--ref-frame", ref_frame, "frame whose sensors map onto the keys' rest positions")
+      ->capture_default_str()->check(CLI::Range(0, 100000000));
+  app.add_option("--ref-positions", ref_positions, "reference sensor positions instead: \"T1x T1y T2x T2y T3x T3y\" (mm)");
+  app.add_option("--registration", reg_in, "use this registration (scale angle_degrees tx ty)")->type_name("FILE");
+  app.add_option("--save-registration", reg_out, "write the registration used")->type_name("FILE");
+  app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
+  app.add_flag("-A", echo, "echo the command line to stderr");
+  return cli::run(app, argc, argv, [&]() -> int {
+    if (echo) cli::echo_command_line(argc, argv);
+    if (out_dir.empty() == raw_out.empty()) throw CLI::ValidationError("-o/--raw", "give -o DIR or --raw FILE");
+    const auto started = std::chrono::steady_clock::now();
+    Mesh m = read_mesh(mesh_path);
+    check_closed_mesh(m, mesh_path);
+    std::vector<std::array<double, 3>> rest;
+    for (auto v : m.vertices()) rest.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
+    std::vector<std::array<int, 3>> faces;
+    for (auto f : m.faces()) {
+      std::array<int, 3> t{};
+      int i = 0;
+      for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
+      faces.push_back(t);
+    }
+    const KeyVertices keys = read_keys(keys_path, rest.size());
+    DeformOptions opt;
+    opt.preserve_volume = !no_volume;
+    std::unique_ptr<TongueDeformer> deformer;
+    try {
+      deformer = std::make_unique<TongueDeformer>(rest, faces, keys.index, opt);
+    } catch (const Error& e) {
+      throw Error(mesh_path, "", e.what());
+    }
+    std::array<std::array<double, 2>, 3> key_xy{};
+    for (int k = 0; k < 3; ++k) key_xy[static_cast<std::size_t>(k)] = {rest[keys.index[static_cast<std::size_t>(k)]][0], rest[keys.index[static_cast<std::size_t>(k)]][1]};
+
+    FrameSource src(input, htk);
+    if (htk) rate = src.rate();
+    std::deque<Frame> pending;  // frames read before the reference frame is known
+    std::optional<Registration> reg;
+    if (!reg_in.empty()) reg = read_registration(reg_in);
+    if (!reg && !ref_positions.empty()) {
+      auto tok = split_blanks(ref_positions);
+      std::array<double, 6> p{};
+      if (tok.size() != 6) throw CLI::ValidationError("--ref-positions", "expected six numbers");
+      for (int j = 0; j < 6; ++j) {
+        auto v = parse_double(tok[static_cast<std::size_t>(j)]);
+        if (!v) throw CLI::ValidationError("--ref-positions", "expected numbers");
+        p[static_cast<std::size_t>(j)] = *v;
+      }
+      reg = estimate_registration(p, key_xy);
+    }
+    if (!reg) {
+      Frame f;
+      while (static_cast<int>(pending.size()) <= ref_frame && src.next(f)) pending.push_back(f);
+      if (static_cast<int>(pending.size()) <= ref_frame)
+        throw Error(input, "", "the trajectory has " + std::to_string(pending.size()) + " frames; --ref-frame " + std::to_string(ref_frame) + " is beyond it");
+      reg = estimate_registration(pending[static_cast<std::size_t>(ref_frame)], key_xy);
+    }
+    if (!reg_out.empty()) write_registration(reg_out, *reg);
+    if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+
+    std::string face_text;
+    for (const auto& t : faces) face_text += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+    std::unique_ptr<AtomicFile> raw;
+    if (!raw_out.empty()) raw = std::make_unique<AtomicFile>(raw_out);
+
+    std::vector<std::array<double, 3>> out;
+    long long written = 0;
+    double max_verr = 0, energy_sum = 0;
+    long long newton = 0;
+    auto emit = [&](const Frame& f) {
+      std::array<std::array<double, 3>, 3> targets{};
+      for (int k = 0; k < 3; ++k) {
+        const auto xy = reg->apply(f[static_cast<std::size_t>(2 * k)], f[static_cast<std::size_t>(2 * k + 1)]);
+        targets[static_cast<std::size_t>(k)] = {xy[0], xy[1], rest[keys.index[static_cast<std::size_t>(k)]][2]};
+      }
+      FrameReport r = deformer->deform(targets, out);
+      max_verr = std::max(max_verr, std::abs(r.volume - deformer->rest_volume()) / deformer->rest_volume());
+      energy_sum += r.energy;
+      newton += r.newton_steps;
+      if (raw) {
+        std::vector<float> v;
+        for (const auto& p : out) v.insert(v.end(), {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+        raw->write(v.data(), v.size() * sizeof(float));
+      } else {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05lld.obj", written);
+        std::string text;
+        text.reserve(out.size() * 40 + face_text.size());
+        char buf[96];
+        for (const auto& p : out) {
+          std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", p[0], p[1], p[2]);
+          text += buf;
+        }
+        text += face_text;
+        write_file((std::filesystem::path(out_dir) / name).string(), text);
+      }
+      ++written;
+    };
+    // Output times k / fps from input frames at i / rate, interpolated between neighbours.
+    const double out_rate = fps > 0 ? fps : rate;
+    Frame prev{}, cur{};
+    long long index = -1;  // index of `cur`
+    auto pull = [&](Frame& f) {
+      if (!pending.empty()) {
+        f = pending.front();
+        pending.pop_front();
+        return true;
+      }
+      return src.next(f);
+    };
+    while (pull(cur)) {
+      ++index;
+      if (index == 0) prev = cur;
+      const double t_cur = index / rate;
+      for (;;) {
+        const double t_out = written / out_rate;
+        if (t_out > t_cur + 1e-12) break;
+        const double t_prev = (index - 1) / rate;
+        Frame f = cur;
+        if (index > 0 && t_out < t_cur) {
+          const double a = (t_out - t_prev) * rate;
+          for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = prev[static_cast<std::size_t>(j)] + a * (cur[static_cast<std::size_t>(j)] - prev[static_cast<std::size_t>(j)]);
+        }
+        emit(f);
+      }
+      prev = cur;
+    }
+    if (raw) raw->commit();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::fprintf(stderr, "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %.4g, "
+                 "%.1f Newton steps a frame%s\n",
+                 index + 1, written, secs, written / std::max(secs, 1e-9), max_verr, written ? energy_sum / written : 0.0,
+                 written ? static_cast<double>(newton) / written : 0.0, no_volume ? " (no volume constraint)" : "");
+    return 0;
+  });
+}
