@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out;
   int ref_frame = 0;
   double rate = 200, fps = 0;
-  bool htk = false, no_volume = false, echo = false;
+  bool htk = false, no_volume = false, echo = false, report_energy = false;
   CLI::App app{"The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
                "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
                "tdeform"};
@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
   app.add_option("--registration", reg_in, "use this registration (scale angle_degrees tx ty)")->type_name("FILE");
   app.add_option("--save-registration", reg_out, "write the registration used")->type_name("FILE");
   app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
+  app.add_flag("--energy", report_energy, "compute the deformation energy of every frame for the summary");
   app.add_flag("-A", echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&]() -> int {
     if (echo) cli::echo_command_line(argc, argv);
@@ -112,18 +113,11 @@ int main(int argc, char** argv) {
     const auto started = std::chrono::steady_clock::now();
     Mesh m = read_mesh(mesh_path);
     check_closed_mesh(m, mesh_path);
-    std::vector<std::array<double, 3>> rest;
-    for (auto v : m.vertices()) rest.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
-    std::vector<std::array<int, 3>> faces;
-    for (auto f : m.faces()) {
-      std::array<int, 3> t{};
-      int i = 0;
-      for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
-      faces.push_back(t);
-    }
+    auto [rest, faces] = to_arrays(m);
     const KeyVertices keys = read_keys(keys_path, rest.size());
     DeformOptions opt;
     opt.preserve_volume = !no_volume;
+    opt.report_energy = report_energy;
     std::unique_ptr<TongueDeformer> deformer;
     try {
       deformer = std::make_unique<TongueDeformer>(rest, faces, keys.index, opt);
@@ -228,9 +222,9 @@ int main(int argc, char** argv) {
     }
     if (raw) raw->commit();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    std::fprintf(stderr, "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %.4g, "
+    std::fprintf(stderr, "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %s, "
                  "%.1f Newton steps a frame%s\n",
-                 index + 1, written, secs, written / std::max(secs, 1e-9), max_verr, written ? energy_sum / written : 0.0,
+                 index + 1, written, secs, written / std::max(secs, 1e-9), max_verr, report_energy && written ? std::to_string(energy_sum / written).c_str() : "(--energy)",
                  written ? static_cast<double>(newton) / written : 0.0, no_volume ? " (no volume constraint)" : "");
     return 0;
   });

@@ -26,9 +26,11 @@ struct TongueDeformer::Impl {
   std::vector<std::array<int, 3>> faces;
   std::array<std::size_t, 3> keys{};
   DeformOptions opt;
-  std::size_t N = 0, M = 0, U = 0;                 // vertices, faces, unknowns (N + M)
+  std::size_t N = 0, M = 0, U = 0;                 // vertices, faces, unknowns (= N: the fourth
+                                                   // vertices are eliminated in closed form)
   std::vector<Eigen::Matrix3d> pinv;               // P^-1 per face
-  Eigen::SparseMatrix<double> A;                   // 3M x U
+  Eigen::SparseMatrix<double> A;                   // 3M x U, fourth vertices projected out
+  Eigen::MatrixXd B;                               // 3M x 3, right-hand sides b_r projected
   std::vector<int> free_of;                        // unknown -> free index, -1 for keys
   std::vector<int> unknown_of;                     // free index -> unknown
   Eigen::SparseMatrix<double> Af, Ak;              // columns of A: free, keys
@@ -37,8 +39,6 @@ struct TongueDeformer::Impl {
   Eigen::MatrixXd Hfk;                             // Af' Ak, n_f x 3
   double V0 = 0;
 
-  // b_r: row (i, j) is delta(r, j).
-  double b(std::size_t row, int r) const { return static_cast<int>(row % 3) == r ? 1.0 : 0.0; }
 
   void positions(const Eigen::MatrixXd& uf, const std::array<std::array<double, 3>, 3>& t, std::vector<Vec>& out) const {
     out.resize(N);
@@ -70,8 +70,7 @@ struct TongueDeformer::Impl {
     for (int r = 0; r < 3; ++r) {
       Eigen::VectorXd xk(3);
       for (int k = 0; k < 3; ++k) xk(k) = t[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
-      Eigen::VectorXd res = Af * uf.col(r) + Ak * xk;
-      for (Eigen::Index i = 0; i < res.size(); ++i) res(i) -= b(static_cast<std::size_t>(i), r);
+      const Eigen::VectorXd res = Af * uf.col(r) + Ak * xk - B.col(r);
       e += 0.5 * res.squaredNorm();
     }
     return e;
@@ -88,7 +87,8 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   m.opt = options;
   m.N = m.rest.size();
   m.M = m.faces.size();
-  m.U = m.N + m.M;
+  m.U = m.N;
+  m.B = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(3 * m.M), 3);
   for (int k = 0; k < 3; ++k) {
     if (keys[static_cast<std::size_t>(k)] >= m.N)
       throw Error("key T" + std::to_string(k + 1) + " is vertex " + std::to_string(keys[static_cast<std::size_t>(k)]) +
@@ -114,13 +114,25 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
     P.col(2) = n / area2;  // p4 - p1, eq. 6
     const Eigen::Matrix3d Pi = P.inverse();
     m.pinv.push_back(Pi);
-    const int a = t[0], b = t[1], c = t[2], d = static_cast<int>(m.N + i);
+    // Row j of triangle i: Q[j] = Pi(0,j)(b - a) + Pi(1,j)(c - a) + Pi(2,j)(d - a), d the fourth
+    // vertex. d appears in no other triangle, so the best d for any a, b, c removes the
+    // component of the residual along w = Pi(2, .): the block becomes (I - w w'/w'w) [rows].
+    const Eigen::Vector3d w(Pi(2, 0), Pi(2, 1), Pi(2, 2));
+    const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - w * w.transpose() / w.squaredNorm();
+    Eigen::Matrix3d L;  // columns: a, b, c
+    for (int j = 0; j < 3; ++j) {
+      L(j, 1) = Pi(0, j);
+      L(j, 2) = Pi(1, j);
+      L(j, 0) = -(Pi(0, j) + Pi(1, j) + Pi(2, j)) + Pi(2, j);  // d - a contributes -a; d itself is eliminated
+    }
+    // With d = a + delta the residual is L x + w delta - e_r; eliminating delta projects both.
+    const Eigen::Matrix3d PL = proj * L;
+    const int cols[3] = {t[0], t[1], t[2]};
     for (int j = 0; j < 3; ++j) {
       const int row = static_cast<int>(3 * i) + j;
-      trip.emplace_back(row, b, Pi(0, j));
-      trip.emplace_back(row, c, Pi(1, j));
-      trip.emplace_back(row, d, Pi(2, j));
-      trip.emplace_back(row, a, -(Pi(0, j) + Pi(1, j) + Pi(2, j)));
+      for (int q = 0; q < 3; ++q)
+        if (PL(j, q) != 0) trip.emplace_back(row, cols[q], PL(j, q));
+      for (int r = 0; r < 3; ++r) m.B(row, r) = proj(j, r);
     }
   }
   m.A.resize(static_cast<Eigen::Index>(3 * m.M), static_cast<Eigen::Index>(m.U));
@@ -144,9 +156,7 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   m.ldlt.compute(H);
   if (m.ldlt.info() != Eigen::Success)
     throw Error("the deformation's normal equations cannot be factored (a part of the mesh not connected to the keys?)");
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(3 * m.M), 3);
-  for (Eigen::Index i = 0; i < B.rows(); ++i) B(i, i % 3) = 1.0;
-  m.c = m.Af.transpose() * B;
+  m.c = m.Af.transpose() * m.B;
   m.Hfk = Eigen::MatrixXd(Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Ak);
   m.V0 = mesh_volume(m.rest, m.faces);
   if (!(std::abs(m.V0) > 0)) throw Error("the rest mesh encloses no volume");
@@ -219,13 +229,13 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       rep.newton_steps = step + 1;
       const double vol = mesh_volume(out, m.faces);
       // Converged when the volume holds and the multiplier has settled.
-      const bool settled = std::abs(lam - last_lam) <= 1e-10 * std::max(std::abs(lam), 1e-300);
+      const bool settled = std::abs(lam - last_lam) <= m.opt.multiplier_tolerance * std::max(std::abs(lam), 1e-300);
       last_lam = lam;
       if (std::abs(vol - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0) && settled) break;
     }
   }
   rep.volume = mesh_volume(out, m.faces);
-  rep.energy = m.energy(u, t);
+  if (m.opt.report_energy) rep.energy = m.energy(u, t);
   if (m.opt.preserve_volume && !(std::abs(rep.volume - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0)))
     throw Error("the volume constraint did not converge (relative error " + std::to_string(std::abs(rep.volume - m.V0) / std::abs(m.V0)) + ")");
   for (const Vec& p : out)

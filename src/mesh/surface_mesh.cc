@@ -12,6 +12,19 @@
 
 namespace glossa::mesh {
 
+MeshArrays to_arrays(const Mesh& m) {
+  MeshArrays a;
+  for (auto v : m.vertices()) a.vertices.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
+  for (auto f : m.faces()) {
+    std::array<int, 3> t{};
+    int i = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      if (i < 3) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
+    a.faces.push_back(t);
+  }
+  return a;
+}
+
 Mesh read_mesh(const std::string& path) {
   const std::string ext = extension_of(path);
   if (ext != "off" && ext != "obj" && ext != "ply") throw Error(path, "", "mesh files are .off, .obj or .ply");

@@ -31,15 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("VERTS", verts)->required();
   return cli::run(app, argc, argv, [&] {
     Mesh m = read_mesh(mesh);
-    std::vector<std::array<double, 3>> rest;
-    for (auto v : m.vertices()) rest.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
-    std::vector<std::array<int, 3>> faces;
-    for (auto f : m.faces()) {
-      std::array<int, 3> t{};
-      int i = 0;
-      for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
-      faces.push_back(t);
-    }
+    auto [rest, faces] = to_arrays(m);
     const KeyVertices k = read_keys(keys, rest.size());
     const Registration r = read_registration(reg);
     const double V0 = mesh_volume(rest, faces);

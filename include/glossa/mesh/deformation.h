@@ -24,6 +24,8 @@ struct DeformOptions {
   bool preserve_volume = true;
   double volume_tolerance = 1e-9;  // |V - V0| / V0
   int max_newton = 20;
+  double multiplier_tolerance = 1e-8;  // Newton stops when the multiplier changes less (relative)
+  bool report_energy = true;           // compute E every frame (costs about a solve)
 };
 
 struct FrameReport {

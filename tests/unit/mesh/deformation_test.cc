@@ -20,15 +20,8 @@ struct Arrays {
 };
 
 Arrays arrays_of(const Mesh& m) {
-  Arrays a;
-  for (auto v : m.vertices()) a.v.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
-  for (auto f : m.faces()) {
-    std::array<int, 3> t{};
-    int i = 0;
-    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
-    a.f.push_back(t);
-  }
-  return a;
+  MeshArrays x = to_arrays(m);
+  return {x.vertices, x.faces};
 }
 
 Arrays default_tongue(KeyVertices& keys) {
