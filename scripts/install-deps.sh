@@ -11,6 +11,7 @@ packages=(
   googletest libgtest-dev                         # C++ unit tests
   bats bats-support bats-assert                   # program tests
   sptk                                            # reference tools for tests and benchmarks
+  bc perl                                         # arithmetic and binary helpers in tests and benchmarks
 )
 
 missing=()
