@@ -57,7 +57,8 @@ add_library(glossa_io
   src/io/table_track.cc
   src/io/mview_track.cc
   src/io/track_format.cc
-  src/io/htk_config.cc)
+  src/io/htk_config.cc
+  src/io/lexicon.cc)
 target_link_libraries(glossa_io PUBLIC glossa_util PRIVATE PkgConfig::MATIO)
 
 # feat: feature processing (libsamplerate for the anti-aliased resampler)
@@ -117,11 +118,31 @@ add_library(glossa_mesh
 find_package(Eigen3 3.4 CONFIG REQUIRED)
 target_link_libraries(glossa_mesh PUBLIC glossa_util CGAL::CGAL Eigen3::Eigen)
 
+# audio: sound files (libsndfile) and audio-rate conversion (libsamplerate)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+add_library(glossa_audio
+  src/audio/sound_file.cc)
+target_link_libraries(glossa_audio PUBLIC glossa_util PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE)
+
+# synth: the virtual speaker — its articulation (emasynth) and its voice (libespeak-ng)
+pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
+add_library(glossa_synth
+  src/synth/random_stream.cc
+  src/synth/articulation.cc
+  src/synth/sensor_synthesis.cc
+  src/synth/pinyin_speaker.cc)
+target_link_libraries(glossa_synth PUBLIC glossa_io PRIVATE glossa_audio PkgConfig::ESPEAK)
+
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
 set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg)
 set(GLOSSA_MESH_PROGRAMS mrcontour2mesh mesh2contours tdeform)
-set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS} ${GLOSSA_MESH_PROGRAMS})
+set(GLOSSA_SYNTH_PROGRAMS pinyin2wav emasynth)
+set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS} ${GLOSSA_MESH_PROGRAMS} ${GLOSSA_SYNTH_PROGRAMS})
+foreach(prog IN LISTS GLOSSA_SYNTH_PROGRAMS)
+  add_executable(${prog} tools/${prog}.cc)
+  target_link_libraries(${prog} PRIVATE glossa_synth glossa_audio)
+endforeach()
 foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)
   target_link_libraries(${prog} PRIVATE glossa_feat)

@@ -7,11 +7,14 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libcgal-dev libopenmesh-dev      # numerics and meshes
   libsndfile1-dev libsamplerate0-dev libmatio-dev # audio, resampling, MATLAB files
+  libespeak-ng-dev espeak-ng-data                 # the virtual speaker's voice
+  libfftw3-dev                                    # FFTs of the MFCC front end
   libcli11-dev                                    # option parsing
   googletest libgtest-dev                         # C++ unit tests
   bats bats-support bats-assert                   # program tests
   sptk                                            # reference tools for tests and benchmarks
   bc perl                                         # arithmetic and binary helpers in tests and benchmarks
+  gnuplot-nox                                     # plots in docs and recipes
 )
 
 missing=()

@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   app.add_option("-f,--format", o.format, "input format: est txy csv tsv mat htk raw [from extension]")
       ->type_name("FMT");
-  app.add_option("--corpus", o.corpus, "known corpus settings: mocha xrmb haskins")->type_name("NAME");
+  app.add_option("--corpus", o.corpus, "known corpus settings: mocha xrmb haskins glossa")->type_name("NAME");
   app.add_option("-c,--channels", o.channels,
                  "six source channels for T1x,T1y,T2x,T2y,T3x,T3y (names or 0-based indices; a|b = a, else b)")
       ->type_name("LIST");

@@ -9,7 +9,7 @@
 # FEATDIR/log/. The training recipes' first stage.
 #
 # Options:
-#   --corpus NAME      ema2feat --corpus (mocha, xrmb, haskins)        [none: give --ema2feat-opts]
+#   --corpus NAME      ema2feat --corpus (mocha, xrmb, haskins, glossa) [none: give --ema2feat-opts]
 #   --ema2feat-opts S  further ema2feat options, e.g. "--channels ... --scale 0.01"
 #   --lab2htk-opts S   further lab2htk options, e.g. "--clip --map phones.map"
 #   --nj N             parallel jobs                                   [2]

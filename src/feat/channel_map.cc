@@ -15,6 +15,8 @@ const std::vector<CorpusPreset>& corpus_presets() {
       {"xrmb", "T1_x,T1_y,T2_x,T2_y,T3_x,T3_y", 0.001, false, false},
       // Haskins (NDI Wave): mm, x anterior +, z up +; TT, TB, TR are tip, body, rear.
       {"haskins", "TT_x,TT_z,TB_x,TB_z,TR_x,TR_z", 1.0, false, false},
+      // glossa's own layout (docs/corpus.md): emasynth's tracks, and what a user corpus gives.
+      {"glossa", "T1x,T1y,T2x,T2y,T3x,T3y", 1.0, false, false},
   };
   return presets;
 }

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "glossa/util/error.h"
@@ -24,6 +25,10 @@ AtomicFile::AtomicFile(std::string path, bool binary) : path_(std::move(path)) {
   int fd = mkstemp(tmpl.data());
   if (fd < 0) throw Error(path_, "", std::string("cannot create: ") + std::strerror(errno));
   temp_ = tmpl;
+  // mkstemp makes the file 0600; a finished output gets the usual 0666 less the umask.
+  mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   file_ = fdopen(fd, binary ? "wb" : "w");
   if (!file_) {
     ::close(fd);

@@ -48,6 +48,8 @@ void Batch::item(const std::function<void()>& work) {
   try {
     work();
     ++done_;
+  } catch (const Reported&) {
+    ++errors_;
   } catch (const std::exception& e) {
     ++errors_;
     warn(program_, e.what());

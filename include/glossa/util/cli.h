@@ -21,6 +21,11 @@ void echo_command_line(int argc, char** argv);
 // Prints "program: message" on stderr.
 void warn(const std::string& program, const std::string& message);
 
+// Thrown by a batch item whose error was already reported (e.g. by a child process).
+struct Reported : std::exception {
+  const char* what() const noexcept override { return "error already reported"; }
+};
+
 // Kaldi-style batch accounting: per-item failures are reported and counted, not fatal.
 class Batch {
  public:

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Build the virtual speaker's Mandarin corpus (SYNTHETIC): speech, phone labels, tongue tracks.
+#
+#   recipes/mandarin/local/make_corpus.sh [options] OUT
+#
+# Prompts (data/mandarin/prompts.tsv: 380 Tang-poem couplets in tone-numbered pinyin) are
+# spoken by pinyin2wav (libespeak-ng) into OUT/wav/<id>.wav with labels OUT/lab/<id>.lab, and
+# emasynth moves the tongue sensors along the same labels into OUT/ema/<id>.tsv (200 Hz, mm).
+# OUT/train.list and OUT/test.list split the prompts 360/20 (every 19th to test, evenly spread).
+# The layout is the one a real corpus must have (docs/corpus.md). Logs go to OUT/log/.
+#
+# Options:
+#   --nj N          parallel jobs                                    [2]
+#   --seed S        the virtual speaker's token-to-token variation   [1]
+#   --limit N       only the first N prompts (tests, quick runs)     [all]
+#   --prompts FILE  prompts file                                     [data/mandarin/prompts.tsv]
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/../../.." && pwd)
+conf=$root/recipes/mandarin/conf
+nj=2 seed=1 limit=0 prompts=$root/data/mandarin/prompts.tsv
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --nj) nj=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
+    --limit) limit=$2; shift 2 ;;
+    --prompts) prompts=$2; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -*) echo "$0: unknown option $1" >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
+[ $# -eq 1 ] || { sed -n '4p' "$0" >&2; exit 2; }
+for v in nj seed limit; do
+  [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "$0: --$v must be a non-negative integer" >&2; exit 2; }
+done
+[ "$nj" -ge 1 ] || { echo "$0: --nj must be at least 1" >&2; exit 2; }
+[ -s "$prompts" ] || { echo "$0: $prompts: missing or empty" >&2; exit 1; }
+out=$1
+PATH=$root/build:$PATH
+start=$(date +%s.%N)
+
+mkdir -p "$out/wav" "$out/lab" "$out/ema" "$out/log"
+awk -v n="$limit" '!/^#/ && NF && (n == 0 || ++k <= n)' "$prompts" > "$out/prompts.tsv"
+n=$(wc -l < "$out/prompts.tsv")
+[ "$n" -ge 1 ] || { echo "$0: no prompts" >&2; exit 1; }
+
+cat > "$out/README.md" <<README
+# SYNTHETIC corpus: the glossa virtual speaker
+
+Nothing here was recorded. The speech is libespeak-ng (voice cmn-latn-pinyin) reading the
+prompts; the phone labels are espeak-ng's own phoneme timings mapped to initials and finals;
+the tongue-sensor tracks (T1 tip, T2 body, T3 dorsum; x anterior, y up, mm, 200 Hz) come from
+emasynth's articulatory model driven by those labels (recipes/mandarin/conf/articulation.conf,
+seed $seed). It stands in for the paper's unpublished corpus so the recipe runs anywhere.
+
+Made by recipes/mandarin/local/make_corpus.sh: $n prompts from $(basename "$prompts").
+Layout: docs/corpus.md. Prompts: data/mandarin/SOURCES.md.
+README
+
+# The split: ntest = n/19 (20 of 380), spread evenly; everything else trains.
+awk -F'\t' -v n="$n" 'BEGIN { t = int(n / 19 + 0.5); if (t < 1 && n > 1) t = 1
+                              for (j = 0; j < t; j++) test[int((j + 0.5) * n / t) + 1] = 1 }
+                      { print $1 > (NR in test ? "'"$out"'/test.list" : "'"$out"'/train.list") }' "$out/prompts.tsv"
+touch "$out/train.list" "$out/test.list"
+
+[ "$nj" -le "$n" ] || nj=$n
+split -n "l/$nj" -d -a 3 "$out/prompts.tsv" "$out/log/prompts."
+pids=()
+for part in "$out"/log/prompts.[0-9][0-9][0-9]; do
+  j=${part##*.}
+  ( pinyin2wav -l "$conf/lexicon" --seed "$seed" --prompts "$part" --wav-dir "$out/wav" --lab-dir "$out/lab" &&
+    awk -F'\t' -v d="$out" '{ print d "/lab/" $1 ".lab", d "/ema/" $1 ".tsv" }' "$part" > "$part.scp" &&
+    emasynth -C "$conf/articulation.conf" --seed "$seed" -S "$part.scp" ) > "$out/log/corpus.$j.log" 2>&1 &
+  pids+=($!)
+done
+failed=0
+for i in "${!pids[@]}"; do
+  wait "${pids[$i]}" || { echo "$0: job $i failed; see $out/log/corpus.$(printf %03d "$i").log" >&2; failed=1; }
+done
+rm -f "$out"/log/prompts.[0-9][0-9][0-9] "$out"/log/prompts.*.scp
+[ "$failed" -eq 0 ] || exit 1
+
+end=$(date +%s.%N)
+printf '%s: %d utterances (%d train, %d test) in %.1f s with %d jobs -> %s\n' "$(basename "$0")" "$n" \
+  "$(wc -l < "$out/train.list")" "$(wc -l < "$out/test.list")" "$(echo "$end - $start" | bc)" "$nj" "$out" >&2

@@ -1,0 +1,44 @@
+#include "glossa/io/lexicon.h"
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::io {
+
+const std::vector<std::string>* Lexicon::find(const std::string& word) const {
+  auto it = entries.find(word);
+  return it == entries.end() ? nullptr : &it->second.front();
+}
+
+Lexicon parse_lexicon(std::string_view text, const std::string& name) {
+  Lexicon lex;
+  LineReader lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    std::string_view t = trim(line);
+    if (t.empty() || t.front() == '#') continue;
+    std::vector<std::string_view> f = split_blanks(t);
+    std::size_t first = 1;
+    if (first < f.size() && f[first].size() >= 2 && f[first].front() == '[' && f[first].back() == ']') ++first;
+    if (first >= f.size()) throw Error(name, at_line(lines.number()), "word '" + std::string(f[0]) + "' has no phones");
+    std::vector<std::string> phones(f.begin() + static_cast<long>(first), f.end());
+    lex.entries[std::string(f[0])].push_back(std::move(phones));
+  }
+  if (lex.entries.empty()) throw Error(name, "", "empty lexicon");
+  return lex;
+}
+
+Lexicon read_lexicon(const std::string& path) { return parse_lexicon(read_file(path), path); }
+
+PinyinSyllable split_tone(std::string_view token) {
+  PinyinSyllable s;
+  if (!token.empty() && token.back() >= '0' && token.back() <= '9') {
+    s.tone = token.back() - '0';
+    token.remove_suffix(1);
+  }
+  s.base = std::string(token);
+  return s;
+}
+
+}  // namespace glossa::io
