@@ -83,7 +83,8 @@ add_library(glossa_hmm
   src/hmm/initialise.cc
   src/hmm/reestimate.cc
   src/hmm/train_options.cc
-  src/hmm/stats_file.cc)
+  src/hmm/stats_file.cc
+  src/hmm/viterbi_align.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(glossa_hmm PUBLIC glossa_io Threads::Threads)
 
@@ -120,9 +121,11 @@ target_link_libraries(glossa_mesh PUBLIC glossa_util CGAL::CGAL Eigen3::Eigen)
 
 # audio: sound files (libsndfile) and audio-rate conversion (libsamplerate)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_library(glossa_audio
-  src/audio/sound_file.cc)
-target_link_libraries(glossa_audio PUBLIC glossa_util PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE)
+  src/audio/sound_file.cc
+  src/audio/mfcc.cc)
+target_link_libraries(glossa_audio PUBLIC glossa_io PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::FFTW3)
 
 # synth: the virtual speaker — its articulation (emasynth) and its voice (libespeak-ng)
 pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
@@ -135,9 +138,9 @@ target_link_libraries(glossa_synth PUBLIC glossa_io PRIVATE glossa_audio PkgConf
 
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
-set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg)
+set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg hmmalign)
 set(GLOSSA_MESH_PROGRAMS mrcontour2mesh mesh2contours tdeform)
-set(GLOSSA_SYNTH_PROGRAMS pinyin2wav emasynth)
+set(GLOSSA_SYNTH_PROGRAMS pinyin2wav emasynth wav2feat)
 set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS} ${GLOSSA_MESH_PROGRAMS} ${GLOSSA_SYNTH_PROGRAMS})
 foreach(prog IN LISTS GLOSSA_SYNTH_PROGRAMS)
   add_executable(${prog} tools/${prog}.cc)

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Unit tests mirror include/glossa/: tests/<domain>/<header>_test.cc
 file(GLOB_RECURSE GLOSSA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
 add_executable(glossa_unit_tests ${GLOSSA_UNIT_TESTS})
-target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_gen glossa_mesh GTest::gtest_main)
+target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_gen glossa_mesh glossa_audio GTest::gtest_main)
 target_compile_definitions(glossa_unit_tests PRIVATE
   GLOSSA_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -17,7 +17,6 @@ foreach(helper meshcmp meshseq)
   add_executable(${helper} support/${helper}.cc)
   target_link_libraries(${helper} PRIVATE glossa_mesh glossa_io)
 endforeach()
-pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_executable(trackstats support/trackstats.cc)
 target_link_libraries(trackstats PRIVATE glossa_util PkgConfig::FFTW3)
 foreach(helper hmmsample mmfcmp)

@@ -1,0 +1,86 @@
+// wav2feat — HCopy's speech analysis: audio to HTK MFCC (or FBANK) parameter files.
+//
+// In:  any file libsndfile reads (WAV, FLAC, AIFF, ...), 16-bit scale as HTK reads it; HTK
+//      configuration files (-C) with HCopy's keys (TARGETKIND, TARGETRATE, WINDOWSIZE, ...).
+// Out: HTK parameter files (big-endian), e.g. MFCC_0_D_A.
+//
+// SOURCERATE in the configuration fixes the rate the analysis (and so the models) expect: a
+// file at another rate is an error unless --resample lets libsamplerate convert it.
+//
+// Example:
+//   wav2feat -C recipes/mandarin/conf/mfcc.conf cmn_0001.wav cmn_0001.mfc
+//   wav2feat -C mfcc.conf -S wav2mfc.scp
+#include <cmath>
+
+#include "glossa/audio/mfcc.h"
+#include "glossa/audio/sound_file.h"
+#include "glossa/io/htk_config.h"
+#include "glossa/io/htk_param.h"
+#include "glossa/io/script.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+
+namespace {
+
+using namespace glossa;
+
+struct Options {
+  std::vector<std::string> args, configs;
+  std::string script;
+  int channel = 0;  // 1-based; 0 = the file must be mono
+  bool resample = false, echo = false;
+};
+
+void analyse(const audio::MfccConfig& m, const std::string& in, const std::string& out, const Options& o) {
+  audio::Sound s = audio::read_sound(in);
+  std::vector<float> mono(s.frames());
+  if (s.channels != 1 && o.channel == 0)
+    throw Error(in, "", std::to_string(s.channels) + " channels; give a mono file or choose one with --channel");
+  if (o.channel > s.channels)
+    throw Error(in, "", "--channel " + std::to_string(o.channel) + " but the file has " + std::to_string(s.channels));
+  const int c = o.channel > 0 ? o.channel - 1 : 0;
+  for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = s.samples[i * s.channels + c] * 32768.0f;
+  double rate = s.rate;
+  if (m.source_rate > 0) {
+    const double want = 1.0e7 / m.source_rate;
+    if (std::fabs(want - rate) > 0.5) {
+      if (!o.resample)
+        throw Error(in, "", "sample rate " + std::to_string(s.rate) + " Hz, but the configuration (SOURCERATE) expects " +
+                                std::to_string(std::lround(want)) + " Hz; convert it or add --resample");
+      mono = audio::resample_audio(mono, rate, want);
+      rate = want;
+    }
+  }
+  io::write_param_file(out, audio::compute_mfcc(mono, rate, m, in));
+}
+
+int run(const Options& o, int argc, char** argv) {
+  if (o.echo) cli::echo_command_line(argc, argv);
+  const std::string where = o.configs.empty() ? "configuration" : o.configs.back();
+  const audio::MfccConfig m = audio::mfcc_config(io::read_htk_configs(o.configs), where);
+  if (o.script.empty()) {
+    if (o.args.size() != 2) throw CLI::ValidationError("IN OUT", "expected IN OUT, or -S list");
+    analyse(m, o.args[0], o.args[1], o);
+    return 0;
+  }
+  if (!o.args.empty()) throw CLI::ValidationError("-S", "give IN OUT or -S list, not both");
+  cli::Batch batch("wav2feat");
+  for (const auto& e : io::read_script(o.script, io::ScriptColumns::two)) batch.item([&] { analyse(m, e.in, e.out, o); });
+  return batch.finish();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"Audio to HTK MFCC/FBANK parameter files, as HCopy computes them.\n"
+               "Usage: wav2feat [-C config] [options] IN OUT | wav2feat [-C config] -S list",
+               "wav2feat"};
+  app.add_option("FILES", o.args, "IN OUT (IN '-' = stdin, OUT '-' = stdout)")->type_name("FILE");
+  app.add_option("-C,--config", o.configs, "HTK configuration file (repeatable, later wins)")->type_name("FILE")->allow_extra_args(false);
+  app.add_option("-S,--script", o.script, "script file of 'IN OUT' pairs")->type_name("FILE");
+  app.add_option("--channel", o.channel, "use this channel (1-based) of a multi-channel file")->check(CLI::Range(1, 64));
+  app.add_flag("--resample", o.resample, "convert audio at another rate to SOURCERATE (libsamplerate)");
+  app.add_flag("-A", o.echo, "echo the command line to stderr");
+  return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
+}
