@@ -5,6 +5,7 @@
 #   make test      build, then run the C++ unit tests and the bats tests through ctest
 #   make asan      the same suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make bench     benchmarks against the reference tools (SPTK), reported as ratios
+#   make demo      the paper's experiment on the built-in (synthetic) corpus: recipes/mandarin/run.sh
 #   make install   install programs, headers and docs under PREFIX (default /usr/local)
 #   make clean     remove the build trees
 
@@ -13,7 +14,7 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build test asan bench install clean
+.PHONY: all deps build test asan bench demo install clean
 
 all: build
 
@@ -39,6 +40,11 @@ asan: build-asan/build.ninja
 
 bench: build
 	@./bench/run.sh $(BUILD)
+
+# Everything goes to exp/demo; Table 1 is printed and kept in exp/demo/results.md.
+demo: build
+	@./recipes/mandarin/run.sh --exp exp/demo --nj $(JOBS)
+	@echo "demo: results in exp/demo/results.md, animations in exp/demo/anim/"
 
 install: build
 	@cmake --install $(BUILD) --prefix $(PREFIX)

@@ -14,7 +14,7 @@ packages=(
   bats bats-support bats-assert                   # program tests
   sptk                                            # reference tools for tests and benchmarks
   bc perl                                         # arithmetic and binary helpers in tests and benchmarks
-  gnuplot-nox                                     # plots in docs and recipes
+  gnuplot-nox ffmpeg                              # plots and the tongue video in docs and recipes
 )
 
 missing=()

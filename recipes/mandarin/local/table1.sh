@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Table 1 of the paper from a run: RMS error (mm) and correlation of the predicted tongue
+# sensors against the reference, per channel and on average, monophone against triphone;
+# durations from the forced alignment of the speech (the paper's setting) and, to compare,
+# from the true labels. Writes EXP/results.tsv and EXP/results.md.
+#
+#   recipes/mandarin/local/table1.sh --corpus DIR --exp DIR
+set -euo pipefail
+corpus="" exp=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --corpus) corpus=$2; shift 2 ;;
+    --exp) exp=$2; shift 2 ;;
+    *) echo "$0: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+[ -n "$corpus" ] && [ -n "$exp" ] || { sed -n '7p' "$0" >&2; exit 2; }
+ids=$(cat "$corpus/test.list")
+{
+  printf 'system\tdurations\tchannel\trms_mm\tcorrelation\tframes\n'
+  for sys in mono tri; do for dur in aligned true; do
+    SYS=$sys DUR=$dur perl -e '
+      my ($ref, $gen, @ids) = @ARGV; my @ch = qw(T1x T1y T2x T2y T3x T3y); my (@se, @sx, @sy, @sxx, @syy, @sxy); my $n = 0;
+      for my $id (@ids) {
+        local $/; open R, "$ref/$id.f32" or die "$ref/$id.f32: $!\n"; binmode R; my @r = unpack("f*", <R>);
+        open G, "$gen/$id.f32" or die "$gen/$id.f32: $!\n"; binmode G; my @g = unpack("f*", <G>);
+        my $t = @r < @g ? @r / 6 : @g / 6;
+        for my $i (0 .. $t - 1) { for my $c (0 .. 5) { my ($x, $y) = ($g[6 * $i + $c], $r[6 * $i + $c]);
+          $se[$c] += ($x - $y) ** 2; $sx[$c] += $x; $sy[$c] += $y; $sxx[$c] += $x * $x; $syy[$c] += $y * $y; $sxy[$c] += $x * $y } }
+        $n += $t }
+      die "no frames\n" unless $n;
+      my ($ra, $ca) = (0, 0);
+      for my $c (0 .. 5) { my $rms = sqrt($se[$c] / $n);
+        my $cov = $sxy[$c] / $n - $sx[$c] * $sy[$c] / $n / $n; my $vx = $sxx[$c] / $n - ($sx[$c] / $n) ** 2; my $vy = $syy[$c] / $n - ($sy[$c] / $n) ** 2;
+        my $r = $vx > 0 && $vy > 0 ? $cov / sqrt($vx * $vy) : 0; $ra += $rms / 6; $ca += $r / 6;
+        printf "%s\t%s\t%s\t%.3f\t%.3f\t%d\n", $ENV{SYS}, $ENV{DUR}, $ch[$c], $rms, $r, $n }
+      printf "%s\t%s\tAverage\t%.3f\t%.3f\t%d\n", $ENV{SYS}, $ENV{DUR}, $ra, $ca, $n' "$exp/feats/ref" "$exp/gen/$sys.$dur" $ids
+  done; done
+} > "$exp/results.tsv"
+
+# The Markdown table, laid out like Table 1, the paper's numbers beside ours.
+synthetic="the virtual speaker (SYNTHETIC: espeak-ng speech, emasynth tongue tracks; docs/corpus.md)"
+[ -f "$corpus/README.md" ] && grep -q SYNTHETIC "$corpus/README.md" || synthetic="$corpus (as given)"
+awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v ntrain="$(wc -l < "$corpus/train.list")" '
+  NR > 1 { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; frames = $6 }
+  END {
+    split("T1x T1y T2x T2y T3x T3y Average", ch, " ")
+    split("2.56 2.47 2.61 2.32 2.41 3.11 2.58", pm, " "); split("2.06 1.91 1.88 2.02 2.12 2.41 2.06", pt, " ")
+    print "# Table 1: RMS error of predicted articulatory movements (mm)"
+    print ""
+    print "Corpus: " corpus ", " ntrain " sentences to train, " ntest " to test (" frames " test frames at 200 Hz)."
+    print "The paper used 380 recorded Mandarin sentences of a real speaker; its numbers are beside ours"
+    print "for the layout, not as a target: our tongue tracks are synthetic."
+    print ""
+    print "Durations from the forced alignment of the test speech (hmmalign), as in the paper:"
+    print ""
+    print "| channel | monophone HMM | triphone HMM | paper: monophone | paper: triphone | corr. mono | corr. tri |"
+    print "|---|---|---|---|---|---|---|"
+    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], rms["tri", "aligned", ch[i]], pm[i], pt[i], cor["mono", "aligned", ch[i]], cor["tri", "aligned", ch[i]]
+    print ""
+    print "Durations from the true labels (no alignment error):"
+    print ""
+    print "| channel | monophone HMM | triphone HMM | corr. mono | corr. tri |"
+    print "|---|---|---|---|---|"
+    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "true", ch[i]], rms["tri", "true", ch[i]], cor["mono", "true", ch[i]], cor["tri", "true", ch[i]]
+  }' "$exp/results.tsv" > "$exp/results.md"

@@ -1,0 +1,205 @@
+#!/usr/bin/env bash
+# The paper's experiment (Luo et al., section 5): train HMMs on 360 Mandarin sentences, predict
+# the tongue sensors of 20 test sentences from their speech, print Table 1 (RMS error per
+# channel, monophone against triphone), and animate the tongue.
+#
+#   recipes/mandarin/run.sh [options]
+#
+# Stages (--stage N starts at N, --stop-stage M ends after M; every step logs to EXP/log/):
+#   0  corpus: the virtual speaker (SYNTHETIC; local/make_corpus.sh), unless --corpus DIR
+#   1  articulatory features: ema2feat, x Δx Δ²x (eq. 1-3), normalised by training statistics
+#   2  monophones: hmminit (HInit), hmmrest (HERest) x --iters
+#   3  triphones: clone, re-estimate, cluster by decision trees (questions.hed), re-estimate
+#   4  acoustic models on wav2feat MFCCs, forced alignment of the test speech (hmmalign)
+#   5  generation (mlpg) for the test sentences, durations from the alignment and, to compare,
+#      from the true labels, with monophones and triphones
+#   6  evaluation: Table 1 (RMS in mm and correlation per channel) -> EXP/results.{md,tsv}
+#   7  animation: tdeform on the default tongue for --anim test sentences (OBJ sequences, with
+#      and without volume preservation), pictures, track plots, a video with the sound
+#
+# Options:
+#   --exp DIR        where everything goes                       [recipes/mandarin/exp]
+#   --corpus DIR     a corpus in the layout of docs/corpus.md    [EXP/corpus, the virtual speaker]
+#   --limit N        only the first N prompts of the virtual speaker (quick runs)     [all 380]
+#   --iters N        re-estimation passes per training step     [4]
+#   --anim N         test sentences to animate                  [2]
+#   --nj N           parallel jobs (GLOSSA_CMD=local|slurm, recipes/utils/run_jobs.sh)  [2]
+#   --stage N, --stop-stage M
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/../.." && pwd)
+conf=$root/recipes/mandarin/conf
+steps=$root/recipes/steps
+jobs=$root/recipes/utils/run_jobs.sh
+exp=$root/recipes/mandarin/exp corpus="" limit=0 iters=4 anim=2 nj=2 stage=0 stop_stage=7
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --exp) exp=$2; shift 2 ;;
+    --corpus) corpus=$2; shift 2 ;;
+    --limit) limit=$2; shift 2 ;;
+    --iters) iters=$2; shift 2 ;;
+    --anim) anim=$2; shift 2 ;;
+    --nj) nj=$2; shift 2 ;;
+    --stage) stage=$2; shift 2 ;;
+    --stop-stage) stop_stage=$2; shift 2 ;;
+    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
+    *) echo "$0: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+for v in limit iters anim nj stage stop_stage; do
+  [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "$0: --${v//_/-} must be a non-negative integer" >&2; exit 2; }
+done
+[ "$nj" -ge 1 ] && [ "$iters" -ge 1 ] || { echo "$0: --nj and --iters must be at least 1" >&2; exit 2; }
+mkdir -p "$exp/log"
+exp=$(cd "$exp" && pwd)
+[ -n "$corpus" ] || corpus=$exp/corpus
+export PATH=$root/build:$PATH
+tongue=$root/build/share/glossa
+windows=(-w "$conf/win/win1" -w "$conf/win/win2" -w "$conf/win/win3")
+
+# step NAME CMD...: runs one logged step; a failure stops the run and names the log.
+step() {
+  local name=$1; shift
+  local log=$exp/log/$name.log
+  echo "$(date +%T) $name" >&2
+  if ! ( "$@" ) > "$log" 2>&1; then
+    echo "$0: step '$name' failed; see $log (resume with --stage $current)" >&2
+    tail -3 "$log" | sed 's/^/  | /' >&2
+    exit 1
+  fi
+}
+in_stage() { current=$1; [ "$stage" -le "$1" ] && [ "$stop_stage" -ge "$1" ]; }
+lists() { [ -s "$corpus/train.list" ] && [ -s "$corpus/test.list" ] || { echo "$0: $corpus has no train.list/test.list" >&2; exit 1; }; }
+
+# --- 0: corpus -------------------------------------------------------------------------------
+if in_stage 0; then
+  if [ "$corpus" = "$exp/corpus" ]; then
+    step corpus "$root/recipes/mandarin/local/make_corpus.sh" --nj "$nj" --limit "$limit" "$corpus"
+  fi
+  lists
+fi
+
+# --- 1: articulatory features ------------------------------------------------------------------
+if in_stage 1; then
+  lists
+  for set in train test; do
+    mkdir -p "$exp/data/$set"
+    awk -v c="$corpus" '{ print $1, c "/ema/" $1 ".tsv" }' "$corpus/$set.list" > "$exp/data/$set/ema.scp"
+    awk -v c="$corpus" '{ print $1, c "/lab/" $1 ".lab" }' "$corpus/$set.list" > "$exp/data/$set/labels.scp"
+  done
+  win_opts="${windows[*]}"
+  step feats.train "$steps/make_ema_feats.sh" --corpus glossa --nj "$nj" --ema2feat-opts "$win_opts" \
+    --lab2htk-opts --clip --stats "$exp/feats/norm.stats" --train "$exp/data/train" "$exp/feats/train"
+  step feats.test "$steps/make_ema_feats.sh" --corpus glossa --nj "$nj" --ema2feat-opts "$win_opts" \
+    --lab2htk-opts --clip --stats "$exp/feats/norm.stats" "$exp/data/test" "$exp/feats/test"
+  # the reference tracks in mm, statics only, for the evaluation
+  mkdir -p "$exp/feats/ref"
+  step feats.ref bash -c "for id in \$(cat '$corpus/test.list'); do
+      ema2feat --corpus glossa -w '$conf/win/win1' --raw '$corpus/ema/'\$id.tsv '$exp/feats/ref/'\$id.f32 || exit 1; done"
+fi
+
+train_scp=$exp/feats/train/feats.scp train_mlf=$exp/feats/train/labels.mlf
+# --- 2: monophones ---------------------------------------------------------------------------
+if in_stage 2; then
+  grep -v '^[#".]' "$train_mlf" | awk 'NF >= 3 { print $3 }' | sort -u > "$exp/phones"
+  d=$exp/mono
+  step mono.init hmminit -A -m 1 -f 0.01 -S "$train_scp" -I "$train_mlf" -M "$d/hmm0" "$exp/phones"
+  for i in $(seq "$iters"); do
+    step "mono.rest$i" hmmrest -A -m 1 -j "$nj" -H "$d/hmm$((i - 1))/hmmdefs" -H "$d/hmm0/vFloors" \
+      -S "$train_scp" -I "$train_mlf" -M "$d/hmm$i" "$exp/phones"
+  done
+  rm -rf "$d/final" && cp -r "$d/hmm$iters" "$d/final"
+fi
+
+# --- 3: triphones ----------------------------------------------------------------------------
+if in_stage 3; then
+  d=$exp/tri
+  mkdir -p "$d"
+  step tri.lists mono2tri --ci sil,sp --skip sp -i "$d/tri.mlf" -l "$d/triphones" --phones "$exp/phones" \
+    --full-list "$d/fulllist" "$train_mlf"
+  { echo "CL $d/triphones"; while read -r p; do echo "TI \"T_$p\" {($p,*-$p+*,$p+*,*-$p).transP}"; done < "$exp/phones"; } > "$d/mktri.hed"
+  step tri.clone hhed-cluster -H "$exp/mono/final/hmmdefs" -H "$exp/mono/hmm0/vFloors" -M "$d/hmm0" "$d/mktri.hed" "$exp/phones"
+  for i in 1 2; do
+    stats=(); [ "$i" -eq 2 ] && stats=(-s "$d/hmm2/stats")
+    step "tri.rest$i" hmmrest -A -m 1 -j "$nj" -H "$d/hmm$((i - 1))/hmmdefs" -H "$exp/mono/hmm0/vFloors" \
+      -S "$train_scp" -I "$d/tri.mlf" -M "$d/hmm$i" "${stats[@]}" "$d/triphones"
+  done
+  { echo "RO 50 $d/hmm2/stats"; grep '^QS' "$conf/questions.hed"
+    while read -r p; do for s in 2 3 4 5 6; do echo "TB 0 \"${p}_s${s}_\" {($p,*-$p+*,$p+*,*-$p).state[$s]}"; done; done < "$exp/phones"
+    echo "ST $d/trees"; echo "AU $d/fulllist"; echo "CO $d/tiedlist"; } > "$d/tree.hed"
+  step tri.cluster hhed-cluster -m -H "$d/hmm2/hmmdefs" -H "$exp/mono/hmm0/vFloors" -M "$d/tied0" "$d/tree.hed" "$d/triphones"
+  for i in $(seq "$iters"); do
+    step "tri.tied$i" hmmrest -A -m 1 -j "$nj" -H "$d/tied$((i - 1))/hmmdefs" -H "$exp/mono/hmm0/vFloors" \
+      -S "$train_scp" -I "$d/tri.mlf" -M "$d/tied$i" "$d/tiedlist"
+  done
+  rm -rf "$d/final" && cp -r "$d/tied$iters" "$d/final"
+fi
+
+# --- 4: acoustic models and forced alignment of the test speech -------------------------------
+if in_stage 4; then
+  lists
+  d=$exp/am
+  mkdir -p "$d/mfc"
+  for id in $(cat "$corpus/train.list" "$corpus/test.list"); do echo "$corpus/wav/$id.wav $d/mfc/$id.mfc"; done > "$d/wav2mfc.scp"
+  split -n "l/$nj" -d -a 3 --additional-suffix=.scp "$d/wav2mfc.scp" "$d/wav2mfc."
+  ls "$d"/wav2mfc.[0-9][0-9][0-9].scp | awk '{ printf "%s %s\n", NR, $0 }' > "$d/parts"
+  step am.mfcc "$jobs" "JOB=1:$(wc -l < "$d/parts")" "$exp/log/am.mfcc.JOB.log" \
+    bash -c "wav2feat -C '$conf/mfcc.conf' --resample -S \$(awk -v j=JOB '\$1 == j { print \$2 }' '$d/parts')"
+  for set in train test; do
+    sed "s|.*|$d/mfc/&.mfc|" "$corpus/$set.list" > "$d/$set.scp"
+    step "am.labels.$set" bash -c "lab2htk --feature-dir '$d/mfc' --feature-ext mfc --clip -i '$d/$set.mlf' \
+      \$(sed 's|.*|$corpus/lab/&.lab|' '$corpus/$set.list')"
+  done
+  step am.init hmminit -A -m 1 -f 0.01 -S "$d/train.scp" -I "$d/train.mlf" -M "$d/hmm0" "$exp/phones"
+  for i in $(seq "$iters"); do
+    step "am.rest$i" hmmrest -A -m 1 -j "$nj" -H "$d/hmm$((i - 1))/hmmdefs" -H "$d/hmm0/vFloors" \
+      -S "$d/train.scp" -I "$d/train.mlf" -M "$d/hmm$i" "$exp/phones"
+  done
+  step am.align hmmalign -A -H "$d/hmm$iters/hmmdefs" -S "$d/test.scp" --pinyin "$corpus/prompts.tsv" \
+    --lexicon "$conf/lexicon" --sp sp -i "$d/aligned.mlf" "$exp/phones"
+  step am.accuracy "$steps/align_accuracy.sh" "$d/test.mlf" "$d/aligned.mlf"
+  cat "$exp/log/am.accuracy.log" >&2
+fi
+
+# --- 5: generation -----------------------------------------------------------------------------
+if in_stage 5; then
+  lists
+  # label files of the test set: the forced alignment and the truth
+  mkdir -p "$exp/gen/labels/aligned" "$exp/gen/labels/true"
+  step gen.labels bash -c "
+    awk -v d='$exp/gen/labels/aligned' '/^\"/ { f = \$0; gsub(/\"|.*\\//, \"\", f); f = d \"/\" f; next }
+                                        /^#!MLF|^\\.\$/ { next } { print > f }' '$exp/am/aligned.mlf'
+    for id in \$(cat '$corpus/test.list'); do lab2htk '$corpus/lab/'\$id.lab '$exp/gen/labels/true/'\$id.lab || exit 1; done"
+  for sys in mono tri; do
+    model=(-H "$exp/$sys/final/hmmdefs")
+    [ "$sys" = tri ] && model+=(--triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist")
+    for dur in aligned true; do
+      out=$exp/gen/$sys.$dur
+      mkdir -p "$out"
+      step "gen.$sys.$dur" bash -c "for id in \$(cat '$corpus/test.list'); do
+          mlpg ${model[*]} ${windows[*]} -o '$out/'\$id.norm.f32 '$exp/gen/labels/$dur/'\$id.lab || exit 1
+          '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
+        done"
+    done
+  done
+fi
+
+# --- 6: evaluation -----------------------------------------------------------------------------
+if in_stage 6; then
+  step evaluate "$root/recipes/mandarin/local/table1.sh" --corpus "$corpus" --exp "$exp"
+  cat "$exp/results.md"
+fi
+
+# --- 7: animation ------------------------------------------------------------------------------
+if in_stage 7; then
+  lists
+  head -n "$anim" "$corpus/test.list" > "$exp/anim.list"
+  read -r -a mean < <(awk '!/^#/ && NF == 3 { printf "%s ", $2 } END { print "" }' "$exp/feats/norm.stats")
+  for id in $(cat "$exp/anim.list"); do
+    step "anim.$id" "$root/recipes/mandarin/local/animate.sh" --tongue "$tongue" --ref "${mean[*]:0:6}" \
+      --wav "$corpus/wav/$id.wav" --reference "$exp/feats/ref/$id.f32" \
+      --prediction "$exp/gen/tri.aligned/$id.f32" --out "$exp/anim/$id"
+  done
+  echo "$0: animations in $exp/anim/ ($(cat "$exp/anim.list" | tr '\n' ' '))" >&2
+fi
+echo "$0: done; results in $exp/results.md" >&2

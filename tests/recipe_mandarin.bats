@@ -1,0 +1,68 @@
+#!/usr/bin/env bats
+# recipes/mandarin/run.sh, reduced (40 prompts, one pass per step, one animation): every stage
+# runs, Table 1 and an animation come out, a failing step stops the run and names its log, and
+# --stage resumes.
+
+load test_helper
+
+RUN="$GLOSSA_SOURCE/recipes/mandarin/run.sh"
+
+setup_file() {
+  export E="$BATS_FILE_TMPDIR/exp"
+  "$RUN" --exp "$E" --limit 40 --iters 1 --anim 1 > "$BATS_FILE_TMPDIR/out" 2> "$BATS_FILE_TMPDIR/err"
+}
+
+@test "every stage runs and logs: corpus, features, mono, tri, acoustic, alignment, generation, animation" {
+  for l in corpus feats.train feats.test mono.init mono.rest1 tri.clone tri.cluster tri.tied1 am.mfcc am.align \
+           gen.mono.aligned gen.tri.true evaluate; do
+    [ -s "$E/log/$l.log" ] || [ -e "$E/log/$l.log" ] || fail "no log for step $l"
+  done
+  grep -q "done; results in" "$BATS_FILE_TMPDIR/err"
+  [ -s "$E/tri/trees" ] && [ -s "$E/tri/tiedlist" ]
+  grep -q "boundaries within 20 ms" "$E/log/am.accuracy.log"
+}
+
+@test "Table 1 is printed and saved: 7 rows per system, RMS in mm, the paper's numbers, the synthetic statement" {
+  grep -q "^| T1x |" "$BATS_FILE_TMPDIR/out"
+  [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 14 ]
+  grep -q "SYNTHETIC" "$E/results.md"
+  grep -q "| Average | .* | .* | 2.58 | 2.06 |" "$E/results.md"
+  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 28 ]
+  # every RMS finite and plausible (a tongue sensor predicted within 10 mm), correlations in [-1, 1]
+  awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 10 && $5 >= -1 && $5 <= 1) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
+}
+
+@test "an animation: OBJ sequences with and without volume, pictures, tracks, a video" {
+  id=$(head -1 "$E/anim.list")
+  a="$E/anim/$id"
+  n=$(ls "$a/frames" | wc -l)
+  [ "$n" -gt 20 ] && [ "$(ls "$a/frames-novol" | wc -l)" -eq "$n" ]
+  for f in profile.png volume.png tracks.png; do [ "$(head -c 4 "$a/$f" | od -An -c | tr -d ' ')" = "211PNG" ]; done
+  if command -v ffmpeg >/dev/null; then [ -s "$a/tongue.mp4" ]; fi
+}
+
+@test "a failing step stops the run, names its log; --stage resumes after the fix" {
+  cp "$E/feats/train/labels.mlf" "$BATS_FILE_TMPDIR/good.mlf"
+  echo "garbage" >> "$E/feats/train/labels.mlf"
+  run --separate-stderr "$RUN" --exp "$E" --limit 40 --iters 1 --stage 2 --stop-stage 2
+  assert_failure 1
+  [[ "$stderr" == *"step 'mono.init' failed; see $E/log/mono.init.log (resume with --stage 2)"* ]]
+  cp "$BATS_FILE_TMPDIR/good.mlf" "$E/feats/train/labels.mlf"
+  "$RUN" --exp "$E" --limit 40 --iters 1 --stage 2 --stop-stage 2 2>/dev/null
+  [ -s "$E/mono/final/hmmdefs" ]
+  run "$RUN" --nj 0
+  assert_failure 2
+}
+
+@test "speech to tongue in one command: new speech and its pinyin to an animation; bad audio is refused" {
+  pinyin2wav -l "$GLOSSA_SOURCE/recipes/mandarin/conf/lexicon" "ni3 hao3 , shi4 jie4 ." "$T/hello.wav" "$T/hello.true.lab"
+  "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" "$T/hello.wav" "ni3 hao3 , shi4 jie4 ." "$T/out"
+  run awk '{ print $3 }' "$T/out/hello.lab"
+  assert_output --partial $'n\ni\nh\nao'
+  [ "$(ls "$T/out/anim/frames" | wc -l)" -gt 10 ]
+  # 22.05 kHz speech for 16 kHz models: refused without --resample
+  perl -e 'print "RIFF", pack("V", 36 + 44100), "WAVEfmt ", pack("VvvVVvv", 16, 1, 1, 22050, 44100, 2, 16), "data", pack("V", 44100), pack("s*", map { int(3000 * sin($_ / 7)) } 1 .. 22050)' > "$T/fast.wav"
+  run --separate-stderr "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" "$T/fast.wav" "ni3 hao3 ." "$T/out2"
+  assert_failure 1
+  [[ "$stderr" == *"sample rate 22050 Hz, but the configuration (SOURCERATE) expects 16000 Hz"* ]]
+}
