@@ -173,6 +173,33 @@ add_custom_target(default_tongue ALL DEPENDS ${GLOSSA_TONGUE_DIR}/tongue.off)
 install(FILES ${GLOSSA_TONGUE_DIR}/tongue.off ${GLOSSA_TONGUE_DIR}/tongue.keys
               data/tongue/badin_tongue.contours data/tongue/SOURCES.md data/tongue/ARTISYNTH_MODELS_LICENSE
         DESTINATION ${CMAKE_INSTALL_DATADIR}/glossa)
+# The browser viewer: its files and three.js (npm, pinned by viewer/package-lock.json), into
+# share/glossa/viewer; playwright-core (for the tests) stays in the build tree.
+find_program(NPM npm REQUIRED)
+set(GLOSSA_VIEWER_DIR ${GLOSSA_TONGUE_DIR}/viewer)
+set(GLOSSA_NPM_DIR ${CMAKE_BINARY_DIR}/viewer-npm)
+add_custom_command(
+  OUTPUT ${GLOSSA_NPM_DIR}/node_modules/three/build/three.module.js
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLOSSA_NPM_DIR}
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/viewer/package.json ${CMAKE_SOURCE_DIR}/viewer/package-lock.json ${GLOSSA_NPM_DIR}
+  COMMAND ${NPM} ci --prefix ${GLOSSA_NPM_DIR} --no-audit --no-fund --loglevel=error
+  DEPENDS ${CMAKE_SOURCE_DIR}/viewer/package.json ${CMAKE_SOURCE_DIR}/viewer/package-lock.json
+  COMMENT "Installing three.js and playwright-core from npm")
+set(GLOSSA_VIEWER_FILES index.html viewer.js style.css)
+add_custom_command(
+  OUTPUT ${GLOSSA_VIEWER_DIR}/index.html
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLOSSA_VIEWER_DIR}/lib/addons/controls
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/viewer/index.html ${CMAKE_SOURCE_DIR}/viewer/viewer.js
+          ${CMAKE_SOURCE_DIR}/viewer/style.css ${GLOSSA_VIEWER_DIR}
+  COMMAND ${CMAKE_COMMAND} -E copy ${GLOSSA_NPM_DIR}/node_modules/three/build/three.module.js
+          ${GLOSSA_NPM_DIR}/node_modules/three/build/three.core.js ${GLOSSA_NPM_DIR}/node_modules/three/LICENSE ${GLOSSA_VIEWER_DIR}/lib
+  COMMAND ${CMAKE_COMMAND} -E copy ${GLOSSA_NPM_DIR}/node_modules/three/examples/jsm/controls/OrbitControls.js
+          ${GLOSSA_VIEWER_DIR}/lib/addons/controls
+  DEPENDS ${GLOSSA_NPM_DIR}/node_modules/three/build/three.module.js ${CMAKE_SOURCE_DIR}/viewer/index.html
+          ${CMAKE_SOURCE_DIR}/viewer/viewer.js ${CMAKE_SOURCE_DIR}/viewer/style.css
+  COMMENT "Building the viewer")
+add_custom_target(viewer ALL DEPENDS ${GLOSSA_VIEWER_DIR}/index.html)
+install(DIRECTORY ${GLOSSA_VIEWER_DIR} DESTINATION ${CMAKE_INSTALL_DATADIR}/glossa)
 install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

@@ -13,9 +13,12 @@ packages=(
   googletest libgtest-dev                         # C++ unit tests
   bats bats-support bats-assert                   # program tests
   sptk                                            # reference tools for tests and benchmarks
-  bc perl                                         # arithmetic and binary helpers in tests and benchmarks
+  bc perl curl                                    # arithmetic, binary and HTTP helpers in tests and benchmarks
   gnuplot-nox ffmpeg                              # plots and the tongue video in docs and recipes
+  chromium                                        # the viewer's tests, in a real browser
 )
+# The viewer's npm packages need node and npm; Debian's unless a newer node is already there.
+command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

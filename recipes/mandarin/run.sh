@@ -15,7 +15,8 @@
 #      from the true labels, with monophones and triphones
 #   6  evaluation: Table 1 (RMS in mm and correlation per channel) -> EXP/results.{md,tsv}
 #   7  animation: tdeform on the default tongue for --anim test sentences (OBJ sequences, with
-#      and without volume preservation), pictures, track plots, a video with the sound
+#      and without volume preservation), pictures, track plots, a video with the sound, and a
+#      bundle for the browser viewer (EXP/viewer/<id>)
 #
 # Options:
 #   --exp DIR        where everything goes                       [recipes/mandarin/exp]
@@ -201,5 +202,19 @@ if in_stage 7; then
       --prediction "$exp/gen/tri.aligned/$id.f32" --out "$exp/anim/$id"
   done
   echo "$0: animations in $exp/anim/ ($(cat "$exp/anim.list" | tr '\n' ' '))" >&2
+  # the browser viewer's bundle of the first animated sentence, with the Badin palate and jaw
+  # for context when ../shared/data has them
+  id=$(head -1 "$exp/anim.list")
+  context=()
+  badin=$root/../shared/data/meshes
+  [ -s "$badin/badin_palate.obj" ] && [ -s "$badin/badin_jaw.obj" ] &&
+    context=(--context "$badin/badin_palate.obj" --context "$badin/badin_jaw.obj" --context-axes -x,z,y --context-scale 1000)
+  synthetic=()
+  grep -qs SYNTHETIC "$corpus/README.md" && synthetic=(--synthetic)
+  step "viewer.$id" "$steps/make_viewer_bundle.sh" --mesh "$tongue/tongue.off" --keys "$tongue/tongue.keys" \
+    --trajectory "$exp/gen/tri.aligned/$id.f32" --registration "$exp/anim/$id/registration" \
+    --reference "$exp/feats/ref/$id.f32" --wav "$corpus/wav/$id.wav" --title "$id (triphones, aligned durations)" \
+    "${synthetic[@]}" "${context[@]}" "$exp/viewer/$id"
+  echo "$0: to watch $id with its sound: python3 -m http.server -d $exp/viewer/$id 8000, then open http://localhost:8000/" >&2
 fi
 echo "$0: done; results in $exp/results.md" >&2

@@ -1,0 +1,54 @@
+#!/usr/bin/env bats
+# The browser viewer in headless Chromium (tests/viewer/check.mjs via playwright-core): a small
+# bundle (a virtual-speaker sentence moving the default tongue) loads without console errors,
+# seeking shows the frame for the time, playing keeps the frame on the audio clock. The
+# screenshot is kept in build/test-artifacts/viewer.png.
+
+load test_helper
+
+setup_file() {
+  export W="$BATS_FILE_TMPDIR"
+  export BUILD_DIR=$(dirname "$(command -v tdeform)")
+  pinyin2wav -l "$GLOSSA_SOURCE/recipes/mandarin/conf/lexicon" "chun1 feng1 you4 lv4 jiang1 nan2 an4 ." "$W/s.wav" "$W/s.lab"
+  emasynth -C "$GLOSSA_SOURCE/recipes/mandarin/conf/articulation.conf" --raw "$W/s.lab" "$W/s.f32"
+  "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$GLOSSA_TONGUE/tongue.off" --keys "$GLOSSA_TONGUE/tongue.keys" \
+    --trajectory "$W/s.f32" --reference "$W/s.f32" --wav "$W/s.wav" --title "test sentence" --synthetic "$W/bundle" 2>/dev/null
+  port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+  python3 -m http.server -b 127.0.0.1 -d "$W/bundle" "$port" >/dev/null 2>&1 &
+  echo $! > "$W/server.pid"
+  export URL="http://127.0.0.1:$port/"
+  for _ in $(seq 50); do curl -s -o /dev/null "$URL" 2>/dev/null && break; python3 -c 'import time; time.sleep(0.1)'; done
+}
+
+teardown_file() {
+  kill "$(cat "$W/server.pid")" 2>/dev/null || true
+}
+
+@test "the bundle: manifest, one positions file of frames x vertices x 3 floats, tracks, audio, the viewer" {
+  for f in manifest.json positions.f32 predicted.f32 reference.f32 audio.wav index.html viewer.js lib/three.module.js; do
+    [ -s "$W/bundle/$f" ] || fail "missing $f"
+  done
+  read -r frames vertices < <(perl -MJSON::PP -e 'local $/; my $m = decode_json(<STDIN>); print "$m->{frames} $m->{vertices}\n"' < "$W/bundle/manifest.json")
+  [ "$(stat -c %s "$W/bundle/positions.f32")" -eq $((frames * vertices * 12)) ]
+  [ "$vertices" -eq 722 ]
+}
+
+@test "headless Chromium: loads cleanly, seeks to the right frame, plays in step with the audio, screenshot kept" {
+  command -v chromium >/dev/null || skip "no chromium"
+  cp "$GLOSSA_SOURCE/tests/viewer/check.mjs" "$BUILD_DIR/viewer-npm/check.mjs"
+  mkdir -p "$BUILD_DIR/test-artifacts"
+  run node "$BUILD_DIR/viewer-npm/check.mjs" "$URL" "$BUILD_DIR/test-artifacts/viewer.png"
+  echo "$output"
+  assert_success
+  assert_output --partial "ok loaded"
+  assert_output --partial "ok playing"
+  [ "$(head -c 4 "$BUILD_DIR/test-artifacts/viewer.png" | od -An -c | tr -d ' ')" = "211PNG" ]
+}
+
+@test "bad bundles: a missing mesh or trajectory is refused before anything is written" {
+  run "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$W/none.off" --keys "$GLOSSA_TONGUE/tongue.keys" --trajectory "$W/s.f32" "$W/bad"
+  assert_failure
+  [ ! -e "$W/bad/manifest.json" ]
+  run "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$GLOSSA_TONGUE/tongue.off" --keys "$GLOSSA_TONGUE/tongue.keys" "$W/bad"
+  assert_failure 2
+}

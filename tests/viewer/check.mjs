@@ -1,0 +1,86 @@
+// The viewer in headless Chromium (Debian's, driven by playwright-core): loads a bundle without
+// console errors, shows the right frame after a seek (the key vertices drawn where the bundle
+// puts them, in the markers' colours), keeps the frame on the audio clock while playing, and
+// leaves a screenshot. Prints one line per check; exits 1 on the first failure.
+//
+//   node check.mjs URL SCREENSHOT.png
+import { chromium } from 'playwright-core';
+
+const [url, screenshot] = process.argv.slice(2);
+const fail = (msg) => { console.log(`FAIL ${msg}`); process.exitCode = 1; throw new Error(msg); };
+const base = ['--no-sandbox', '--autoplay-policy=no-user-gesture-required', '--enable-unsafe-swiftshader', '--use-angle=swiftshader'];
+// Without these three, headless Chromium runs no animation frames at all; with them, it takes
+// no screenshots: so the checks run in one browser and the screenshot is taken in another.
+const animating = ['--disable-gpu-vsync', '--disable-frame-rate-limit', '--run-all-compositor-stages-before-draw'];
+const launch = (args) => chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args });
+const browser = await launch([...base, ...animating]);
+try {
+  const page = await browser.newPage({ viewport: { width: 1000, height: 800 } });
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction(() => window.glossa !== undefined);
+  const info = await page.evaluate(async () => { const g = await window.glossa; return { fps: g.manifest.fps, frames: g.manifest.frames }; });
+  await page.waitForTimeout(300);
+  if (errors.length) fail(`console errors: ${errors.join(' | ')}`);
+  console.log(`ok loaded: ${info.frames} frames at ${info.fps} fps, no console errors`);
+
+  // Seeking: the frame for the time, its key vertices as the bundle has them, drawn in place.
+  const duration = info.frames / info.fps;
+  for (const t of [0, 0.37, duration / 2, duration - 0.01]) {
+    const r = await page.evaluate(async (time) => {
+      const g = await window.glossa;
+      const f = g.seek(time);
+      const keys = g.renderedKeys();
+      return { f, keys, data: g.dataKeys(f), colours: g.markerColours(), pixels: keys.map((k) => g.pixelAt(k.screen[0], k.screen[1])), size: g.canvasSize() };
+    }, t);
+    const want = Math.min(info.frames - 1, Math.floor(t * info.fps + 1e-6));
+    if (r.f !== want) fail(`seek ${t}: frame ${r.f}, expected ${want}`);
+    r.keys.forEach((k, i) => {
+      const d = Math.hypot(...k.world.map((v, j) => v - r.data[i].world[j]));
+      const dm = Math.hypot(...k.marker.map((v, j) => v - r.data[i].world[j]));
+      if (d > 1e-4 || dm > 1e-4) fail(`seek ${t}: ${k.name} drawn ${d.toFixed(6)} mm (marker ${dm.toFixed(6)}) from the bundle's frame ${want}`);
+      const [x, y] = k.screen;
+      if (!(x >= 0 && y >= 0 && x < r.size[0] && y < r.size[1])) fail(`seek ${t}: ${k.name} off screen at ${x}, ${y}`);
+      const px = r.pixels[i], c = r.colours[i];
+      if (Math.hypot(px[0] - c[0], px[1] - c[1], px[2] - c[2]) > 60) fail(`seek ${t}: pixel under ${k.name} is ${px}, marker colour ${c}`);
+    });
+    console.log(`ok seek ${t.toFixed(3)} s -> frame ${r.f}; keys drawn at the bundle's positions in their colours`);
+  }
+
+  // Playing: the frame on screen is the frame of the audio clock. Each sample compares the frame
+  // last drawn with the audio's time now; software WebGL on a busy machine may lag a draw behind
+  // now and then, so 90 % of the samples must be within one frame (the worst is reported).
+  await page.evaluate(async () => { const g = await window.glossa; g.seek(0); await g.play(); });
+  let worst = 0, within = 0, n = 0, first = null, last = null;
+  for (let i = 0; i < 20; i++) {
+    await page.waitForTimeout(70);
+    const s = await page.evaluate(async () => (await window.glossa).state());
+    if (!s.playing) break;
+    const clockFrame = Math.min(info.frames - 1, Math.floor((s.audio ?? s.clock) * info.fps + 1e-6));
+    const drawnFrame = Math.min(info.frames - 1, Math.floor(s.shownAt * info.fps + 1e-6));
+    if (drawnFrame !== s.frame) fail(`frame ${s.frame} drawn for audio time ${s.shownAt}`);
+    const lag = Math.abs(clockFrame - s.frame);
+    worst = Math.max(worst, lag); within += lag <= 1; n++;
+    first ??= s; last = s;
+  }
+  if (n < 5) fail(`playing stopped after ${n} samples`);
+  if (!(last.audio > first.audio)) fail(`the audio clock did not advance (${first.audio} -> ${last.audio})`);
+  if (within < 0.9 * n) fail(`frame within one of the audio clock in ${within} of ${n} samples (worst ${worst})`);
+  console.log(`ok playing: audio ${first.audio.toFixed(3)} -> ${last.audio.toFixed(3)} s; frame within one of the audio clock in ${within} of ${n} samples (worst ${worst})`);
+  if (errors.length) fail(`console errors: ${errors.join(' | ')}`);
+} finally {
+  await browser.close();
+}
+const still = await launch(base);
+try {
+  const page = await still.newPage({ viewport: { width: 1000, height: 800 } });
+  await page.goto(url);
+  await page.waitForFunction(() => window.glossa !== undefined);
+  await page.evaluate(async () => { const g = await window.glossa; g.freeze(true); g.seek(0.5); });
+  await page.screenshot({ path: screenshot });
+  console.log(`ok screenshot ${screenshot}`);
+} finally {
+  await still.close();
+}
