@@ -69,6 +69,16 @@ step() {
     exit 1
   fi
 }
+# reestimate NAME DIR FROM SCP MLF LIST FLOORS: --iters HERest passes DIR/FROM0 -> DIR/FROM1..N,
+# the last copied to DIR/final.
+reestimate() {
+  local name=$1 d=$2 from=$3 scp=$4 mlf=$5 list=$6 floors=$7 i
+  for i in $(seq "$iters"); do
+    step "$name$i" hmmrest -A -m 1 -j "$nj" -H "$d/$from$((i - 1))/hmmdefs" -H "$floors" \
+      -S "$scp" -I "$mlf" -M "$d/$from$i" "$list"
+  done
+  rm -rf "$d/final" && cp -r "$d/$from$iters" "$d/final"
+}
 in_stage() { current=$1; [ "$stage" -le "$1" ] && [ "$stop_stage" -ge "$1" ]; }
 lists() { [ -s "$corpus/train.list" ] && [ -s "$corpus/test.list" ] || { echo "$0: $corpus has no train.list/test.list" >&2; exit 1; }; }
 
@@ -105,11 +115,7 @@ if in_stage 2; then
   grep -v '^[#".]' "$train_mlf" | awk 'NF >= 3 { print $3 }' | sort -u > "$exp/phones"
   d=$exp/mono
   step mono.init hmminit -A -m 1 -f 0.01 -S "$train_scp" -I "$train_mlf" -M "$d/hmm0" "$exp/phones"
-  for i in $(seq "$iters"); do
-    step "mono.rest$i" hmmrest -A -m 1 -j "$nj" -H "$d/hmm$((i - 1))/hmmdefs" -H "$d/hmm0/vFloors" \
-      -S "$train_scp" -I "$train_mlf" -M "$d/hmm$i" "$exp/phones"
-  done
-  rm -rf "$d/final" && cp -r "$d/hmm$iters" "$d/final"
+  reestimate mono.rest "$d" hmm "$train_scp" "$train_mlf" "$exp/phones" "$d/hmm0/vFloors"
 fi
 
 # --- 3: triphones ----------------------------------------------------------------------------
@@ -129,11 +135,7 @@ if in_stage 3; then
     while read -r p; do for s in 2 3 4 5 6; do echo "TB 0 \"${p}_s${s}_\" {($p,*-$p+*,$p+*,*-$p).state[$s]}"; done; done < "$exp/phones"
     echo "ST $d/trees"; echo "AU $d/fulllist"; echo "CO $d/tiedlist"; } > "$d/tree.hed"
   step tri.cluster hhed-cluster -m -H "$d/hmm2/hmmdefs" -H "$exp/mono/hmm0/vFloors" -M "$d/tied0" "$d/tree.hed" "$d/triphones"
-  for i in $(seq "$iters"); do
-    step "tri.tied$i" hmmrest -A -m 1 -j "$nj" -H "$d/tied$((i - 1))/hmmdefs" -H "$exp/mono/hmm0/vFloors" \
-      -S "$train_scp" -I "$d/tri.mlf" -M "$d/tied$i" "$d/tiedlist"
-  done
-  rm -rf "$d/final" && cp -r "$d/tied$iters" "$d/final"
+  reestimate tri.tied "$d" tied "$train_scp" "$d/tri.mlf" "$d/tiedlist" "$exp/mono/hmm0/vFloors"
 fi
 
 # --- 4: acoustic models and forced alignment of the test speech -------------------------------
@@ -152,11 +154,8 @@ if in_stage 4; then
       \$(sed 's|.*|$corpus/lab/&.lab|' '$corpus/$set.list')"
   done
   step am.init hmminit -A -m 1 -f 0.01 -S "$d/train.scp" -I "$d/train.mlf" -M "$d/hmm0" "$exp/phones"
-  for i in $(seq "$iters"); do
-    step "am.rest$i" hmmrest -A -m 1 -j "$nj" -H "$d/hmm$((i - 1))/hmmdefs" -H "$d/hmm0/vFloors" \
-      -S "$d/train.scp" -I "$d/train.mlf" -M "$d/hmm$i" "$exp/phones"
-  done
-  step am.align hmmalign -A -H "$d/hmm$iters/hmmdefs" -S "$d/test.scp" --pinyin "$corpus/prompts.tsv" \
+  reestimate am.rest "$d" hmm "$d/train.scp" "$d/train.mlf" "$exp/phones" "$d/hmm0/vFloors"
+  step am.align hmmalign -A -H "$d/final/hmmdefs" -S "$d/test.scp" --pinyin "$corpus/prompts.tsv" \
     --lexicon "$conf/lexicon" --sp sp -i "$d/aligned.mlf" "$exp/phones"
   step am.accuracy "$steps/align_accuracy.sh" "$d/test.mlf" "$d/aligned.mlf"
   cat "$exp/log/am.accuracy.log" >&2

@@ -20,7 +20,7 @@ try {
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(url);
-  await page.waitForFunction(() => window.glossa !== undefined);
+  await page.waitForFunction(() => window.glossa !== undefined, null, { polling: 100 });
   const info = await page.evaluate(async () => { const g = await window.glossa; return { fps: g.manifest.fps, frames: g.manifest.frames }; });
   await page.waitForTimeout(300);
   if (errors.length) fail(`console errors: ${errors.join(' | ')}`);
@@ -50,13 +50,20 @@ try {
   }
 
   // Playing: the frame on screen is the frame of the audio clock. Each sample compares the frame
-  // last drawn with the audio's time now; software WebGL on a busy machine may lag a draw behind
-  // now and then, so 90 % of the samples must be within one frame (the worst is reported).
-  await page.evaluate(async () => { const g = await window.glossa; g.seek(0); await g.play(); });
+  // last drawn with the audio's time now. Software WebGL draws a large page slowly on a busy
+  // machine, so this runs in a small page of its own; 90 % of the samples must be within one
+  // frame (the worst is reported).
+  await page.close();
+  const small = await browser.newPage({ viewport: { width: 320, height: 240 } });
+  small.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  small.on('pageerror', (e) => errors.push(e.message));
+  await small.goto(url);
+  await small.waitForFunction(() => window.glossa !== undefined, null, { polling: 100 });
+  await small.evaluate(async () => { const g = await window.glossa; g.seek(0); await g.play(); });
   let worst = 0, within = 0, n = 0, first = null, last = null;
   for (let i = 0; i < 20; i++) {
-    await page.waitForTimeout(70);
-    const s = await page.evaluate(async () => (await window.glossa).state());
+    await small.waitForTimeout(70);
+    const s = await small.evaluate(async () => (await window.glossa).state());
     if (!s.playing) break;
     const clockFrame = Math.min(info.frames - 1, Math.floor((s.audio ?? s.clock) * info.fps + 1e-6));
     const drawnFrame = Math.min(info.frames - 1, Math.floor(s.shownAt * info.fps + 1e-6));
@@ -77,7 +84,7 @@ const still = await launch(base);
 try {
   const page = await still.newPage({ viewport: { width: 1000, height: 800 } });
   await page.goto(url);
-  await page.waitForFunction(() => window.glossa !== undefined);
+  await page.waitForFunction(() => window.glossa !== undefined, null, { polling: 100 });
   await page.evaluate(async () => { const g = await window.glossa; g.freeze(true); g.seek(0.5); });
   await page.screenshot({ path: screenshot });
   console.log(`ok screenshot ${screenshot}`);

@@ -21,15 +21,14 @@ done
 [ $# -eq 3 ] || { sed -n '6p' "$0" >&2; exit 2; }
 wav=$1 pinyin=$2 out=$3
 export PATH=$root/build:$PATH
-for f in "$exp/am/hmm0/hmmdefs" "$exp/tri/final/hmmdefs" "$exp/feats/norm.stats" "$exp/phones"; do
+for f in "$exp/am/final/hmmdefs" "$exp/tri/final/hmmdefs" "$exp/feats/norm.stats" "$exp/phones"; do
   [ -s "$f" ] || { echo "$0: $f: missing; train first (recipes/mandarin/run.sh --exp $exp --stop-stage 4)" >&2; exit 1; }
 done
-am=$(ls -d "$exp"/am/hmm[0-9]* | sort -V | tail -1)
 mkdir -p "$out"
 id=$(basename "$wav" .wav)
 wav2feat -C "$conf/mfcc.conf" "${resample[@]}" "$wav" "$out/$id.mfc"
 printf '%s\t%s\n' "$id" "$pinyin" > "$out/prompt.tsv"
-hmmalign -H "$am/hmmdefs" --pinyin "$out/prompt.tsv" --lexicon "$conf/lexicon" --sp sp -l "$out" "$exp/phones" "$out/$id.mfc" 2>/dev/null
+hmmalign -H "$exp/am/final/hmmdefs" --pinyin "$out/prompt.tsv" --lexicon "$conf/lexicon" --sp sp -l "$out" "$exp/phones" "$out/$id.mfc" 2>/dev/null
 mlpg -H "$exp/tri/final/hmmdefs" --triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist" \
   -w "$conf/win/win1" -w "$conf/win/win2" -w "$conf/win/win3" -o "$out/$id.norm.f32" "$out/$id.lab"
 "$root/recipes/mandarin/local/denormalise.sh" "$exp/feats/norm.stats" < "$out/$id.norm.f32" > "$out/$id.f32"
