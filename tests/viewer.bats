@@ -52,3 +52,11 @@ teardown_file() {
   run "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$GLOSSA_TONGUE/tongue.off" --keys "$GLOSSA_TONGUE/tongue.keys" "$W/bad"
   assert_failure 2
 }
+
+@test "any tdeform output: a vertex stream written by tdeform itself makes the same bundle" {
+  tdeform -m "$GLOSSA_TONGUE/tongue.off" -k "$GLOSSA_TONGUE/tongue.keys" --fps 25 --raw "$W/own.f32" "$W/s.f32" 2>/dev/null
+  "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$GLOSSA_TONGUE/tongue.off" --keys "$GLOSSA_TONGUE/tongue.keys" \
+    --trajectory "$W/s.f32" --positions "$W/own.f32" --no-app "$W/own" 2>/dev/null
+  cmp "$W/own/positions.f32" "$W/bundle/positions.f32"
+  [ ! -e "$W/own/index.html" ]
+}

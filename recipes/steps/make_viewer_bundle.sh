@@ -13,18 +13,20 @@
 #   --reference REF.f32   reference tracks for the plot         --wav FILE   the sentence's sound
 #   --context OBJ         a context mesh (repeatable), e.g. ../shared/data/meshes/badin_palate.obj
 #   --context-axes AXES --context-scale S   its frame -> the tongue's (Badin: -x,z,y and 1000)
+#   --positions RAW.f32   an existing tdeform --raw vertex stream at --fps (tdeform is not run)
 #   --title TEXT          shown by the viewer               --synthetic   mark the data synthetic
 #   --no-app              data only (by default the viewer's files are copied in too, so the
 #                         folder is a complete page: python3 -m http.server -d OUT 8000)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 app=${GLOSSA_VIEWER:-$root/build/share/glossa/viewer}
-mesh="" keys="" traj="" reg=() reference="" wav="" contexts=() axes="x,y,z" scale=1 fps=25 rate=200 title="" synthetic=0
+mesh="" keys="" traj="" positions="" reg=() reference="" wav="" contexts=() axes="x,y,z" scale=1 fps=25 rate=200 title="" synthetic=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --mesh) mesh=$2; shift 2 ;;
     --keys) keys=$2; shift 2 ;;
     --trajectory) traj=$2; shift 2 ;;
+    --positions) positions=$2; shift 2 ;;
     --registration) reg=(--registration "$2"); shift 2 ;;
     --ref-positions) reg=(--ref-positions "$2"); shift 2 ;;
     --reference) reference=$2; shift 2 ;;
@@ -46,7 +48,11 @@ out=$1
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-tdeform -m "$mesh" -k "$keys" "${reg[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$traj"
+if [ -n "$positions" ]; then
+  cp "$positions" "$tmp/positions.f32"
+else
+  tdeform -m "$mesh" -k "$keys" "${reg[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$traj"
+fi
 cp "$traj" "$tmp/predicted.f32"
 [ -z "$reference" ] || cp "$reference" "$tmp/reference.f32"
 [ -z "$wav" ] || cp "$wav" "$tmp/audio.wav"
