@@ -5,7 +5,6 @@ load test_helper
 
 MAKE="$GLOSSA_SOURCE/recipes/mandarin/local/make_corpus.sh"
 
-wav_samples() { perl -e 'open F, $ARGV[0]; binmode F; local $/; $_ = <F>; /data(....)/s or die; print unpack("V", $1) / 2, "\n"' "$1"; }
 
 @test "a small corpus builds: layout, split, labels match audio, EMA frames match labels" {
   "$MAKE" --limit 6 "$T/c"

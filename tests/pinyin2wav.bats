@@ -5,8 +5,6 @@ load test_helper
 
 LEX="$GLOSSA_SOURCE/recipes/mandarin/conf/lexicon"
 
-# WAV frames and rate via libsndfile's own reader in Python would need a module; read the header.
-wav_samples() { perl -e 'open F, $ARGV[0]; binmode F; local $/; $_ = <F>; /data(....)/s or die; print unpack("V", $1) / 2, "\n"' "$1"; }
 wav_rate() { perl -e 'open F, $ARGV[0]; binmode F; read F, $h, 28; print unpack("V", substr($h, 24, 4)), "\n"' "$1"; }
 
 @test "a couplet: 16 kHz mono, labels cover the audio exactly, initials and finals from the lexicon" {

@@ -40,3 +40,7 @@ assert_bad_input() {  # usage: assert_bad_input OUTFILE FRAGMENT  (after run --s
   [ ! -e "$1" ] || fail "$1 was left behind"
   [ -z "$(ls -A "$(dirname "$1")" | grep '\.tmp')" ] || fail "temporary file left behind"
 }
+
+# wav_samples FILE -> the sample count of a 16-bit mono WAV; wav_data FILE -> its PCM bytes
+wav_samples() { perl -e 'open F, $ARGV[0]; binmode F; local $/; $_ = <F>; /data(....)/s or die; print unpack("V", $1) / 2, "\n"' "$1"; }
+wav_data() { perl -e 'open F, $ARGV[0]; binmode F; local $/; $_ = <F>; /data(....)/s or die; print substr($_, $+[0], unpack("V", $1))' "$1"; }

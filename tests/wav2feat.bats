@@ -13,7 +13,6 @@ make_wav() {
       "data", pack("V", length $d), $d' "$@"
 }
 
-wav_data() { perl -e 'open F, $ARGV[0]; binmode F; local $/; $_ = <F>; /data(....)/s or die; print substr($_, $+[0], unpack("V", $1))' "$1"; }
 
 setup_file() {
   export SPEECH="$BATS_FILE_TMPDIR/speech"

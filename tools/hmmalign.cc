@@ -53,11 +53,8 @@ std::map<std::string, std::vector<std::string>> read_pinyin(const std::string& p
     auto f = split_on(line, '\t');
     if (f.size() < 2) throw Error(path, at_line(lines.number()), "expected 'id <TAB> [characters <TAB>] pinyin'");
     std::vector<std::string> toks;
-    for (auto t : split_blanks(f.back())) {
-      std::string s(t);
-      while (!s.empty() && std::string(",.?!;").find(s.back()) != std::string::npos) s.pop_back();
-      if (!s.empty()) toks.push_back(s);
-    }
+    for (std::string& t : io::pinyin_tokens(f.back()))
+      if (!io::is_pinyin_pause(t)) toks.push_back(std::move(t));
     out[std::string(f[0])] = toks;
   }
   return out;

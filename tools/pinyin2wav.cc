@@ -57,24 +57,11 @@ std::vector<Prompt> read_prompts(const std::string& path) {
   return out;
 }
 
-std::vector<std::string> tokens_of(std::string_view pinyin) {
-  std::vector<std::string> out;
-  for (std::string_view t : split_blanks(pinyin)) {
-    // "rui2," -> "rui2" ","
-    std::string s(t);
-    std::string punct;
-    while (!s.empty() && synth::is_pause_token(std::string(1, s.back()))) { punct.insert(punct.begin(), s.back()); s.pop_back(); }
-    if (!s.empty()) out.push_back(s);
-    for (char ch : punct) out.emplace_back(1, ch);
-  }
-  return out;
-}
-
 void say(const synth::PinyinSpeaker& speaker, const Options& o, const std::string& id, const std::string& pinyin,
          const std::string& where, const std::string& wav, const std::string& lab) {
   synth::RandomStream r(o.seed, id, "speaking-rate");
   int wpm = static_cast<int>(std::lround(o.speaker.words_per_minute * (1.0 + o.rate_jitter * r.normal())));
-  synth::SpokenUtterance u = speaker.speak(tokens_of(pinyin), where, std::max(80, wpm));
+  synth::SpokenUtterance u = speaker.speak(io::pinyin_tokens(pinyin), where, std::max(80, wpm));
   char comment[256];
   std::snprintf(comment, sizeof comment, kSyntheticComment, o.speaker.voice.c_str());
   // Labels first: a crash between the two leaves no WAV without labels behind.

@@ -24,6 +24,8 @@
 #   --limit N        only the first N prompts of the virtual speaker (quick runs)     [all 380]
 #   --iters N        re-estimation passes per training step     [4]
 #   --anim N         test sentences to animate                  [2]
+#   --context DIR    a folder with badin_palate.obj and badin_jaw.obj (the Badin model, metres):
+#                    shown around the tongue in the viewer           [none]
 #   --nj N           parallel jobs (GLOSSA_CMD=local|slurm, recipes/utils/run_jobs.sh)  [2]
 #   --stage N, --stop-stage M
 set -euo pipefail
@@ -32,11 +34,12 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 conf=$root/recipes/mandarin/conf
 steps=$root/recipes/steps
 jobs=$root/recipes/utils/run_jobs.sh
-exp=$root/recipes/mandarin/exp corpus="" limit=0 iters=4 anim=2 nj=2 stage=0 stop_stage=7
+exp=$root/recipes/mandarin/exp corpus="" context_dir="" limit=0 iters=4 anim=2 nj=2 stage=0 stop_stage=7
 while [ $# -gt 0 ]; do
   case "$1" in
     --exp) exp=$2; shift 2 ;;
     --corpus) corpus=$2; shift 2 ;;
+    --context) context_dir=$2; shift 2 ;;
     --limit) limit=$2; shift 2 ;;
     --iters) iters=$2; shift 2 ;;
     --anim) anim=$2; shift 2 ;;
@@ -202,12 +205,15 @@ if in_stage 7; then
   done
   echo "$0: animations in $exp/anim/ ($(cat "$exp/anim.list" | tr '\n' ' '))" >&2
   # the browser viewer's bundle of the first animated sentence, with the Badin palate and jaw
-  # for context when ../shared/data has them
+  # for context when --context names them
   id=$(head -1 "$exp/anim.list")
   context=()
-  badin=$root/../shared/data/meshes
-  [ -s "$badin/badin_palate.obj" ] && [ -s "$badin/badin_jaw.obj" ] &&
-    context=(--context "$badin/badin_palate.obj" --context "$badin/badin_jaw.obj" --context-axes -x,z,y --context-scale 1000)
+  if [ -n "$context_dir" ]; then
+    for m in badin_palate badin_jaw; do
+      [ -s "$context_dir/$m.obj" ] || { echo "$0: --context: no $context_dir/$m.obj" >&2; exit 1; }
+    done
+    context=(--context "$context_dir/badin_palate.obj" --context "$context_dir/badin_jaw.obj" --context-axes -x,z,y --context-scale 1000)
+  fi
   synthetic=()
   grep -qs SYNTHETIC "$corpus/README.md" && synthetic=(--synthetic)
   step "viewer.$id" "$steps/make_viewer_bundle.sh" --mesh "$tongue/tongue.off" --keys "$tongue/tongue.keys" \

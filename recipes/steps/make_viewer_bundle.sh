@@ -11,7 +11,7 @@
 # Options:
 #   --registration FILE | --ref-positions "T1x T1y T2x T2y T3x T3y"   tdeform's registration
 #   --reference REF.f32   reference tracks for the plot         --wav FILE   the sentence's sound
-#   --context OBJ         a context mesh (repeatable), e.g. ../shared/data/meshes/badin_palate.obj
+#   --context OBJ         a context mesh (repeatable), e.g. the Badin model's badin_palate.obj
 #   --context-axes AXES --context-scale S   its frame -> the tongue's (Badin: -x,z,y and 1000)
 #   --positions RAW.f32   an existing tdeform --raw vertex stream at --fps (tdeform is not run)
 #   --title TEXT          shown by the viewer               --synthetic   mark the data synthetic

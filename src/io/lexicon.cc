@@ -41,4 +41,20 @@ PinyinSyllable split_tone(std::string_view token) {
   return s;
 }
 
+bool is_pinyin_pause(std::string_view t) { return t == "," || t == "." || t == "?" || t == "!" || t == ";"; }
+
+std::vector<std::string> pinyin_tokens(std::string_view line) {
+  std::vector<std::string> out;
+  for (std::string_view t : split_blanks(line)) {
+    std::string s(t), punct;
+    while (!s.empty() && is_pinyin_pause(std::string_view(&s.back(), 1))) {
+      punct.insert(punct.begin(), s.back());
+      s.pop_back();
+    }
+    if (!s.empty()) out.push_back(s);
+    for (char ch : punct) out.emplace_back(1, ch);
+  }
+  return out;
+}
+
 }  // namespace glossa::io

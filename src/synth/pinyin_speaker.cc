@@ -46,8 +46,6 @@ bool is_pause_phoneme(const std::string& p) { return !p.empty() && p.front() == 
 
 }  // namespace
 
-bool is_pause_token(const std::string& t) { return t == "," || t == "." || t == "?" || t == "!" || t == ";"; }
-
 namespace {
 // Starts libespeak-ng with the voice; once per process (see pinyin_speaker.h).
 int start_espeak(const SpeakerOptions& o) {
@@ -79,7 +77,7 @@ SpokenUtterance PinyinSpeaker::speak(const std::vector<std::string>& tokens, con
   bool pause = false;
   for (const std::string& t : tokens) {
     if (!text.empty()) text += ' ';
-    if (is_pause_token(t)) { text += t; pause = true; continue; }
+    if (io::is_pinyin_pause(t)) { text += t; pause = true; continue; }
     io::PinyinSyllable s = io::split_tone(t);
     if (s.tone < 1 || s.tone > 5) throw Error(name, "syllable '" + t + "'", "expected pinyin with a tone digit 1-5");
     const auto* phones = lexicon_.find(s.base);

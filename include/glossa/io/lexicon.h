@@ -30,4 +30,9 @@ struct PinyinSyllable {
 };
 PinyinSyllable split_tone(std::string_view token);
 
+// A pinyin line's tokens: syllables, and the punctuation , . ? ! ; as tokens of their own
+// ("rui2," -> "rui2" ","), which speakers read as pauses.
+std::vector<std::string> pinyin_tokens(std::string_view line);
+bool is_pinyin_pause(std::string_view token);
+
 }  // namespace glossa::io

@@ -51,6 +51,5 @@ class PinyinSpeaker {
   int espeak_rate_ = 0;
 };
 
-bool is_pause_token(const std::string& token);
 
 }  // namespace glossa::synth
