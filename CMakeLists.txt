@@ -12,11 +12,19 @@ endif()
 
 option(GLOSSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLOSSA_TESTS "Build the unit tests" ON)
+option(GLOSSA_FUZZ "Build the libFuzzer targets only (clang; ASan + UBSan)" OFF)
 
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329)
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(GLOSSA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GLOSSA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GLOSSA_FUZZ needs clang (libFuzzer): CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -25,6 +33,7 @@ find_package(PkgConfig REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 
 # --- libraries, split by dependency -------------------------------------------------------
 # util: errors, atomic output files, byte order, command-line plumbing (no dependencies)
@@ -38,7 +47,8 @@ target_include_directories(glossa_util PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(glossa_util PUBLIC CLI11::CLI11)
 
-# io: HTK/HTS file formats and the EMA track readers (matio for MVIEW .mat files)
+# io: HTK/HTS file formats and the EMA track readers (matio for MVIEW .mat files; zlib to
+# look at their sizes before matio does)
 add_library(glossa_io
   src/io/param_kind.cc
   src/io/htk_param.cc
@@ -59,7 +69,7 @@ add_library(glossa_io
   src/io/track_format.cc
   src/io/htk_config.cc
   src/io/lexicon.cc)
-target_link_libraries(glossa_io PUBLIC glossa_util PRIVATE PkgConfig::MATIO)
+target_link_libraries(glossa_io PUBLIC glossa_util PRIVATE PkgConfig::MATIO PkgConfig::ZLIB)
 
 # feat: feature processing (libsamplerate for the anti-aliased resampler)
 add_library(glossa_feat
@@ -109,6 +119,7 @@ find_package(CGAL CONFIG REQUIRED)
 add_library(glossa_mesh
   src/mesh/contour_stack.cc
   src/mesh/surface_mesh.cc
+  src/mesh/polygon_soup.cc
   src/mesh/loft.cc
   src/mesh/mesh_check.cc
   src/mesh/slicing.cc
@@ -135,6 +146,12 @@ add_library(glossa_synth
   src/synth/sensor_synthesis.cc
   src/synth/pinyin_speaker.cc)
 target_link_libraries(glossa_synth PUBLIC glossa_io PRIVATE glossa_audio PkgConfig::ESPEAK)
+
+# The fuzz build stops at the libraries: the targets are all it needs.
+if(GLOSSA_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
@@ -207,4 +224,5 @@ install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 if(GLOSSA_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()

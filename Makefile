@@ -4,6 +4,8 @@
 #   make           build every program (Release: -O2, warnings on)
 #   make test      build, then run the C++ unit tests and the bats tests through ctest
 #   make asan      the same suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make fuzz      every fuzz target FUZZ_SECONDS (default 180) on its kept corpus (clang, libFuzzer)
+#   make fuzz-ci   every fuzz target for a few seconds on a throw-away corpus: a regression shows
 #   make bench     benchmarks against the reference tools (SPTK), reported as ratios
 #   make demo      the paper's experiment on the built-in (synthetic) corpus: recipes/mandarin/run.sh
 #   make install   install programs, headers and docs under PREFIX (default /usr/local)
@@ -14,7 +16,7 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build test asan bench demo install clean
+.PHONY: all deps build test asan fuzz-build fuzz fuzz-ci bench demo install clean
 
 all: build
 
@@ -38,6 +40,19 @@ asan: build-asan/build.ninja
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
+FUZZ_SECONDS ?= 180
+build-fuzz/build.ninja:
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_FUZZ=ON >/dev/null
+
+fuzz-build: build build-fuzz/build.ninja
+	@cmake --build build-fuzz -j $(JOBS)
+
+fuzz: fuzz-build
+	@./fuzz/run.sh --seconds $(FUZZ_SECONDS) --jobs $(JOBS)
+
+fuzz-ci: fuzz-build
+	@./fuzz/run.sh --seconds 5 --jobs $(JOBS) --ci
+
 bench: build
 	@./bench/run.sh $(BUILD)
 
@@ -50,4 +65,4 @@ install: build
 	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 clean:
-	@rm -rf $(BUILD) build-asan
+	@rm -rf $(BUILD) build-asan build-fuzz

@@ -16,6 +16,7 @@ packages=(
   bc perl curl                                    # arithmetic, binary and HTTP helpers in tests and benchmarks
   gnuplot-nox ffmpeg                              # plots and the tongue video in docs and recipes
   chromium                                        # the viewer's tests, in a real browser
+  clang libclang-rt-14-dev                        # libFuzzer and its sanitizers (make fuzz)
 )
 # The viewer's npm packages need node and npm; Debian's unless a newer node is already there.
 command -v npm >/dev/null || packages+=(nodejs npm)

@@ -31,5 +31,5 @@ load test_helper
   printf 'OFF\n3 1 0\n0 0 0\n' > "$T/bad.off"
   run --separate-stderr mesh2contours "$T/bad.off" "$T/x"
   assert_failure 1
-  [[ "$stderr" == *"bad.off: cannot read a polygon mesh"* ]]
+  [[ "$stderr" == *"bad.off: the file ends before its 3 vertices and 1 faces"* ]]
 }

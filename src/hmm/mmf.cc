@@ -1,6 +1,7 @@
 #include "glossa/hmm/mmf.h"
 
 #include <charconv>
+#include <cmath>
 #include <cctype>
 #include <map>
 
@@ -34,7 +35,9 @@ std::vector<Token> tokenize(std::string_view s, const std::string& name) {
       i = j + 1;
       continue;
     }
-    if (c == '~' && i + 1 < s.size()) {
+    if (c == '~') {
+      if (i + 1 >= s.size() || std::isspace(static_cast<unsigned char>(s[i + 1])))
+        throw Error(name, at_line(line), "'~' without its macro type letter");
       out.push_back({Token::macro, std::string(1, static_cast<char>(std::tolower(static_cast<unsigned char>(s[i + 1])))), line});
       i += 2;
       continue;
@@ -114,7 +117,7 @@ class Parser {
   int count(const char* what) {
     const Token& t = peek();
     double v = number();
-    if (v < 0 || v != static_cast<int>(v) || v > 1e7) fail(t, std::string("expected ") + what + ", found '" + t.text + "'");
+    if (!(v >= 0 && v <= 1e7) || v != std::floor(v)) fail(t, std::string("expected ") + what + ", found '" + t.text + "'");
     return static_cast<int>(v);
   }
   std::vector<double> vector() {

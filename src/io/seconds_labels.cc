@@ -21,6 +21,7 @@ Labels parse_seconds_labels(std::string_view text, const std::string& name) {
       throw Error(name, place, "expected start and end times in seconds, found '" + std::string(tok[0]) + " " +
                                    std::string(tok[1]) + "'");
     if (*e < *s) throw Error(name, place, "label ends before it starts");
+    if (*e > kMaxHtkSeconds) throw Error(name, place, "time " + std::string(tok[1]) + " s is beyond what HTK labels can hold");
     Label lab;
     lab.start = seconds_to_htk(*s);
     lab.end = seconds_to_htk(*e);

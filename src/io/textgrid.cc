@@ -1,7 +1,9 @@
 #include "glossa/io/textgrid.h"
 
+#include <cmath>
 #include <cstdint>
 
+#include "glossa/io/label.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -109,6 +111,8 @@ class Cursor {
     const Token& t = take(what);
     if (t.kind != Token::number)
       throw Error(name_, at_line(t.line), std::string("expected ") + what + ", found '" + t.text + "'");
+    if (!(std::fabs(t.value) <= kMaxHtkSeconds))
+      throw Error(name_, at_line(t.line), std::string(what) + " " + t.text + " is beyond what HTK labels can hold");
     return t.value;
   }
   std::string string(const char* what) {

@@ -2,12 +2,24 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 
 namespace glossa::mesh {
+
+namespace {
+// Coordinates in mm: anything beyond a kilometre is a unit mistake or damage, and would not fit
+// the fixed-point text format_contours writes.
+constexpr double kMaxCoordinate = 1e6;
+std::optional<double> coordinate(std::string_view token) {
+  auto v = parse_double(token);
+  if (v && !(std::fabs(*v) <= kMaxCoordinate)) return std::nullopt;
+  return v;
+}
+}  // namespace
 
 ContourStack parse_contours(std::string_view text, const std::string& name) {
   ContourStack out;
@@ -21,8 +33,8 @@ ContourStack parse_contours(std::string_view text, const std::string& name) {
     if (t.empty() || t.front() == '#') continue;
     auto tok = split_blanks(t);
     if (tok[0] == "apex") {
-      auto x = tok.size() == 4 ? parse_double(tok[1]) : std::nullopt, y = tok.size() == 4 ? parse_double(tok[2]) : std::nullopt,
-           z = tok.size() == 4 ? parse_double(tok[3]) : std::nullopt;
+      if (tok.size() != 4) throw Error(name, at_line(lines.number()), "expected 'apex x y z' in mm");
+      const auto x = coordinate(tok[1]), y = coordinate(tok[2]), z = coordinate(tok[3]);
       if (!x || !y || !z) throw Error(name, at_line(lines.number()), "expected 'apex x y z' in mm");
       if (stack.empty()) out.first_apex = Vec3{*x, *y, *z};
       else out.last_apex = Vec3{*x, *y, *z};
@@ -42,8 +54,8 @@ ContourStack parse_contours(std::string_view text, const std::string& name) {
     Vec3 p;
     double* xyz[3] = {&p.x, &p.y, &p.z};
     for (int k = 0; k < 3; ++k) {
-      auto v = parse_double(tok[static_cast<std::size_t>(k)]);
-      if (!v) throw Error(name, at_line_column(lines.number(), k + 1), "expected a finite number, found '" + std::string(tok[static_cast<std::size_t>(k)]) + "'");
+      auto v = coordinate(tok[static_cast<std::size_t>(k)]);
+      if (!v) throw Error(name, at_line_column(lines.number(), k + 1), "expected a finite number of mm (within 1e6), found '" + std::string(tok[static_cast<std::size_t>(k)]) + "'");
       *xyz[k] = *v;
     }
     stack.back().points.push_back(p);

@@ -1,12 +1,18 @@
 #include "glossa/mesh/surface_mesh.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
 
+#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "glossa/mesh/polygon_soup.h"
+#include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 
@@ -25,15 +31,43 @@ MeshArrays to_arrays(const Mesh& m) {
   return a;
 }
 
+// The file is read as a polygon soup and checked before a mesh is built from it: CGAL's
+// direct mesh builders trust the face indices of the file (a PLY face naming a vertex that is
+// not there crashes them), and its OFF and OBJ scanners trust its numbers (polygon_soup.h).
+// A soup that is already an oriented manifold keeps the file's vertex order; otherwise CGAL
+// orients it (duplicating vertices where it must), as its own reader does.
 Mesh read_mesh(const std::string& path) {
   const std::string ext = extension_of(path);
   if (ext != "off" && ext != "obj" && ext != "ply") throw Error(path, "", "mesh files are .off, .obj or .ply");
   if (!std::filesystem::exists(path)) throw Error(path, "", "cannot open: no such file");
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> faces;
+  if (ext == "ply") {
+    if (!CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false)))
+      throw Error(path, "", "cannot read a polygon mesh from it");
+  } else {
+    PolygonSoup soup = ext == "off" ? parse_off(read_file(path), path) : parse_obj(read_file(path), path);
+    for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+    faces = std::move(soup.faces);
+  }
+  if (faces.empty()) throw Error(path, "", "no faces");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !std::isfinite(points[i].z()))
+      throw Error(path, "vertex " + std::to_string(i), "has a coordinate that is not a finite number");
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f].size() != 3) throw Error(path, "face " + std::to_string(f), "is not a triangle");
+    for (std::size_t v : faces[f])
+      if (v >= points.size())
+        throw Error(path, "face " + std::to_string(f), "names vertex " + std::to_string(v) + " of " + std::to_string(points.size()));
+    if (faces[f][0] == faces[f][1] || faces[f][1] == faces[f][2] || faces[f][0] == faces[f][2])
+      throw Error(path, "face " + std::to_string(f), "repeats a vertex");
+  }
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) PMP::orient_polygon_soup(points, faces);
+  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) throw Error(path, "", "the faces do not make a manifold surface");
   Mesh m;
-  if (!CGAL::IO::read_polygon_mesh(path, m) || m.number_of_faces() == 0)
-    throw Error(path, "", "cannot read a polygon mesh from it");
-  for (auto f : m.faces())
-    if (m.degree(f) != 3) throw Error(path, "face " + std::to_string(f.idx()), "is not a triangle");
+  PMP::polygon_soup_to_polygon_mesh(points, faces, m);
+  if (m.number_of_faces() == 0 || !m.is_valid(false)) throw Error(path, "", "the faces do not make a manifold surface");
   return m;
 }
 

@@ -45,7 +45,11 @@ const std::string* TreeSet::leaf_for(std::string_view model, int state_number) c
 
 namespace {
 
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
+// Double quotes as HHEd writes them; single quotes for a name that holds a double quote.
+std::string quote(const std::string& s) {
+  const char q = s.find('"') == std::string::npos ? '"' : '\'';
+  return q + s + q;
+}
 
 std::string child(const TreeNode::Child& c) { return c.node < 0 ? quote(c.leaf) : std::to_string(-c.node); }
 
@@ -62,7 +66,7 @@ struct Tok {
   long line = 0;
 };
 
-std::vector<Tok> tokenize(std::string_view s) {
+std::vector<Tok> tokenize(std::string_view s, const std::string& name) {
   std::vector<Tok> out;
   long line = 1;
   for (std::size_t i = 0; i < s.size();) {
@@ -70,8 +74,9 @@ std::vector<Tok> tokenize(std::string_view s) {
     if (c == '\n') { ++line; ++i; continue; }
     if (std::isspace(static_cast<unsigned char>(c)) || c == ',') { ++i; continue; }
     if (c == '"' || c == '\'') {
-      std::size_t j = s.find(c, i + 1);
-      if (j == std::string_view::npos) j = s.size();
+      const std::size_t j = s.find(c, i + 1);
+      if (j == std::string_view::npos || s.substr(i, j - i).find('\n') != std::string_view::npos)
+        throw Error(name, at_line(line), "string has no closing quote on its line");
       out.push_back({std::string(s.substr(i + 1, j - i - 1)), true, line});
       i = j + 1;
       continue;
@@ -118,7 +123,8 @@ std::string format_trees(const TreeSet& ts) {
 }
 
 TreeSet parse_trees(std::string_view text, const std::string& name) {
-  std::vector<Tok> t = tokenize(text);
+  constexpr long long kMaxNodes = 100000000;  // node ids stay within int
+  std::vector<Tok> t = tokenize(text, name);
   TreeSet ts;
   std::size_t i = 0;
   auto fail = [&](const std::string& msg) -> Error {
@@ -145,10 +151,12 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
     ++i;
     DecisionTree tree;
     while (i < t.size() && t[i].text != "}") {
+      if (t[i].quoted) throw fail("expected a model pattern in the tree header, found the string '" + t[i].text + "'");
       std::string p = t[i++].text;
       if (p.size() > 2 && p.front() == '(' && p.back() == ')') p = p.substr(1, p.size() - 2);
       if (!p.empty() && p.front() == '(') p.erase(0, 1);
       if (!p.empty() && p.back() == ')') p.pop_back();
+      if (p.empty()) throw fail("empty model pattern in the tree header");
       tree.patterns.push_back(p);
     }
     need("'}'");
@@ -172,14 +180,14 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
         return c;
       }
       auto id = parse_int(tok.text);
-      if (!id || *id > 0) throw fail("expected a node id (0, -1, ...) or a quoted leaf, found '" + tok.text + "'");
+      if (!id || *id > 0 || *id < -kMaxNodes) throw fail("expected a node id (0, -1, ...) or a quoted leaf, found '" + tok.text + "'");
       c.node = static_cast<int>(-*id);
       if (c.node == 0) throw fail("a node cannot lead back to the root");
       return c;
     };
     while (i < t.size() && t[i].text != "}") {
       auto id = parse_int(t[i].text);
-      if (!id || *id > 0) throw fail("expected a node id (0, -1, ...), found '" + t[i].text + "'");
+      if (!id || *id > 0 || *id < -kMaxNodes) throw fail("expected a node id (0, -1, ...), found '" + t[i].text + "'");
       ++i;
       TreeNode node;
       const Tok& q = need("a question name");

@@ -35,7 +35,9 @@ Labels read_htk_labels(const std::string& path);
 std::string format_htk_labels(const Labels& labels);
 void write_htk_labels(const std::string& path, const Labels& labels);  // atomic
 
-// HTK's 100 ns units from seconds, rounded to the nearest unit.
+// HTK's 100 ns units from seconds, rounded to the nearest unit. Times beyond kMaxHtkSeconds do
+// not fit the 64-bit count; readers of times in seconds refuse them.
+constexpr double kMaxHtkSeconds = 9.0e11;
 long long seconds_to_htk(double seconds);
 
 }  // namespace glossa::io

@@ -1,0 +1,62 @@
+// What every fuzz target shares: the fuzzer's bytes as a file (for readers that take a path),
+// and the one rule of the targets — a reader may refuse its input only with glossa::Error.
+//
+// Anything else that leaves a reader (another exception, a crash, a sanitizer report, a hang)
+// is a finding: the exception escapes LLVMFuzzerTestOneInput and libFuzzer reports it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+#include "glossa/util/error.h"
+
+namespace glossa::fuzz {
+
+// The bytes written to one file per process and suffix (in /dev/shm when there is one);
+// the same path every call, so nothing piles up.
+std::string as_file(const std::uint8_t* data, std::size_t size, const std::string& suffix);
+
+inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+
+// Runs a reader; glossa::Error is the expected way to refuse. Returns true if it accepted.
+template <class Read>
+bool accepts(Read&& read) {
+  try {
+    read();
+    return true;
+  } catch (const glossa::Error&) {
+    return false;
+  }
+}
+
+// A property the accepted input must have (e.g. format -> parse gives the same thing back).
+inline void require(bool ok, const char* what) {
+  if (!ok) {
+    std::fprintf(stderr, "fuzz property failed: %s\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace glossa::fuzz
+
+namespace glossa::fuzz {
+
+// Targets that cover several small readers pick one with the first byte (modulo their count);
+// the rest of the input goes to that reader. Seeds carry that byte in front (fuzz/make-seeds.sh).
+struct Selected {
+  unsigned which = 0;
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+};
+inline Selected select(const std::uint8_t* data, std::size_t size, unsigned choices) {
+  if (size == 0) return {0, data, 0};
+  return {data[0] % choices, data + 1, size - 1};
+}
+
+}  // namespace glossa::fuzz
