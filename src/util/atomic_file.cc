@@ -1,13 +1,74 @@
 #include "glossa/util/atomic_file.h"
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <mutex>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "glossa/util/error.h"
 
 namespace glossa {
+
+// Temporaries still being written, so that SIGINT, SIGTERM, SIGHUP and SIGPIPE (Ctrl-C, a job
+// scheduler, a closed pipe) leave no hidden .NAME.tmpXXXXXX behind: the handler unlinks them
+// (unlink is async-signal-safe) and dies of the signal as before. SIGKILL cannot be caught; a
+// temporary may then remain, but the target is still complete or absent.
+namespace {
+
+constexpr int kTempSlots = 128;
+constexpr std::size_t kTempPathMax = 4096;
+char temp_paths[kTempSlots][kTempPathMax];
+volatile std::sig_atomic_t temp_used[kTempSlots];
+pid_t temp_owner[kTempSlots];  // a forked child does not clean up its parent's files
+std::mutex temp_mutex;
+
+extern "C" void remove_temporaries_and_die(int sig) {
+  const pid_t self = ::getpid();
+  for (int i = 0; i < kTempSlots; ++i)
+    if (temp_used[i] && temp_owner[i] == self) ::unlink(temp_paths[i]);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void install_cleanup_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+      struct sigaction old {};
+      if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;  // keep a caller's choice
+      struct sigaction act {};
+      act.sa_handler = remove_temporaries_and_die;
+      sigemptyset(&act.sa_mask);
+      ::sigaction(sig, &act, nullptr);
+    }
+  });
+}
+
+// Returns the slot, or -1 when every slot is taken (that temporary is then not cleaned up).
+int register_temporary(const std::string& path) {
+  if (path.size() >= kTempPathMax) return -1;
+  install_cleanup_handlers();
+  std::lock_guard<std::mutex> lock(temp_mutex);
+  for (int i = 0; i < kTempSlots; ++i) {
+    if (temp_used[i]) continue;
+    std::memcpy(temp_paths[i], path.c_str(), path.size() + 1);
+    temp_owner[i] = ::getpid();
+    temp_used[i] = 1;
+    return i;
+  }
+  return -1;
+}
+
+void release_temporary(int& slot) {
+  if (slot < 0) return;
+  std::lock_guard<std::mutex> lock(temp_mutex);
+  temp_used[slot] = 0;
+  slot = -1;
+}
+
+}  // namespace
 
 AtomicFile::AtomicFile(std::string path, bool binary) : path_(std::move(path)) {
   if (path_ == "-") {
@@ -25,6 +86,7 @@ AtomicFile::AtomicFile(std::string path, bool binary) : path_(std::move(path)) {
   int fd = mkstemp(tmpl.data());
   if (fd < 0) throw Error(path_, "", std::string("cannot create: ") + std::strerror(errno));
   temp_ = tmpl;
+  temp_slot_ = register_temporary(temp_);
   // mkstemp makes the file 0600; a finished output gets the usual 0666 less the umask.
   mode_t mask = ::umask(0);
   ::umask(mask);
@@ -41,6 +103,7 @@ AtomicFile::~AtomicFile() {
   if (is_stdout_ || committed_) return;
   if (file_) std::fclose(file_);
   std::remove(temp_.c_str());
+  release_temporary(temp_slot_);
 }
 
 void AtomicFile::write(const void* data, std::size_t bytes) {
@@ -60,14 +123,17 @@ void AtomicFile::commit() {
   file_ = nullptr;
   if (close_status != 0 || failed_) {
     std::remove(temp_.c_str());
+    release_temporary(temp_slot_);
     throw Error(path_, "", "write failed");
   }
   if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
     int e = errno;
     std::remove(temp_.c_str());
+    release_temporary(temp_slot_);
     throw Error(path_, "", std::string("cannot rename into place: ") + std::strerror(e));
   }
   committed_ = true;
+  release_temporary(temp_slot_);
 }
 
 void write_file(const std::string& path, std::string_view bytes) {

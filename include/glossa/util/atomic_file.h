@@ -3,7 +3,8 @@
 // AtomicFile writes to a temporary name beside the target and renames it over the target on
 // commit(); if it is destroyed without commit() (an exception, an early return) the temporary
 // is removed, so a failed run never leaves a half-written file. The path "-" means stdout,
-// which is written directly (a pipe cannot be taken back).
+// which is written directly (a pipe cannot be taken back). SIGINT, SIGTERM, SIGHUP and SIGPIPE
+// remove the temporaries of the files being written before the program dies of the signal.
 #pragma once
 
 #include <cstdio>
@@ -34,6 +35,7 @@ class AtomicFile {
   bool is_stdout_ = false;
   bool failed_ = false;
   bool committed_ = false;
+  int temp_slot_ = -1;  // in the signal handler's list of temporaries
 };
 
 // Writes bytes to path atomically ("-" = stdout).
