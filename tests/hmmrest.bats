@@ -44,7 +44,7 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
   done
 }
 
-@test "split and merge (-p) and threads (-j) give the model of one job" {
+@test "split and merge (-p) gives the model of one job; threads (-j) give its very bytes" {
   make_hmm_data
   hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/one" -s "$T/one.stats" "$D/list" 2>/dev/null
   head -70 "$D/train.scp" > "$T/a.scp"; sed -n '71,140p' "$D/train.scp" > "$T/b.scp"; tail -60 "$D/train.scp" > "$T/c.scp"
@@ -58,9 +58,11 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
   run mmfcmp --relative --mean 1e-6 --var 1e-6 --trans 1e-6 "$T/par/hmmdefs" "$T/one/hmmdefs"
   assert_success
   cmp "$T/par.stats" "$T/one.stats"
-  hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/j2" -j 2 "$D/list" 2>/dev/null
-  run mmfcmp --relative --mean 1e-6 --var 1e-6 --trans 1e-6 "$T/j2/hmmdefs" "$T/one/hmmdefs"
-  assert_success
+  # threads: the same bytes as one thread, whatever their number
+  for j in 2 3 8; do
+    hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/j$j" -j $j "$D/list" 2>/dev/null
+    cmp "$T/j$j/hmmdefs" "$T/one/hmmdefs"
+  done
 }
 
 @test "-s writes HERest's statistics: index, name, examples, occupancy per state" {

@@ -11,7 +11,8 @@
 //               the log likelihood per frame changes by less than -e or -i passes.
 //   -p N (N>0)  accumulate this job's share (its own -S list) into DIR/HERN.acc, no update;
 //   -p 0        merge the accumulator files given after the HMM list and update.
-//   -j N        threads splitting the utterances of this job.
+//   -j N        threads (up to 8 are used) sharing the utterances of this job; the model is
+//               the same bytes for every N.
 //
 // Reports per pass: log likelihood per frame, frames, utterances, seconds.
 //

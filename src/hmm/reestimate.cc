@@ -1,6 +1,7 @@
 #include "glossa/hmm/reestimate.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -28,32 +29,41 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
                                  int threads, std::vector<std::string>& warnings,
                                  std::vector<double>* per_utterance) {
   const ForwardBackward fb(set);
-  const std::size_t jobs = static_cast<std::size_t>(std::clamp<int>(threads, 1, std::max<int>(1, static_cast<int>(data.size()))));
-  std::vector<Accumulators> acc(jobs, Accumulators(set));
-  std::vector<std::vector<std::string>> notes(jobs);
+  // The utterances fall into a fixed number of chunks, each accumulated in order and the chunks
+  // summed in order, whatever the number of threads: floating-point sums then come out the same
+  // with -j 1 and -j 8, so a model does not depend on the machine it was trained on.
+  constexpr std::size_t kChunks = 8;
+  const std::size_t chunks = std::clamp<std::size_t>(data.size(), 1, kChunks);
+  const std::size_t jobs = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, chunks);
+  std::vector<Accumulators> acc(chunks, Accumulators(set));
+  std::vector<std::vector<std::string>> notes(chunks);
   if (per_utterance) per_utterance->assign(data.size(), std::numeric_limits<double>::quiet_NaN());
-  auto work = [&](std::size_t j) {
-    const std::size_t from = data.size() * j / jobs, to = data.size() * (j + 1) / jobs;
+  auto accumulate_chunk = [&](std::size_t c) {
+    const std::size_t from = data.size() * c / chunks, to = data.size() * (c + 1) / chunks;
     for (std::size_t u = from; u < to; ++u) {
       const Utterance& x = data[u];
-      auto ll = with_beam(fb, x.feats, 0, x.feats.frames(), x.models, beam, acc[j]);
-      if (ll && per_utterance) (*per_utterance)[u] = *ll;  // each thread writes its own slots
+      auto ll = with_beam(fb, x.feats, 0, x.feats.frames(), x.models, beam, acc[c]);
+      if (ll && per_utterance) (*per_utterance)[u] = *ll;  // each chunk writes its own slots
       if (!ll) {
-        acc[j].failed += 1;
-        notes[j].push_back(x.path + ": no alignment of its " + std::to_string(x.models.size()) + " labels to its " +
+        acc[c].failed += 1;
+        notes[c].push_back(x.path + ": no alignment of its " + std::to_string(x.models.size()) + " labels to its " +
                            std::to_string(x.feats.frames()) + " frames" + (beam.width > 0 ? " within the beam" : "") +
                            "; skipped");
       }
     }
   };
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t c; (c = next.fetch_add(1)) < chunks;) accumulate_chunk(c);
+  };
   if (jobs == 1) {
-    work(0);
+    work();
   } else {
     std::vector<std::thread> pool;
-    for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(work, j);
+    for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(work);
     for (auto& t : pool) t.join();
   }
-  for (std::size_t j = 1; j < jobs; ++j) acc[0].add(acc[j]);
+  for (std::size_t c = 1; c < chunks; ++c) acc[0].add(acc[c]);
   for (auto& n : notes) warnings.insert(warnings.end(), n.begin(), n.end());
   return std::move(acc[0]);
 }

@@ -1,8 +1,8 @@
 // Baum-Welch re-estimation drivers.
 //
 // accumulate_embedded — HERest: statistics over whole utterances from their label sequences,
-// split among threads in contiguous shares merged in order (so the result does not depend on
-// scheduling). An utterance with no path within the beam is retried with a wider beam
+// in eight contiguous chunks accumulated by the threads and merged in order (so the result
+// depends neither on scheduling nor on the number of threads; more than eight threads idle). An utterance with no path within the beam is retried with a wider beam
 // (HERest's -t f i l) and skipped with a warning if none works.
 //
 // isolated_reestimate — HRest: one model re-estimated on its own segments until the log
