@@ -31,7 +31,7 @@ foreach(b IN LISTS GLOSSA_BATS)
   get_filename_component(name ${b} NAME_WE)
   add_test(NAME bats.${name} COMMAND ${BATS} ${b})
   set_tests_properties(bats.${name} PROPERTIES
-    ENVIRONMENT "PATH=${CMAKE_BINARY_DIR}:${CMAKE_BINARY_DIR}/tests:/usr/libexec/sptk/bin:$ENV{PATH};GLOSSA_SOURCE=${CMAKE_SOURCE_DIR};GLOSSA_TONGUE=${CMAKE_BINARY_DIR}/share/glossa")
+    ENVIRONMENT "PATH=${CMAKE_BINARY_DIR}:${CMAKE_BINARY_DIR}/tests:/usr/libexec/sptk/bin:$ENV{PATH};GLOSSA_SOURCE=${CMAKE_SOURCE_DIR};GLOSSA_BUILD=${CMAKE_BINARY_DIR};GLOSSA_TONGUE=${CMAKE_BINARY_DIR}/share/glossa")
 endforeach()
 # Software WebGL in the viewer's browser test keeps time only when nothing else runs beside it.
 set_tests_properties(bats.viewer PROPERTIES RUN_SERIAL TRUE)

@@ -57,8 +57,12 @@ done
 mkdir -p "$exp/log"
 exp=$(cd "$exp" && pwd)
 [ -n "$corpus" ] || corpus=$exp/corpus
-export PATH=$root/build:$PATH
-tongue=$root/build/share/glossa
+# GLOSSA_BUILD: the build tree whose programs run (the tests point it at theirs, e.g. the
+# sanitizer build).
+build=${GLOSSA_BUILD:-$root/build}
+export GLOSSA_BUILD=$build
+export PATH=$build:$PATH
+tongue=$build/share/glossa
 windows=(-w "$conf/win/win1" -w "$conf/win/win2" -w "$conf/win/win3")
 
 # step NAME CMD...: runs one logged step; a failure stops the run and names the log.

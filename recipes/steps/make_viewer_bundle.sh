@@ -19,7 +19,7 @@
 #                         folder is a complete page: python3 -m http.server -d OUT 8000)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-app=${GLOSSA_VIEWER:-$root/build/share/glossa/viewer}
+app=${GLOSSA_VIEWER:-${GLOSSA_BUILD:-$root/build}/share/glossa/viewer}
 mesh="" keys="" traj="" positions="" reg=() reference="" wav="" contexts=() axes="x,y,z" scale=1 fps=25 rate=200 title="" synthetic=0
 while [ $# -gt 0 ]; do
   case "$1" in

@@ -37,7 +37,7 @@ done
 [ "$nj" -ge 1 ] || { echo "$0: --nj must be at least 1" >&2; exit 2; }
 [ -s "$prompts" ] || { echo "$0: $prompts: missing or empty" >&2; exit 1; }
 out=$1
-PATH=$root/build:$PATH
+PATH=${GLOSSA_BUILD:-$root/build}:$PATH
 start=$(date +%s.%N)
 
 mkdir -p "$out/wav" "$out/lab" "$out/ema" "$out/log"

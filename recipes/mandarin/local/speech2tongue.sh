@@ -20,7 +20,8 @@ while [ $# -gt 0 ]; do
 done
 [ $# -eq 3 ] || { sed -n '6p' "$0" >&2; exit 2; }
 wav=$1 pinyin=$2 out=$3
-export PATH=$root/build:$PATH
+build=${GLOSSA_BUILD:-$root/build}
+export PATH=$build:$PATH
 for f in "$exp/am/final/hmmdefs" "$exp/tri/final/hmmdefs" "$exp/feats/norm.stats" "$exp/phones"; do
   [ -s "$f" ] || { echo "$0: $f: missing; train first (recipes/mandarin/run.sh --exp $exp --stop-stage 4)" >&2; exit 1; }
 done
@@ -33,6 +34,6 @@ mlpg -H "$exp/tri/final/hmmdefs" --triphones --tree "$exp/tri/trees" --list "$ex
   -w "$conf/win/win1" -w "$conf/win/win2" -w "$conf/win/win3" -o "$out/$id.norm.f32" "$out/$id.lab"
 "$root/recipes/mandarin/local/denormalise.sh" "$exp/feats/norm.stats" < "$out/$id.norm.f32" > "$out/$id.f32"
 read -r -a mean < <(awk '!/^#/ && NF == 3 { printf "%s ", $2 } END { print "" }' "$exp/feats/norm.stats")
-"$root/recipes/mandarin/local/animate.sh" --tongue "$root/build/share/glossa" --ref "${mean[*]:0:6}" \
+"$root/recipes/mandarin/local/animate.sh" --tongue "$build/share/glossa" --ref "${mean[*]:0:6}" \
   --wav "$wav" --prediction "$out/$id.f32" --out "$out/anim"
 echo "$0: $out/$id.lab (alignment), $out/$id.f32 (T1x..T3y, mm, 200 Hz), $out/anim/ (frames, pictures, video)" >&2
