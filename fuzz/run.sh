@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # fuzz/run.sh [--seconds N] [--jobs J] [--ci] [TARGET...] — run the fuzz targets (make fuzz).
+# fuzz/run.sh --totals — the ledger summed per target, as the Markdown table of docs/reliability.md.
 #
 # Each target runs N seconds (default 180) on its corpus in fuzz/corpus/<target> (kept between
 # runs, grown by each), seeded from fuzz/make-seeds.sh and with fuzz/dicts/<target>.dict; J
@@ -16,6 +17,12 @@ while [ $# -gt 0 ]; do
     --seconds) seconds=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --ci) ci=1; shift ;;
+    --totals)
+      awk -F'\t' 'NR > 1 { cpu[$2] += $4; runs[$2] += $5; n[$2]++; if ($6 > corp[$2]) corp[$2] = $6; found[$2] += $7 }
+        END { print "| target | runs of make fuzz | CPU minutes | executions | corpus | findings |"; print "|---|---|---|---|---|---|"
+              for (t in cpu) printf "| %s | %d | %.1f | %d | %d | %d |\n", t, n[t], cpu[t] / 60, runs[t], corp[t], found[t] }' \
+        "$(dirname "$0")/ledger.tsv" | { read -r h; read -r r; echo "$h"; echo "$r"; sort; }
+      exit 0 ;;
     -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "fuzz/run.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
