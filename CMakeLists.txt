@@ -177,6 +177,11 @@ foreach(prog IN LISTS GLOSSA_HMM_PROGRAMS)
 endforeach()
 install(TARGETS ${GLOSSA_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# Bench helpers, built by make bench only: the reference side where Debian ships no tool.
+include(CGAL_Eigen3_support)
+add_executable(arap_frames EXCLUDE_FROM_ALL bench/support/arap_frames.cc)
+target_link_libraries(arap_frames PRIVATE glossa_mesh glossa_io CGAL::Eigen3_support)
+
 # The default tongue: built from the committed contours (data/tongue/SOURCES.md).
 set(GLOSSA_TONGUE_DIR ${CMAKE_BINARY_DIR}/share/glossa)
 add_custom_command(

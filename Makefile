@@ -4,7 +4,8 @@
 #   make           build every program (Release: -O2, warnings on)
 #   make test      build, then run the C++ unit tests and the bats tests through ctest
 #   make asan      the same suite under AddressSanitizer + UndefinedBehaviorSanitizer
-#   make fuzz      every fuzz target FUZZ_SECONDS (default 180) on its kept corpus (clang, libFuzzer)
+#   make fuzz      every fuzz target FUZZ_SECONDS (default 180; or FUZZ_CPU_SECONDS of CPU) on its
+#                  kept corpus (clang, libFuzzer)
 #   make fuzz-ci   every fuzz target for a few seconds on a throw-away corpus: a regression shows
 #   make bench     benchmarks against the reference tools (SPTK), reported as ratios
 #   make demo      the paper's experiment on the built-in (synthetic) corpus: recipes/mandarin/run.sh
@@ -48,12 +49,13 @@ fuzz-build: build build-fuzz/build.ninja
 	@cmake --build build-fuzz -j $(JOBS)
 
 fuzz: fuzz-build
-	@./fuzz/run.sh --seconds $(FUZZ_SECONDS) --jobs $(JOBS)
+	@./fuzz/run.sh $(if $(FUZZ_CPU_SECONDS),--cpu-seconds $(FUZZ_CPU_SECONDS),--seconds $(FUZZ_SECONDS)) --jobs $(JOBS)
 
 fuzz-ci: fuzz-build
 	@./fuzz/run.sh --seconds 5 --jobs $(JOBS) --ci
 
 bench: build
+	@cmake --build $(BUILD) -j $(JOBS) --target arap_frames
 	@./bench/run.sh $(BUILD)
 
 # Everything goes to exp/demo; Table 1 is printed and kept in exp/demo/results.md.
