@@ -69,6 +69,14 @@ seed contours "$src/data/tongue/badin_tongue.contours"
 mrcontour2mesh "$src/data/tongue/badin_tongue.contours" "$work/tongue.off" "$work/tongue.keys" 2>/dev/null
 mrcontour2mesh "$src/data/tongue/badin_tongue.contours" "$work/tongue.obj" "$work/k2" 2>/dev/null
 mrcontour2mesh "$src/data/tongue/badin_tongue.contours" "$work/tongue.ply" "$work/k3" 2>/dev/null
+# and a small closed mesh (an octahedron), whose inputs the fuzzer can run thousands of times a second
+printf 'OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n' > "$work/octahedron.off"
+awk 'NR > 2 && NF == 3 { print "v", $0 } NR > 2 && NF == 4 { print "f", $2 + 1, $3 + 1, $4 + 1 }' "$work/octahedron.off" > "$work/octahedron.obj"
+{ printf 'ply\nformat ascii 1.0\nelement vertex 6\nproperty double x\nproperty double y\nproperty double z\n'
+  printf 'element face 8\nproperty list uchar int vertex_indices\nend_header\n'; tail -n +3 "$work/octahedron.off"; } > "$work/octahedron.ply"
+seed_selected mesh 0 "$work/octahedron.off"
+seed_selected mesh 1 "$work/octahedron.obj"
+seed_selected mesh 2 "$work/octahedron.ply"
 seed_selected mesh 0 "$work/tongue.off"
 seed_selected mesh 1 "$work/tongue.obj" "$shared/meshes/badin_palate.obj"
 seed_selected mesh 2 "$work/tongue.ply"

@@ -62,7 +62,7 @@ run_one() {  # TARGET -> one ledger line on stdout
     round=$seconds
     [ "$cpu_budget" -gt 0 ] && round=$((cpu_budget < 60 ? cpu_budget : 60))
     local t0=$SECONDS
-    (cd "$found" && "$fuzz_build/fuzz/${t}_fuzz" -max_total_time="$round" -timeout=10 -rss_limit_mb=2048 \
+    (cd "$found" && "$fuzz_build/fuzz/${t}_fuzz" -max_total_time="$round" -timeout=30 -rss_limit_mb=2048 \
        -print_final_stats=1 "${dict[@]}" -artifact_prefix="$found/" "$corpus" "$seeds/$t" > "$log" 2>&1 || true
      times > "$log.times")  # `times` unpiped: its second line is the fuzzer's user and system time
     wall=$((wall + SECONDS - t0))

@@ -24,6 +24,13 @@ foreach(helper hmmsample mmfcmp)
   target_link_libraries(${helper} PRIVATE glossa_hmm)
 endforeach()
 
+# An LD_PRELOAD shim that slows chosen writes, so interruption.bats can kill a program mid-write;
+# never sanitized (it is preloaded into sanitized programs too).
+add_library(slow_writes SHARED support/slow_writes.c)
+target_compile_options(slow_writes PRIVATE -fno-sanitize=all)
+target_link_options(slow_writes PRIVATE -fno-sanitize=all)
+target_link_libraries(slow_writes PRIVATE ${CMAKE_DL_LIBS})
+
 # Program tests: one bats file per program, run with the freshly built programs on PATH.
 find_program(BATS bats REQUIRED)
 file(GLOB GLOSSA_BATS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.bats)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bats
 # Determinism: the whole Mandarin pipeline, reduced (corpus, features, monophones, triphones,
 # acoustic models and alignment, generation, evaluation, animation), run twice in the same place
-# with different job counts, gives the same bytes in every file but the logs.
+# with different job counts, gives the same bytes in every file but the logs (and the same decoded
+# frames and sound in the video).
 
 load test_helper
 
@@ -22,7 +23,12 @@ setup_file() {
   n=0 differ=()
   while read -r f; do
     n=$((n + 1))
-    cmp -s "$A/$f" "$E/$f" || differ+=("$f")
+    if [[ "$f" == *.mp4 ]]; then
+      # ffmpeg's container may differ between runs; the decoded pictures and sound may not
+      cmp -s <(ffmpeg -loglevel error -i "$A/$f" -f framemd5 -) <(ffmpeg -loglevel error -i "$E/$f" -f framemd5 -) || differ+=("$f")
+    else
+      cmp -s "$A/$f" "$E/$f" || differ+=("$f")
+    fi
   done < <(list "$A")
   [ "$n" -gt 100 ] || fail "only $n files compared"
   [ ${#differ[@]} -eq 0 ] || fail "${#differ[@]} of $n files differ: ${differ[*]:0:10}"

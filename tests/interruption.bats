@@ -29,13 +29,19 @@ wait_for() {
   done
 }
 
-# interrupt_hmmrest SIGNAL : one in-place pass, killed once its temporary model exists
+# interrupt_hmmrest SIGNAL : one in-place pass, killed once part of its new model is written.
+# The shim tests/support/slow_writes.c spreads the writing of the model over about 0.6 s (a
+# busy machine would otherwise be done before the test looks); sanitized programs accept it.
 interrupt_hmmrest() {
   mkdir -p "$T/m"
   cp "$D/tri0/truth.mmf" "$T/m/hmmdefs"
-  hmmrest -H "$T/m/hmmdefs" -S "$D/train.scp" -I "$D/tri.mlf" -M "$T/m" "$D/full.list" 2>/dev/null &
-  local pid=$!
+  LD_PRELOAD="$GLOSSA_BUILD/tests/libslow_writes.so" GLOSSA_SLOW_WRITES=/.hmmdefs.tmp \
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0" \
+    hmmrest -H "$T/m/hmmdefs" -S "$D/train.scp" -I "$D/tri.mlf" -M "$T/m" "$D/full.list" 2>/dev/null &
+  local pid=$! tmp
   wait_for "$T/m/.hmmdefs.tmp*" || fail "hmmrest never started writing its model"
+  tmp=$(compgen -G "$T/m/.hmmdefs.tmp*")
+  while [ -e "$tmp" ] && [ "$(stat -c %s "$tmp" 2>/dev/null || echo 0)" -eq 0 ]; do :; done  # some is on disk
   kill -"$1" "$pid"
   wait "$pid" || true
 }
@@ -49,6 +55,8 @@ assert_old_or_new() {
 @test "hmmrest killed (SIGKILL) while writing over its model: the previous model or the new one, whole" {
   interrupt_hmmrest KILL
   assert_old_or_new
+  # the kill came mid-write: SIGKILL leaves the partial temporary behind, beside the intact model
+  [ -n "$(ls -A "$T/m" | grep '\.tmp')" ] || fail "the kill did not land while the model was written"
 }
 
 @test "hmmrest stopped (SIGTERM, SIGINT) while writing: whole model and no temporary left" {

@@ -90,7 +90,8 @@ std::pair<std::string, int> state_name(const std::string& n) {
   if (n.size() > 3 && n.back() == ']') {
     const std::size_t open = n.rfind('[');
     if (open != std::string::npos)
-      if (auto k = parse_int(std::string_view(n).substr(open + 1, n.size() - open - 2))) return {n.substr(0, open), static_cast<int>(*k)};
+      if (auto k = parse_int(std::string_view(n).substr(open + 1, n.size() - open - 2)); k && *k >= 0 && *k <= 1000000)
+        return {n.substr(0, open), static_cast<int>(*k)};
   }
   return {n, -1};
 }

@@ -164,7 +164,7 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
     std::string_view sv = st.text;
     const std::size_t open = sv.find('['), close = sv.find(']');
     auto n = open != std::string_view::npos && close != std::string_view::npos ? parse_int(sv.substr(open + 1, close - open - 1)) : std::nullopt;
-    if (!n || *n < 2) throw fail("expected the state number as [N], found '" + st.text + "'");
+    if (!n || *n < 2 || *n > kMaxNodes) throw fail("expected the state number as [N], found '" + st.text + "'");
     tree.state = static_cast<int>(*n);
     if (i < t.size() && t[i].quoted) {
       tree.single_leaf = t[i++].text;

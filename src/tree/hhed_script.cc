@@ -90,7 +90,7 @@ ItemList parse_item_list(std::string_view text, const std::string& where) {
           auto dash = part.find('-');
           auto a = parse_int(dash == std::string_view::npos ? part : part.substr(0, dash));
           auto b = dash == std::string_view::npos ? a : parse_int(part.substr(dash + 1));
-          if (!a || !b || *a < 2 || *b < *a) throw Error(where + ": bad state index '" + std::string(part) + "'");
+          if (!a || !b || *a < 2 || *b < *a || *b > 10000) throw Error(where + ": bad state index '" + std::string(part) + "'");
           for (long long k = *a; k <= *b; ++k) states.push_back(static_cast<int>(k));
         }
       } else {
