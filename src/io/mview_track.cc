@@ -121,8 +121,9 @@ std::optional<std::string> inflate_variable(const unsigned char* data, std::size
 // matio allocates a variable for every element a struct or cell array claims, and trusts
 // compressed data, before it knows whether the file holds them: a damaged file of 371 bytes
 // made it take 2.3 GB (found by fuzz/mat_track). So each top-level variable is checked first:
-// a compressed one must inflate cleanly to exactly what its tag announces, and a struct or
-// cell array may not claim more elements than its bytes could describe (8 each at least).
+// it must fit in the file, a compressed one must inflate cleanly to exactly what its tag
+// announces, and a struct or cell array may not claim more elements than its bytes could
+// describe (8 each at least).
 // Arrays nested inside are left to matio.
 void check_variables(const std::string& path) {
   const std::string file = read_file(path);
@@ -132,7 +133,10 @@ void check_variables(const std::string& path) {
   for (std::size_t at = 128; at + 8 <= file.size();) {
     const auto type = load<std::uint32_t>(b + at, order);
     const std::size_t size = load<std::uint32_t>(b + at + 4, order);
-    const std::size_t avail = std::min(size, file.size() - at - 8);
+    if (size > file.size() - at - 8)
+      throw Error(path, at_byte(static_cast<long long>(at)),
+                  "a variable of " + std::to_string(size) + " bytes runs past the end of the file");
+    const std::size_t avail = size;
     const bool compressed = type == 15;
     std::string body;
     if (compressed) {
