@@ -128,8 +128,13 @@ std::optional<std::string> inflate_variable(const unsigned char* data, std::size
 void check_variables(const std::string& path) {
   const std::string file = read_file(path);
   const auto* b = reinterpret_cast<const unsigned char*>(file.data());
-  if (file.size() < 136 || (file.compare(126, 2, "IM") != 0 && file.compare(126, 2, "MI") != 0)) return;
+  // MVIEW writes MATLAB 5 files; matio's readers of version 4 and 7.3 (HDF5) files trust their
+  // sizes even more (an 81-byte "version 4" file asked for gigabytes), so only version 5 is read.
+  if (file.size() < 136 || (file.compare(126, 2, "IM") != 0 && file.compare(126, 2, "MI") != 0))
+    throw Error(path, "", "not a MATLAB 5 MAT-file (MVIEW's format; version 4 and 7.3 files are not read)");
   const ByteOrder order = file.compare(126, 2, "IM") == 0 ? ByteOrder::little : ByteOrder::big;
+  if (load<std::uint16_t>(b + 124, order) != 0x0100)
+    throw Error(path, at_byte(124), "not a MATLAB 5 MAT-file (version 7.3 files are HDF5 and are not read)");
   for (std::size_t at = 128; at + 8 <= file.size();) {
     const auto type = load<std::uint32_t>(b + at, order);
     const std::size_t size = load<std::uint32_t>(b + at + 4, order);

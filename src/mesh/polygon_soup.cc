@@ -1,6 +1,7 @@
 #include "glossa/mesh/polygon_soup.h"
 
 #include <cmath>
+#include <set>
 
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -106,6 +107,58 @@ PolygonSoup parse_obj(std::string_view text, const std::string& name) {
     }
   }
   return soup;
+}
+
+void check_ply_header(std::string_view bytes, const std::string& name) {
+  LineReader lines(bytes);
+  std::string_view raw;
+  bool format = false, element = false;
+  std::string element_name;
+  while (lines.next(raw)) {
+    const long line = lines.number();
+    const auto tok = split_blanks(raw);
+    auto bad = [&](const std::string& what) { return Error(name, at_line(line), what); };
+    if (line == 1) {
+      if (tok.size() != 1 || tok[0] != "ply") throw bad("a PLY file starts with the line 'ply'");
+      continue;
+    }
+    if (tok.empty()) throw bad("empty line in the PLY header");
+    const std::string_view key = tok[0];
+    if (key == "comment" || key == "obj_info") continue;
+    if (key == "format") {
+      if (format || tok.size() != 3 ||
+          (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
+        throw bad("expected one 'format ascii|binary_little_endian|binary_big_endian VERSION'");
+      format = true;
+    } else if (key == "element") {
+      const auto count = tok.size() == 3 ? parse_int(tok[2]) : std::nullopt;
+      if (!format || !count || *count < 0 || *count > kMaxCount) throw bad("expected 'element NAME COUNT' after the format line");
+      element = true;
+      element_name = std::string(tok[1]);
+    } else if (key == "property") {
+      static const std::set<std::string_view> types = {"char",  "uchar",  "short",   "ushort",  "int",     "uint",
+                                                       "float", "double", "int8",    "uint8",   "int16",   "uint16",
+                                                       "int32", "uint32", "float32", "float64"};
+      const bool list = tok.size() == 5 && tok[1] == "list" && types.count(tok[2]) && types.count(tok[3]);
+      const bool scalar = tok.size() == 3 && types.count(tok[1]);
+      if (!element || !(list || scalar))
+        throw bad("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME' in an element, with PLY's types");
+      // CGAL reads coordinates only as floating point and indices only as integers.
+      static const std::set<std::string_view> reals = {"float", "double", "float32", "float64"};
+      const std::string_view prop = tok.back();
+      if (element_name == "vertex" && (prop == "x" || prop == "y" || prop == "z") && !(scalar && reals.count(tok[1])))
+        throw bad("vertex coordinate '" + std::string(prop) + "' must be a float or double property");
+      if (element_name == "face" && (prop == "vertex_indices" || prop == "vertex_index") &&
+          !(list && !reals.count(tok[2]) && !reals.count(tok[3])))
+        throw bad("'" + std::string(prop) + "' must be a list of integers");
+    } else if (key == "end_header") {
+      if (!element) throw bad("the PLY header declares no element");
+      return;
+    } else {
+      throw bad("unknown PLY header line '" + std::string(key) + "'");
+    }
+  }
+  throw Error(name, "", "the PLY header has no end_header line");
 }
 
 }  // namespace glossa::mesh

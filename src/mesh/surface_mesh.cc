@@ -43,6 +43,7 @@ Mesh read_mesh(const std::string& path) {
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> faces;
   if (ext == "ply") {
+    check_ply_header(read_file(path), path);
     if (!CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false)))
       throw Error(path, "", "cannot read a polygon mesh from it");
   } else {

@@ -104,7 +104,7 @@ TEST(MviewTrack, RealHaskinsFileMatchesItsTsvExport) {
     for (std::size_t f = 0; f < m.frames(); ++f) worst = std::max(worst, std::abs(m.at(f, *a) - t.at(f, *b)));
     EXPECT_LT(worst, 1e-3) << ch;  // the TSV keeps 4 decimals
   }
-  EXPECT_GLOSSA_ERROR(read_mview_track(dir + "F01_B01_S01_R01_N.tsv"), "cannot open as a MATLAB file");
+  EXPECT_GLOSSA_ERROR(read_mview_track(dir + "F01_B01_S01_R01_N.tsv"), "not a MATLAB 5 MAT-file");
 }
 
 }  // namespace
