@@ -6,11 +6,6 @@
 using namespace glossa;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  mesh::ContourStack stack;
-  if (!fuzz::accepts([&] { stack = mesh::parse_contours(fuzz::as_text(data, size), "input"); })) return 0;
-  const std::string once = mesh::format_contours(stack);
-  mesh::ContourStack again;
-  fuzz::require(fuzz::accepts([&] { again = mesh::parse_contours(once, "formatted"); }), "formatted stack reads back");
-  fuzz::require(mesh::format_contours(again) == once, "contour round trip");
+  fuzz::check_round_trip(fuzz::as_text(data, size), mesh::parse_contours, mesh::format_contours);
   return 0;
 }

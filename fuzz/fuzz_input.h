@@ -43,9 +43,18 @@ inline void require(bool ok, const char* what) {
   }
 }
 
-}  // namespace glossa::fuzz
-
-namespace glossa::fuzz {
+// For readers with a writer: if the text is accepted, what the writer makes of it must read
+// back and be written the same again. parse(text, name) -> value; format(value) -> text.
+template <class Parse, class Format>
+void check_round_trip(std::string_view text, Parse&& parse, Format&& format) {
+  using Value = decltype(parse(text, std::string()));
+  Value first;
+  if (!accepts([&] { first = parse(text, "input"); })) return;
+  const std::string once = format(first);
+  Value again;
+  require(accepts([&] { again = parse(once, "formatted"); }), "the formatted text reads back");
+  require(format(again) == once, "format -> parse -> format gives the same text");
+}
 
 // Targets that cover several small readers pick one with the first byte (modulo their count);
 // the rest of the input goes to that reader. Seeds carry that byte in front (fuzz/make-seeds.sh).

@@ -6,12 +6,8 @@
 using namespace glossa;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  io::Labels labels;
-  if (!fuzz::accepts([&] { labels = io::parse_htk_labels(fuzz::as_text(data, size), "input"); })) return 0;
-  const std::string once = io::format_htk_labels(labels);
-  io::Labels again;
-  fuzz::require(fuzz::accepts([&] { again = io::parse_htk_labels(once, "formatted"); }),
-                "formatted labels read back");
-  fuzz::require(io::format_htk_labels(again) == once, "label round trip");
+  fuzz::check_round_trip(
+      fuzz::as_text(data, size), [](std::string_view t, const std::string& n) { return io::parse_htk_labels(t, n); },
+      io::format_htk_labels);
   return 0;
 }

@@ -6,12 +6,13 @@
 using namespace glossa;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  io::Mlf mlf;
-  if (!fuzz::accepts([&] { mlf = io::parse_mlf(fuzz::as_text(data, size), "input"); })) return 0;
-  (void)mlf.find("/data/feat/utt_001.htk");
-  const std::string once = io::format_mlf(mlf);
-  io::Mlf again;
-  fuzz::require(fuzz::accepts([&] { again = io::parse_mlf(once, "formatted"); }), "formatted MLF reads back");
-  fuzz::require(io::format_mlf(again) == once, "MLF round trip");
+  fuzz::check_round_trip(
+      fuzz::as_text(data, size),
+      [](std::string_view t, const std::string& n) {
+        io::Mlf mlf = io::parse_mlf(t, n);
+        (void)mlf.find("/data/feat/utt_001.htk");
+        return mlf;
+      },
+      io::format_mlf);
   return 0;
 }

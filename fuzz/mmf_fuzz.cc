@@ -6,15 +6,14 @@
 using namespace glossa;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  hmm::ModelSet set;
-  if (!fuzz::accepts([&] {
-        hmm::parse_mmf(fuzz::as_text(data, size), "input", set);
+  fuzz::check_round_trip(
+      fuzz::as_text(data, size),
+      [](std::string_view t, const std::string& n) {
+        hmm::ModelSet set;
+        hmm::parse_mmf(t, n, set);
         set.check();
-      }))
-    return 0;
-  const std::string once = hmm::format_mmf(set);
-  hmm::ModelSet again;
-  fuzz::require(fuzz::accepts([&] { hmm::parse_mmf(once, "formatted", again); }), "formatted MMF reads back");
-  fuzz::require(hmm::format_mmf(again) == once, "MMF round trip");
+        return set;
+      },
+      hmm::format_mmf);
   return 0;
 }

@@ -6,11 +6,6 @@
 using namespace glossa;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  tree::TreeSet trees;
-  if (!fuzz::accepts([&] { trees = tree::parse_trees(fuzz::as_text(data, size), "input"); })) return 0;
-  const std::string once = tree::format_trees(trees);
-  tree::TreeSet again;
-  fuzz::require(fuzz::accepts([&] { again = tree::parse_trees(once, "formatted"); }), "formatted trees read back");
-  fuzz::require(tree::format_trees(again) == once, "tree round trip");
+  fuzz::check_round_trip(fuzz::as_text(data, size), tree::parse_trees, tree::format_trees);
   return 0;
 }

@@ -5,11 +5,6 @@
 using namespace glossa;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  io::Window w;
-  if (!fuzz::accepts([&] { w = io::parse_window(fuzz::as_text(data, size), "input"); })) return 0;
-  const std::string once = io::format_window(w);
-  io::Window again;
-  fuzz::require(fuzz::accepts([&] { again = io::parse_window(once, "formatted"); }), "formatted window reads back");
-  fuzz::require(io::format_window(again) == once, "window round trip");
+  fuzz::check_round_trip(fuzz::as_text(data, size), io::parse_window, io::format_window);
   return 0;
 }
