@@ -77,12 +77,17 @@ run_one() {  # TARGET -> one ledger line on stdout
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$t" "$wall" "$cpu" "$execs" \
     "$(ls "$corpus" | wc -l)" "$((after - before))"
   if [ "$after" -gt "$before" ]; then
-    { echo "fuzz/run.sh: $t found $((after - before)) input(s) in $found:"; grep -E "ERROR|SUMMARY|fuzz property|terminate" "$log" | head -5; } >&2
+    { echo "fuzz/run.sh: $t found $((after - before)) input(s) in $found:"; grep -E "ERROR|SUMMARY|fuzz property|terminate" "$log" | head -5
+      # The CI's corpus is thrown away: print the (first) input so the finding can be replayed.
+      local first; first=$(ls -t "$found" | tail -1)
+      if [ "$ci" = 1 ] && [ "$(stat -c %s "$found/$first")" -le 4096 ]; then
+        echo "input $first (base64 -d to replay): $(base64 -w0 "$found/$first")"
+      fi; } >&2
   fi
   rm -f "$log" "$log.times"
 }
 export -f run_one
-export state seeds seconds cpu_budget fuzz_build src
+export state seeds seconds cpu_budget fuzz_build src ci
 
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' | tee -a "$ledger" |
   awk -F'\t' '{ printf "%-16s %6.0f s CPU %12s runs  corpus %5s  findings %s\n", $2, $4, $5, $6, $7; f += $7 }

@@ -1,5 +1,6 @@
 #include "glossa/tree/decision_tree.h"
 
+#include <algorithm>
 #include <cctype>
 
 #include "glossa/util/atomic_file.h"
@@ -49,6 +50,14 @@ namespace {
 std::string quote(const std::string& s) {
   const char q = s.find('"') == std::string::npos ? '"' : '\'';
   return q + s + q;
+}
+
+// A question name in a node line as HHEd writes it, bare, unless the tokenizer would split it.
+std::string word(const std::string& s) {
+  const bool bare = !s.empty() && std::none_of(s.begin(), s.end(), [](char c) {
+    return std::isspace(static_cast<unsigned char>(c)) || c == '{' || c == '}' || c == '"' || c == '\'' || c == ',';
+  });
+  return bare ? s : quote(s);
 }
 
 std::string child(const TreeNode::Child& c) { return c.node < 0 ? quote(c.leaf) : std::to_string(-c.node); }
@@ -114,7 +123,7 @@ std::string format_trees(const TreeSet& ts) {
     out += "{\n";
     for (std::size_t n = 0; n < t.nodes.size(); ++n) {
       const TreeNode& node = t.nodes[n];
-      out += "  " + std::to_string(-static_cast<long>(n)) + " " + ts.questions[static_cast<std::size_t>(node.question)].name +
+      out += "  " + std::to_string(-static_cast<long>(n)) + " " + word(ts.questions[static_cast<std::size_t>(node.question)].name) +
              " " + child(node.no) + " " + child(node.yes) + "\n";
     }
     out += "}\n";
@@ -152,12 +161,16 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
     DecisionTree tree;
     while (i < t.size() && t[i].text != "}") {
       if (t[i].quoted) throw fail("expected a model pattern in the tree header, found the string '" + t[i].text + "'");
-      std::string p = t[i++].text;
-      if (p.size() > 2 && p.front() == '(' && p.back() == ')') p = p.substr(1, p.size() - 2);
-      if (!p.empty() && p.front() == '(') p.erase(0, 1);
-      if (!p.empty() && p.back() == ')') p.pop_back();
+      tree.patterns.push_back(t[i++].text);
+    }
+    // HHEd may put the list in parentheses, "{(*-a+*,*-b+*)}[2]": one pair around the whole list.
+    if (!tree.patterns.empty() && tree.patterns.front().front() == '(' && tree.patterns.back().back() == ')') {
+      tree.patterns.front().erase(0, 1);
+      tree.patterns.back().pop_back();
+    }
+    for (const std::string& p : tree.patterns) {
       if (p.empty()) throw fail("empty model pattern in the tree header");
-      tree.patterns.push_back(p);
+      if (p.find_first_of("()") != std::string::npos) throw fail("unbalanced parentheses in the tree header pattern '" + p + "'");
     }
     need("'}'");
     const Tok& st = need("the state number [N]");
