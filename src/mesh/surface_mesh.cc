@@ -31,9 +31,8 @@ MeshArrays to_arrays(const Mesh& m) {
   return a;
 }
 
-// The file is read as a polygon soup and checked before a mesh is built from it: CGAL's
-// direct mesh builders trust the face indices of the file (a PLY face naming a vertex that is
-// not there crashes them), and its OFF and OBJ scanners trust its numbers (polygon_soup.h).
+// The file is read as a polygon soup (polygon_soup.h) and checked before a mesh is built from
+// it: CGAL's readers and direct mesh builders trust the file's numbers.
 // A soup that is already an oriented manifold keeps the file's vertex order; otherwise CGAL
 // orients it (duplicating vertices where it must), as its own reader does.
 Mesh read_mesh(const std::string& path) {
@@ -42,12 +41,9 @@ Mesh read_mesh(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path, "", "cannot open: no such file");
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> faces;
-  if (ext == "ply") {
-    check_ply_header(read_file(path), path);
-    if (!CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false)))
-      throw Error(path, "", "cannot read a polygon mesh from it");
-  } else {
-    PolygonSoup soup = ext == "off" ? parse_off(read_file(path), path) : parse_obj(read_file(path), path);
+  {
+    const std::string bytes = read_file(path);
+    PolygonSoup soup = ext == "off" ? parse_off(bytes, path) : ext == "obj" ? parse_obj(bytes, path) : parse_ply(bytes, path);
     for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
     faces = std::move(soup.faces);
   }

@@ -1,7 +1,7 @@
-// Triangle soups from OFF and OBJ text, read by the project rather than CGAL: CGAL 5.5's
-// scanners cast file numbers to sizes unchecked (a negative face size is undefined behaviour),
-// and a file from elsewhere must get an error naming its line instead. PLY stays with CGAL,
-// after a check of its header.
+// Triangle soups from OFF, OBJ and PLY files, read by the project rather than CGAL: CGAL 5.5's
+// readers trust the file's numbers (a negative OFF face size is undefined behaviour, a PLY list
+// length of -1 asks for 2^64 items, a property before any element dereferences null), and a
+// file from elsewhere must get an error naming its place instead.
 #pragma once
 
 #include <array>
@@ -22,9 +22,9 @@ PolygonSoup parse_off(std::string_view text, const std::string& name);
 // OBJ: v and f lines (f a, a/t, a/t/n or a//n; negative indices count back); other lines ignored.
 PolygonSoup parse_obj(std::string_view text, const std::string& name);
 
-// PLY stays with CGAL, but its header parser trusts the header's structure (a property line
-// before any element line is undefined behaviour in CGAL 5.5): this checks the header first.
-// Throws glossa::Error naming the line.
-void check_ply_header(std::string_view bytes, const std::string& name);
+// PLY, ASCII or binary of either byte order (PLY 1.0): vertex x, y, z and face vertex_indices
+// of any PLY number type; other elements and properties are read past. Every count is checked
+// against what the file holds before anything is allocated for it.
+PolygonSoup parse_ply(std::string_view bytes, const std::string& name);
 
 }  // namespace glossa::mesh
