@@ -85,7 +85,7 @@ class FrameSource {
 int main(int argc, char** argv) {
   std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out;
   int ref_frame = 0;
-  double rate = 200, fps = 0;
+  double rate = 200, fps = 0, handle_radius = 0;
   bool htk = false, no_volume = false, echo = false, report_energy = false;
   CLI::App app{"The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
                "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
@@ -104,6 +104,8 @@ int main(int argc, char** argv) {
   app.add_option("--ref-positions", ref_positions, "reference sensor positions instead: \"T1x T1y T2x T2y T3x T3y\" (mm)");
   app.add_option("--registration", reg_in, "use this registration (scale angle_degrees tx ty)")->type_name("FILE");
   app.add_option("--save-registration", reg_out, "write the registration used")->type_name("FILE");
+  app.add_option("--handle-radius", handle_radius, "each key carries the surface within R mm of it, as a sensor coil would (0 = the key vertex alone)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1000.0))->type_name("R");
   app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
   app.add_flag("--energy", report_energy, "compute the deformation energy of every frame for the summary");
   app.add_flag("-A", echo, "echo the command line to stderr");
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
     DeformOptions opt;
     opt.preserve_volume = !no_volume;
     opt.report_energy = report_energy;
+    opt.handle_radius = handle_radius;
     std::unique_ptr<TongueDeformer> deformer;
     try {
       deformer = std::make_unique<TongueDeformer>(rest, faces, keys.index, opt);
@@ -161,7 +164,8 @@ int main(int argc, char** argv) {
     std::vector<std::array<double, 3>> out;
     long long written = 0;
     double max_verr = 0, energy_sum = 0;
-    long long newton = 0;
+    long long newton = 0, solves = 0;
+    double solve_seconds = 0;
     auto emit = [&](const Frame& f) {
       std::array<std::array<double, 3>, 3> targets{};
       for (int k = 0; k < 3; ++k) {
@@ -172,6 +176,8 @@ int main(int argc, char** argv) {
       max_verr = std::max(max_verr, std::abs(r.volume - deformer->rest_volume()) / deformer->rest_volume());
       energy_sum += r.energy;
       newton += r.newton_steps;
+      solves += r.solves;
+      solve_seconds += r.solve_seconds;
       if (raw) {
         std::vector<float> v;
         for (const auto& p : out) v.insert(v.end(), {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
@@ -206,11 +212,11 @@ int main(int argc, char** argv) {
     while (pull(cur)) {
       ++index;
       if (index == 0) prev = cur;
-      const double t_cur = index / rate;
+      const double t_cur = static_cast<double>(index) / rate;
       for (;;) {
-        const double t_out = written / out_rate;
+        const double t_out = static_cast<double>(written) / out_rate;
         if (t_out > t_cur + 1e-12) break;
-        const double t_prev = (index - 1) / rate;
+        const double t_prev = static_cast<double>(index - 1) / rate;
         Frame f = cur;
         if (index > 0 && t_out < t_cur) {
           const double a = (t_out - t_prev) * rate;
@@ -223,9 +229,13 @@ int main(int argc, char** argv) {
     if (raw) raw->commit();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::fprintf(stderr, "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %s, "
-                 "%.1f Newton steps a frame%s\n",
-                 index + 1, written, secs, written / std::max(secs, 1e-9), max_verr, report_energy && written ? std::to_string(energy_sum / written).c_str() : "(--energy)",
-                 written ? static_cast<double>(newton) / written : 0.0, no_volume ? " (no volume constraint)" : "");
+                 "%.1f Newton steps and %.2f solves a frame (%.0f%% of the time%s)%s\n",
+                 index + 1, written, secs, static_cast<double>(written) / std::max(secs, 1e-9), max_verr,
+                 report_energy && written ? std::to_string(energy_sum / static_cast<double>(written)).c_str() : "(--energy)",
+                 written ? static_cast<double>(newton) / static_cast<double>(written) : 0.0,
+                 written ? static_cast<double>(solves) / static_cast<double>(written) : 0.0, 100 * solve_seconds / std::max(secs, 1e-9),
+                 solves ? ("; alone " + std::to_string(std::lround(static_cast<double>(written) / std::max(solve_seconds, 1e-9))) + " frames/s").c_str() : "",
+                 no_volume ? " (no volume constraint)" : "");
     return 0;
   });
 }

@@ -1,5 +1,6 @@
 #include "glossa/mesh/deformation.h"
 
+#include <chrono>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -21,6 +22,8 @@ double mesh_volume(const std::vector<Vec>& v, const std::vector<std::array<int, 
   return s / 6.0;
 }
 
+using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // one row per vertex
+
 struct TongueDeformer::Impl {
   std::vector<Vec> rest;
   std::vector<std::array<int, 3>> faces;
@@ -35,45 +38,175 @@ struct TongueDeformer::Impl {
   std::vector<int> unknown_of;                     // free index -> unknown
   Eigen::SparseMatrix<double> Af, Ak;              // columns of A: free, keys
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-  Eigen::MatrixXd c;                               // Af' b_r, n_f x 3
-  Eigen::MatrixXd Hfk;                             // Af' Ak, n_f x 3
+  // The unconstrained solution is linear in the key targets X (3 x 3):
+  // u* = H^-1 (Af' b - Af' Ak X) = Z0 - Zk X, so a frame needs no solve for it.
+  Eigen::MatrixXd Z0, Zk;                          // n_f x 3 each
   double V0 = 0;
 
+  // The volume correction needs D = H^-1 G for the volume gradient G of each Newton step, and
+  // G moves little from step to step and frame to frame. A frame starts from the last two
+  // frames' pairs (G, D) extrapolated (exact, as D is linear in G: no solve). A step then needs
+  // H^-1 of the small change c of G only, to the tolerance relative to G, not to c: kept
+  // directions (Q orthonormal, flattened n_f x 3; R = H^-1 Q) give it where they span c well
+  // enough, and one solve adds the part they miss to them.
+  struct Pair {
+    Eigen::MatrixXd G, D, miss;  // H D = G - miss
+    double missed() const { return miss.norm() / G.norm(); }
+  };
+  Pair last, before;
+  static constexpr int kKept = 24;
+  Eigen::MatrixXd Q, R;
+  int nq = 0;
 
-  void positions(const Eigen::MatrixXd& uf, const std::array<std::array<double, 3>, 3>& t, std::vector<Vec>& out) const {
-    out.resize(N);
-    for (std::size_t v = 0; v < N; ++v) {
-      const int f = free_of[v];
-      for (int r = 0; r < 3; ++r) out[v][static_cast<std::size_t>(r)] = f >= 0 ? uf(f, r) : 0.0;
+  // Adds c to pair.G and H^-1 c to pair.D, to within a quarter of the tolerance of pair.G (the
+  // part of c not followed is added to pair.miss).
+  void add_change(Pair& pair, const Eigen::MatrixXd& c, double size, FrameReport& rep) {
+    const Eigen::Index n = c.size();
+    if (Q.rows() != n) { Q.resize(n, kKept); R.resize(n, kKept); }
+    Eigen::Map<const Eigen::VectorXd> cv(c.data(), n);
+    const auto Qk = Q.leftCols(nq);
+    Eigen::VectorXd beta = Qk.transpose() * cv;
+    Eigen::VectorXd rest_of_c = cv - Qk * beta;
+    const Eigen::VectorXd again = Qk.transpose() * rest_of_c;  // twice is enough (Gram-Schmidt)
+    rest_of_c -= Qk * again;
+    beta += again;
+    Eigen::Map<Eigen::VectorXd> d(pair.D.data(), n);
+    d += R.leftCols(nq) * beta;
+    pair.G += c;
+    const double missed = rest_of_c.norm();
+    if (missed <= 0.25 * opt.stationarity_tolerance * size) {
+      pair.miss += Eigen::Map<const Eigen::MatrixXd>(rest_of_c.data(), c.rows(), 3);
+      return;
     }
-    for (int k = 0; k < 3; ++k) out[keys[static_cast<std::size_t>(k)]] = t[static_cast<std::size_t>(k)];
+    int slot = nq;  // when full, the new direction replaces the one this change needs least
+    if (nq < kKept) ++nq;
+    else beta.cwiseAbs().minCoeff(&slot);
+    Q.col(slot) = rest_of_c / missed;
+    const Eigen::MatrixXd q = Eigen::Map<const Eigen::MatrixXd>(Q.col(slot).data(), c.rows(), 3);
+    const Eigen::MatrixXd r = timed_solve(q, rep);
+    R.col(slot) = Eigen::Map<const Eigen::VectorXd>(r.data(), n);
+    d += missed * R.col(slot);
   }
 
-  // dV/d(free unknowns), n_f x 3 (zero for fourth vertices).
-  Eigen::MatrixXd volume_gradient(const std::vector<Vec>& p) const {
-    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(unknown_of.size()), 3);
-    for (const auto& tri : faces)
-      for (int s = 0; s < 3; ++s) {
-        const int a = tri[static_cast<std::size_t>(s)], b = tri[static_cast<std::size_t>((s + 1) % 3)], cc = tri[static_cast<std::size_t>((s + 2) % 3)];
-        const int f = free_of[static_cast<std::size_t>(a)];
-        if (f < 0) continue;
-        const Vec &pb = p[static_cast<std::size_t>(b)], &pc = p[static_cast<std::size_t>(cc)];
-        g(f, 0) += (pb[1] * pc[2] - pb[2] * pc[1]) / 6.0;
-        g(f, 1) += (pb[2] * pc[0] - pb[0] * pc[2]) / 6.0;
-        g(f, 2) += (pb[0] * pc[1] - pb[1] * pc[0]) / 6.0;
+  // The pair for G itself, by one solve.
+  Pair solved(const Eigen::MatrixXd& G, FrameReport& rep) { return {G, timed_solve(G, rep), Eigen::MatrixXd::Zero(G.rows(), 3)}; }
+
+  Eigen::MatrixXd timed_solve(const Eigen::MatrixXd& rhs, FrameReport& rep) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    Eigen::MatrixXd x = ldlt.solve(rhs);
+    rep.solve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++rep.solves;
+    return x;
+  }
+
+  // Free unknowns (n_f x 3) and key targets -> all vertex positions.
+  void scatter(const Eigen::MatrixXd& uf, const Eigen::Matrix3d& X, Rows& p) const {
+    p.resize(static_cast<Eigen::Index>(N), 3);
+    for (std::size_t v = 0; v < N; ++v) {
+      const int f = free_of[v];
+      if (f >= 0) p.row(static_cast<Eigen::Index>(v)) = uf.row(f);
+    }
+    for (const Handle& h : handles) p.row(static_cast<Eigen::Index>(h.vertex)) = X.row(h.key) + h.offset.transpose();
+  }
+  // A direction over the free unknowns -> all vertices (zero where the keys hold them).
+  void scatter_direction(const Eigen::MatrixXd& df, Rows& d) const {
+    d.setZero(static_cast<Eigen::Index>(N), 3);
+    for (std::size_t v = 0; v < N; ++v) {
+      const int f = free_of[v];
+      if (f >= 0) d.row(static_cast<Eigen::Index>(v)) = df.row(f);
+    }
+  }
+
+  // The vertices each key carries: the key itself, and with a handle radius r > 0 the vertices
+  // within r of it (mm, at rest) reachable from it along edges within r — a patch of the surface
+  // the size of a sensor coil, moving with the key without rotating. A single vertex pulled
+  // alone concentrates the strain in its one-ring, and the more so the finer the mesh.
+  struct Handle {
+    std::size_t vertex;
+    int key;
+    Eigen::Vector3d offset;  // rest position minus the key's rest position
+  };
+  std::vector<Handle> handles;
+
+  void find_handles() {
+    std::vector<std::vector<std::size_t>> nbr(N);
+    for (const auto& t : faces)
+      for (int s = 0; s < 3; ++s) nbr[static_cast<std::size_t>(t[static_cast<std::size_t>(s)])].push_back(static_cast<std::size_t>(t[static_cast<std::size_t>((s + 1) % 3)]));
+    std::vector<int> owner(N, -1);
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t key = keys[static_cast<std::size_t>(k)];
+      const Eigen::Vector3d centre(rest[key].data());
+      std::vector<std::size_t> todo{key};
+      owner[key] = k;
+      while (!todo.empty()) {
+        const std::size_t v = todo.back();
+        todo.pop_back();
+        handles.push_back({v, k, Eigen::Vector3d(rest[v].data()) - centre});
+        for (std::size_t w : nbr[v]) {
+          if (!((Eigen::Vector3d(rest[w].data()) - centre).norm() <= opt.handle_radius)) continue;
+          if (owner[w] == k) continue;
+          if (owner[w] >= 0)
+            throw Error("the handles of T" + std::to_string(owner[w] + 1) + " and T" + std::to_string(k + 1) + " overlap (handle radius " +
+                        std::to_string(opt.handle_radius) + " mm): make it smaller");
+          owner[w] = k;
+          todo.push_back(w);
+        }
       }
+    }
+  }
+
+  // The volume gradient of all vertices (N x 3, 1/6 sum of the cross products of each face's
+  // other two vertices), and the same restricted to the free unknowns (n_f x 3).
+  static void add_cross(double* g, const double* a, const double* b, double w) {
+    g[0] += w * (a[1] * b[2] - a[2] * b[1]);
+    g[1] += w * (a[2] * b[0] - a[0] * b[2]);
+    g[2] += w * (a[0] * b[1] - a[1] * b[0]);
+  }
+  Rows volume_gradient_all(const Rows& p) const {
+    Rows g = Rows::Zero(static_cast<Eigen::Index>(N), 3);
+    const double* x = p.data();
+    for (const auto& t : faces) {
+      const double *a = x + 3 * t[0], *b = x + 3 * t[1], *c = x + 3 * t[2];
+      add_cross(g.data() + 3 * t[0], b, c, 1.0 / 6);
+      add_cross(g.data() + 3 * t[1], c, a, 1.0 / 6);
+      add_cross(g.data() + 3 * t[2], a, b, 1.0 / 6);
+    }
+    return g;
+  }
+  Eigen::MatrixXd free_rows(const Rows& all) const {
+    Eigen::MatrixXd g(static_cast<Eigen::Index>(unknown_of.size()), 3);
+    for (std::size_t f = 0; f < unknown_of.size(); ++f) g.row(static_cast<Eigen::Index>(f)) = all.row(unknown_of[f]);
     return g;
   }
 
-  double energy(const Eigen::MatrixXd& uf, const std::array<std::array<double, 3>, 3>& t) const {
-    double e = 0;
-    for (int r = 0; r < 3; ++r) {
-      Eigen::VectorXd xk(3);
-      for (int k = 0; k < 3; ++k) xk(k) = t[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
-      const Eigen::VectorXd res = Af * uf.col(r) + Ak * xk - B.col(r);
-      e += 0.5 * res.squaredNorm();
+  // Along p(lambda) = p - lambda d the gradient is G(p) - lambda M + lambda^2 G(d), M its
+  // derivative (bilinear in p and d): one pass over the faces gives M and G(d), and with them
+  // V(p(lambda)) = V(p) - lambda d.G(p) + lambda^2 d.M / 2 - lambda^3 d.G(d) / 3.
+  void along(const Rows& p, const Rows& d, Rows& Md, Rows& Gd) const {
+    Md.setZero(static_cast<Eigen::Index>(N), 3);
+    Gd.setZero(static_cast<Eigen::Index>(N), 3);
+    const double *x = p.data(), *y = d.data();
+    for (const auto& t : faces) {
+      const double *a = x + 3 * t[0], *b = x + 3 * t[1], *c = x + 3 * t[2];
+      const double *da = y + 3 * t[0], *db = y + 3 * t[1], *dc = y + 3 * t[2];
+      double* m0 = Md.data() + 3 * t[0];
+      double* m1 = Md.data() + 3 * t[1];
+      double* m2 = Md.data() + 3 * t[2];
+      add_cross(m0, b, dc, 1.0 / 6);
+      add_cross(m0, db, c, 1.0 / 6);
+      add_cross(m1, c, da, 1.0 / 6);
+      add_cross(m1, dc, a, 1.0 / 6);
+      add_cross(m2, a, db, 1.0 / 6);
+      add_cross(m2, da, b, 1.0 / 6);
+      add_cross(Gd.data() + 3 * t[0], db, dc, 1.0 / 6);
+      add_cross(Gd.data() + 3 * t[1], dc, da, 1.0 / 6);
+      add_cross(Gd.data() + 3 * t[2], da, db, 1.0 / 6);
     }
-    return e;
+  }
+
+  double energy(const Eigen::MatrixXd& uf, const Eigen::Matrix3d& X) const {
+    const Eigen::MatrixXd res = Af * uf + Ak * X - B;
+    return 0.5 * res.squaredNorm();
   }
 };
 
@@ -137,27 +270,36 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   }
   m.A.resize(static_cast<Eigen::Index>(3 * m.M), static_cast<Eigen::Index>(m.U));
   m.A.setFromTriplets(trip.begin(), trip.end());
+  m.find_handles();
   m.free_of.assign(m.U, -1);
+  std::vector<char> held(m.U, 0);
+  for (const Impl::Handle& h : m.handles) held[h.vertex] = 1;
   for (std::size_t u = 0; u < m.U; ++u) {
-    if (u == keys[0] || u == keys[1] || u == keys[2]) continue;
+    if (held[u]) continue;
     m.free_of[u] = static_cast<int>(m.unknown_of.size());
     m.unknown_of.push_back(static_cast<int>(u));
   }
-  // Column selections of A.
+  // Column selections of A. A handle vertex sits at its key's target plus its rest offset, so
+  // the handle columns fold into three key columns (Ak) and a constant moved into B.
   Eigen::SparseMatrix<double> Sf(static_cast<Eigen::Index>(m.U), static_cast<Eigen::Index>(m.unknown_of.size())), Sk(static_cast<Eigen::Index>(m.U), 3);
   std::vector<Eigen::Triplet<double>> tf, tk;
+  Eigen::MatrixXd offsets = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.U), 3);
   for (std::size_t j = 0; j < m.unknown_of.size(); ++j) tf.emplace_back(m.unknown_of[j], static_cast<int>(j), 1.0);
-  for (int k = 0; k < 3; ++k) tk.emplace_back(static_cast<int>(keys[static_cast<std::size_t>(k)]), k, 1.0);
+  for (const Impl::Handle& h : m.handles) {
+    tk.emplace_back(static_cast<int>(h.vertex), h.key, 1.0);
+    offsets.row(static_cast<Eigen::Index>(h.vertex)) = h.offset.transpose();
+  }
   Sf.setFromTriplets(tf.begin(), tf.end());
   Sk.setFromTriplets(tk.begin(), tk.end());
   m.Af = m.A * Sf;
   m.Ak = m.A * Sk;
+  m.B -= m.A * offsets;
   Eigen::SparseMatrix<double> H = Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Af;
   m.ldlt.compute(H);
   if (m.ldlt.info() != Eigen::Success)
     throw Error("the deformation's normal equations cannot be factored (a part of the mesh not connected to the keys?)");
-  m.c = m.Af.transpose() * m.B;
-  m.Hfk = Eigen::MatrixXd(Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Ak);
+  m.Z0 = m.ldlt.solve(Eigen::MatrixXd(m.Af.transpose() * m.B));
+  m.Zk = m.ldlt.solve(Eigen::MatrixXd(Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Ak));
   m.V0 = mesh_volume(m.rest, m.faces);
   if (!(std::abs(m.V0) > 0)) throw Error("the rest mesh encloses no volume");
 }
@@ -169,77 +311,74 @@ double TongueDeformer::rest_volume() const { return impl_->V0; }
 
 FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t, std::vector<Vec>& out) {
   Impl& m = *impl_;
-  Eigen::Matrix3d X;  // keys x coordinates
+  Eigen::Matrix3d X;  // row k: the target of key k
   for (int k = 0; k < 3; ++k)
     for (int r = 0; r < 3; ++r) {
       X(k, r) = t[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
       if (!std::isfinite(X(k, r))) throw Error("key target T" + std::to_string(k + 1) + " is not finite");
     }
-  const Eigen::MatrixXd rhs = m.c - m.Hfk * X;
-  const Eigen::MatrixXd ustar = m.ldlt.solve(rhs);
+  const Eigen::MatrixXd ustar = m.Z0 - m.Zk * X;
   Eigen::MatrixXd u = ustar;
+  Rows p_star, p;
+  m.scatter(ustar, X, p_star);
+  p = p_star;
   FrameReport rep;
-  m.positions(u, t, out);
   if (m.opt.preserve_volume) {
-    const double v_star = mesh_volume(out, m.faces);
-    double last_lam = 0;
-    for (int step = 0; step < m.opt.max_newton; ++step) {
-      const Eigen::MatrixXd G = m.volume_gradient(out);
-      const Eigen::MatrixXd D = m.ldlt.solve(G);
-      // V(u* - lambda D) is a cubic in lambda: fit it from four samples, solve V = V0.
-      const double gd = (G.array() * D.array()).sum();
-      if (!(std::abs(gd) > 0)) break;
-      double lam = (v_star - m.V0) / gd;
-      const double s = std::max(std::abs(lam), 1e-12);
-      double lv[4], vv[4];
-      for (int q = 0; q < 4; ++q) {
-        lv[q] = s * (q - 1);
-        std::vector<Vec> p;
-        m.positions(ustar - lv[q] * D, t, p);
-        vv[q] = mesh_volume(p, m.faces) - m.V0;
-      }
-      auto cubic = [&](double x, double& d) {  // Lagrange interpolation and its derivative
-        double val = 0;
-        d = 0;
-        for (int i = 0; i < 4; ++i) {
-          double li = 1, dli = 0;
-          for (int j = 0; j < 4; ++j) {
-            if (j == i) continue;
-            double prod = 1;
-            for (int k = 0; k < 4; ++k)
-              if (k != i && k != j) prod *= (x - lv[k]) / (lv[i] - lv[k]);
-            dli += prod / (lv[i] - lv[j]);
-            li *= (x - lv[j]) / (lv[i] - lv[j]);
-          }
-          val += vv[i] * li;
-          d += vv[i] * dli;
-        }
-        return val;
-      };
-      for (int it = 0; it < 50; ++it) {
-        double dv;
-        const double f = cubic(lam, dv);
-        if (!(std::abs(dv) > 0)) break;
-        const double next = lam - f / dv;
-        if (std::abs(next - lam) <= 1e-15 * std::max(1.0, std::abs(lam))) { lam = next; break; }
-        lam = next;
-      }
-      u = ustar - lam * D;
-      m.positions(u, t, out);
-      rep.newton_steps = step + 1;
-      const double vol = mesh_volume(out, m.faces);
-      // Converged when the volume holds and the multiplier has settled.
-      const bool settled = std::abs(lam - last_lam) <= m.opt.multiplier_tolerance * std::max(std::abs(lam), 1e-300);
-      last_lam = lam;
-      if (std::abs(vol - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0) && settled) break;
+    // Stationarity of the Lagrangian: H u = H u* - lambda G(u), G = dV/du, with V(u) = V0. Each
+    // step takes D = H^-1 G at the current guess of G and the lambda that makes V(u* - lambda D)
+    // exactly V0 (a cubic in lambda); it stops when G at the new point is the G it used (so the
+    // Lagrangian's gradient, lambda (G(u) - H D), is below the tolerance relative to lambda G).
+    const Eigen::Index nf = ustar.rows();
+    const Rows G_star = m.volume_gradient_all(p_star);
+    const double V_star = (p_star.array() * G_star.array()).sum() / 3;  // V is homogeneous of degree 3
+    Impl::Pair pair;
+    if (m.last.G.rows() == nf && m.before.G.rows() == nf) {
+      pair.G = 2 * m.last.G - m.before.G;
+      pair.D = 2 * m.last.D - m.before.D;
+      pair.miss = 2 * m.last.miss - m.before.miss;
+    } else if (m.last.G.rows() == nf) {
+      pair = m.last;
+    } else {
+      pair = m.solved(m.free_rows(G_star), rep);
     }
+    Rows dir, M, Gd;
+    for (int step = 0; step < m.opt.max_newton; ++step) {
+      if (pair.missed() > 0.5 * m.opt.stationarity_tolerance) pair = m.solved(pair.G, rep);
+      m.scatter_direction(pair.D, dir);
+      m.along(p_star, dir, M, Gd);
+      const double c[4] = {V_star - m.V0, -(dir.array() * G_star.array()).sum(), (dir.array() * M.array()).sum() / 2,
+                           -(dir.array() * Gd.array()).sum() / 3};
+      if (!(std::abs(c[1]) > 0)) break;
+      double lam = -c[0] / c[1];  // the linear estimate, then Newton on the cubic
+      for (int it = 0; it < 60; ++it) {
+        const double f = c[0] + lam * (c[1] + lam * (c[2] + lam * c[3]));
+        const double df = c[1] + lam * (2 * c[2] + lam * 3 * c[3]);
+        if (!(std::abs(df) > 0)) break;
+        const double next = lam - f / df;
+        const bool done = std::abs(next - lam) <= 1e-15 * std::max(1.0, std::abs(lam));
+        lam = next;
+        if (done) break;
+      }
+      u = ustar - lam * pair.D;
+      p = p_star - lam * dir;
+      rep.newton_steps = step + 1;
+      const Eigen::MatrixXd change = m.free_rows(G_star - lam * M + lam * lam * Gd) - pair.G;
+      const double size = (pair.G + change).norm(), moved = change.norm() / size;
+      if (moved + pair.missed() <= m.opt.stationarity_tolerance) break;
+      m.add_change(pair, change, size, rep);
+    }
+    m.before = std::move(m.last);
+    m.last = std::move(pair);
   }
+  out.resize(m.N);
+  for (std::size_t v = 0; v < m.N; ++v)
+    for (int r = 0; r < 3; ++r) out[v][static_cast<std::size_t>(r)] = p(static_cast<Eigen::Index>(v), r);
   rep.volume = mesh_volume(out, m.faces);
-  if (m.opt.report_energy) rep.energy = m.energy(u, t);
+  if (m.opt.report_energy) rep.energy = m.energy(u, X);
   if (m.opt.preserve_volume && !(std::abs(rep.volume - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0)))
     throw Error("the volume constraint did not converge (relative error " + std::to_string(std::abs(rep.volume - m.V0) / std::abs(m.V0)) + ")");
-  for (const Vec& p : out)
-    for (double x : p)
+  for (const Vec& q : out)
+    for (double x : q)
       if (!std::isfinite(x)) throw Error("the deformation produced a non-finite vertex");
   return rep;
 }

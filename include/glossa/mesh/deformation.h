@@ -7,9 +7,10 @@
 // rest volume (eq. 13-14). Without the volume constraint this is a linear least-squares
 // problem  min ||A U - b||^2  (eq. 15) whose matrix is the same for x, y and z and for every
 // frame: A'A (keys eliminated) is factored once, and a frame costs one solve with three
-// right-hand sides. The volume constraint (eq. 16) is met by Lagrange-Newton steps: each
-// linearises V, takes the multiplier from one more solve, and finds the step along the
-// correction that makes V exactly V0 (V is a cubic along it).
+// right-hand sides — and as the solution is linear in the key targets, it is precomputed for
+// them. The volume constraint (eq. 16) is met by Lagrange-Newton steps: each takes the
+// correction direction H^-1 dV/du (from directions already solved where they suffice) and the
+// multiplier that makes V exactly V0 along it (V is a cubic along it).
 //
 // Shapes: rest vertices N x 3, faces M x 3 (counter-clockwise seen from outside), keys 3.
 #pragma once
@@ -24,7 +25,14 @@ struct DeformOptions {
   bool preserve_volume = true;
   double volume_tolerance = 1e-9;  // |V - V0| / V0
   int max_newton = 20;
-  double multiplier_tolerance = 1e-8;  // Newton stops when the multiplier changes less (relative)
+  // Newton stops when the Lagrangian's gradient is this small relative to the volume term
+  // (lambda dV/du): the vertices are then within about this fraction of the volume correction
+  // (typically < 1 mm) of the exact optimum. Solved directions kept from earlier steps stand in
+  // for a solve when they span dV/du to half of it.
+  double stationarity_tolerance = 1e-6;
+  // Each key carries the vertices within this distance (mm, at rest, connected on the surface)
+  // with it as a rigidly translated patch; 0: the key vertex alone (the paper's eq. 12).
+  double handle_radius = 0;
   bool report_energy = true;           // compute E every frame (costs about a solve)
 };
 
@@ -32,6 +40,8 @@ struct FrameReport {
   double energy = 0;
   double volume = 0;
   int newton_steps = 0;
+  int solves = 0;            // back-substitutions (the volume correction's; the rest is precomputed)
+  double solve_seconds = 0;  // the time they took
 };
 
 class TongueDeformer {
@@ -43,7 +53,9 @@ class TongueDeformer {
   ~TongueDeformer();
   TongueDeformer(TongueDeformer&&) noexcept;
 
-  // Deforms with the key vertices at `targets` (mm); out: N x 3 vertex positions.
+  // Deforms with the key vertices at `targets` (mm); out: N x 3 vertex positions. Frames are
+  // meant to come in order: each starts from the previous one's volume gradient, and the
+  // directions solved for earlier frames are reused (results agree to the tolerance).
   FrameReport deform(const std::array<std::array<double, 3>, 3>& targets, std::vector<std::array<double, 3>>& out);
 
   double rest_volume() const;

@@ -131,6 +131,64 @@ TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
   EXPECT_LE(std::abs(r.volume - V0) / V0, 1e-9);
 }
 
+// Frames start from the previous ones (extrapolated gradients, kept directions): a sequence
+// must give what each frame gives alone, to well below the output's precision.
+TEST(Deformation, FramesInSequenceAgreeWithFramesAlone) {
+  KeyVertices k;
+  Arrays a = default_tongue(k);
+  TongueDeformer seq(a.v, a.f, k.index);
+  std::array<Vec, 3> rest{a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
+  double worst = 0;
+  int solves = 0;
+  for (int i = 0; i < 60; ++i) {
+    std::array<Vec, 3> t = rest;
+    t[0][1] += 5 * std::sin(0.1 * i);
+    t[1][0] -= 3 * std::sin(0.07 * i);
+    t[2][1] -= 2 * std::sin(0.13 * i);
+    std::vector<Vec> in_seq, alone;
+    solves += seq.deform(t, in_seq).solves;
+    TongueDeformer fresh(a.v, a.f, k.index);
+    fresh.deform(t, alone);
+    for (std::size_t v = 0; v < alone.size(); ++v)
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(in_seq[v][static_cast<std::size_t>(c)] - alone[v][static_cast<std::size_t>(c)]));
+  }
+  EXPECT_LT(worst, 1e-5) << "mm";
+  EXPECT_LT(solves, 60) << "the kept directions should spare most solves";
+}
+
+// With a handle radius, the surface around each key moves with it, untouched by rotation.
+TEST(Deformation, HandlePatchesTranslateWithTheirKeys) {
+  KeyVertices k;
+  Arrays a = default_tongue(k);
+  DeformOptions opt;
+  opt.handle_radius = 6;
+  TongueDeformer d(a.v, a.f, k.index, opt);
+  std::array<Vec, 3> t{a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
+  t[0][1] += 4;
+  t[1][0] -= 2;
+  std::vector<Vec> out;
+  const FrameReport r = d.deform(t, out);
+  EXPECT_LE(std::abs(r.volume - d.rest_volume()) / d.rest_volume(), 1e-9);
+  int carried = 0;
+  for (int j = 0; j < 3; ++j) {
+    const Vec& key = a.v[k.index[static_cast<std::size_t>(j)]];
+    for (std::size_t v = 0; v < a.v.size(); ++v) {
+      double dist2 = 0;
+      for (int c = 0; c < 3; ++c) dist2 += std::pow(a.v[v][static_cast<std::size_t>(c)] - key[static_cast<std::size_t>(c)], 2);
+      if (dist2 > 36 || std::sqrt(dist2) > 5.9) continue;  // well inside: reachable along edges within 6 mm
+      bool moved_with_key = true;
+      for (int c = 0; c < 3; ++c) {
+        const double shift = t[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)] - key[static_cast<std::size_t>(c)];
+        moved_with_key &= std::abs(out[v][static_cast<std::size_t>(c)] - a.v[v][static_cast<std::size_t>(c)] - shift) < 1e-9;
+      }
+      carried += moved_with_key;
+    }
+  }
+  EXPECT_GT(carried, 3);
+  opt.handle_radius = 15;
+  EXPECT_GLOSSA_ERROR(TongueDeformer(a.v, a.f, k.index, opt), "overlap (handle radius 15");
+}
+
 TEST(Deformation, BadMeshesAndKeys) {
   KeyVertices k;
   Arrays a = default_tongue(k);
