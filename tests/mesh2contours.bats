@@ -6,7 +6,8 @@ load test_helper
 @test "parallel slices of the default tongue rebuild it" {
   mesh2contours --slices 30 -n 24 "$GLOSSA_TONGUE/tongue.off" "$T/c"
   [ "$(grep -c '^contour' "$T/c")" -eq 30 ]
-  [ "$(grep -c '^apex' "$T/c")" -eq 2 ]
+  # the tip runs out to a point, the root (two lobes) to a ridge: lobe, notch, lobe
+  [ "$(grep -c '^apex' "$T/c")" -eq 4 ]
   mrcontour2mesh -n 24 "$T/c" "$T/m.off" "$T/k"
   run meshcmp --hausdorff 3 --mean 0.5 --volume 0.03 "$T/m.off" "$GLOSSA_TONGUE/tongue.off"
   echo "$output" >&3

@@ -30,7 +30,7 @@ teardown_file() {
   done
   read -r frames vertices < <(perl -MJSON::PP -e 'local $/; my $m = decode_json(<STDIN>); print "$m->{frames} $m->{vertices}\n"' < "$W/bundle/manifest.json")
   [ "$(stat -c %s "$W/bundle/positions.f32")" -eq $((frames * vertices * 12)) ]
-  [ "$vertices" -eq 722 ]
+  [ "$vertices" -eq "$(awk 'NR == 2 { print $1 }' "$GLOSSA_TONGUE/tongue.off")" ]  # the default tongue's
 }
 
 @test "headless Chromium: loads cleanly, seeks to the right frame, plays in step with the audio, screenshot kept" {

@@ -14,6 +14,7 @@ namespace {
 // Coordinates in mm: anything beyond a kilometre is a unit mistake or damage, and would not fit
 // the fixed-point text format_contours writes.
 constexpr double kMaxCoordinate = 1e6;
+constexpr std::size_t kMaxApexes = 64;  // points of one end's ridge
 std::optional<double> coordinate(std::string_view token) {
   auto v = parse_double(token);
   if (v && !(std::fabs(*v) <= kMaxCoordinate)) return std::nullopt;
@@ -36,8 +37,9 @@ ContourStack parse_contours(std::string_view text, const std::string& name) {
       if (tok.size() != 4) throw Error(name, at_line(lines.number()), "expected 'apex x y z' in mm");
       const auto x = coordinate(tok[1]), y = coordinate(tok[2]), z = coordinate(tok[3]);
       if (!x || !y || !z) throw Error(name, at_line(lines.number()), "expected 'apex x y z' in mm");
-      if (stack.empty()) out.first_apex = Vec3{*x, *y, *z};
-      else out.last_apex = Vec3{*x, *y, *z};
+      auto& ridge = stack.empty() ? out.first_apex : out.last_apex;
+      if (ridge.size() >= kMaxApexes) throw Error(name, at_line(lines.number()), "more than " + std::to_string(kMaxApexes) + " apex points at one end");
+      ridge.push_back(Vec3{*x, *y, *z});
       apex_after = !stack.empty();
       continue;
     }
@@ -74,8 +76,8 @@ std::string format_contours(const ContourStack& all) {
   std::string out = "# glossa contour stack: mm, x anterior +, y up +, z lateral\n";
   char buf[96];
   const auto& stack = all.contours;
-  if (all.first_apex) {
-    std::snprintf(buf, sizeof buf, "apex %.6f %.6f %.6f\n", all.first_apex->x, all.first_apex->y, all.first_apex->z);
+  for (const Vec3& a : all.first_apex) {
+    std::snprintf(buf, sizeof buf, "apex %.6f %.6f %.6f\n", a.x, a.y, a.z);
     out += buf;
   }
   for (std::size_t i = 0; i < stack.size(); ++i) {
@@ -85,8 +87,8 @@ std::string format_contours(const ContourStack& all) {
       out += buf;
     }
   }
-  if (all.last_apex) {
-    std::snprintf(buf, sizeof buf, "apex %.6f %.6f %.6f\n", all.last_apex->x, all.last_apex->y, all.last_apex->z);
+  for (const Vec3& a : all.last_apex) {
+    std::snprintf(buf, sizeof buf, "apex %.6f %.6f %.6f\n", a.x, a.y, a.z);
     out += buf;
   }
   return out;

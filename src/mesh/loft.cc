@@ -40,6 +40,45 @@ bool self_intersects(const std::vector<Vec3>& p, const Vec3& n) {
   return false;
 }
 
+
+// The band of triangles between rings A and B (each closed, A[0] and B[0] paired) whose
+// diagonals are shortest in sum: a monotone path from (0, 0) to (|A|, |B|), each step one
+// triangle and one diagonal, so rings sampled unevenly (or of different sizes) need not pair
+// point for point. Faces (A_i, A_i+1, B_j) and (A_i, B_j+1, B_j): outward when B follows A.
+void add_band(Mesh& m, const std::vector<Vec3>& A, const std::vector<Mesh::Vertex_index>& a, const std::vector<Vec3>& B,
+              const std::vector<Mesh::Vertex_index>& b) {
+  const std::size_t na = A.size(), nb = B.size(), W = nb + 1;
+  std::vector<double> cost((na + 1) * W, std::numeric_limits<double>::infinity());
+  std::vector<char> came((na + 1) * W, 0);  // 1: from (i-1, j), 2: from (i, j-1)
+  cost[0] = 0;
+  auto diag = [&](std::size_t i, std::size_t j) { return std::sqrt(dist2(A[i % na], B[j % nb])); };
+  for (std::size_t i = 0; i <= na; ++i)
+    for (std::size_t j = 0; j <= nb; ++j) {
+      if (i == 0 && j == 0) continue;
+      double best = std::numeric_limits<double>::infinity();
+      char how = 0;
+      if (i > 0 && cost[(i - 1) * W + j] + diag(i, j) < best) { best = cost[(i - 1) * W + j] + diag(i, j); how = 1; }
+      if (j > 0 && cost[i * W + j - 1] + diag(i, j) < best) { best = cost[i * W + j - 1] + diag(i, j); how = 2; }
+      cost[i * W + j] = best;
+      came[i * W + j] = how;
+    }
+  std::vector<char> steps;
+  for (std::size_t i = na, j = nb; i > 0 || j > 0;) {
+    const char how = came[i * W + j];
+    steps.push_back(how);
+    if (how == 1) --i; else --j;
+  }
+  std::size_t i = 0, j = 0;
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    if (*it == 1) {
+      m.add_face(a[i % na], a[(i + 1) % na], b[j % nb]);
+      ++i;
+    } else {
+      m.add_face(a[i % na], b[(j + 1) % nb], b[j % nb]);
+      ++j;
+    }
+  }
+}
 }  // namespace
 
 Vec3 polygon_normal(const std::vector<Vec3>& p) {
@@ -151,60 +190,47 @@ Mesh loft_contours(const ContourStack& all, int points, const std::string& name)
     rings.push_back(std::move(r));
   }
   Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  for (const auto& ring : rings)
-    for (const Vec3& p : ring) v.push_back(m.add_vertex(Point(p.x, p.y, p.z)));
-  auto at = [&](std::size_t k, std::size_t i) { return v[k * n + (i % n)]; };
-  // Between neighbouring rings: the band of triangles whose diagonals are shortest in sum
-  // (a monotone path from the aligned pair (0, 0) to (n, n); each step adds one triangle and
-  // one diagonal), so rings sampled unevenly need not pair point for point.
-  for (std::size_t k = 0; k + 1 < rings.size(); ++k) {
-    const auto& A = rings[k];
-    const auto& Bv = rings[k + 1];
-    const std::size_t W = n + 1;
-    std::vector<double> cost(W * W, std::numeric_limits<double>::infinity());
-    std::vector<char> came(W * W, 0);  // 1: from (i-1, j), 2: from (i, j-1)
-    cost[0] = 0;
-    auto diag = [&](std::size_t i, std::size_t j) { return std::sqrt(dist2(A[i % n], Bv[j % n])); };
-    for (std::size_t i = 0; i <= n; ++i)
-      for (std::size_t j = 0; j <= n; ++j) {
-        if (i == 0 && j == 0) continue;
-        double best = std::numeric_limits<double>::infinity();
-        char how = 0;
-        if (i > 0 && cost[(i - 1) * W + j] + diag(i, j) < best) { best = cost[(i - 1) * W + j] + diag(i, j); how = 1; }
-        if (j > 0 && cost[i * W + j - 1] + diag(i, j) < best) { best = cost[i * W + j - 1] + diag(i, j); how = 2; }
-        cost[i * W + j] = best;
-        came[i * W + j] = how;
-      }
-    std::vector<char> steps;
-    for (std::size_t i = n, j = n; i > 0 || j > 0;) {
-      const char how = came[i * W + j];
-      steps.push_back(how);
-      if (how == 1) --i; else --j;
-    }
-    std::size_t i = 0, j = 0;
-    for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
-      if (*it == 1) {
-        m.add_face(at(k, i), at(k, i + 1), at(k + 1, j));
-        ++i;
-      } else {
-        m.add_face(at(k, i), at(k + 1, j + 1), at(k + 1, j));
-        ++j;
-      }
-    }
+  std::vector<std::vector<Mesh::Vertex_index>> ids;
+  for (const auto& ring : rings) {
+    ids.emplace_back();
+    for (const Vec3& p : ring) ids.back().push_back(m.add_vertex(Point(p.x, p.y, p.z)));
   }
-  auto centroid = [&](const std::vector<Vec3>& ring) {
-    Vec3 c;
-    for (const Vec3& p : ring) c = {c.x + p.x, c.y + p.y, c.z + p.z};
-    return Point(c.x / n, c.y / n, c.z / n);
+  for (std::size_t k = 0; k + 1 < rings.size(); ++k) add_band(m, rings[k], ids[k], rings[k + 1], ids[k + 1]);
+  // The ends: a fan to the apex (the centroid when there is none), or a band to the ridge
+  // walked there and back (P0 .. Pk-1 .. P1), so each ridge edge gets a face on either side.
+  auto cap = [&](const std::vector<Vec3>& ridge, std::size_t ring, bool first) {
+    const auto& r = rings[ring];
+    std::vector<Vec3> walk = ridge;
+    if (walk.empty()) {
+      Vec3 c;
+      const double w = 1.0 / static_cast<double>(n);
+      for (const Vec3& p : r) c = {c.x + w * p.x, c.y + w * p.y, c.z + w * p.z};
+      walk.push_back(c);
+    }
+    std::vector<Mesh::Vertex_index> walk_ids;
+    for (const Vec3& p : walk) walk_ids.push_back(m.add_vertex(Point(p.x, p.y, p.z)));
+    if (walk.size() == 1) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (first) m.add_face(walk_ids[0], ids[ring][(i + 1) % n], ids[ring][i]);
+        else m.add_face(walk_ids[0], ids[ring][i], ids[ring][(i + 1) % n]);
+      }
+      return;
+    }
+    for (std::size_t i = walk.size() - 1; i-- > 1;) {
+      walk.push_back(walk[i]);
+      walk_ids.push_back(walk_ids[i]);
+    }
+    // Start the walk at the ridge point nearest the ring's first point.
+    std::size_t start = 0;
+    for (std::size_t j = 1; j < walk.size(); ++j)
+      if (dist2(walk[j], r[0]) < dist2(walk[start], r[0])) start = j;
+    std::rotate(walk.begin(), walk.begin() + static_cast<long>(start), walk.end());
+    std::rotate(walk_ids.begin(), walk_ids.begin() + static_cast<long>(start), walk_ids.end());
+    if (first) add_band(m, walk, walk_ids, r, ids[ring]);
+    else add_band(m, r, ids[ring], walk, walk_ids);
   };
-  auto apex = [](const std::optional<Vec3>& a, Point fallback) { return a ? Point(a->x, a->y, a->z) : fallback; };
-  const auto first = m.add_vertex(apex(all.first_apex, centroid(rings.front())));
-  const auto last = m.add_vertex(apex(all.last_apex, centroid(rings.back())));
-  for (std::size_t i = 0; i < n; ++i) {
-    m.add_face(first, at(0, i + 1), at(0, i));
-    m.add_face(last, at(rings.size() - 1, i), at(rings.size() - 1, i + 1));
-  }
+  cap(all.first_apex, 0, true);
+  cap(all.last_apex, rings.size() - 1, false);
   if (CGAL::Polygon_mesh_processing::volume(m) < 0) CGAL::Polygon_mesh_processing::reverse_face_orientations(m);
   return m;
 }

@@ -1,6 +1,8 @@
 #include "glossa/mesh/slicing.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include <CGAL/Polygon_mesh_slicer.h>
@@ -18,11 +20,95 @@ Vec3 unit(Vec3 a) {
 double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
+
+// Where the mesh runs out beyond an end plane (n . x = d, `side` -1 below it, +1 above): the
+// parts of the mesh beyond it, as connected groups of vertices. One part (a tip): its centroid.
+// Several (a root ending in lobes): a ridge from lobe to lobe through the notch between them —
+// each of the two largest lobes' point furthest out, and between them the point where the
+// end section's midline (its point nearest the lobes' mean, in the plane) lies.
+std::vector<Vec3> run_out(const Mesh& mesh, const Vec3& axis, double d, std::optional<double> parted, int side) {
+  // Parts are told apart beyond `parted`, the last plane short of d that cut more than one
+  // section (just beyond d they may still be joined by a bridge).
+  auto beyond = [&](Mesh::Vertex_index v) {
+    const auto& p = mesh.point(v);
+    return parted && side * (axis.x * p.x() + axis.y * p.y() + axis.z * p.z() - *parted) > 0;
+  };
+  bool any_beyond_d = false;
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    any_beyond_d |= side * (axis.x * p.x() + axis.y * p.y() + axis.z * p.z() - d) > 0;
+  }
+  if (!any_beyond_d) return {};
+  std::map<Mesh::Vertex_index, int> part;
+  std::vector<std::vector<Mesh::Vertex_index>> parts;
+  for (auto v : mesh.vertices()) {
+    if (!beyond(v) || part.count(v)) continue;
+    parts.emplace_back();
+    std::vector<Mesh::Vertex_index> todo{v};
+    part[v] = static_cast<int>(parts.size() - 1);
+    while (!todo.empty()) {
+      const auto u = todo.back();
+      todo.pop_back();
+      parts.back().push_back(u);
+      for (auto w : CGAL::vertices_around_target(mesh.halfedge(u), mesh))
+        if (beyond(w) && !part.count(w)) {
+          part[w] = static_cast<int>(parts.size() - 1);
+          todo.push_back(w);
+        }
+    }
+  }
+  auto centroid = [&](const std::vector<Mesh::Vertex_index>& vs) {
+    Vec3 c;
+    for (auto v : vs) {
+      const auto& p = mesh.point(v);
+      c = {c.x + p.x() / static_cast<double>(vs.size()), c.y + p.y() / static_cast<double>(vs.size()), c.z + p.z() / static_cast<double>(vs.size())};
+    }
+    return c;
+  };
+  if (parts.size() <= 1) {  // one part: the centroid of all that lies beyond d
+    std::vector<Mesh::Vertex_index> all;
+    for (auto v : mesh.vertices()) {
+      const auto& p = mesh.point(v);
+      if (side * (axis.x * p.x() + axis.y * p.y() + axis.z * p.z() - d) > 0) all.push_back(v);
+    }
+    return {centroid(all)};
+  }
+  std::sort(parts.begin(), parts.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
+  auto furthest = [&](const std::vector<Mesh::Vertex_index>& vs) {
+    Vec3 best;
+    double out = -1e300;
+    for (auto v : vs) {
+      const auto& p = mesh.point(v);
+      const double o = side * (axis.x * p.x() + axis.y * p.y() + axis.z * p.z());
+      if (o > out) { out = o; best = {p.x(), p.y(), p.z()}; }
+    }
+    return best;
+  };
+  Vec3 l0 = furthest(parts[0]), l1 = furthest(parts[1]);
+  if (l0.z > l1.z) std::swap(l0, l1);  // lateral order, so both ends of a stack agree
+  // The notch: on the end plane, the middle of the section where it crosses the lobes' mid-line
+  // (its points within a millimetre of the lobes' middle, laterally).
+  const double mid_z = (l0.z + l1.z) / 2;
+  CGAL::Polygon_mesh_slicer<Mesh, Kernel> slicer(mesh);
+  std::vector<std::vector<Point>> pl;
+  slicer(Kernel::Plane_3(axis.x, axis.y, axis.z, -d), std::back_inserter(pl));
+  Vec3 notch{(l0.x + l1.x) / 2, (l0.y + l1.y) / 2, mid_z};
+  int near = 0;
+  Vec3 sum;
+  for (const auto& line : pl)
+    for (const Point& q : line)
+      if (std::abs(q.z() - mid_z) <= 1.0) {
+        sum = {sum.x + q.x(), sum.y + q.y(), sum.z + q.z()};
+        ++near;
+      }
+  if (near) notch = {sum.x / near, sum.y / near, sum.z / near};
+  return {l0, notch, l1};
+}
 }  // namespace
 
 ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o) {
   if (o.slices < 2 || o.points < 3) throw Error("slicing needs at least 2 slices of 3 points");
-  std::optional<Vec3> ends_first, ends_last;
+  std::vector<Vec3> ends_first, ends_last;
   CGAL::Polygon_mesh_slicer<Mesh, Kernel> slicer(mesh);
   std::vector<std::pair<Vec3, double>> planes;  // normal, offset (n . x = d)
   const Vec3 axis = unit(o.axis);
@@ -49,17 +135,12 @@ ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o) {
     while (b > a && loops(b) != 1) b -= step;
     if (!(b > a)) throw Error("no stretch of the mesh has single closed sections across the axis");
     for (int i = 0; i < o.slices; ++i) planes.push_back({axis, a + (b - a) * i / (o.slices - 1)});
-    // The apexes: the mean of the vertices beyond each end plane (the run-out of the tip or root).
-    Vec3 s0, s1;
-    int n0 = 0, n1 = 0;
-    for (auto v : mesh.vertices()) {
-      const auto& p = mesh.point(v);
-      const double d = axis.x * p.x() + axis.y * p.y() + axis.z * p.z();
-      if (d < a) { s0 = {s0.x + p.x(), s0.y + p.y(), s0.z + p.z()}; ++n0; }
-      if (d > b) { s1 = {s1.x + p.x(), s1.y + p.y(), s1.z + p.z()}; ++n1; }
-    }
-    ends_first = n0 ? std::optional<Vec3>(Vec3{s0.x / n0, s0.y / n0, s0.z / n0}) : std::nullopt;
-    ends_last = n1 ? std::optional<Vec3>(Vec3{s1.x / n1, s1.y / n1, s1.z / n1}) : std::nullopt;
+    // An end plane that had to move in past sections of several parts (lobes) runs out to a
+    // ridge across them.
+    const bool lobes_first = a > lo + o.margin + step / 2 && loops(a - step) > 1;
+    const bool lobes_last = b < hi - o.margin - step / 2 && loops(b + step) > 1;
+    ends_first = run_out(mesh, axis, a, lobes_first ? std::optional<double>(a - step) : std::nullopt, -1);
+    ends_last = run_out(mesh, axis, b, lobes_last ? std::optional<double>(b + step) : std::nullopt, +1);
   } else {
     // Planes containing the axis line: normals turn in the plane perpendicular to the axis.
     Vec3 u = unit(std::abs(axis.x) < 0.9 ? cross(axis, {1, 0, 0}) : cross(axis, {0, 1, 0}));

@@ -3,8 +3,9 @@
 // Text format (docs/formats/contours.md): '#' comments; "contour" starts a block (anything
 // after the word is a free label); then one point per line, "x y z" in mm in the glossa frame
 // (x anterior +, y up +, z lateral). The polygon closes itself (do not repeat the first point).
-// An optional "apex x y z" line before the first contour or after the last gives the point
-// the end of the tongue runs out to (its tip or root); without one, the end is capped flat.
+// Optional "apex x y z" lines before the first contour or after the last give the point the
+// end of the tongue runs out to (its tip or root) — or, several in a row, the ridge it runs out
+// to (a root ending in two lobes: lobe, notch, lobe); without one, the end is capped flat.
 #pragma once
 
 #include <optional>
@@ -25,7 +26,7 @@ struct Contour {
 
 struct ContourStack {
   std::vector<Contour> contours;
-  std::optional<Vec3> first_apex, last_apex;
+  std::vector<Vec3> first_apex, last_apex;  // empty, one point, or a ridge (a polyline)
   std::size_t size() const { return contours.size(); }
 };
 

@@ -72,8 +72,8 @@ TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
     }
     s.contours.push_back(c);
   }
-  s.first_apex = Vec3{-2, 0, 0};
-  s.last_apex = Vec3{8, 0, 0};
+  s.first_apex = {Vec3{-2, 0, 0}};
+  s.last_apex = {Vec3{8, 0, 0}};
   Arrays a = arrays_of(loft_contours(s, 6, "small"));
   const std::array<std::size_t, 3> keys{0, 9, 20};
   TongueDeformer d(a.v, a.f, keys);

@@ -24,8 +24,8 @@ ContourStack cylinder(int rings, int points, double r, double length) {
     }
     s.contours.push_back(c);
   }
-  s.first_apex = Vec3{-2, 0, 0};
-  s.last_apex = Vec3{length + 2, 0, 0};
+  s.first_apex = {Vec3{-2, 0, 0}};
+  s.last_apex = {Vec3{length + 2, 0, 0}};
   return s;
 }
 
@@ -36,6 +36,23 @@ TEST(Loft, CylinderIsClosedOutwardAndHasTheRightVolume) {
   const double area = 0.5 * 64 * 25 * std::sin(2 * std::numbers::pi / 64);
   EXPECT_NEAR(r.volume, area * 20 + 2 * area * 2 / 3, 1e-6 * r.volume);
   EXPECT_EQ(r.vertices, 11u * 64 + 2);
+}
+
+// A root that ends in two lobes: the first end runs out to a ridge (lobe, notch, lobe).
+TEST(Loft, RidgeCapIsClosedOutwardAndFree) {
+  ContourStack s = cylinder(6, 24, 5.0, 10.0);
+  s.first_apex = {Vec3{-2, -1, -3.5}, Vec3{-0.5, 0, 0}, Vec3{-2, -1, 3.5}};
+  Mesh m = loft_contours(s, 24, "ridge");
+  MeshReport r = check_closed_mesh(m, "ridge");  // closed, manifold, outward, no self intersection
+  EXPECT_EQ(r.vertices, 6u * 24 + 3 + 1);
+  const double area = 0.5 * 24 * 25 * std::sin(2 * std::numbers::pi / 24);
+  EXPECT_GT(r.volume, area * 10 + area * 2 / 3);  // the far cone and more than nothing at the ridge
+  ContourStack back = parse_contours(format_contours(s), "c");
+  ASSERT_EQ(back.first_apex.size(), 3u);
+  EXPECT_EQ(back.first_apex[2].z, 3.5);
+  std::string many;
+  for (int i = 0; i < 65; ++i) many += "apex 0 0 0\n";
+  EXPECT_GLOSSA_ERROR(parse_contours(many + "contour\n0 0 0\n0 1 0\n1 0 0\n", "m"), "m: line 65: more than 64 apex points at one end");
 }
 
 TEST(Loft, SimplifyKeepsCorners) {
@@ -63,7 +80,7 @@ TEST(Contours, FormatRoundTripsAndErrors) {
   ContourStack s = cylinder(3, 5, 1.0, 2.0);
   ContourStack back = parse_contours(format_contours(s), "c");
   ASSERT_EQ(back.size(), 3u);
-  ASSERT_TRUE(back.first_apex && back.last_apex);
+  ASSERT_TRUE(back.first_apex.size() == 1 && back.last_apex.size() == 1);
   EXPECT_NEAR(back.contours[1].points[2].y, s.contours[1].points[2].y, 1e-6);
   EXPECT_GLOSSA_ERROR(parse_contours("0 0 0\n", "c"), "c: line 1: points before the first 'contour' line");
   EXPECT_GLOSSA_ERROR(parse_contours("contour\n0 0 0\n0 1\n", "c"), "c: line 3: expected 'x y z'");
