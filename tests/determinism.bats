@@ -25,7 +25,8 @@ setup_file() {
     n=$((n + 1))
     if [[ "$f" == *.mp4 ]]; then
       # ffmpeg's container may differ between runs; the decoded pictures and sound may not
-      cmp -s <(ffmpeg -loglevel error -i "$A/$f" -f framemd5 -) <(ffmpeg -loglevel error -i "$E/$f" -f framemd5 -) || differ+=("$f")
+      # -nostdin: ffmpeg would otherwise read (and eat) the file list this loop reads
+      cmp -s <(ffmpeg -nostdin -loglevel error -i "$A/$f" -f framemd5 -) <(ffmpeg -nostdin -loglevel error -i "$E/$f" -f framemd5 -) || differ+=("$f")
     else
       cmp -s "$A/$f" "$E/$f" || differ+=("$f")
     fi

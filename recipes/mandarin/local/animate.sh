@@ -89,7 +89,7 @@ if command -v ffmpeg >/dev/null && [ -n "$wav" ]; then
     unset xtics; unset ytics; do for [i = 0:$((count - 1))] { set output sprintf('$out/video/%05d.png', i);
     set title sprintf('%.2f s', i / $fps.0); plot sprintf('$out/video/%d.dat', i) w l lc rgb '#c0392b' lw 0.5 notitle,
     sprintf('$out/video/%d.k', i) w p pt 7 ps 1.2 lc rgb 'black' notitle }"
-  ffmpeg -loglevel error -y -framerate "$fps" -i "$out/video/%05d.png" -i "$wav" -c:v libx264 -pix_fmt yuv420p \
+  ffmpeg -nostdin -loglevel error -y -framerate "$fps" -i "$out/video/%05d.png" -i "$wav" -c:v libx264 -pix_fmt yuv420p \
     -c:a aac -shortest "$out/tongue.mp4"
   rm -rf "$out/video"
 fi
