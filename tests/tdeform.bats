@@ -60,6 +60,24 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   [ "$(stat -c %s "$T/h.f32")" -eq $((524 * $(awk 'NR == 2 { print $1 }' "$MESH") * 12)) ]
 }
 
+@test "--handle-radius: the keys carry their surroundings; handles that would overlap are refused" {
+  rest_trajectory 1 > "$T/rest.f32"
+  # the rest frame with T1 lifted 2 mm
+  perl -e 'my @v = split " ", <STDIN>; $v[1] += 2; print pack("f*", @v)' < "$T/rest6" > "$T/up.f32"
+  run tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" --handle-radius 4 --raw "$T/h.f32" "$T/up.f32"
+  assert_success
+  # every vertex within 4 mm of T1 at rest (and reached along such edges) moved by exactly 2 mm in y
+  read -r k1 x1 y1 z1 < <(awk '$1 == "T1" { print $2, $3, $4, $5 }' "$KEYS")
+  carried=$(paste -d' ' <(awk 'NR > 2 && NF == 3' "$MESH") <(perl -e 'local $/; my @f = unpack("f*", <STDIN>); for (my $i = 0; $i < @f; $i += 3) { print "$f[$i] $f[$i+1] $f[$i+2]\n" }' < "$T/h.f32") |
+    awk -v x="$x1" -v y="$y1" -v z="$z1" 'sqrt(($1-x)^2 + ($2-y)^2 + ($3-z)^2) < 1.5 { n++; if (($5 - $2 - 2)^2 > 1e-8 || ($4 - $1)^2 > 1e-8) bad++ } END { print n + 0, bad + 0 }')
+  echo "vertices within 1.5 mm of T1, and of them not carried: $carried" >&3
+  [ "${carried% *}" -ge 1 ] && [ "${carried#* }" -eq 0 ]
+  run --separate-stderr tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" --handle-radius 30 --raw "$T/o.f32" "$T/up.f32"
+  assert_failure 1
+  [[ "$stderr" == *"overlap (handle radius 30"* ]]
+  [ ! -e "$T/o.f32" ]
+}
+
 @test "bad input: keys out of range, open mesh, degenerate triangle, NaN, short read" {
   rest_trajectory 2 > "$T/rest.f32"
   printf 'T1 0 0 0 0\nT2 1 0 0 0\nT3 99999 0 0 0\n' > "$T/bad.keys"
