@@ -346,7 +346,15 @@ void put_trans(std::string& out, const Transitions& t) {
   }
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+// As HTK writes names: in double quotes, a backslash before each '"' or backslash (the reader drops it).
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
 
 }  // namespace
 
