@@ -1,9 +1,11 @@
 #include "glossa/util/atomic_file.h"
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <mutex>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -55,6 +57,7 @@ int register_temporary(const std::string& path) {
     if (temp_used[i]) continue;
     std::memcpy(temp_paths[i], path.c_str(), path.size() + 1);
     temp_owner[i] = ::getpid();
+    std::atomic_signal_fence(std::memory_order_release);  // the path is whole before the handler may see the slot
     temp_used[i] = 1;
     return i;
   }
@@ -83,10 +86,21 @@ AtomicFile::AtomicFile(std::string path, bool binary) : path_(std::move(path)) {
     base = path_.substr(slash + 1);
   }
   std::string tmpl = dir + "/." + base + ".tmpXXXXXX";
+  // The cleanup signals wait while the temporary exists but is not yet registered: one that
+  // came in between would leave it behind (a fast frame writer spends a fair share of its time
+  // there). They are delivered when the mask is restored, and then find it registered.
+  sigset_t cleanup, before;
+  sigemptyset(&cleanup);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) sigaddset(&cleanup, sig);
+  ::pthread_sigmask(SIG_BLOCK, &cleanup, &before);
   int fd = mkstemp(tmpl.data());
-  if (fd < 0) throw Error(path_, "", std::string("cannot create: ") + std::strerror(errno));
-  temp_ = tmpl;
-  temp_slot_ = register_temporary(temp_);
+  if (fd >= 0) {
+    temp_ = tmpl;
+    temp_slot_ = register_temporary(temp_);
+  }
+  const int mkstemp_errno = errno;
+  ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  if (fd < 0) throw Error(path_, "", std::string("cannot create: ") + std::strerror(mkstemp_errno));
   // mkstemp makes the file 0600; a finished output gets the usual 0666 less the umask.
   mode_t mask = ::umask(0);
   ::umask(mask);
