@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -160,10 +161,12 @@ void check_variables(const std::string& path) {
       double claimed = 1;
       for (std::size_t k = 0; k + 4 <= dims_bytes && dims_at + k + 4 <= body.size(); k += 4)
         claimed *= load<std::int32_t>(h + dims_at + k, order);
-      if ((array_class == 1 || array_class == 2 || array_class == 3) && claimed > static_cast<double>(body.size()) / 8)
+      if ((array_class == 1 || array_class == 2 || array_class == 3) && claimed > static_cast<double>(body.size()) / 8) {
+        char count[32];  // the product of the dimensions may be beyond any integer type (even inf)
+        std::snprintf(count, sizeof count, "%.6g", claimed);
         throw Error(path, at_byte(static_cast<long long>(at)),
-                    "a struct or cell array claims " + std::to_string(static_cast<long long>(claimed)) +
-                        " elements, more than the file holds");
+                    std::string("a struct or cell array claims ") + count + " elements, more than the file holds");
+      }
     }
     at += 8 + (compressed ? size : (size + 7) / 8 * 8);
   }
