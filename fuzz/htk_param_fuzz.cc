@@ -1,6 +1,6 @@
 // HTK parameter files (ema2feat's output, hmminit/hmmrest/mlpg/hmmalign's input), both byte
 // orders. Accepted files must survive encode -> decode with the same frames.
-#include <cstring>
+#include <cmath>
 
 #include "fuzz_input.h"
 #include "glossa/io/htk_param.h"
@@ -20,10 +20,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const io::ParamFile again = io::decode_param_file(once, "re-encoded", {order});
     // The kind may change (HTK reads IREFC's int16 as LPREFC floats); the frames may not.
     fuzz::require(again.dim == file.dim && again.sample_period == file.sample_period, "shape survives");
-    fuzz::require(again.data.size() == file.data.size() &&
-                      (file.data.empty() ||
-                       std::memcmp(again.data.data(), file.data.data(), file.data.size() * sizeof(float)) == 0),
-                  "values survive encode -> decode");
+    // Equal as numbers: -0 comes back as +0 from the int16 kinds, which have no negative zero.
+    bool same = again.data.size() == file.data.size();
+    for (std::size_t i = 0; same && i < file.data.size(); ++i)
+      same = again.data[i] == file.data[i] || (std::isnan(again.data[i]) && std::isnan(file.data[i]));
+    fuzz::require(same, "values survive encode -> decode");
   }
   return 0;
 }
