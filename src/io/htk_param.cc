@@ -50,6 +50,8 @@ void check_kind(ParamKind kind, int dim, const std::string& name) {
   if (kind.base() == BaseKind::waveform && (dim != 1 || kind.has(qual::C)))
     throw Error(name, at_byte(8), "WAVEFORM needs sampSize 2 and no _C, got " +
                                       std::to_string(dim) + " values per frame");
+  if (kind.base() == BaseKind::irefc && kind.has(qual::C))
+    throw Error(name, at_byte(10), "IREFC is stored as 16-bit integers already: _C does not apply to it");
   int blocks = kind.blocks();
   int full = dim + (kind.has(qual::N) ? 1 : 0);
   if (blocks > 1 && full % blocks != 0)
