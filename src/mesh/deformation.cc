@@ -318,7 +318,6 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       if (!std::isfinite(X(k, r))) throw Error("key target T" + std::to_string(k + 1) + " is not finite");
     }
   const Eigen::MatrixXd ustar = m.Z0 - m.Zk * X;
-  Eigen::MatrixXd u = ustar;
   Rows p_star, p;
   m.scatter(ustar, X, p_star);
   p = p_star;
@@ -359,7 +358,6 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
         lam = next;
         if (done) break;
       }
-      u = ustar - lam * pair.D;
       p = p_star - lam * dir;
       rep.newton_steps = step + 1;
       const Eigen::MatrixXd change = m.free_rows(G_star - lam * M + lam * lam * Gd) - pair.G;
@@ -374,7 +372,8 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
   for (std::size_t v = 0; v < m.N; ++v)
     for (int r = 0; r < 3; ++r) out[v][static_cast<std::size_t>(r)] = p(static_cast<Eigen::Index>(v), r);
   rep.volume = mesh_volume(out, m.faces);
-  if (m.opt.report_energy) rep.energy = m.energy(u, X);
+  // The free unknowns are needed only for the energy: taken from p here, not formed every step.
+  if (m.opt.report_energy) rep.energy = m.energy(m.free_rows(p), X);
   if (m.opt.preserve_volume && !(std::abs(rep.volume - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0)))
     throw Error("the volume constraint did not converge (relative error " + std::to_string(std::abs(rep.volume - m.V0) / std::abs(m.V0)) + ")");
   for (const Vec& q : out)
