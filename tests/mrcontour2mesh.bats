@@ -16,13 +16,14 @@ keys_on_upper_midline() {
   run mrcontour2mesh "$T/c18" "$T/m18.off" "$T/k18"
   assert_success
   assert_output --partial "40 contours -> "
-  # issue 6 asks for 1.5 mm; measured 1.86 (the lateral upper surface between slices)
-  run meshcmp --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.0 "$T/m18.off" "$BADIN"
+  # issue 6 asks for 1.5 mm; measured 1.90 (a crease of the Badin mesh at z = +-12.76 that
+  # 18 points a slice do not follow; docs/tools/mrcontour2mesh.md)
+  run meshcmp --where --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.0 "$T/m18.off" "$BADIN"
   echo "18 points: $output" >&3
   assert_success
   mesh2contours --scale 1000 --axes=-x,z,y --slices 40 -n 36 --even "$BADIN" "$T/c36"
   mrcontour2mesh -n 36 "$T/c36" "$T/m36.off" "$T/k36"
-  run meshcmp --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.6 "$T/m36.off" "$BADIN"
+  run meshcmp --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.0 "$T/m36.off" "$BADIN"
   echo "36 points: $output" >&3
   assert_success
 }
@@ -33,6 +34,8 @@ keys_on_upper_midline() {
   assert_success
   cmp "$T/t.off" "$GLOSSA_TONGUE/tongue.off"
   keys_on_upper_midline "$GLOSSA_TONGUE/tongue.keys"
+  # every contour starts on the upper midline, so the mesh has a vertex there at every slice
+  awk '/^contour/ { first = 1; next } first && !/^#/ { if ($3 != 0) bad = 1; first = 0 } END { exit bad }' "$GLOSSA_SOURCE/data/tongue/badin_tongue.contours"
   # T1 < T2 < T3 going back, 10/30/50 mm along the contour: x decreases
   awk '!/^#/ { x[NR] = $3 } END { exit !(x[2] > x[3] && x[3] > x[4]) }' "$GLOSSA_TONGUE/tongue.keys"
 }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include <CGAL/Polygon_mesh_slicer.h>
 
@@ -104,6 +106,44 @@ std::vector<Vec3> run_out(const Mesh& mesh, const Vec3& axis, double d, std::opt
   if (near) notch = {sum.x / near, sum.y / near, sum.z / near};
   return {l0, notch, l1};
 }
+
+// Where a section should start: its upper crossing of the midsagittal plane z = 0, made a
+// point of the polygon if it falls inside an edge — the sampled contour keeps its first point,
+// so the lofted mesh has a vertex on the upper midline at every slice for the keys to sit on.
+// A section that does not cross z = 0 starts at its topmost point.
+std::size_t upper_midline_start(std::vector<Vec3>& poly) {
+  const std::size_t n = poly.size();
+  std::optional<std::size_t> at;  // where the crossing is (or goes, if inside an edge)
+  bool inside_edge = false;
+  double best_y = -std::numeric_limits<double>::infinity();
+  Vec3 crossing{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& a = poly[i];
+    const Vec3& b = poly[(i + 1) % n];
+    if (a.z == 0 && a.y > best_y) {
+      at = i;
+      inside_edge = false;
+      best_y = a.y;
+    } else if ((a.z < 0 && b.z > 0) || (a.z > 0 && b.z < 0)) {
+      const double t = a.z / (a.z - b.z);
+      const Vec3 c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), 0.0};
+      if (c.y > best_y) {
+        at = i + 1;  // n for the closing edge: appended
+        inside_edge = true;
+        best_y = c.y;
+        crossing = c;
+      }
+    }
+  }
+  if (!at) {
+    std::size_t top = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (poly[i].y > poly[top].y) top = i;
+    return top;
+  }
+  if (inside_edge) poly.insert(poly.begin() + static_cast<long>(*at), crossing);
+  return *at % poly.size();
+}
 }  // namespace
 
 ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o) {
@@ -170,10 +210,8 @@ ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o) {
     std::vector<Vec3> poly;
     for (std::size_t i = 0; i + 1 < best->size(); ++i) poly.push_back({(*best)[i].x(), (*best)[i].y(), (*best)[i].z()});
     if (dot(polygon_normal(poly), n) < 0) std::reverse(poly.begin(), poly.end());
-    std::size_t top = 0;
-    for (std::size_t i = 1; i < poly.size(); ++i)
-      if (poly[i].y > poly[top].y) top = i;
-    std::rotate(poly.begin(), poly.begin() + static_cast<long>(top), poly.end());
+    const std::size_t start = upper_midline_start(poly);
+    std::rotate(poly.begin(), poly.begin() + static_cast<long>(start), poly.end());
     out.contours.push_back({"slice " + std::to_string(k + 1), o.even ? resample_closed(poly, o.points) : simplify_closed(poly, o.points)});
   }
   return out;

@@ -3,7 +3,9 @@
 // Prints the symmetric Hausdorff distance, the symmetric mean surface distance (both from
 // dense samples of each surface against the other, CGAL PMP), and the volume ratio B/A.
 // With --scale-b, B's coordinates are multiplied first (1000: metres to mm), --axes-b as in
-// mesh2contours. Exit 1 if a tolerance given is exceeded.
+// mesh2contours. The samples are random with a fixed seed: the same meshes give the same
+// figures. --where adds where each direction's largest distance is (a point of A or B).
+// Exit 1 if a tolerance given is exceeded.
 //   meshcmp --hausdorff 1.5 --mean 0.3 --volume 0.02 rebuilt.off original.obj
 #include <cmath>
 #include <cstdio>
@@ -25,6 +27,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 int main(int argc, char** argv) {
   std::string a_path, b_path, axes = "x,y,z";
   double scale = 1, h_tol = -1, m_tol = -1, v_tol = -1;
+  bool where = false;
   CLI::App app{"compare two meshes", "meshcmp"};
   app.add_option("A", a_path)->required();
   app.add_option("B", b_path)->required();
@@ -33,6 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--hausdorff", h_tol);
   app.add_option("--mean", m_tol);
   app.add_option("--volume", v_tol, "relative volume difference");
+  app.add_flag("--where", where, "print where the largest distances are");
   return cli::run(app, argc, argv, [&] {
     Mesh a = read_mesh(a_path), b = read_mesh(b_path);
     auto f = split_on(axes, ',');
@@ -50,9 +54,9 @@ int main(int argc, char** argv) {
     }
     using Prim = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
     using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Prim>>;
-    auto one_way = [](const Mesh& from, const Mesh& to, double& hmax, double& mean) {
+    auto one_way = [](const Mesh& from, const Mesh& to, double& hmax, double& mean, Point& at) {
       std::vector<Point> samples;
-      PMP::sample_triangle_mesh(from, std::back_inserter(samples), CGAL::parameters::number_of_points_per_area_unit(20.0));
+      PMP::sample_triangle_mesh(from, std::back_inserter(samples), CGAL::parameters::number_of_points_per_area_unit(20.0).random_seed(1));
       for (auto v : from.vertices()) samples.push_back(from.point(v));
       Tree tree(faces(to).first, faces(to).second, to);
       tree.accelerate_distance_queries();
@@ -61,16 +65,20 @@ int main(int argc, char** argv) {
       for (const Point& p : samples) {
         const double d = std::sqrt(tree.squared_distance(p));
         sum += d;
-        hmax = std::max(hmax, d);
+        if (d > hmax) { hmax = d; at = p; }
       }
       mean = sum / static_cast<double>(samples.size());
     };
     double h1, m1, h2, m2;
-    one_way(a, b, h1, m1);
-    one_way(b, a, h2, m2);
+    Point at1, at2;
+    one_way(a, b, h1, m1, at1);
+    one_way(b, a, h2, m2, at2);
     const double h = std::max(h1, h2), mean = 0.5 * (m1 + m2);
     const double va = PMP::volume(a), vb = PMP::volume(b), dv = std::abs(va - vb) / vb;
     std::printf("hausdorff %.4f mm, mean %.4f mm, volume %.1f vs %.1f mm^3 (%.2f%%)\n", h, mean, va, vb, 100 * dv);
+    if (where)
+      std::printf("largest A to B %.4f mm at A's (%.2f, %.2f, %.2f); B to A %.4f mm at B's (%.2f, %.2f, %.2f)\n", h1, at1.x(), at1.y(), at1.z(), h2, at2.x(),
+                  at2.y(), at2.z());
     const bool ok = (h_tol < 0 || h <= h_tol) && (m_tol < 0 || mean <= m_tol) && (v_tol < 0 || dv <= v_tol);
     return ok ? 0 : 1;
   });
