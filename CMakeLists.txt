@@ -123,6 +123,7 @@ add_library(glossa_mesh
   src/mesh/loft.cc
   src/mesh/mesh_check.cc
   src/mesh/slicing.cc
+  src/mesh/key_fitting.cc
   src/mesh/key_vertices.cc
   src/mesh/remesh.cc
   src/mesh/deformation.cc

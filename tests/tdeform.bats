@@ -26,26 +26,49 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
     awk '{ d = sqrt(($1-$4)^2 + ($2-$5)^2 + ($3-$6)^2); if (d > m) m = d } END { if (m > 1e-5) { print "max " m; exit 1 } }'
 }
 
-@test "real motion: Haskins TT/TB/TR on the default tongue; keys on target, volume exact, all finite" {
+@test "real motion: Haskins TT/TB/TR on the default tongue; keys on target, volume exact, no face turns over" {
   need_data
   echo "1 1.0" > "$T/w1"
+  # every recording, with the default keys and with keys fitted to this speaker's sensors
+  for tsv in "$EMA"/haskins/*.tsv; do
+    ema2feat --corpus haskins -w "$T/w1" --raw "$tsv" "$T/t.f32" 2>/dev/null
+    for fit in "" --fit-keys; do
+      run tdeform -m "$MESH" -k "$KEYS" $fit --save-keys "$T/k" --save-registration "$T/reg" --raw "$T/v.f32" "$T/t.f32"
+      assert_success
+      run meshseq --check "$MESH" "$T/k" "$T/reg" "$T/t.f32" "$T/v.f32"
+      echo "$(basename "$tsv") ${fit:-default keys}: $output" >&3
+      [[ "$output" == *" 0 inverted faces, all finite"* ]]
+      [[ "$output" =~ "max key miss "[0-9.]+e-0[6-9] ]] || [[ "$output" =~ "max key miss 0" ]]
+      [[ "$output" =~ "max volume change 0.0000" ]]
+    done
+  done
   ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/traj.f32" 2>/dev/null
   run tdeform -m "$MESH" -k "$KEYS" --save-registration "$T/reg" --raw "$T/v.f32" "$T/traj.f32"
   assert_success
   assert_output --partial "524 frames in, 524 out"
   echo "$output" >&3
-  # every frame: finite, volume as the rest, keys on their registered targets. Faces that turn
-  # over are counted and reported, not yet asserted (issue 7 stays open on them).
-  run meshseq --check "$MESH" "$KEYS" "$T/reg" "$T/traj.f32" "$T/v.f32"
-  echo "$output" >&3
-  [[ "$output" == *"all finite"* ]]
-  [[ "$output" =~ "max key miss "[0-9.]+e-0[6-9] ]] || [[ "$output" =~ "max key miss 0" ]]
-  [[ "$output" =~ "max volume change 0.0000" ]]
   run tdeform -m "$MESH" -k "$KEYS" --registration "$T/reg" --no-volume --raw "$T/nv.f32" "$T/traj.f32"
   assert_success
   run meshseq "$MESH" "$KEYS" "$T/reg" "$T/traj.f32" "$T/nv.f32"
   echo "--no-volume: $output" >&3
   assert_output --regexp "max volume change [0-9.]+%"
+}
+
+@test "--fit-keys: keys move to this speaker's sensor spacing; the saved keys and registration repeat the run" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/traj.f32" 2>/dev/null
+  tdeform -m "$MESH" -k "$KEYS" --fit-keys --save-keys "$T/fit.keys" --save-registration "$T/fit.reg" --raw "$T/a.f32" "$T/traj.f32"
+  # on the upper midline, T1 before T2 before T3, and not all where the defaults were
+  awk '!/^#/ { if ($5 != 0) bad = 1; x[NR] = $3 } END { exit bad || !(x[2] > x[3] && x[3] > x[4]) }' "$T/fit.keys"
+  ! diff <(grep -v '^#' "$KEYS") <(grep -v '^#' "$T/fit.keys")
+  # a keys file and a registration are all a later run needs to do the same again
+  # (to the registration file's 17 digits: the angle goes through degrees)
+  tdeform -m "$MESH" -k "$T/fit.keys" --registration "$T/fit.reg" --raw "$T/b.f32" "$T/traj.f32"
+  aeq -a 1e-5 "$T/a.f32" "$T/b.f32"
+  # fitting chooses the registration: giving one as well is a usage error
+  run tdeform -m "$MESH" -k "$KEYS" --fit-keys --registration "$T/fit.reg" --raw "$T/c.f32" "$T/traj.f32"
+  assert_failure 2
 }
 
 @test "streams from a pipe and writes as it goes; --fps resamples; HTK input" {

@@ -11,6 +11,8 @@
 // Registration EMA -> mesh (midsagittal similarity, p' = s R p + t): the reference sensor
 // positions (--ref-frame N, default the first frame, or --ref-positions) are matched to the
 // keys' rest positions; or --registration FILE; --save-registration writes what was used.
+// --fit-keys moves the keys first to the upper-midsagittal vertices nearest the registered
+// reference sensors (this speaker's sensor spacing; scale held), --save-keys writes them.
 // The key vertices then sit exactly on the registered sensors (z: the keys' rest z), the
 // rest of the mesh follows with the least deformation energy, and the volume stays the rest
 // volume to 1e-9 (--no-volume: unconstrained, the paper's Fig. 4 comparison).
@@ -27,6 +29,7 @@
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
 #include "glossa/mesh/deformation.h"
+#include "glossa/mesh/key_fitting.h"
 #include "glossa/mesh/key_vertices.h"
 #include "glossa/mesh/mesh_check.h"
 #include "glossa/mesh/registration.h"
@@ -83,10 +86,10 @@ class FrameSource {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out;
+  std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out, keys_out;
   int ref_frame = 0;
-  double rate = 200, fps = 0, handle_radius = 0;
-  bool htk = false, no_volume = false, echo = false, report_energy = false;
+  double rate = 200, fps = 0, handle_radius = 0, band = 3.0;
+  bool htk = false, no_volume = false, echo = false, report_energy = false, fit_keys = false;
   CLI::App app{"The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
                "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
                "tdeform"};
@@ -102,8 +105,11 @@ int main(int argc, char** argv) {
   app.add_option("--ref-frame", ref_frame, "frame whose sensors map onto the keys' rest positions")
       ->capture_default_str()->check(CLI::Range(0, 100000000));
   app.add_option("--ref-positions", ref_positions, "reference sensor positions instead: \"T1x T1y T2x T2y T3x T3y\" (mm)");
-  app.add_option("--registration", reg_in, "use this registration (scale angle_degrees tx ty)")->type_name("FILE");
+  auto* fit = app.add_flag("--fit-keys", fit_keys, "move the keys to the upper-midline vertices nearest the registered reference sensors");
+  app.add_option("--registration", reg_in, "use this registration (scale angle_degrees tx ty)")->type_name("FILE")->excludes(fit);
   app.add_option("--save-registration", reg_out, "write the registration used")->type_name("FILE");
+  app.add_option("--band", band, "--fit-keys: half-width of the midsagittal band for key vertices, mm")->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  app.add_option("--save-keys", keys_out, "write the keys used (after --fit-keys)")->type_name("FILE");
   app.add_option("--handle-radius", handle_radius, "each key carries the surface within R mm of it, as a sensor coil would (0 = the key vertex alone)")
       ->capture_default_str()->check(CLI::Range(0.0, 1000.0))->type_name("R");
   app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
@@ -116,19 +122,23 @@ int main(int argc, char** argv) {
     Mesh m = read_mesh(mesh_path);
     check_closed_mesh(m, mesh_path);
     auto [rest, faces] = to_arrays(m);
-    const KeyVertices keys = read_keys(keys_path, rest.size());
+    KeyVertices keys = read_keys(keys_path, rest.size());
     DeformOptions opt;
     opt.preserve_volume = !no_volume;
     opt.report_energy = report_energy;
     opt.handle_radius = handle_radius;
     std::unique_ptr<TongueDeformer> deformer;
-    try {
-      deformer = std::make_unique<TongueDeformer>(rest, faces, keys.index, opt);
-    } catch (const Error& e) {
-      throw Error(mesh_path, "", e.what());
-    }
+    auto make_deformer = [&] {
+      try {
+        deformer = std::make_unique<TongueDeformer>(rest, faces, keys.index, opt);
+      } catch (const Error& e) {
+        throw Error(mesh_path, "", e.what());
+      }
+    };
+    if (!fit_keys) make_deformer();  // a bad mesh is reported before any input is waited for
     std::array<std::array<double, 2>, 3> key_xy{};
     for (int k = 0; k < 3; ++k) key_xy[static_cast<std::size_t>(k)] = {rest[keys.index[static_cast<std::size_t>(k)]][0], rest[keys.index[static_cast<std::size_t>(k)]][1]};
+    std::array<double, 6> reference{};
 
     FrameSource src(input, htk);
     if (htk) rate = src.rate();
@@ -144,6 +154,7 @@ int main(int argc, char** argv) {
         if (!v) throw CLI::ValidationError("--ref-positions", "expected numbers");
         p[static_cast<std::size_t>(j)] = *v;
       }
+      reference = p;
       reg = estimate_registration(p, key_xy);
     }
     if (!reg) {
@@ -151,8 +162,20 @@ int main(int argc, char** argv) {
       while (static_cast<int>(pending.size()) <= ref_frame && src.next(f)) pending.push_back(f);
       if (static_cast<int>(pending.size()) <= ref_frame)
         throw Error(input, "", "the trajectory has " + std::to_string(pending.size()) + " frames; --ref-frame " + std::to_string(ref_frame) + " is beyond it");
-      reg = estimate_registration(pending[static_cast<std::size_t>(ref_frame)], key_xy);
+      reference = pending[static_cast<std::size_t>(ref_frame)];
+      reg = estimate_registration(reference, key_xy);
     }
+    if (fit_keys) {
+      try {
+        const FittedKeys fitted = fit_keys_to_sensors(m, keys, reference, band);
+        keys = fitted.keys;
+        reg = fitted.registration;
+      } catch (const Error& e) {
+        throw Error(mesh_path, "", std::string("--fit-keys: ") + e.what());
+      }
+      make_deformer();
+    }
+    if (!keys_out.empty()) write_keys(keys_out, keys);
     if (!reg_out.empty()) write_registration(reg_out, *reg);
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
 

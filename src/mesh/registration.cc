@@ -15,7 +15,7 @@ std::array<double, 2> Registration::apply(double x, double y) const {
   return {scale * (c * x - s * y) + tx, scale * (s * x + c * y) + ty};
 }
 
-Registration estimate_registration(const std::array<double, 6>& p, const std::array<std::array<double, 2>, 3>& q) {
+Registration estimate_registration(const std::array<double, 6>& p, const std::array<std::array<double, 2>, 3>& q, std::optional<double> scale) {
   double mpx = 0, mpy = 0, mqx = 0, mqy = 0;
   for (int k = 0; k < 3; ++k) {
     mpx += p[static_cast<std::size_t>(2 * k)] / 3;
@@ -34,7 +34,7 @@ Registration estimate_registration(const std::array<double, 6>& p, const std::ar
   if (!(var > 1e-12)) throw Error("the reference sensor positions coincide: no registration");
   Registration r;
   r.angle = std::atan2(b, a);
-  r.scale = std::sqrt(a * a + b * b) / var;
+  r.scale = scale ? *scale : std::sqrt(a * a + b * b) / var;
   const auto m = r.apply(mpx, mpy);
   r.tx = mqx - m[0];
   r.ty = mqy - m[1];
@@ -64,7 +64,7 @@ Registration read_registration(const std::string& path) {
 
 void write_registration(const std::string& path, const Registration& r) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "# glossa registration, EMA (x, y) mm -> mesh: scale angle_degrees tx ty\n%.12g %.12g %.12g %.12g\n", r.scale,
+  std::snprintf(buf, sizeof buf, "# glossa registration, EMA (x, y) mm -> mesh: scale angle_degrees tx ty\n%.17g %.17g %.17g %.17g\n", r.scale,
                 r.angle * 180.0 / std::numbers::pi, r.tx, r.ty);
   write_file(path, buf);
 }

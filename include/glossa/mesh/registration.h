@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 namespace glossa::mesh {
@@ -15,8 +16,10 @@ struct Registration {
   std::array<double, 2> apply(double x, double y) const;
 };
 
-// sensors: T1x T1y T2x T2y T3x T3y; keys: the rest (x, y) of T1 T2 T3.
-Registration estimate_registration(const std::array<double, 6>& sensors, const std::array<std::array<double, 2>, 3>& keys);
+// sensors: T1x T1y T2x T2y T3x T3y; keys: the rest (x, y) of T1 T2 T3. With `scale`, only the
+// angle and the shift are estimated (the least-squares angle does not depend on the scale).
+Registration estimate_registration(const std::array<double, 6>& sensors, const std::array<std::array<double, 2>, 3>& keys,
+                                   std::optional<double> scale = std::nullopt);
 Registration read_registration(const std::string& path);
 void write_registration(const std::string& path, const Registration& r);
 
