@@ -67,17 +67,22 @@ struct TongueDeformer::Impl {
     const auto Qk = Q.leftCols(nq);
     Eigen::VectorXd beta = Qk.transpose() * cv;
     Eigen::VectorXd rest_of_c = cv - Qk * beta;
-    const Eigen::VectorXd again = Qk.transpose() * rest_of_c;  // twice is enough (Gram-Schmidt)
-    rest_of_c -= Qk * again;
-    beta += again;
     Eigen::Map<Eigen::VectorXd> d(pair.D.data(), n);
-    d += R.leftCols(nq) * beta;
     pair.G += c;
-    const double missed = rest_of_c.norm();
+    double missed = rest_of_c.norm();
     if (missed <= 0.25 * opt.stationarity_tolerance * size) {
+      // Q is orthonormal to rounding, so one projection measures the part missed well enough.
+      d += R.leftCols(nq) * beta;
       pair.miss += Eigen::Map<const Eigen::MatrixXd>(rest_of_c.data(), c.rows(), 3);
       return;
     }
+    // A new direction must be orthogonal to the kept ones to rounding: project twice
+    // (Gram-Schmidt, twice is enough).
+    const Eigen::VectorXd again = Qk.transpose() * rest_of_c;
+    rest_of_c -= Qk * again;
+    beta += again;
+    missed = rest_of_c.norm();
+    d += R.leftCols(nq) * beta;
     int slot = nq;  // when full, the new direction replaces the one this change needs least
     if (nq < kKept) ++nq;
     else beta.cwiseAbs().minCoeff(&slot);
