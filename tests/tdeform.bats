@@ -54,6 +54,17 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   assert_output --regexp "max volume change [0-9.]+%"
 }
 
+@test "the default Newton tolerance gives the float32 output of a 1e-10 solve, to 2 ulps" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  for tsv in "$EMA"/haskins/*.tsv; do ema2feat --corpus haskins -w "$T/w1" --raw "$tsv" - 2>/dev/null; done > "$T/all.f32"
+  tdeform -m "$MESH" -k "$KEYS" --ref-frame 0 --raw "$T/a.f32" "$T/all.f32"
+  tdeform -m "$MESH" -k "$KEYS" --ref-frame 0 --stationarity 1e-10 --raw "$T/b.f32" "$T/all.f32"
+  run aeq -a 1.6e-5 "$T/a.f32" "$T/b.f32"   # float32's step at 64-128 mm is 7.6e-6
+  echo "$output" >&3
+  assert_success
+}
+
 @test "--fit-keys: keys move to this speaker's sensor spacing; the saved keys and registration repeat the run" {
   need_data
   echo "1 1.0" > "$T/w1"

@@ -88,7 +88,7 @@ class FrameSource {
 int main(int argc, char** argv) {
   std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out, keys_out;
   int ref_frame = 0;
-  double rate = 200, fps = 0, handle_radius = 0, band = 3.0;
+  double rate = 200, fps = 0, handle_radius = 0, band = 3.0, stationarity = DeformOptions{}.stationarity_tolerance;
   bool htk = false, no_volume = false, echo = false, report_energy = false, fit_keys = false;
   CLI::App app{"The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
                "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
@@ -110,6 +110,8 @@ int main(int argc, char** argv) {
   app.add_option("--save-registration", reg_out, "write the registration used")->type_name("FILE");
   app.add_option("--band", band, "--fit-keys: half-width of the midsagittal band for key vertices, mm")->capture_default_str()->check(CLI::Range(0.0, 1e6));
   app.add_option("--save-keys", keys_out, "write the keys used (after --fit-keys)")->type_name("FILE");
+  app.add_option("--stationarity", stationarity, "Newton stops when the volume gradient moves less than this (relative)")
+      ->capture_default_str()->check(CLI::Range(1e-14, 1e-2));
   app.add_option("--handle-radius", handle_radius, "each key carries the surface within R mm of it, as a sensor coil would (0 = the key vertex alone)")
       ->capture_default_str()->check(CLI::Range(0.0, 1000.0))->type_name("R");
   app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
     opt.preserve_volume = !no_volume;
     opt.report_energy = report_energy;
     opt.handle_radius = handle_radius;
+    opt.stationarity_tolerance = stationarity;
     std::unique_ptr<TongueDeformer> deformer;
     auto make_deformer = [&] {
       try {

@@ -160,23 +160,42 @@ struct TongueDeformer::Impl {
     }
   }
 
-  // The volume gradient of all vertices (N x 3, 1/6 sum of the cross products of each face's
-  // other two vertices), and the same restricted to the free unknowns (n_f x 3).
-  static void add_cross(double* g, const double* a, const double* b, double w) {
-    g[0] += w * (a[1] * b[2] - a[2] * b[1]);
-    g[1] += w * (a[2] * b[0] - a[0] * b[2]);
-    g[2] += w * (a[0] * b[1] - a[1] * b[0]);
-  }
-  Rows volume_gradient_all(const Rows& p) const {
-    Rows g = Rows::Zero(static_cast<Eigen::Index>(N), 3);
-    const double* x = p.data();
-    for (const auto& t : faces) {
-      const double *a = x + 3 * t[0], *b = x + 3 * t[1], *c = x + 3 * t[2];
-      add_cross(g.data() + 3 * t[0], b, c, 1.0 / 6);
-      add_cross(g.data() + 3 * t[1], c, a, 1.0 / 6);
-      add_cross(g.data() + 3 * t[2], a, b, 1.0 / 6);
+  // The volume gradient over the free unknowns (n_f x 3): for each, 1/6 of the sum over the
+  // faces around it of the cross product of the face's next and previous vertices. Gathered
+  // per vertex (corners, CSR) so that each row is written once.
+  std::vector<int> corner_start;                // free index -> first corner
+  std::vector<std::array<int, 2>> corner_pair;  // (next, previous) vertex of each corner
+  void index_corners() {
+    std::vector<std::vector<std::array<int, 2>>> around(unknown_of.size());
+    for (const auto& t : faces)
+      for (int j = 0; j < 3; ++j) {
+        const int f = free_of[static_cast<std::size_t>(t[static_cast<std::size_t>(j)])];
+        if (f >= 0) around[static_cast<std::size_t>(f)].push_back({t[static_cast<std::size_t>((j + 1) % 3)], t[static_cast<std::size_t>((j + 2) % 3)]});
+      }
+    corner_start.assign(1, 0);
+    for (const auto& c : around) {
+      corner_pair.insert(corner_pair.end(), c.begin(), c.end());
+      corner_start.push_back(static_cast<int>(corner_pair.size()));
     }
-    return g;
+  }
+  void free_gradient(const Rows& p, Eigen::MatrixXd& g) const {
+    const std::size_t nf = unknown_of.size();
+    g.resize(static_cast<Eigen::Index>(nf), 3);
+    const double* x = p.data();
+    for (std::size_t f = 0; f < nf; ++f) {
+      double gx = 0, gy = 0, gz = 0;
+      for (int k = corner_start[f]; k < corner_start[f + 1]; ++k) {
+        const double* a = x + 3 * corner_pair[static_cast<std::size_t>(k)][0];
+        const double* b = x + 3 * corner_pair[static_cast<std::size_t>(k)][1];
+        gx += a[1] * b[2] - a[2] * b[1];
+        gy += a[2] * b[0] - a[0] * b[2];
+        gz += a[0] * b[1] - a[1] * b[0];
+      }
+      const Eigen::Index r = static_cast<Eigen::Index>(f);
+      g(r, 0) = gx / 6;
+      g(r, 1) = gy / 6;
+      g(r, 2) = gz / 6;
+    }
   }
   Eigen::MatrixXd free_rows(const Rows& all) const {
     Eigen::MatrixXd g(static_cast<Eigen::Index>(unknown_of.size()), 3);
@@ -184,29 +203,25 @@ struct TongueDeformer::Impl {
     return g;
   }
 
-  // Along p(lambda) = p - lambda d the gradient is G(p) - lambda M + lambda^2 G(d), M its
-  // derivative (bilinear in p and d): one pass over the faces gives M and G(d), and with them
-  // V(p(lambda)) = V(p) - lambda d.G(p) + lambda^2 d.M / 2 - lambda^3 d.G(d) / 3.
-  void along(const Rows& p, const Rows& d, Rows& Md, Rows& Gd) const {
-    Md.setZero(static_cast<Eigen::Index>(N), 3);
-    Gd.setZero(static_cast<Eigen::Index>(N), 3);
+  // V(p - lambda d) = c[0] + c[1] lambda + c[2] lambda^2 + c[3] lambda^3, from one pass over the
+  // faces: each face's det(a - lambda da, b - lambda db, c - lambda dc) / 6 expanded, with the
+  // four cross products it needs (no writes but the four sums).
+  void cubic(const Rows& p, const Rows& d, double c[4]) const {
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
     const double *x = p.data(), *y = d.data();
     for (const auto& t : faces) {
-      const double *a = x + 3 * t[0], *b = x + 3 * t[1], *c = x + 3 * t[2];
-      const double *da = y + 3 * t[0], *db = y + 3 * t[1], *dc = y + 3 * t[2];
-      double* m0 = Md.data() + 3 * t[0];
-      double* m1 = Md.data() + 3 * t[1];
-      double* m2 = Md.data() + 3 * t[2];
-      add_cross(m0, b, dc, 1.0 / 6);
-      add_cross(m0, db, c, 1.0 / 6);
-      add_cross(m1, c, da, 1.0 / 6);
-      add_cross(m1, dc, a, 1.0 / 6);
-      add_cross(m2, a, db, 1.0 / 6);
-      add_cross(m2, da, b, 1.0 / 6);
-      add_cross(Gd.data() + 3 * t[0], db, dc, 1.0 / 6);
-      add_cross(Gd.data() + 3 * t[1], dc, da, 1.0 / 6);
-      add_cross(Gd.data() + 3 * t[2], da, db, 1.0 / 6);
+      const Eigen::Map<const Eigen::Vector3d> a(x + 3 * t[0]), b(x + 3 * t[1]), cc(x + 3 * t[2]);
+      const Eigen::Map<const Eigen::Vector3d> da(y + 3 * t[0]), db(y + 3 * t[1]), dc(y + 3 * t[2]);
+      const Eigen::Vector3d bc = b.cross(cc), dbc = db.cross(cc), bdc = b.cross(dc), dbdc = db.cross(dc);
+      s0 += a.dot(bc);
+      s1 += da.dot(bc) + a.dot(dbc) + a.dot(bdc);
+      s2 += da.dot(dbc) + da.dot(bdc) + a.dot(dbdc);
+      s3 += da.dot(dbdc);
     }
+    c[0] = s0 / 6;
+    c[1] = -s1 / 6;
+    c[2] = s2 / 6;
+    c[3] = -s3 / 6;
   }
 
   double energy(const Eigen::MatrixXd& uf, const Eigen::Matrix3d& X) const {
@@ -284,6 +299,7 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
     m.free_of[u] = static_cast<int>(m.unknown_of.size());
     m.unknown_of.push_back(static_cast<int>(u));
   }
+  m.index_corners();
   // Column selections of A. A handle vertex sits at its key's target plus its rest offset, so
   // the handle columns fold into three key columns (Ak) and a constant moved into B.
   Eigen::SparseMatrix<double> Sf(static_cast<Eigen::Index>(m.U), static_cast<Eigen::Index>(m.unknown_of.size())), Sk(static_cast<Eigen::Index>(m.U), 3);
@@ -333,8 +349,6 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     // exactly V0 (a cubic in lambda); it stops when G at the new point is the G it used (so the
     // Lagrangian's gradient, lambda (G(u) - H D), is below the tolerance relative to lambda G).
     const Eigen::Index nf = ustar.rows();
-    const Rows G_star = m.volume_gradient_all(p_star);
-    const double V_star = (p_star.array() * G_star.array()).sum() / 3;  // V is homogeneous of degree 3
     Impl::Pair pair;
     if (m.last.G.rows() == nf && m.before.G.rows() == nf) {
       pair.G = 2 * m.last.G - m.before.G;
@@ -343,15 +357,18 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     } else if (m.last.G.rows() == nf) {
       pair = m.last;
     } else {
-      pair = m.solved(m.free_rows(G_star), rep);
+      Eigen::MatrixXd G;
+      m.free_gradient(p_star, G);
+      pair = m.solved(G, rep);
     }
-    Rows dir, M, Gd;
+    Rows dir;
+    Eigen::MatrixXd change;
     for (int step = 0; step < m.opt.max_newton; ++step) {
       if (pair.missed() > 0.5 * m.opt.stationarity_tolerance) pair = m.solved(pair.G, rep);
       m.scatter_direction(pair.D, dir);
-      m.along(p_star, dir, M, Gd);
-      const double c[4] = {V_star - m.V0, -(dir.array() * G_star.array()).sum(), (dir.array() * M.array()).sum() / 2,
-                           -(dir.array() * Gd.array()).sum() / 3};
+      double c[4];
+      m.cubic(p_star, dir, c);
+      c[0] -= m.V0;
       if (!(std::abs(c[1]) > 0)) break;
       double lam = -c[0] / c[1];  // the linear estimate, then Newton on the cubic
       for (int it = 0; it < 60; ++it) {
@@ -365,7 +382,8 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       }
       p = p_star - lam * dir;
       rep.newton_steps = step + 1;
-      const Eigen::MatrixXd change = m.free_rows(G_star - lam * M + lam * lam * Gd) - pair.G;
+      m.free_gradient(p, change);
+      change -= pair.G;
       const double size = (pair.G + change).norm(), moved = change.norm() / size;
       if (moved + pair.missed() <= m.opt.stationarity_tolerance) break;
       m.add_change(pair, change, size, rep);

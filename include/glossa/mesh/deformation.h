@@ -27,9 +27,10 @@ struct DeformOptions {
   int max_newton = 20;
   // Newton stops when the Lagrangian's gradient is this small relative to the volume term
   // (lambda dV/du): the vertices are then within about this fraction of the volume correction
-  // (typically < 1 mm) of the exact optimum. Solved directions kept from earlier steps stand in
-  // for a solve when they span dV/du to half of it.
-  double stationarity_tolerance = 1e-6;
+  // (typically < 1 mm) of the exact optimum — 1e-5 of it is below float32's resolution at the
+  // tongue's coordinates (7.6e-6 mm at 100 mm). Solved directions kept from earlier steps stand
+  // in for a solve when they span dV/du to half of it.
+  double stationarity_tolerance = 1e-5;
   // Each key carries the vertices within this distance (mm, at rest, connected on the surface)
   // with it as a rigidly translated patch; 0: the key vertex alone (the paper's eq. 12).
   double handle_radius = 0;
