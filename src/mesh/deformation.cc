@@ -96,9 +96,57 @@ struct TongueDeformer::Impl {
   // The pair for G itself, by one solve.
   Pair solved(const Eigen::MatrixXd& G, FrameReport& rep) { return {G, timed_solve(G, rep), Eigen::MatrixXd::Zero(G.rows(), 3)}; }
 
+  // H^-1 of three columns through the factor P'L D L'P in one sweep over L's nonzeros for all
+  // three (Eigen's solve sweeps once per column): rows interleaved, so each nonzero meets its
+  // three values side by side.
+  Eigen::MatrixXd solve3(const Eigen::MatrixXd& rhs) const {
+    const Eigen::Index n = rhs.rows();
+    const auto& perm = ldlt.permutationP().indices();
+    const auto& L = ldlt.matrixL().nestedExpression();  // strictly lower part used (unit diagonal)
+    const auto& dg = ldlt.vectorD();
+    std::vector<double> y(static_cast<std::size_t>(3 * n));
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) y[static_cast<std::size_t>(3 * perm[i] + c)] = rhs(i, c);
+    const int* outer = L.outerIndexPtr();
+    const int* inner = L.innerIndexPtr();
+    const double* val = L.valuePtr();
+    const int* nnz = L.innerNonZeroPtr();  // null when compressed
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double y0 = y[static_cast<std::size_t>(3 * j)], y1 = y[static_cast<std::size_t>(3 * j + 1)], y2 = y[static_cast<std::size_t>(3 * j + 2)];
+      const int end = nnz ? outer[j] + nnz[j] : outer[j + 1];
+      for (int k = outer[j]; k < end; ++k) {
+        if (inner[k] <= j) continue;
+        double* yi = y.data() + 3 * inner[k];
+        yi[0] -= val[k] * y0;
+        yi[1] -= val[k] * y1;
+        yi[2] -= val[k] * y2;
+      }
+    }
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (int c = 0; c < 3; ++c) y[static_cast<std::size_t>(3 * j + c)] /= dg[j];
+    for (Eigen::Index j = n - 1; j >= 0; --j) {
+      double y0 = y[static_cast<std::size_t>(3 * j)], y1 = y[static_cast<std::size_t>(3 * j + 1)], y2 = y[static_cast<std::size_t>(3 * j + 2)];
+      const int end = nnz ? outer[j] + nnz[j] : outer[j + 1];
+      for (int k = outer[j]; k < end; ++k) {
+        if (inner[k] <= j) continue;
+        const double* yi = y.data() + 3 * inner[k];
+        y0 -= val[k] * yi[0];
+        y1 -= val[k] * yi[1];
+        y2 -= val[k] * yi[2];
+      }
+      y[static_cast<std::size_t>(3 * j)] = y0;
+      y[static_cast<std::size_t>(3 * j + 1)] = y1;
+      y[static_cast<std::size_t>(3 * j + 2)] = y2;
+    }
+    Eigen::MatrixXd x(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) x(i, c) = y[static_cast<std::size_t>(3 * perm[i] + c)];
+    return x;
+  }
+
   Eigen::MatrixXd timed_solve(const Eigen::MatrixXd& rhs, FrameReport& rep) const {
     const auto t0 = std::chrono::steady_clock::now();
-    Eigen::MatrixXd x = ldlt.solve(rhs);
+    Eigen::MatrixXd x = solve3(rhs);
     rep.solve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rep.solves;
     return x;
