@@ -240,9 +240,9 @@ struct TongueDeformer::Impl {
         gz += a[0] * b[1] - a[1] * b[0];
       }
       const Eigen::Index r = static_cast<Eigen::Index>(f);
-      g(r, 0) = gx / 6;
-      g(r, 1) = gy / 6;
-      g(r, 2) = gz / 6;
+      g(r, 0) = gx * (1.0 / 6);
+      g(r, 1) = gy * (1.0 / 6);
+      g(r, 2) = gz * (1.0 / 6);
     }
   }
   Eigen::MatrixXd free_rows(const Rows& all) const {
