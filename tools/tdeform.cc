@@ -188,6 +188,7 @@ int main(int argc, char** argv) {
     if (!raw_out.empty()) raw = std::make_unique<AtomicFile>(raw_out);
 
     std::vector<std::array<double, 3>> out;
+    std::vector<float> raw_frame;  // one frame of --raw output, reused
     long long written = 0;
     double max_verr = 0, energy_sum = 0;
     long long newton = 0, solves = 0;
@@ -205,9 +206,10 @@ int main(int argc, char** argv) {
       solves += r.solves;
       solve_seconds += r.solve_seconds;
       if (raw) {
-        std::vector<float> v;
-        for (const auto& p : out) v.insert(v.end(), {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
-        raw->write(v.data(), v.size() * sizeof(float));
+        raw_frame.resize(3 * out.size());
+        for (std::size_t v = 0; v < out.size(); ++v)
+          for (std::size_t c = 0; c < 3; ++c) raw_frame[3 * v + c] = static_cast<float>(out[v][c]);
+        raw->write(raw_frame.data(), raw_frame.size() * sizeof(float));
       } else {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05lld.obj", written);
