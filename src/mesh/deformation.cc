@@ -50,8 +50,9 @@ struct TongueDeformer::Impl {
   // directions (Q orthonormal, flattened n_f x 3; R = H^-1 Q) give it where they span c well
   // enough, and one solve adds the part they miss to them.
   struct Pair {
-    Eigen::MatrixXd G, D, miss;  // H D = G - miss
-    double missed() const { return miss.norm() / G.norm(); }
+    Eigen::MatrixXd G, D;
+    double miss = 0;  // a bound on |H D - G| (norms of the parts not followed, added up)
+    double missed() const { return miss / G.norm(); }
   };
   Pair last, before;
   static constexpr int kKept = 24;
@@ -59,29 +60,30 @@ struct TongueDeformer::Impl {
   int nq = 0;
 
   // Adds c to pair.G and H^-1 c to pair.D, to within a quarter of the tolerance of pair.G (the
-  // part of c not followed is added to pair.miss).
+  // norm of the part of c not followed is added to pair.miss; only a norm is kept, so the
+  // common case needs Q'c and R beta, not c - Q beta).
   void add_change(Pair& pair, const Eigen::MatrixXd& c, double size, FrameReport& rep) {
     const Eigen::Index n = c.size();
     if (Q.rows() != n) { Q.resize(n, kKept); R.resize(n, kKept); }
     Eigen::Map<const Eigen::VectorXd> cv(c.data(), n);
     const auto Qk = Q.leftCols(nq);
     Eigen::VectorXd beta = Qk.transpose() * cv;
-    Eigen::VectorXd rest_of_c = cv - Qk * beta;
     Eigen::Map<Eigen::VectorXd> d(pair.D.data(), n);
     pair.G += c;
-    double missed = rest_of_c.norm();
-    if (missed <= 0.25 * opt.stationarity_tolerance * size) {
-      // Q is orthonormal to rounding, so one projection measures the part missed well enough.
+    // Q is orthonormal to rounding: the part of c it misses has |c|^2 - |beta|^2 for its square.
+    const double left = std::sqrt(std::max(0.0, cv.squaredNorm() - beta.squaredNorm()));
+    if (left <= 0.25 * opt.stationarity_tolerance * size) {
       d += R.leftCols(nq) * beta;
-      pair.miss += Eigen::Map<const Eigen::MatrixXd>(rest_of_c.data(), c.rows(), 3);
+      pair.miss += left;
       return;
     }
     // A new direction must be orthogonal to the kept ones to rounding: project twice
     // (Gram-Schmidt, twice is enough).
+    Eigen::VectorXd rest_of_c = cv - Qk * beta;
     const Eigen::VectorXd again = Qk.transpose() * rest_of_c;
     rest_of_c -= Qk * again;
     beta += again;
-    missed = rest_of_c.norm();
+    const double missed = rest_of_c.norm();
     d += R.leftCols(nq) * beta;
     int slot = nq;  // when full, the new direction replaces the one this change needs least
     if (nq < kKept) ++nq;
@@ -94,7 +96,7 @@ struct TongueDeformer::Impl {
   }
 
   // The pair for G itself, by one solve.
-  Pair solved(const Eigen::MatrixXd& G, FrameReport& rep) { return {G, timed_solve(G, rep), Eigen::MatrixXd::Zero(G.rows(), 3)}; }
+  Pair solved(const Eigen::MatrixXd& G, FrameReport& rep) { return {G, timed_solve(G, rep), 0.0}; }
 
   // H^-1 of three columns through the factor P'L D L'P in one sweep over L's nonzeros for all
   // three (Eigen's solve sweeps once per column): rows interleaved, so each nonzero meets its
@@ -401,7 +403,7 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     if (m.last.G.rows() == nf && m.before.G.rows() == nf) {
       pair.G = 2 * m.last.G - m.before.G;
       pair.D = 2 * m.last.D - m.before.D;
-      pair.miss = 2 * m.last.miss - m.before.miss;
+      pair.miss = 2 * m.last.miss + m.before.miss;
     } else if (m.last.G.rows() == nf) {
       pair = m.last;
     } else {
