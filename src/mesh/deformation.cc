@@ -259,14 +259,24 @@ struct TongueDeformer::Impl {
   void cubic(const Rows& p, const Rows& d, double c[4]) const {
     double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
     const double *x = p.data(), *y = d.data();
+    auto cross = [](const double* u, const double* v, double* w) {
+      w[0] = u[1] * v[2] - u[2] * v[1];
+      w[1] = u[2] * v[0] - u[0] * v[2];
+      w[2] = u[0] * v[1] - u[1] * v[0];
+    };
+    auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
     for (const auto& t : faces) {
-      const Eigen::Map<const Eigen::Vector3d> a(x + 3 * t[0]), b(x + 3 * t[1]), cc(x + 3 * t[2]);
-      const Eigen::Map<const Eigen::Vector3d> da(y + 3 * t[0]), db(y + 3 * t[1]), dc(y + 3 * t[2]);
-      const Eigen::Vector3d bc = b.cross(cc), dbc = db.cross(cc), bdc = b.cross(dc), dbdc = db.cross(dc);
-      s0 += a.dot(bc);
-      s1 += da.dot(bc) + a.dot(dbc) + a.dot(bdc);
-      s2 += da.dot(dbc) + da.dot(bdc) + a.dot(dbdc);
-      s3 += da.dot(dbdc);
+      const double *a = x + 3 * t[0], *b = x + 3 * t[1], *cc = x + 3 * t[2];
+      const double *da = y + 3 * t[0], *db = y + 3 * t[1], *dc = y + 3 * t[2];
+      double bc[3], dbc[3], bdc[3], dbdc[3];
+      cross(b, cc, bc);
+      cross(db, cc, dbc);
+      cross(b, dc, bdc);
+      cross(db, dc, dbdc);
+      s0 += dot(a, bc);
+      s1 += dot(da, bc) + dot(a, dbc) + dot(a, bdc);
+      s2 += dot(da, dbc) + dot(da, bdc) + dot(a, dbdc);
+      s3 += dot(da, dbdc);
     }
     c[0] = s0 / 6;
     c[1] = -s1 / 6;
