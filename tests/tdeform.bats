@@ -41,6 +41,12 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
       [[ "$output" =~ "max key miss "[0-9.]+e-0[6-9] ]] || [[ "$output" =~ "max key miss 0" ]]
       [[ "$output" =~ "max volume change 0.0000" ]]
     done
+    # the same motion and (fitted) keys without the constraint: how far the volume drifts
+    # (docs/tools/tdeform.md)
+    tdeform -m "$MESH" -k "$T/k" --registration "$T/reg" --no-volume --raw "$T/nv.f32" "$T/t.f32" 2>/dev/null
+    run meshseq "$MESH" "$T/k" "$T/reg" "$T/t.f32" "$T/nv.f32"
+    echo "$(basename "$tsv") --no-volume: $output" >&3
+    assert_output --regexp "max volume change [0-9.]+%"
   done
   ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/traj.f32" 2>/dev/null
   run tdeform -m "$MESH" -k "$KEYS" --save-registration "$T/reg" --raw "$T/v.f32" "$T/traj.f32"
