@@ -35,6 +35,8 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
     for fit in "" --fit-keys; do
       run tdeform -m "$MESH" -k "$KEYS" $fit --save-keys "$T/k" --save-registration "$T/reg" --raw "$T/v.f32" "$T/t.f32"
       assert_success
+      # the solver's work a frame (docs/tools/tdeform.md): Newton steps, those by the cubic
+      echo "$(basename "$tsv") ${fit:-default keys}: $(echo "$output" | grep -o 'max volume error [^,]*, .*solves a frame')" >&3
       run meshseq --check "$MESH" "$T/k" "$T/reg" "$T/t.f32" "$T/v.f32"
       echo "$(basename "$tsv") ${fit:-default keys}: $output" >&3
       [[ "$output" == *" 0 inverted faces, all finite"* ]]

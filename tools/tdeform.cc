@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
     std::vector<float> raw_frame;  // one frame of --raw output, reused
     long long written = 0;
     double max_verr = 0, energy_sum = 0;
-    long long newton = 0, solves = 0;
+    long long newton = 0, cubic = 0, solves = 0;
     double solve_seconds = 0;
     auto emit = [&](const Frame& f) {
       std::array<std::array<double, 3>, 3> targets{};
@@ -203,6 +203,7 @@ int main(int argc, char** argv) {
       max_verr = std::max(max_verr, std::abs(r.volume - deformer->rest_volume()) / deformer->rest_volume());
       energy_sum += r.energy;
       newton += r.newton_steps;
+      cubic += r.cubic_steps;
       solves += r.solves;
       solve_seconds += r.solve_seconds;
       if (raw) {
@@ -257,10 +258,11 @@ int main(int argc, char** argv) {
     if (raw) raw->commit();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::fprintf(stderr, "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %s, "
-                 "%.1f Newton steps and %.2f solves a frame (%.0f%% of the time%s)%s\n",
+                 "%.1f Newton steps (%.2f by the cubic) and %.2f solves a frame (%.0f%% of the time%s)%s\n",
                  index + 1, written, secs, static_cast<double>(written) / std::max(secs, 1e-9), max_verr,
                  report_energy && written ? std::to_string(energy_sum / static_cast<double>(written)).c_str() : "(--energy)",
                  written ? static_cast<double>(newton) / static_cast<double>(written) : 0.0,
+                 written ? static_cast<double>(cubic) / static_cast<double>(written) : 0.0,
                  written ? static_cast<double>(solves) / static_cast<double>(written) : 0.0, 100 * solve_seconds / std::max(secs, 1e-9),
                  solves ? ("; alone " + std::to_string(std::lround(static_cast<double>(written) / std::max(solve_seconds, 1e-9))) + " frames/s").c_str() : "",
                  no_volume ? " (no volume constraint)" : "");

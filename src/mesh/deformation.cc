@@ -1,5 +1,6 @@
 #include "glossa/mesh/deformation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -7,19 +8,38 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include "glossa/mesh/volume_sums.h"
 #include "glossa/util/error.h"
 
 namespace glossa::mesh {
 
 using Vec = std::array<double, 3>;
 
-double mesh_volume(const std::vector<Vec>& v, const std::vector<std::array<int, 3>>& f) {
-  double s = 0;
-  for (const auto& t : f) {
-    const Vec &a = v[static_cast<std::size_t>(t[0])], &b = v[static_cast<std::size_t>(t[1])], &c = v[static_cast<std::size_t>(t[2])];
-    s += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+namespace {
+
+// The root of c[0] + c[1] l + c[2] l^2 + c[3] l^3 that Newton's method reaches from the linear
+// estimate (the one nearest 0 for the small corrections a frame needs).
+double solve_cubic(const double c[4]) {
+  double lam = -c[0] / c[1];
+  for (int it = 0; it < 60; ++it) {
+    const double f = c[0] + lam * (c[1] + lam * (c[2] + lam * c[3]));
+    const double df = c[1] + lam * (2 * c[2] + lam * 3 * c[3]);
+    if (!(std::abs(df) > 0)) break;
+    const double next = lam - f / df;
+    const bool done = std::abs(next - lam) <= 1e-15 * std::max(1.0, std::abs(lam));
+    lam = next;
+    if (done) break;
   }
-  return s / 6.0;
+  return lam;
+}
+
+Eigen::Map<const Eigen::VectorXd> flat(const Eigen::MatrixXd& m) { return {m.data(), m.size()}; }
+
+}  // namespace
+
+double mesh_volume(const std::vector<Vec>& v, const std::vector<std::array<int, 3>>& f) {
+  static_assert(sizeof(Vec) == 3 * sizeof(double));
+  return volume(FaceLists(f), v.empty() ? nullptr : v[0].data());
 }
 
 using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // one row per vertex
@@ -36,6 +56,9 @@ struct TongueDeformer::Impl {
   Eigen::MatrixXd B;                               // 3M x 3, right-hand sides b_r projected
   std::vector<int> free_of;                        // unknown -> free index, -1 for keys
   std::vector<int> unknown_of;                     // free index -> unknown
+  // The shape arrays (N x 3) hold the free vertices first, in free-index order, then the ones
+  // the keys hold: a step's free rows are then one block.
+  std::vector<int> row_of;                         // vertex -> row of the shape arrays
   Eigen::SparseMatrix<double> Af, Ak;              // columns of A: free, keys
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   // The unconstrained solution is linear in the key targets X (3 x 3):
@@ -154,23 +177,18 @@ struct TongueDeformer::Impl {
     return x;
   }
 
-  // Free unknowns (n_f x 3) and key targets -> all vertex positions.
-  void scatter(const Eigen::MatrixXd& uf, const Eigen::Matrix3d& X, Rows& p) const {
-    p.resize(static_cast<Eigen::Index>(N), 3);
-    for (std::size_t v = 0; v < N; ++v) {
-      const int f = free_of[v];
-      if (f >= 0) p.row(static_cast<Eigen::Index>(v)) = uf.row(f);
-    }
-    for (const Handle& h : handles) p.row(static_cast<Eigen::Index>(h.vertex)) = X.row(h.key) + h.offset.transpose();
+  // Vertex positions (N x 3) from the free unknowns and the key targets: the keys' rows (and
+  // their handles') from X, the free rows from uf + s df. The rows are kept from frame to frame
+  // (the direction's key rows stay zero), so a step writes the free rows only.
+  Rows star_rows, shape_rows, dir_rows;
+  void put_keys(const Eigen::Matrix3d& X, Rows& q) const {
+    q.resize(static_cast<Eigen::Index>(N), 3);
+    for (const Handle& h : handles) q.row(row_of[h.vertex]) = X.row(h.key) + h.offset.transpose();
   }
-  // A direction over the free unknowns -> all vertices (zero where the keys hold them).
-  void scatter_direction(const Eigen::MatrixXd& df, Rows& d) const {
-    d.setZero(static_cast<Eigen::Index>(N), 3);
-    for (std::size_t v = 0; v < N; ++v) {
-      const int f = free_of[v];
-      if (f >= 0) d.row(static_cast<Eigen::Index>(v)) = df.row(f);
-    }
+  void put_free(const Eigen::MatrixXd& uf, double s, const Eigen::MatrixXd& df, Rows& q) const {
+    q.topRows(uf.rows()).noalias() = uf + s * df;
   }
+  void put_free(const Eigen::MatrixXd& uf, Rows& q) const { q.topRows(uf.rows()) = uf; }
 
   // The vertices each key carries: the key itself, and with a handle radius r > 0 the vertices
   // within r of it (mm, at rest) reachable from it along edges within r — a patch of the surface
@@ -211,78 +229,30 @@ struct TongueDeformer::Impl {
   }
 
   // The volume gradient over the free unknowns (n_f x 3): for each, 1/6 of the sum over the
-  // faces around it of the cross product of the face's next and previous vertices. Gathered
-  // per vertex (corners, CSR) so that each row is written once.
-  std::vector<int> corner_start;                // free index -> first corner
-  std::vector<std::array<int, 2>> corner_pair;  // (next, previous) vertex of each corner
+  // faces around it of the cross product of the face's next and previous vertices, gathered
+  // per vertex so that each row is written once (the free unknowns are numbered by the number
+  // of faces around them, most first, as CornerSlots wants).
+  CornerSlots slots;
   void index_corners() {
     std::vector<std::vector<std::array<int, 2>>> around(unknown_of.size());
     for (const auto& t : faces)
       for (int j = 0; j < 3; ++j) {
         const int f = free_of[static_cast<std::size_t>(t[static_cast<std::size_t>(j)])];
-        if (f >= 0) around[static_cast<std::size_t>(f)].push_back({t[static_cast<std::size_t>((j + 1) % 3)], t[static_cast<std::size_t>((j + 2) % 3)]});
+        if (f >= 0)
+          around[static_cast<std::size_t>(f)].push_back(
+              {row_of[static_cast<std::size_t>(t[static_cast<std::size_t>((j + 1) % 3)])], row_of[static_cast<std::size_t>(t[static_cast<std::size_t>((j + 2) % 3)])]});
       }
-    corner_start.assign(1, 0);
-    for (const auto& c : around) {
-      corner_pair.insert(corner_pair.end(), c.begin(), c.end());
-      corner_start.push_back(static_cast<int>(corner_pair.size()));
-    }
+    slots = CornerSlots(around);
   }
   void free_gradient(const Rows& p, Eigen::MatrixXd& g) const {
-    const std::size_t nf = unknown_of.size();
-    g.resize(static_cast<Eigen::Index>(nf), 3);
-    const double* x = p.data();
-    for (std::size_t f = 0; f < nf; ++f) {
-      double gx = 0, gy = 0, gz = 0;
-      for (int k = corner_start[f]; k < corner_start[f + 1]; ++k) {
-        const double* a = x + 3 * corner_pair[static_cast<std::size_t>(k)][0];
-        const double* b = x + 3 * corner_pair[static_cast<std::size_t>(k)][1];
-        gx += a[1] * b[2] - a[2] * b[1];
-        gy += a[2] * b[0] - a[0] * b[2];
-        gz += a[0] * b[1] - a[1] * b[0];
-      }
-      const Eigen::Index r = static_cast<Eigen::Index>(f);
-      g(r, 0) = gx * (1.0 / 6);
-      g(r, 1) = gy * (1.0 / 6);
-      g(r, 2) = gz * (1.0 / 6);
-    }
+    g.resize(static_cast<Eigen::Index>(unknown_of.size()), 3);
+    slots.gradient(p.data(), g.col(0).data(), g.col(1).data(), g.col(2).data());
   }
-  Eigen::MatrixXd free_rows(const Rows& all) const {
-    Eigen::MatrixXd g(static_cast<Eigen::Index>(unknown_of.size()), 3);
-    for (std::size_t f = 0; f < unknown_of.size(); ++f) g.row(static_cast<Eigen::Index>(f)) = all.row(unknown_of[f]);
-    return g;
-  }
+  Eigen::MatrixXd free_rows(const Rows& all) const { return all.topRows(static_cast<Eigen::Index>(unknown_of.size())); }
 
-  // V(p - lambda d) = c[0] + c[1] lambda + c[2] lambda^2 + c[3] lambda^3, from one pass over the
-  // faces: each face's det(a - lambda da, b - lambda db, c - lambda dc) / 6 expanded, with the
-  // four cross products it needs (no writes but the four sums).
-  void cubic(const Rows& p, const Rows& d, double c[4]) const {
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    const double *x = p.data(), *y = d.data();
-    auto cross = [](const double* u, const double* v, double* w) {
-      w[0] = u[1] * v[2] - u[2] * v[1];
-      w[1] = u[2] * v[0] - u[0] * v[2];
-      w[2] = u[0] * v[1] - u[1] * v[0];
-    };
-    auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
-    for (const auto& t : faces) {
-      const double *a = x + 3 * t[0], *b = x + 3 * t[1], *cc = x + 3 * t[2];
-      const double *da = y + 3 * t[0], *db = y + 3 * t[1], *dc = y + 3 * t[2];
-      double bc[3], dbc[3], bdc[3], dbdc[3];
-      cross(b, cc, bc);
-      cross(db, cc, dbc);
-      cross(b, dc, bdc);
-      cross(db, dc, dbdc);
-      s0 += dot(a, bc);
-      s1 += dot(da, bc) + dot(a, dbc) + dot(a, bdc);
-      s2 += dot(da, dbc) + dot(da, bdc) + dot(a, dbdc);
-      s3 += dot(da, dbdc);
-    }
-    c[0] = s0 / 6;
-    c[1] = -s1 / 6;
-    c[2] = s2 / 6;
-    c[3] = -s3 / 6;
-  }
+  FaceLists lists;  // the faces, for the volume's sums
+  // V(p - lambda d) = c[0] + c[1] lambda + c[2] lambda^2 + c[3] lambda^3.
+  void cubic(const Rows& p, const Rows& d, double c[4]) const { volume_cubic(lists, p.data(), d.data(), c); }
 
   double energy(const Eigen::MatrixXd& uf, const Eigen::Matrix3d& X) const {
     const Eigen::MatrixXd res = Af * uf + Ak * X - B;
@@ -354,12 +324,26 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   m.free_of.assign(m.U, -1);
   std::vector<char> held(m.U, 0);
   for (const Impl::Handle& h : m.handles) held[h.vertex] = 1;
-  for (std::size_t u = 0; u < m.U; ++u) {
-    if (held[u]) continue;
-    m.free_of[u] = static_cast<int>(m.unknown_of.size());
-    m.unknown_of.push_back(static_cast<int>(u));
-  }
+  // The free unknowns, most faces around them first (for CornerSlots; H is reordered by its
+  // factorization anyway).
+  std::vector<int> faces_around(m.U, 0);
+  for (const auto& t : m.faces)
+    for (int v : t) ++faces_around[static_cast<std::size_t>(v)];
+  for (std::size_t u = 0; u < m.U; ++u)
+    if (!held[u]) m.unknown_of.push_back(static_cast<int>(u));
+  std::stable_sort(m.unknown_of.begin(), m.unknown_of.end(),
+                   [&](int a, int b) { return faces_around[static_cast<std::size_t>(a)] > faces_around[static_cast<std::size_t>(b)]; });
+  for (std::size_t f = 0; f < m.unknown_of.size(); ++f) m.free_of[static_cast<std::size_t>(m.unknown_of[f])] = static_cast<int>(f);
+  m.row_of.assign(m.N, -1);
+  for (std::size_t f = 0; f < m.unknown_of.size(); ++f) m.row_of[static_cast<std::size_t>(m.unknown_of[f])] = static_cast<int>(f);
+  int next_row = static_cast<int>(m.unknown_of.size());
+  for (std::size_t v = 0; v < m.N; ++v)
+    if (m.row_of[v] < 0) m.row_of[v] = next_row++;
   m.index_corners();
+  std::vector<std::array<int, 3>> face_rows = m.faces;
+  for (auto& t : face_rows)
+    for (int& v : t) v = m.row_of[static_cast<std::size_t>(v)];
+  m.lists = FaceLists(face_rows);
   // Column selections of A. A handle vertex sits at its key's target plus its rest offset, so
   // the handle columns fold into three key columns (Ak) and a constant moved into B.
   Eigen::SparseMatrix<double> Sf(static_cast<Eigen::Index>(m.U), static_cast<Eigen::Index>(m.unknown_of.size())), Sk(static_cast<Eigen::Index>(m.U), 3);
@@ -399,62 +383,94 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       if (!std::isfinite(X(k, r))) throw Error("key target T" + std::to_string(k + 1) + " is not finite");
     }
   const Eigen::MatrixXd ustar = m.Z0 - m.Zk * X;
-  Rows p_star, p;
-  m.scatter(ustar, X, p_star);
+  Rows &p_star = m.star_rows, &p = m.shape_rows, &dir = m.dir_rows;
+  m.put_keys(X, p_star);
+  m.put_free(ustar, p_star);
   p = p_star;
   FrameReport rep;
   if (m.opt.preserve_volume) {
     // Stationarity of the Lagrangian: H u = H u* - lambda G(u), G = dV/du, with V(u) = V0. Each
     // step takes D = H^-1 G at the current guess of G and the lambda that makes V(u* - lambda D)
-    // exactly V0 (a cubic in lambda); it stops when G at the new point is the G it used (so the
-    // Lagrangian's gradient, lambda (G(u) - H D), is below the tolerance relative to lambda G).
+    // V0 (exactly: a cubic in lambda; or linearised, below); it stops when G at the new point is
+    // the G it used (so the Lagrangian's gradient, lambda (G(u) - H D), is below the tolerance
+    // relative to lambda G).
     const Eigen::Index nf = ustar.rows();
-    Impl::Pair pair;
-    if (m.last.G.rows() == nf && m.before.G.rows() == nf) {
-      pair.G = 2 * m.last.G - m.before.G;
-      pair.D = 2 * m.last.D - m.before.D;
-      pair.miss = 2 * m.last.miss + m.before.miss;
-    } else if (m.last.G.rows() == nf) {
-      pair = m.last;
-    } else {
-      Eigen::MatrixXd G;
-      m.free_gradient(p_star, G);
-      pair = m.solved(G, rep);
-    }
-    Rows dir;
+    auto first_guess = [&] {
+      Impl::Pair guess;
+      if (m.last.G.rows() == nf && m.before.G.rows() == nf) {
+        guess.G = 2 * m.last.G - m.before.G;
+        guess.D = 2 * m.last.D - m.before.D;
+        guess.miss = 2 * m.last.miss + m.before.miss;
+      } else if (m.last.G.rows() == nf) {
+        guess = m.last;
+      } else {
+        Eigen::MatrixXd G;
+        m.free_gradient(p_star, G);
+        guess = m.solved(G, rep);
+      }
+      return guess;
+    };
+    Impl::Pair pair = first_guess();
+    if (dir.rows() != p_star.rows()) dir.setZero(p_star.rows(), 3);
     Eigen::MatrixXd change;
+    // The first step takes lambda from the cubic. A later step after a small one (the gradient
+    // moved by less than kLinear) shifts the shape by a small fraction of the volume correction,
+    // so V along it is linear to far below the tolerance (the rest is of the order of that
+    // fraction squared: ~1e-13 relative here), and its lambda comes from V's linearisation at
+    // the last shape, whose gradient the convergence test has just computed: no pass over the
+    // faces. Such a step is accepted only if the volume, computed exactly, is within 1e-3 of the
+    // tolerance; otherwise it is taken again along the same direction with the cubic.
+    constexpr double kLinear = 1e-3;
+    double lam = 0, lam_before = 0, residual = 0, along_before = 0;  // residual: V - V0 at the last shape
+    bool linear_ok = false, volume_done = false;
     for (int step = 0; step < m.opt.max_newton; ++step) {
       if (pair.missed() > 0.5 * m.opt.stationarity_tolerance) pair = m.solved(pair.G, rep);
-      m.scatter_direction(pair.D, dir);
-      double c[4];
-      m.cubic(p_star, dir, c);
-      c[0] -= m.V0;
-      if (!(std::abs(c[1]) > 0)) break;
-      double lam = -c[0] / c[1];  // the linear estimate, then Newton on the cubic
-      for (int it = 0; it < 60; ++it) {
-        const double f = c[0] + lam * (c[1] + lam * (c[2] + lam * c[3]));
-        const double df = c[1] + lam * (2 * c[2] + lam * 3 * c[3]);
-        if (!(std::abs(df) > 0)) break;
-        const double next = lam - f / df;
-        const bool done = std::abs(next - lam) <= 1e-15 * std::max(1.0, std::abs(lam));
-        lam = next;
-        if (done) break;
+      const bool linear = linear_ok;
+      if (!linear) {
+        m.put_free(pair.D, dir);
+        double c[4];
+        m.cubic(p_star, dir, c);
+        c[0] -= m.V0;
+        if (!(std::abs(c[1]) > 0)) break;
+        lam = solve_cubic(c);
+        ++rep.cubic_steps;
+        residual = c[0] + lam * (c[1] + lam * (c[2] + lam * c[3]));
+      } else {
+        // G . (u_before - u) = V0 - V_before, with u = u* - lambda D over the free unknowns.
+        const double along = flat(pair.G).dot(flat(pair.D));
+        if (!(std::abs(along) > 0)) break;
+        lam = (lam_before * along_before + residual) / along;
+        residual = 0;  // to the linearisation's accuracy
       }
-      p = p_star - lam * dir;
+      m.put_free(ustar, -lam, pair.D, p);
       rep.newton_steps = step + 1;
       m.free_gradient(p, change);
+      const double size = change.norm();
       change -= pair.G;
-      const double size = (pair.G + change).norm(), moved = change.norm() / size;
-      if (moved + pair.missed() <= m.opt.stationarity_tolerance) break;
+      const double moved = change.norm() / size;
+      if (moved + pair.missed() <= m.opt.stationarity_tolerance) {
+        if (!linear) break;
+        rep.volume = volume(m.lists, p.data());
+        volume_done = std::abs(rep.volume - m.V0) <= 1e-3 * m.opt.volume_tolerance * std::abs(m.V0);
+        if (volume_done) break;
+        linear_ok = false;  // again along this direction, with the cubic
+        continue;
+      }
+      // The gradient at this shape along this step's direction, for the next step's lambda.
+      along_before = (flat(pair.G) + flat(change)).dot(flat(pair.D));
+      lam_before = lam;
+      linear_ok = moved <= kLinear;
       m.add_change(pair, change, size, rep);
     }
+    if (!volume_done) rep.volume = volume(m.lists, p.data());
     m.before = std::move(m.last);
     m.last = std::move(pair);
+  } else {
+    rep.volume = volume(m.lists, p.data());
   }
   out.resize(m.N);
   for (std::size_t v = 0; v < m.N; ++v)
-    for (int r = 0; r < 3; ++r) out[v][static_cast<std::size_t>(r)] = p(static_cast<Eigen::Index>(v), r);
-  rep.volume = mesh_volume(out, m.faces);
+    for (int r = 0; r < 3; ++r) out[v][static_cast<std::size_t>(r)] = p(m.row_of[v], r);
   // The free unknowns are needed only for the energy: taken from p here, not formed every step.
   if (m.opt.report_energy) rep.energy = m.energy(m.free_rows(p), X);
   if (m.opt.preserve_volume && !(std::abs(rep.volume - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0)))

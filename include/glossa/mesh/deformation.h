@@ -10,7 +10,8 @@
 // right-hand sides — and as the solution is linear in the key targets, it is precomputed for
 // them. The volume constraint (eq. 16) is met by Lagrange-Newton steps: each takes the
 // correction direction H^-1 dV/du (from directions already solved where they suffice) and the
-// multiplier that makes V exactly V0 along it (V is a cubic along it).
+// multiplier that makes V equal V0 along it (exactly: V is a cubic along it; or, for a small
+// later step, from V's linearisation, kept if the volume is then within 1e-3 of the tolerance).
 //
 // Shapes: rest vertices N x 3, faces M x 3 (counter-clockwise seen from outside), keys 3.
 #pragma once
@@ -41,6 +42,8 @@ struct FrameReport {
   double energy = 0;
   double volume = 0;
   int newton_steps = 0;
+  int cubic_steps = 0;       // of them, those whose lambda came from the volume's cubic (a pass
+                             // over the faces); the others from its linearisation
   int solves = 0;            // back-substitutions (the volume correction's; the rest is precomputed)
   double solve_seconds = 0;  // the time they took
 };

@@ -157,6 +157,41 @@ TEST(Deformation, FramesInSequenceAgreeWithFramesAlone) {
 }
 
 // With a handle radius, the surface around each key moves with it, untouched by rotation.
+// Later Newton steps take lambda from the volume's linearisation; a jump of the keys (here up
+// to 12 mm between frames, every other frame) makes that too coarse, and the step is taken
+// again with the cubic. Either way each frame's volume is the rest volume to 1e-12 and the
+// shape is the one a fresh solve of that frame alone gives.
+TEST(Deformation, JumpingKeysKeepTheVolumeAndTheSolution) {
+  KeyVertices k;
+  Arrays a = default_tongue(k);
+  TongueDeformer seq(a.v, a.f, k.index);
+  const double v0 = seq.rest_volume();
+  std::array<Vec, 3> rest{a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
+  double worst = 0, worst_volume = 0;
+  int linearised = 0, cubic_again = 0;  // frames with a later step of each kind
+  for (int i = 0; i < 40; ++i) {
+    std::array<Vec, 3> t = rest;
+    const double jump = i % 2 ? 6.0 : -6.0;
+    t[0][1] += jump + 0.2 * i;
+    t[1][0] -= 0.5 * jump;
+    t[2][1] += 0.1 * i - 0.3 * jump;
+    std::vector<Vec> in_seq, alone;
+    const FrameReport r = seq.deform(t, in_seq);
+    worst_volume = std::max(worst_volume, std::abs(r.volume - v0) / v0);
+    linearised += r.cubic_steps < r.newton_steps;
+    cubic_again += r.cubic_steps > 1;
+    EXPECT_NEAR(mesh_volume(in_seq, a.f), r.volume, 1e-12 * v0);
+    TongueDeformer fresh(a.v, a.f, k.index);
+    fresh.deform(t, alone);
+    for (std::size_t v = 0; v < alone.size(); ++v)
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(in_seq[v][static_cast<std::size_t>(c)] - alone[v][static_cast<std::size_t>(c)]));
+  }
+  EXPECT_LE(worst_volume, 1e-12);
+  EXPECT_LT(worst, 1e-5) << "mm";
+  EXPECT_GT(linearised, 0);
+  EXPECT_GT(cubic_again, 0);
+}
+
 TEST(Deformation, HandlePatchesTranslateWithTheirKeys) {
   KeyVertices k;
   Arrays a = default_tongue(k);
