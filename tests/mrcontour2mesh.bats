@@ -16,7 +16,7 @@ keys_on_upper_midline() {
   run mrcontour2mesh "$T/c18" "$T/m18.off" "$T/k18"
   assert_success
   assert_output --partial "40 contours -> "
-  # issue 6 asks for 1.5 mm; measured 1.90 (a crease of the Badin mesh at z = +-12.76 that
+  # issue 6 asks for 1.5 mm; measured 1.95 (a crease of the Badin mesh at z = +-12.76 that
   # 18 points a slice do not follow; docs/tools/mrcontour2mesh.md)
   run meshcmp --where --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.0 "$T/m18.off" "$BADIN"
   echo "18 points: $output" >&3
@@ -25,6 +25,13 @@ keys_on_upper_midline() {
   mrcontour2mesh -n 36 "$T/c36" "$T/m36.off" "$T/k36"
   run meshcmp --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.0 "$T/m36.off" "$BADIN"
   echo "36 points: $output" >&3
+  assert_success
+  # Another slice count: 46 slices gave 4.0 mm while a band between contours 5 and 6 started
+  # twisted (their best index-for-index shift was not the start of their shortest band).
+  mesh2contours --scale 1000 --axes=-x,z,y --slices 46 -n 18 "$BADIN" "$T/c46"
+  mrcontour2mesh "$T/c46" "$T/m46.off" "$T/k46"
+  run meshcmp --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.2 "$T/m46.off" "$BADIN"
+  echo "46 slices, 18 points: $output" >&3
   assert_success
 }
 

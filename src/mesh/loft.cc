@@ -44,9 +44,8 @@ bool self_intersects(const std::vector<Vec3>& p, const Vec3& n) {
 // The band of triangles between rings A and B (each closed, A[0] and B[0] paired) whose
 // diagonals are shortest in sum: a monotone path from (0, 0) to (|A|, |B|), each step one
 // triangle and one diagonal, so rings sampled unevenly (or of different sizes) need not pair
-// point for point. Faces (A_i, A_i+1, B_j) and (A_i, B_j+1, B_j): outward when B follows A.
-void add_band(Mesh& m, const std::vector<Vec3>& A, const std::vector<Mesh::Vertex_index>& a, const std::vector<Vec3>& B,
-              const std::vector<Mesh::Vertex_index>& b) {
+// point for point. Step 1 advances on A, step 2 on B; returns the summed diagonal length.
+double band_path(const std::vector<Vec3>& A, const std::vector<Vec3>& B, std::vector<char>& steps) {
   const std::size_t na = A.size(), nb = B.size(), W = nb + 1;
   std::vector<double> cost((na + 1) * W, std::numeric_limits<double>::infinity());
   std::vector<char> came((na + 1) * W, 0);  // 1: from (i-1, j), 2: from (i, j-1)
@@ -62,15 +61,25 @@ void add_band(Mesh& m, const std::vector<Vec3>& A, const std::vector<Mesh::Verte
       cost[i * W + j] = best;
       came[i * W + j] = how;
     }
-  std::vector<char> steps;
+  steps.clear();
   for (std::size_t i = na, j = nb; i > 0 || j > 0;) {
     const char how = came[i * W + j];
     steps.push_back(how);
     if (how == 1) --i; else --j;
   }
+  std::reverse(steps.begin(), steps.end());
+  return cost[na * W + nb];
+}
+
+// Faces (A_i, A_i+1, B_j) and (A_i, B_j+1, B_j) along the band's path: outward when B follows A.
+void add_band(Mesh& m, const std::vector<Vec3>& A, const std::vector<Mesh::Vertex_index>& a, const std::vector<Vec3>& B,
+              const std::vector<Mesh::Vertex_index>& b) {
+  const std::size_t na = A.size(), nb = B.size();
+  std::vector<char> steps;
+  band_path(A, B, steps);
   std::size_t i = 0, j = 0;
-  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
-    if (*it == 1) {
+  for (char how : steps) {
+    if (how == 1) {
       m.add_face(a[i % na], a[(i + 1) % na], b[j % nb]);
       ++i;
     } else {
@@ -174,16 +183,17 @@ Mesh loft_contours(const ContourStack& all, int points, const std::string& name)
       throw Error(name, which, "runs the other way round from contour " + std::to_string(k) + " (inconsistent orientation)");
     previous_normal = nrm;
     std::vector<Vec3> r = c.size() == n ? c : resample_closed(c, points);
-    if (!rings.empty()) {  // least twist against the previous ring
+    if (!rings.empty()) {  // least twist against the previous ring: the start whose band is shortest
       const auto& prev = rings.back();
       double best = std::numeric_limits<double>::infinity();
       std::size_t shift = 0;
+      std::vector<Vec3> turned(n);
+      std::vector<char> steps;
       for (std::size_t s = 0; s < n; ++s) {
-        double d = 0;
-        for (std::size_t i = 0; i < n; ++i) d += dist2(prev[i], r[(i + s) % n]);
+        for (std::size_t i = 0; i < n; ++i) turned[i] = r[(i + s) % n];
+        const double d = band_path(prev, turned, steps);
         if (d < best) { best = d; shift = s; }
       }
-      std::vector<Vec3> turned(n);
       for (std::size_t i = 0; i < n; ++i) turned[i] = r[(i + shift) % n];
       r = std::move(turned);
     }

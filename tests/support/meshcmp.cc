@@ -3,10 +3,11 @@
 // Prints the symmetric Hausdorff distance, the symmetric mean surface distance (both from
 // dense samples of each surface against the other, CGAL PMP), and the volume ratio B/A.
 // With --scale-b, B's coordinates are multiplied first (1000: metres to mm), --axes-b as in
-// mesh2contours. The samples are random with a fixed seed: the same meshes give the same
+// mesh2contours. The samples lie on a fixed grid on each face: the same meshes give the same
 // figures. --where adds where each direction's largest distance is (a point of A or B).
 // Exit 1 if a tolerance given is exceeded.
 //   meshcmp --hausdorff 1.5 --mean 0.3 --volume 0.02 rebuilt.off original.obj
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -56,7 +57,20 @@ int main(int argc, char** argv) {
     using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Prim>>;
     auto one_way = [](const Mesh& from, const Mesh& to, double& hmax, double& mean, Point& at) {
       std::vector<Point> samples;
-      PMP::sample_triangle_mesh(from, std::back_inserter(samples), CGAL::parameters::number_of_points_per_area_unit(20.0).random_seed(1));
+      // Every face on a barycentric grid of spacing <= 0.25 mm (its edges and corners
+      // included): deterministic, unlike CGAL 5.5's sampler, whose edge samples ignore the
+      // seed and moved the figures by 0.02 mm from run to run.
+      for (auto face : from.faces()) {
+        auto h = from.halfedge(face);
+        const Point p = from.point(from.source(h)), q = from.point(from.target(h)), r = from.point(from.target(from.next(h)));
+        const double longest = std::sqrt(std::max({CGAL::squared_distance(p, q), CGAL::squared_distance(q, r), CGAL::squared_distance(r, p)}));
+        const int k = std::max(1, static_cast<int>(std::ceil(longest / 0.25)));
+        for (int i = 0; i <= k; ++i)
+          for (int j = 0; i + j <= k; ++j) {
+            const double u = static_cast<double>(i) / k, v = static_cast<double>(j) / k;
+            samples.push_back(p + (q - p) * u + (r - p) * v);
+          }
+      }
       for (auto v : from.vertices()) samples.push_back(from.point(v));
       Tree tree(faces(to).first, faces(to).second, to);
       tree.accelerate_distance_queries();

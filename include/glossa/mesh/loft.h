@@ -3,7 +3,7 @@
 // Each contour is resampled to the same number of points by arc length (a contour that already
 // has that many points is kept as it is); each is turned so
 // that its points follow those of the previous contour with the least twist (the cyclic
-// shift with the smallest summed squared distance); neighbouring contours are joined by the
+// shift whose band to it has the shortest diagonals); neighbouring contours are joined by the
 // band of triangles whose diagonals are shortest in sum; the ends are closed by fans to their
 // apexes (or the contours' centroids). Faces point outwards.
 #pragma once
