@@ -77,7 +77,7 @@ struct TongueDeformer::Impl {
     double miss = 0;  // a bound on |H D - G| (norms of the parts not followed, added up)
     double missed() const { return miss / G.norm(); }
   };
-  Pair last, before;
+  Pair last, before, spare;  // the last two frames' pairs, and storage for the next
   static constexpr int kKept = 24;
   Eigen::MatrixXd Q, R;
   int nq = 0;
@@ -181,6 +181,7 @@ struct TongueDeformer::Impl {
   // their handles') from X, the free rows from uf + s df. The rows are kept from frame to frame
   // (the direction's key rows stay zero), so a step writes the free rows only.
   Rows star_rows, shape_rows, dir_rows;
+  Eigen::MatrixXd ustar, change;  // a frame's u* and a step's change of the gradient
   void put_keys(const Eigen::Matrix3d& X, Rows& q) const {
     q.resize(static_cast<Eigen::Index>(N), 3);
     for (const Handle& h : handles) q.row(row_of[h.vertex]) = X.row(h.key) + h.offset.transpose();
@@ -382,7 +383,9 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       X(k, r) = t[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
       if (!std::isfinite(X(k, r))) throw Error("key target T" + std::to_string(k + 1) + " is not finite");
     }
-  const Eigen::MatrixXd ustar = m.Z0 - m.Zk * X;
+  Eigen::MatrixXd& ustar = m.ustar;
+  ustar = m.Z0;
+  ustar.noalias() -= m.Zk * X;
   Rows &p_star = m.star_rows, &p = m.shape_rows, &dir = m.dir_rows;
   m.put_keys(X, p_star);
   m.put_free(ustar, p_star);
@@ -395,24 +398,21 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     // the G it used (so the Lagrangian's gradient, lambda (G(u) - H D), is below the tolerance
     // relative to lambda G).
     const Eigen::Index nf = ustar.rows();
-    auto first_guess = [&] {
-      Impl::Pair guess;
-      if (m.last.G.rows() == nf && m.before.G.rows() == nf) {
-        guess.G = 2 * m.last.G - m.before.G;
-        guess.D = 2 * m.last.D - m.before.D;
-        guess.miss = 2 * m.last.miss + m.before.miss;
-      } else if (m.last.G.rows() == nf) {
-        guess = m.last;
-      } else {
-        Eigen::MatrixXd G;
-        m.free_gradient(p_star, G);
-        guess = m.solved(G, rep);
-      }
-      return guess;
-    };
-    Impl::Pair pair = first_guess();
+    // The frame's pair is built in the storage of the one dropped last frame (no allocation).
+    Impl::Pair pair = std::move(m.spare);
+    if (m.last.G.rows() == nf && m.before.G.rows() == nf) {
+      pair.G = 2 * m.last.G - m.before.G;
+      pair.D = 2 * m.last.D - m.before.D;
+      pair.miss = 2 * m.last.miss + m.before.miss;
+    } else if (m.last.G.rows() == nf) {
+      pair = m.last;
+    } else {
+      Eigen::MatrixXd G;
+      m.free_gradient(p_star, G);
+      pair = m.solved(G, rep);
+    }
     if (dir.rows() != p_star.rows()) dir.setZero(p_star.rows(), 3);
-    Eigen::MatrixXd change;
+    Eigen::MatrixXd& change = m.change;
     // The first step takes lambda from the cubic. A later step after a small one (the gradient
     // moved by less than kLinear) shifts the shape by a small fraction of the volume correction,
     // so V along it is linear to far below the tolerance (the rest is of the order of that
@@ -463,6 +463,7 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       m.add_change(pair, change, size, rep);
     }
     if (!volume_done) rep.volume = volume(m.lists, p.data());
+    m.spare = std::move(m.before);
     m.before = std::move(m.last);
     m.last = std::move(pair);
   } else {
