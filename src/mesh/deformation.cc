@@ -54,10 +54,9 @@ struct TongueDeformer::Impl {
   std::vector<Eigen::Matrix3d> pinv;               // P^-1 per face
   Eigen::SparseMatrix<double> A;                   // 3M x U, fourth vertices projected out
   Eigen::MatrixXd B;                               // 3M x 3, right-hand sides b_r projected
-  std::vector<int> free_of;                        // unknown -> free index, -1 for keys
   std::vector<int> unknown_of;                     // free index -> unknown
   // The shape arrays (N x 3) hold the free vertices first, in free-index order, then the ones
-  // the keys hold: a step's free rows are then one block.
+  // the keys hold: a step's free rows are then one block, and a row below n_f is the free index.
   std::vector<int> row_of;                         // vertex -> row of the shape arrays
   Eigen::SparseMatrix<double> Af, Ak;              // columns of A: free, keys
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
@@ -238,8 +237,8 @@ struct TongueDeformer::Impl {
     std::vector<std::vector<std::array<int, 2>>> around(unknown_of.size());
     for (const auto& t : faces)
       for (int j = 0; j < 3; ++j) {
-        const int f = free_of[static_cast<std::size_t>(t[static_cast<std::size_t>(j)])];
-        if (f >= 0)
+        const int f = row_of[static_cast<std::size_t>(t[static_cast<std::size_t>(j)])];
+        if (f < static_cast<int>(unknown_of.size()))
           around[static_cast<std::size_t>(f)].push_back(
               {row_of[static_cast<std::size_t>(t[static_cast<std::size_t>((j + 1) % 3)])], row_of[static_cast<std::size_t>(t[static_cast<std::size_t>((j + 2) % 3)])]});
       }
@@ -322,7 +321,6 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   m.A.resize(static_cast<Eigen::Index>(3 * m.M), static_cast<Eigen::Index>(m.U));
   m.A.setFromTriplets(trip.begin(), trip.end());
   m.find_handles();
-  m.free_of.assign(m.U, -1);
   std::vector<char> held(m.U, 0);
   for (const Impl::Handle& h : m.handles) held[h.vertex] = 1;
   // The free unknowns, most faces around them first (for CornerSlots; H is reordered by its
@@ -334,7 +332,6 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
     if (!held[u]) m.unknown_of.push_back(static_cast<int>(u));
   std::stable_sort(m.unknown_of.begin(), m.unknown_of.end(),
                    [&](int a, int b) { return faces_around[static_cast<std::size_t>(a)] > faces_around[static_cast<std::size_t>(b)]; });
-  for (std::size_t f = 0; f < m.unknown_of.size(); ++f) m.free_of[static_cast<std::size_t>(m.unknown_of[f])] = static_cast<int>(f);
   m.row_of.assign(m.N, -1);
   for (std::size_t f = 0; f < m.unknown_of.size(); ++f) m.row_of[static_cast<std::size_t>(m.unknown_of[f])] = static_cast<int>(f);
   int next_row = static_cast<int>(m.unknown_of.size());

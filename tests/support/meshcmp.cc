@@ -71,7 +71,6 @@ int main(int argc, char** argv) {
             samples.push_back(p + (q - p) * u + (r - p) * v);
           }
       }
-      for (auto v : from.vertices()) samples.push_back(from.point(v));
       Tree tree(faces(to).first, faces(to).second, to);
       tree.accelerate_distance_queries();
       double sum = 0;
