@@ -35,6 +35,17 @@ keys_on_upper_midline() {
   assert_success
 }
 
+@test "every slice count gives contours that loft; the committed default contours are mesh2contours' own" {
+  [ -f "$BADIN" ] || skip "no shared meshes"
+  # 70 and 90 slices once gave 18-point polygons that crossed themselves in a narrow notch
+  for n in 30 40 50 60 70 80 90 100 120; do
+    mesh2contours --scale 1000 --axes=-x,z,y --slices $n -n 18 "$BADIN" "$T/c$n"
+    run mrcontour2mesh "$T/c$n" "$T/m$n.off" "$T/k$n"
+    [ "$status" -eq 0 ] || fail "$n slices: $output"
+  done
+  cmp "$T/c40" "$GLOSSA_SOURCE/data/tongue/badin_tongue.contours"
+}
+
 @test "the default tongue is built, closed and outward, with its keys on the upper midline" {
   [ -f "$GLOSSA_TONGUE/tongue.off" ] || fail "the build did not make the default tongue"
   run mrcontour2mesh "$GLOSSA_SOURCE/data/tongue/badin_tongue.contours" "$T/t.off" "$T/t.keys"

@@ -19,27 +19,58 @@ Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * 
 double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 double dist2(const Vec3& a, const Vec3& b) { Vec3 d = sub(a, b); return dot(d, d); }
 
-// Does the polygon, projected onto the plane of its normal, cross itself?
-bool self_intersects(const std::vector<Vec3>& p, const Vec3& n) {
-  // A 2D frame in the plane.
+using Point2 = std::pair<double, double>;
+
+// The polygon's points in a 2D frame of the plane whose normal is n.
+std::vector<Point2> plane_coords(const std::vector<Vec3>& p, const Vec3& n) {
   Vec3 u = std::abs(n.x) < 0.9 * norm(n) ? cross(n, {1, 0, 0}) : cross(n, {0, 1, 0});
   Vec3 v = cross(n, u);
-  const std::size_t N = p.size();
-  std::vector<std::pair<double, double>> q(N);
-  for (std::size_t i = 0; i < N; ++i) q[i] = {dot(p[i], u), dot(p[i], v)};
-  auto orient = [](std::pair<double, double> a, std::pair<double, double> b, std::pair<double, double> c) {
-    const double d = (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
-    return (d > 0) - (d < 0);
-  };
+  std::vector<Point2> q(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) q[i] = {dot(p[i], u), dot(p[i], v)};
+  return q;
+}
+
+int orient(const Point2& a, const Point2& b, const Point2& c) {
+  const double d = (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
+  return (d > 0) - (d < 0);
+}
+
+bool segments_cross(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  return orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
+}
+
+// Does the polygon, projected onto the plane of its normal, cross itself?
+bool self_intersects(const std::vector<Vec3>& p, const Vec3& n) {
+  const auto q = plane_coords(p, n);
+  const std::size_t N = q.size();
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t j = i + 1; j < N; ++j) {
       if (j == i + 1 || (i == 0 && j == N - 1)) continue;  // neighbouring edges share a point
-      auto a = q[i], b = q[(i + 1) % N], c = q[j], d = q[(j + 1) % N];
-      if (orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0) return true;
+      if (segments_cross(q[i], q[(i + 1) % N], q[j], q[(j + 1) % N])) return true;
     }
   return false;
 }
 
+// Does the chord from point i to point j of the planar polygon q cross one of its edges or run
+// through one of its points? Chords that do not stay inside or outside the outline, and
+// consecutive chords that all do never cross each other.
+bool chord_hits_outline(const std::vector<Point2>& q, std::size_t i, std::size_t j) {
+  const std::size_t N = q.size();
+  i %= N;
+  j %= N;
+  const Point2 &a = q[i], &b = q[j];
+  for (std::size_t m = 0; m < N; ++m) {
+    const std::size_t e = (m + 1) % N;
+    if (m != i && m != j && orient(a, b, q[m]) == 0) {  // a point on the chord's line: inside it?
+      const double t = (q[m].first - a.first) * (b.first - a.first) + (q[m].second - a.second) * (b.second - a.second);
+      const double L = (b.first - a.first) * (b.first - a.first) + (b.second - a.second) * (b.second - a.second);
+      if (t > 0 && t < L) return true;
+    }
+    if (m == i || e == i || m == j || e == j) continue;  // edges at the chord's ends
+    if (segments_cross(a, b, q[m], q[e])) return true;
+  }
+  return false;
+}
 
 // The band of triangles between rings A and B (each closed, A[0] and B[0] paired) whose
 // diagonals are shortest in sum: a monotone path from (0, 0) to (|A|, |B|), each step one
@@ -132,38 +163,90 @@ std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
     const Vec3 c{a.x + t * ab.x, a.y + t * ab.y, a.z + t * ab.z};
     return dist2(q, c);
   };
-  // err[i][j]: cost of the chord from point i to point j (j <= N, N = back to the start).
-  std::vector<double> err((N + 1) * (N + 1), 0.0);
+  // The chord from point i to point j (j <= N, N = back to the start) stands for the points
+  // between: their summed squared distance to it, and the largest (the outline between two
+  // points is straight, so its furthest point from the chord is one of them).
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::size_t W = N + 1;
+  std::vector<double> sum2(W * W, 0.0), worst2(W * W, 0.0);
+  std::vector<char> ruled_out(W * W, 0);
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t j = i + 2; j <= N; ++j) {
-      double e = 0;
-      for (std::size_t m = i + 1; m < j; ++m) e += seg_d2(at(m), at(i), at(j));
-      err[i * (N + 1) + j] = e;
-    }
-  const double inf = std::numeric_limits<double>::infinity();
-  const std::size_t K = static_cast<std::size_t>(n);
-  // best[c][j]: least cost of reaching point j with c chords from point 0.
-  std::vector<double> best((K + 1) * (N + 1), inf);
-  std::vector<std::size_t> from((K + 1) * (N + 1), 0);
-  best[0] = 0;
-  for (std::size_t c = 1; c <= K; ++c)
-    for (std::size_t j = c; j <= N; ++j)
-      for (std::size_t i = c - 1; i < j; ++i) {
-        const double v = best[(c - 1) * (N + 1) + i] + err[i * (N + 1) + j];
-        if (v < best[c * (N + 1) + j]) {
-          best[c * (N + 1) + j] = v;
-          from[c * (N + 1) + j] = i;
-        }
+      double e = 0, w = 0;
+      for (std::size_t m = i + 1; m < j; ++m) {
+        const double d = seg_d2(at(m), at(i), at(j));
+        e += d;
+        w = std::max(w, d);
       }
-  std::vector<std::size_t> idx(K);
-  std::size_t j = N;
-  for (std::size_t c = K; c > 0; --c) {
-    j = from[c * (N + 1) + j];
-    idx[c - 1] = j;
+      sum2[i * W + j] = e;
+      worst2[i * W + j] = w;
+    }
+  const std::size_t K = static_cast<std::size_t>(n);
+  // best[c][j]: least summed cost of reaching point j with c chords from point 0, using only
+  // chords no worse than `limit`; the n-gon exists when best[K][N] is finite.
+  std::vector<double> best((K + 1) * W);
+  std::vector<std::size_t> from((K + 1) * W, 0);
+  auto fit = [&](double limit) {
+    std::fill(best.begin(), best.end(), inf);
+    best[0] = 0;
+    for (std::size_t c = 1; c <= K; ++c)
+      for (std::size_t j = c; j <= N; ++j)
+        for (std::size_t i = c - 1; i < j; ++i) {
+          if (ruled_out[i * W + j] || worst2[i * W + j] > limit) continue;
+          const double v = best[(c - 1) * W + i] + sum2[i * W + j];
+          if (v < best[c * W + j]) {
+            best[c * W + j] = v;
+            from[c * W + j] = i;
+          }
+        }
+    return std::isfinite(best[K * W + N]);
+  };
+  // The Hausdorff distance to the outline is what a mesh is judged by, so the worst chord comes
+  // first: the least limit that still admits an n-gon (bisection over the chords' own worsts),
+  // then the closest fit in summed squares under it.
+  auto least_worst_fit = [&] {
+    std::vector<double> limits;
+    for (std::size_t c = 0; c < worst2.size(); ++c)
+      if (!ruled_out[c]) limits.push_back(worst2[c]);
+    std::sort(limits.begin(), limits.end());
+    limits.erase(std::unique(limits.begin(), limits.end()), limits.end());
+    std::size_t lo = 0, hi = limits.size() - 1;  // the largest admits every chord still allowed
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (fit(limits[mid])) hi = mid; else lo = mid + 1;
+    }
+    fit(limits[lo]);
+    std::vector<std::size_t> idx(K + 1, N);
+    for (std::size_t c = K, j = N; c > 0; --c) idx[c - 1] = j = from[c * W + j];
+    return idx;  // the chosen points, and N to close
+  };
+  // Chords that cut across a narrow notch can cross each other. Of a crossing pair, those that
+  // cross the outline are ruled out and the fit made again, until the polygon is simple. That
+  // ends with an n-gon: ear clipping shows one whose chords all stay clear of the outline.
+  const auto flat = plane_coords(p, polygon_normal(p));
+  for (;;) {
+    if (!fit(inf)) throw Error("no simple polygon of " + std::to_string(n) + " of the outline's points (does it cross itself?)");
+    const auto idx = least_worst_fit();
+    bool crossed = false;
+    for (std::size_t a = 0; a < K; ++a)
+      for (std::size_t b = a + 2; b < K; ++b) {
+        if (a == 0 && b == K - 1) continue;  // neighbours round the closing point
+        if (!segments_cross(flat[idx[a]], flat[idx[a + 1] % N], flat[idx[b]], flat[idx[b + 1] % N])) continue;
+        bool ruled = false;
+        for (std::size_t c : {a, b})
+          if (idx[c + 1] > idx[c] + 1 && chord_hits_outline(flat, idx[c], idx[c + 1])) {
+            ruled_out[idx[c] * W + idx[c + 1]] = 1;
+            ruled = true;
+          }
+        if (!ruled) throw Error("no simple polygon of " + std::to_string(n) + " of the outline's points (does it cross itself?)");
+        crossed = true;
+      }
+    if (!crossed) {
+      std::vector<Vec3> out;
+      for (std::size_t c = 0; c < K; ++c) out.push_back(at(idx[c]));
+      return out;
+    }
   }
-  std::vector<Vec3> out;
-  for (std::size_t i : idx) out.push_back(at(i));
-  return out;
 }
 
 Mesh loft_contours(const ContourStack& all, int points, const std::string& name) {

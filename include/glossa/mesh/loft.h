@@ -16,8 +16,10 @@ namespace glossa::mesh {
 // n points equally spaced by arc length around the closed polygon, starting at its first point.
 std::vector<Vec3> resample_closed(const std::vector<Vec3>& polygon, int n);
 // n of the polygon's own points, starting with its first, chosen so that the n-gon through them
-// keeps closest to the polygon (least summed squared distance of the dropped points; dynamic
-// programming): corners and crests are kept where even spacing would cut them.
+// keeps closest to the polygon: the least largest distance of a dropped point from its chord,
+// then among those the least summed squared distance (dynamic programming); corners and crests
+// are kept where even spacing would cut them. The n-gon never crosses itself (a simple polygon
+// in, as a mesh section is).
 std::vector<Vec3> simplify_closed(const std::vector<Vec3>& polygon, int n);
 
 // Throws glossa::Error (naming `name` and the contour) on a self-intersecting contour, one

@@ -93,7 +93,9 @@ TEST(Slicing, EveryContourStartsOnTheUpperMidline) {
     EXPECT_NEAR(c.points[0].z, 0, 1e-12);
     EXPECT_GT(c.points[0].y, 1.0);  // above the axis: the upper crossing
     // between the cones the upper crossing of the 16-gon's edge (the lower one is at y = -3.9)
-    if (k > 0 && k + 1 < out.contours.size()) EXPECT_NEAR(c.points[0].y, 1 + 5 * std::cos(std::numbers::pi / 16), 1e-9);
+    if (k > 0 && k + 1 < out.contours.size()) {
+      EXPECT_NEAR(c.points[0].y, 1 + 5 * std::cos(std::numbers::pi / 16), 1e-9);
+    }
   }
 }
 

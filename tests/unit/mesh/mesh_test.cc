@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <numbers>
 
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -74,6 +76,89 @@ TEST(Loft, SimplifyKeepsCorners) {
   auto e = resample_closed(sq, 8);
   EXPECT_EQ(e.size(), 8u);
   EXPECT_NEAR(e[1].y, 0.5, 1e-12);  // half a side along
+}
+
+// Does the closed polygon in the x = 0 plane cross itself?
+bool crosses_itself(const std::vector<Vec3>& p) {
+  auto orient = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double d = (b.y - a.y) * (c.z - a.z) - (b.z - a.z) * (c.y - a.y);
+    return (d > 0) - (d < 0);
+  };
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;
+      const Vec3 &a = p[i], &b = p[(i + 1) % n], &c = p[j], &d = p[(j + 1) % n];
+      if (orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0) return true;
+    }
+  return false;
+}
+
+// A random simple polygon in the x = 0 plane: random points in a random order, untangled by
+// reversing the run between any two crossing edges (each reversal shortens the tour, so it
+// ends). Far from star-shaped: it has deep, narrow notches.
+std::vector<Vec3> random_simple_polygon(std::mt19937& gen, int n) {
+  std::vector<Vec3> p;
+  for (int i = 0; i < n; ++i) p.push_back({0, static_cast<double>(gen() % 100000) / 1000.0, static_cast<double>(gen() % 100000) / 1000.0});
+  auto orient = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double d = (b.y - a.y) * (c.z - a.z) - (b.z - a.z) * (c.y - a.y);
+    return (d > 0) - (d < 0);
+  };
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 2; j < p.size(); ++j) {
+        if (i == 0 && j == p.size() - 1) continue;
+        const Vec3 &a = p[i], &b = p[i + 1], &c = p[j], &d = p[(j + 1) % p.size()];
+        if (orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0) {
+          std::reverse(p.begin() + static_cast<long>(i) + 1, p.begin() + static_cast<long>(j) + 1);
+          again = true;
+        }
+      }
+  }
+  return p;
+}
+
+TEST(Loft, SimplifyKeepsTheWorstSmallAndThePolygonSimple) {
+  std::mt19937 gen(7);
+  // Outline points' distance to the chord that stands for them (index order).
+  auto worst_of = [](const std::vector<Vec3>& outline, const std::vector<std::size_t>& idx) {
+    double worst = 0;
+    for (std::size_t c = 0; c < idx.size(); ++c) {
+      const std::size_t i = idx[c], j = c + 1 < idx.size() ? idx[c + 1] : outline.size();
+      const Vec3 &a = outline[i], &b = outline[j % outline.size()];
+      for (std::size_t m = i + 1; m < j; ++m) {
+        const Vec3& q = outline[m];
+        const double ly = b.y - a.y, lz = b.z - a.z, L = ly * ly + lz * lz;
+        const double t = L > 0 ? std::clamp(((q.y - a.y) * ly + (q.z - a.z) * lz) / L, 0.0, 1.0) : 0.0;
+        worst = std::max(worst, std::hypot(q.y - a.y - t * ly, q.z - a.z - t * lz));
+      }
+    }
+    return worst;
+  };
+  int crossing_free = 0;
+  for (int shape = 0; shape < 60; ++shape) {
+    const auto outline = random_simple_polygon(gen, 40);
+    ASSERT_FALSE(crosses_itself(outline));
+    for (int n : {5, 8, 12}) {
+      const auto s = simplify_closed(outline, n);
+      ASSERT_EQ(s.size(), static_cast<std::size_t>(n));
+      EXPECT_FALSE(crosses_itself(s)) << "shape " << shape << ", " << n << " points";
+      std::vector<std::size_t> idx, even;
+      for (const Vec3& q : s)
+        idx.push_back(static_cast<std::size_t>(std::find_if(outline.begin(), outline.end(), [&](const Vec3& o) { return o.y == q.y && o.z == q.z; }) - outline.begin()));
+      ASSERT_EQ(idx[0], 0u);  // the first point is kept
+      for (int k = 0; k < n; ++k) even.push_back(static_cast<std::size_t>(k * 40 / n));
+      std::vector<Vec3> even_points;
+      for (std::size_t i : even) even_points.push_back(outline[i]);
+      // Where even spacing gives a simple polygon too, the chosen one's worst is no larger.
+      if (!crosses_itself(even_points)) {
+        ++crossing_free;
+        EXPECT_LE(worst_of(outline, idx), worst_of(outline, even) + 1e-12) << "shape " << shape << ", " << n << " points";
+      }
+    }
+  }
+  EXPECT_GT(crossing_free, 20);
 }
 
 TEST(Contours, FormatRoundTripsAndErrors) {
