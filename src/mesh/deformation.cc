@@ -251,6 +251,15 @@ struct TongueDeformer::Impl {
   Eigen::MatrixXd free_rows(const Rows& all) const { return all.topRows(static_cast<Eigen::Index>(unknown_of.size())); }
 
   FaceLists lists;  // the faces, for the volume's sums
+  // The volume from the free rows' gradient g at p (Euler: a cubic form V has p . dV/dp = 3V).
+  // Each face's corners add up to 3 V_face; the free rows give the free corners, and
+  // `held_corners` (a face once for each corner the keys hold) the rest: a few dozen faces
+  // instead of a pass over all of them.
+  FaceLists held_corners;
+  double volume_from_gradient(const Rows& p, const Eigen::MatrixXd& g) const {
+    const Eigen::Index nf = g.rows();
+    return ((p.topRows(nf).array() * g.array()).sum() + volume(held_corners, p.data())) / 3;
+  }
   // V(p - lambda d) = c[0] + c[1] lambda + c[2] lambda^2 + c[3] lambda^3.
   void cubic(const Rows& p, const Rows& d, double c[4]) const { volume_cubic(lists, p.data(), d.data(), c); }
 
@@ -342,6 +351,11 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   for (auto& t : face_rows)
     for (int& v : t) v = m.row_of[static_cast<std::size_t>(v)];
   m.lists = FaceLists(face_rows);
+  std::vector<std::array<int, 3>> held_corner_faces;
+  for (const auto& t : face_rows)
+    for (int v : t)
+      if (v >= static_cast<int>(m.unknown_of.size())) held_corner_faces.push_back(t);
+  m.held_corners = FaceLists(held_corner_faces);
   // Column selections of A. A handle vertex sits at its key's target plus its rest offset, so
   // the handle columns fold into three key columns (Ak) and a constant moved into B.
   Eigen::SparseMatrix<double> Sf(static_cast<Eigen::Index>(m.U), static_cast<Eigen::Index>(m.unknown_of.size())), Sk(static_cast<Eigen::Index>(m.U), 3);
@@ -415,8 +429,9 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     // so V along it is linear to far below the tolerance (the rest is of the order of that
     // fraction squared: ~1e-13 relative here), and its lambda comes from V's linearisation at
     // the last shape, whose gradient the convergence test has just computed: no pass over the
-    // faces. Such a step is accepted only if the volume, computed exactly, is within 1e-3 of the
-    // tolerance; otherwise it is taken again along the same direction with the cubic.
+    // faces. Such a step is accepted only if the volume, computed exactly (from the gradient at
+    // its shape, which the convergence test needs anyway), is within 1e-3 of the tolerance;
+    // otherwise it is taken again along the same direction with the cubic.
     constexpr double kLinear = 1e-3;
     double lam = 0, lam_before = 0, residual = 0, along_before = 0;  // residual: V - V0 at the last shape
     bool linear_ok = false, volume_done = false;
@@ -442,12 +457,13 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       m.put_free(ustar, -lam, pair.D, p);
       rep.newton_steps = step + 1;
       m.free_gradient(p, change);
+      const double volume_here = linear ? m.volume_from_gradient(p, change) : 0.0;
       const double size = change.norm();
       change -= pair.G;
       const double moved = change.norm() / size;
       if (moved + pair.missed() <= m.opt.stationarity_tolerance) {
         if (!linear) break;
-        rep.volume = volume(m.lists, p.data());
+        rep.volume = volume_here;
         volume_done = std::abs(rep.volume - m.V0) <= 1e-3 * m.opt.volume_tolerance * std::abs(m.V0);
         if (volume_done) break;
         linear_ok = false;  // again along this direction, with the cubic
