@@ -14,6 +14,18 @@ load test_helper
   assert_success
 }
 
+@test "--fit: each contour's distance from its section; the closest-fitting points beat even spacing at their worst" {
+  mesh2contours --fit --slices 30 -n 18 "$GLOSSA_TONGUE/tongue.off" "$T/c" > "$T/fit.tsv"
+  mesh2contours --fit --slices 30 -n 18 --even "$GLOSSA_TONGUE/tongue.off" "$T/e" > "$T/even.tsv"
+  [ "$(grep -vc '^#' "$T/fit.tsv")" -eq 30 ]
+  worst() { awk '!/^#/ && $2 > w { w = $2 } END { print w }' "$1"; }
+  echo "worst distance from the section: closest-fitting $(worst "$T/fit.tsv") mm, even $(worst "$T/even.tsv") mm" >&3
+  awk -v a="$(worst "$T/fit.tsv")" -v b="$(worst "$T/even.tsv")" 'BEGIN { exit !(a > 0 && a < b) }'
+  # 2,000 evenly spaced points (0.1 mm apart) follow the section to within half their spacing
+  mesh2contours --fit --slices 30 -n 2000 --even "$GLOSSA_TONGUE/tongue.off" "$T/d" > "$T/dense.tsv"
+  awk -v w="$(worst "$T/dense.tsv")" 'BEGIN { exit !(w > 0 && w < 0.06) }'
+}
+
 @test "a fan of planes about the lateral axis gives closed contours around it" {
   # planes through the line x = -75, y = 80 along z, turning from -60 to 60 degrees
   run mesh2contours --fan --axis 0,0,1 --centre=-90,85,0 --fan-from -30 --fan-to 30 --slices 7 -n 18 "$GLOSSA_TONGUE/tongue.off" "$T/f"

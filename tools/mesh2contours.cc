@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   double scale = 1, fan_from = -80, fan_to = 80, margin = 0.5;
   bool even = false;
   int slices = 40, points = 18;
-  bool fan = false;
+  bool fan = false, fit = false;
   CLI::App app{"Slice a closed mesh into MR-like contours.\nUsage: mesh2contours [options] MESH CONTOURS", "mesh2contours"};
   app.add_option("MESH", in, "closed triangle mesh")->required()->type_name("FILE");
   app.add_option("CONTOURS", out, "contour stack to write")->required()->type_name("FILE");
@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
   app.add_option("--fan-to", fan_to, "fan: last angle, degrees")->capture_default_str();
   app.add_option("--margin", margin, "parallel: first and last planes this far inside the ends, mm")->capture_default_str();
   app.add_flag("--even", even, "evenly spaced points instead of the closest-fitting ones");
+  app.add_flag("--fit", fit, "print each contour's distance from its section (mm) to stdout");
   return cli::run(app, argc, argv, [&] {
     const auto ax = parse_axes(axes);
     Mesh m = read_mesh(in);
@@ -94,13 +95,21 @@ int main(int argc, char** argv) {
     o.margin = margin;
     o.even = even;
     ContourStack stack;
+    std::vector<SectionFit> fits;
     try {
-      stack = slice_mesh(m, o);
+      stack = slice_mesh(m, o, fit ? &fits : nullptr);
     } catch (const Error& e) {
       throw Error(in, "", e.what());
     }
     write_contours(out, stack);
     std::fprintf(stderr, "mesh2contours: %zu contours of %d points\n", stack.size(), points);
+    if (fit) {
+      // One line a contour: the Hausdorff distance between it and its section, in the slice's
+      // plane, and where it is reached.
+      std::printf("# slice\tdistance_mm\tx\ty\tz\n");
+      for (std::size_t k = 0; k < fits.size(); ++k)
+        std::printf("%zu\t%.4f\t%.3f\t%.3f\t%.3f\n", k + 1, fits[k].distance, fits[k].where.x, fits[k].where.y, fits[k].where.z);
+    }
     return 0;
   });
 }

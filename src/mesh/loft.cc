@@ -249,6 +249,35 @@ std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
   }
 }
 
+double closed_polygon_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b, Vec3* where) {
+  auto seg_d2 = [](const Vec3& q, const Vec3& s, const Vec3& e) {
+    const Vec3 se = sub(e, s), sq = sub(q, s);
+    const double L = dot(se, se);
+    const double t = L > 0 ? std::clamp(dot(sq, se) / L, 0.0, 1.0) : 0.0;
+    return dist2(q, {s.x + t * se.x, s.y + t * se.y, s.z + t * se.z});
+  };
+  double worst = 0;
+  auto one_way = [&](const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      const Vec3 &s = from[i], &e = from[(i + 1) % from.size()];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(std::sqrt(dist2(s, e)) / 0.05)));
+      for (int k = 0; k < pieces; ++k) {
+        const double t = static_cast<double>(k) / pieces;
+        const Vec3 q{s.x + t * (e.x - s.x), s.y + t * (e.y - s.y), s.z + t * (e.z - s.z)};
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j < to.size(); ++j) best = std::min(best, seg_d2(q, to[j], to[(j + 1) % to.size()]));
+        if (best > worst * worst) {
+          worst = std::sqrt(best);
+          if (where) *where = q;
+        }
+      }
+    }
+  };
+  one_way(a, b);
+  one_way(b, a);
+  return worst;
+}
+
 Mesh loft_contours(const ContourStack& all, int points, const std::string& name) {
   const auto& stack = all.contours;
   if (stack.size() < 2) throw Error(name, "", "a mesh needs at least 2 contours, found " + std::to_string(stack.size()));

@@ -146,7 +146,7 @@ std::size_t upper_midline_start(std::vector<Vec3>& poly) {
 }
 }  // namespace
 
-ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o) {
+ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o, std::vector<SectionFit>* fits) {
   if (o.slices < 2 || o.points < 3) throw Error("slicing needs at least 2 slices of 3 points");
   std::vector<Vec3> ends_first, ends_last;
   CGAL::Polygon_mesh_slicer<Mesh, Kernel> slicer(mesh);
@@ -213,6 +213,11 @@ ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o) {
     const std::size_t start = upper_midline_start(poly);
     std::rotate(poly.begin(), poly.begin() + static_cast<long>(start), poly.end());
     out.contours.push_back({"slice " + std::to_string(k + 1), o.even ? resample_closed(poly, o.points) : simplify_closed(poly, o.points)});
+    if (fits) {
+      SectionFit fit;
+      fit.distance = closed_polygon_distance(poly, out.contours.back().points, &fit.where);
+      fits->push_back(fit);
+    }
   }
   return out;
 }

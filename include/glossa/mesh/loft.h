@@ -22,6 +22,11 @@ std::vector<Vec3> resample_closed(const std::vector<Vec3>& polygon, int n);
 // in, as a mesh section is).
 std::vector<Vec3> simplify_closed(const std::vector<Vec3>& polygon, int n);
 
+// The Hausdorff distance between two closed polygons (both ways, each sampled along its edges
+// at most 0.05 mm apart), and where it is reached (on whichever polygon is further out). For a
+// contour against the section it was sampled from.
+double closed_polygon_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b, Vec3* where = nullptr);
+
 // Throws glossa::Error (naming `name` and the contour) on a self-intersecting contour, one
 // whose direction of travel is the opposite of its neighbour's, or fewer than 2 contours.
 Mesh loft_contours(const ContourStack& stack, int points, const std::string& name);

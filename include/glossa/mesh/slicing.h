@@ -25,7 +25,14 @@ struct SliceOptions {
   bool even = false;     // evenly spaced points instead of the closest-fitting ones
 };
 
-// Throws glossa::Error if a plane misses the mesh.
-ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& options);
+// How closely a contour follows the section it was sampled from: the Hausdorff distance between
+// the two in the slice's plane (closed_polygon_distance), and where it is reached.
+struct SectionFit {
+  double distance = 0;
+  Vec3 where;
+};
+
+// Throws glossa::Error if a plane misses the mesh. With `fits`, one SectionFit per contour.
+ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& options, std::vector<SectionFit>* fits = nullptr);
 
 }  // namespace glossa::mesh
