@@ -19,6 +19,14 @@ Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * 
 double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 double dist2(const Vec3& a, const Vec3& b) { Vec3 d = sub(a, b); return dot(d, d); }
 
+// Squared distance from q to the segment a-b.
+double seg_d2(const Vec3& q, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = sub(b, a), aq = sub(q, a);
+  const double L = dot(ab, ab);
+  const double t = L > 0 ? std::clamp(dot(aq, ab) / L, 0.0, 1.0) : 0.0;
+  return dist2(q, {a.x + t * ab.x, a.y + t * ab.y, a.z + t * ab.z});
+}
+
 using Point2 = std::pair<double, double>;
 
 // The polygon's points in a 2D frame of the plane whose normal is n.
@@ -156,13 +164,6 @@ std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
   const std::size_t N = p.size();
   if (static_cast<std::size_t>(n) >= N) return resample_closed(p, n);
   auto at = [&](std::size_t i) -> const Vec3& { return p[i % N]; };
-  auto seg_d2 = [](const Vec3& q, const Vec3& a, const Vec3& b) {
-    const Vec3 ab = sub(b, a), aq = sub(q, a);
-    const double L = dot(ab, ab);
-    const double t = L > 0 ? std::clamp(dot(aq, ab) / L, 0.0, 1.0) : 0.0;
-    const Vec3 c{a.x + t * ab.x, a.y + t * ab.y, a.z + t * ab.z};
-    return dist2(q, c);
-  };
   // The chord from point i to point j (j <= N, N = back to the start) stands for the points
   // between: their summed squared distance to it, and the largest (the outline between two
   // points is straight, so its furthest point from the chord is one of them).
@@ -250,12 +251,6 @@ std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
 }
 
 double closed_polygon_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b, Vec3* where) {
-  auto seg_d2 = [](const Vec3& q, const Vec3& s, const Vec3& e) {
-    const Vec3 se = sub(e, s), sq = sub(q, s);
-    const double L = dot(se, se);
-    const double t = L > 0 ? std::clamp(dot(sq, se) / L, 0.0, 1.0) : 0.0;
-    return dist2(q, {s.x + t * se.x, s.y + t * se.y, s.z + t * se.z});
-  };
   double worst = 0;
   auto one_way = [&](const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
     for (std::size_t i = 0; i < from.size(); ++i) {
