@@ -60,8 +60,8 @@ bool self_intersects(const std::vector<Vec3>& p, const Vec3& n) {
 }
 
 // Does the chord from point i to point j of the planar polygon q cross one of its edges or run
-// through one of its points? Chords that do not stay inside or outside the outline, and
-// consecutive chords that all do never cross each other.
+// through one of its points? Consecutive chords that each stay clear of the outline never
+// cross each other, so of two that cross, one at least hits it.
 bool chord_hits_outline(const std::vector<Point2>& q, std::size_t i, std::size_t j) {
   const std::size_t N = q.size();
   i %= N;
@@ -211,12 +211,12 @@ std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
       if (!ruled_out[c]) limits.push_back(worst2[c]);
     std::sort(limits.begin(), limits.end());
     limits.erase(std::unique(limits.begin(), limits.end()), limits.end());
-    std::size_t lo = 0, hi = limits.size() - 1;  // the largest admits every chord still allowed
+    std::size_t lo = 0, hi = limits.size() - 1;  // the largest admits every chord still allowed, if any n-gon is left
     while (lo < hi) {
       const std::size_t mid = (lo + hi) / 2;
       if (fit(limits[mid])) hi = mid; else lo = mid + 1;
     }
-    fit(limits[lo]);
+    if (!fit(limits[lo])) throw Error("no simple polygon of " + std::to_string(n) + " of the outline's points (does it cross itself?)");
     std::vector<std::size_t> idx(K + 1, N);
     for (std::size_t c = K, j = N; c > 0; --c) idx[c - 1] = j = from[c * W + j];
     return idx;  // the chosen points, and N to close
@@ -226,7 +226,6 @@ std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
   // ends with an n-gon: ear clipping shows one whose chords all stay clear of the outline.
   const auto flat = plane_coords(p, polygon_normal(p));
   for (;;) {
-    if (!fit(inf)) throw Error("no simple polygon of " + std::to_string(n) + " of the outline's points (does it cross itself?)");
     const auto idx = least_worst_fit();
     bool crossed = false;
     for (std::size_t a = 0; a < K; ++a)
