@@ -8,6 +8,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include "glossa/mesh/ldlt_sweep.h"
 #include "glossa/mesh/volume_sums.h"
 #include "glossa/util/error.h"
 
@@ -120,55 +121,15 @@ struct TongueDeformer::Impl {
   // The pair for G itself, by one solve.
   Pair solved(const Eigen::MatrixXd& G, FrameReport& rep) { return {G, timed_solve(G, rep), 0.0}; }
 
-  // H^-1 of three columns through the factor P'L D L'P in one sweep over L's nonzeros for all
-  // three (Eigen's solve sweeps once per column): rows interleaved, so each nonzero meets its
-  // three values side by side.
-  Eigen::MatrixXd solve3(const Eigen::MatrixXd& rhs) const {
-    const Eigen::Index n = rhs.rows();
-    const auto& perm = ldlt.permutationP().indices();
-    const auto& L = ldlt.matrixL().nestedExpression();  // strictly lower part used (unit diagonal)
-    const auto& dg = ldlt.vectorD();
-    std::vector<double> y(static_cast<std::size_t>(3 * n));
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) y[static_cast<std::size_t>(3 * perm[i] + c)] = rhs(i, c);
-    const int* outer = L.outerIndexPtr();
-    const int* inner = L.innerIndexPtr();
-    const double* val = L.valuePtr();
-    const int* nnz = L.innerNonZeroPtr();  // null when compressed
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double y0 = y[static_cast<std::size_t>(3 * j)], y1 = y[static_cast<std::size_t>(3 * j + 1)], y2 = y[static_cast<std::size_t>(3 * j + 2)];
-      const int end = nnz ? outer[j] + nnz[j] : outer[j + 1];
-      for (int k = outer[j]; k < end; ++k) {
-        if (inner[k] <= j) continue;
-        double* yi = y.data() + 3 * inner[k];
-        yi[0] -= val[k] * y0;
-        yi[1] -= val[k] * y1;
-        yi[2] -= val[k] * y2;
-      }
-    }
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (int c = 0; c < 3; ++c) y[static_cast<std::size_t>(3 * j + c)] /= dg[j];
-    for (Eigen::Index j = n - 1; j >= 0; --j) {
-      double y0 = y[static_cast<std::size_t>(3 * j)], y1 = y[static_cast<std::size_t>(3 * j + 1)], y2 = y[static_cast<std::size_t>(3 * j + 2)];
-      const int end = nnz ? outer[j] + nnz[j] : outer[j + 1];
-      for (int k = outer[j]; k < end; ++k) {
-        if (inner[k] <= j) continue;
-        const double* yi = y.data() + 3 * inner[k];
-        y0 -= val[k] * yi[0];
-        y1 -= val[k] * yi[1];
-        y2 -= val[k] * yi[2];
-      }
-      y[static_cast<std::size_t>(3 * j)] = y0;
-      y[static_cast<std::size_t>(3 * j + 1)] = y1;
-      y[static_cast<std::size_t>(3 * j + 2)] = y2;
-    }
-    Eigen::MatrixXd x(n, 3);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) x(i, c) = y[static_cast<std::size_t>(3 * perm[i] + c)];
+  // H^-1 of three columns, in one sweep over the factor's nonzeros for all three.
+  LdltSweep sweep;
+  Eigen::MatrixXd solve3(const Eigen::MatrixXd& rhs) {
+    Eigen::MatrixXd x(rhs.rows(), 3);
+    sweep.solve(rhs.data(), x.data());
     return x;
   }
 
-  Eigen::MatrixXd timed_solve(const Eigen::MatrixXd& rhs, FrameReport& rep) const {
+  Eigen::MatrixXd timed_solve(const Eigen::MatrixXd& rhs, FrameReport& rep) {
     const auto t0 = std::chrono::steady_clock::now();
     Eigen::MatrixXd x = solve3(rhs);
     rep.solve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -375,6 +336,11 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   m.ldlt.compute(H);
   if (m.ldlt.info() != Eigen::Success)
     throw Error("the deformation's normal equations cannot be factored (a part of the mesh not connected to the keys?)");
+  {
+    const auto& L = m.ldlt.matrixL().nestedExpression();
+    m.sweep = LdltSweep(static_cast<std::size_t>(L.rows()), m.ldlt.permutationP().indices().data(), L.outerIndexPtr(), L.innerNonZeroPtr(),
+                        L.innerIndexPtr(), L.valuePtr(), m.ldlt.vectorD().data());
+  }
   m.Z0 = m.ldlt.solve(Eigen::MatrixXd(m.Af.transpose() * m.B));
   m.Zk = m.ldlt.solve(Eigen::MatrixXd(Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Ak));
   m.V0 = mesh_volume(m.rest, m.faces);

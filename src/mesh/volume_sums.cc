@@ -2,17 +2,9 @@
 
 #include <stdexcept>
 
-namespace glossa::mesh {
+#include "lanes.h"
 
-// The loops below are written so that GCC vectorizes them: a clone for AVX2 (x86-64-v3)
-// chosen at load time where the processor has it, and the baseline (SSE2) otherwise. The
-// results do not depend on the clone: lanes are explicit, and ISO C++ forbids contracting a
-// multiply and an add into one fused instruction (-std=c++20, not gnu++20).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define GLOSSA_LANES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define GLOSSA_LANES
-#endif
+namespace glossa::mesh {
 
 namespace {
 
