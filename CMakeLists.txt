@@ -134,7 +134,7 @@ find_package(Eigen3 3.4 CONFIG REQUIRED)
 target_link_libraries(glossa_mesh PUBLIC glossa_util CGAL::CGAL Eigen3::Eigen)
 # The volume sums and the factor's sweep give the same bits on every instruction set: no fused
 # multiply-adds (GCC contracts them in C++ even under -std=c++20). See src/mesh/lanes.h.
-set_source_files_properties(src/mesh/volume_sums.cc src/mesh/ldlt_sweep.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/mesh/volume_sums.cc src/mesh/ldlt_sweep.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
 
 # audio: sound files (libsndfile) and audio-rate conversion (libsamplerate)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

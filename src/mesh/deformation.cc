@@ -39,11 +39,21 @@ Eigen::Map<const Eigen::VectorXd> flat(const Eigen::MatrixXd& m) { return {m.dat
 }  // namespace
 
 double mesh_volume(const std::vector<Vec>& v, const std::vector<std::array<int, 3>>& f) {
-  static_assert(sizeof(Vec) == 3 * sizeof(double));
-  return volume(FaceLists(f), v.empty() ? nullptr : v[0].data());
+  std::vector<double> rows(kRowStride * v.size() + 1, 0.0);  // the volume sums' layout: x y z x y
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int r = 0; r < kRowStride; ++r) rows[kRowStride * i + static_cast<std::size_t>(r)] = v[i][static_cast<std::size_t>(r % 3)];
+  return volume(FaceLists(f), rows.data());
 }
 
-using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // one row per vertex
+// One row per vertex in the volume sums' layout (x y z x y), and a spare row at the end (the
+// sums read one double past the last vertex).
+using Rows = Eigen::Matrix<double, Eigen::Dynamic, kRowStride, Eigen::RowMajor>;
+inline void set_row(Rows& q, Eigen::Index r, double x, double y, double z) {
+  double* row = q.data() + kRowStride * r;
+  row[0] = row[3] = x;
+  row[1] = row[4] = y;
+  row[2] = z;
+}
 
 struct TongueDeformer::Impl {
   std::vector<Vec> rest;
@@ -143,13 +153,18 @@ struct TongueDeformer::Impl {
   Rows star_rows, shape_rows, dir_rows;
   Eigen::MatrixXd ustar, change;  // a frame's u* and a step's change of the gradient
   void put_keys(const Eigen::Matrix3d& X, Rows& q) const {
-    q.resize(static_cast<Eigen::Index>(N), 3);
-    for (const Handle& h : handles) q.row(row_of[h.vertex]) = X.row(h.key) + h.offset.transpose();
+    if (q.rows() != static_cast<Eigen::Index>(N + 1)) q.setZero(static_cast<Eigen::Index>(N + 1), kRowStride);
+    for (const Handle& h : handles) {
+      const Eigen::Vector3d at = X.row(h.key).transpose() + h.offset;
+      set_row(q, row_of[h.vertex], at.x(), at.y(), at.z());
+    }
   }
   void put_free(const Eigen::MatrixXd& uf, double s, const Eigen::MatrixXd& df, Rows& q) const {
-    q.topRows(uf.rows()).noalias() = uf + s * df;
+    for (Eigen::Index i = 0; i < uf.rows(); ++i) set_row(q, i, uf(i, 0) + s * df(i, 0), uf(i, 1) + s * df(i, 1), uf(i, 2) + s * df(i, 2));
   }
-  void put_free(const Eigen::MatrixXd& uf, Rows& q) const { q.topRows(uf.rows()) = uf; }
+  void put_free(const Eigen::MatrixXd& uf, Rows& q) const {
+    for (Eigen::Index i = 0; i < uf.rows(); ++i) set_row(q, i, uf(i, 0), uf(i, 1), uf(i, 2));
+  }
 
   // The vertices each key carries: the key itself, and with a handle radius r > 0 the vertices
   // within r of it (mm, at rest) reachable from it along edges within r — a patch of the surface
@@ -191,9 +206,8 @@ struct TongueDeformer::Impl {
 
   // The volume gradient over the free unknowns (n_f x 3): for each, 1/6 of the sum over the
   // faces around it of the cross product of the face's next and previous vertices, gathered
-  // per vertex so that each row is written once (the free unknowns are numbered by the number
-  // of faces around them, most first, as CornerSlots wants).
-  CornerSlots slots;
+  // per vertex so that each row is written once.
+  CornerRings rings;
   void index_corners() {
     std::vector<std::vector<std::array<int, 2>>> around(unknown_of.size());
     for (const auto& t : faces)
@@ -203,13 +217,13 @@ struct TongueDeformer::Impl {
           around[static_cast<std::size_t>(f)].push_back(
               {row_of[static_cast<std::size_t>(t[static_cast<std::size_t>((j + 1) % 3)])], row_of[static_cast<std::size_t>(t[static_cast<std::size_t>((j + 2) % 3)])]});
       }
-    slots = CornerSlots(around);
+    rings = CornerRings(around);
   }
   void free_gradient(const Rows& p, Eigen::MatrixXd& g) const {
     g.resize(static_cast<Eigen::Index>(unknown_of.size()), 3);
-    slots.gradient(p.data(), g.col(0).data(), g.col(1).data(), g.col(2).data());
+    rings.gradient(p.data(), g.col(0).data(), g.col(1).data(), g.col(2).data());
   }
-  Eigen::MatrixXd free_rows(const Rows& all) const { return all.topRows(static_cast<Eigen::Index>(unknown_of.size())); }
+  Eigen::MatrixXd free_rows(const Rows& all) const { return all.topRows(static_cast<Eigen::Index>(unknown_of.size())).leftCols<3>(); }
 
   FaceLists lists;  // the faces, for the volume's sums
   // The volume from the free rows' gradient g at p (Euler: a cubic form V has p . dV/dp = 3V).
@@ -219,7 +233,7 @@ struct TongueDeformer::Impl {
   FaceLists held_corners;
   double volume_from_gradient(const Rows& p, const Eigen::MatrixXd& g) const {
     const Eigen::Index nf = g.rows();
-    return ((p.topRows(nf).array() * g.array()).sum() + volume(held_corners, p.data())) / 3;
+    return ((p.topRows(nf).leftCols<3>().array() * g.array()).sum() + volume(held_corners, p.data())) / 3;
   }
   // V(p - lambda d) = c[0] + c[1] lambda + c[2] lambda^2 + c[3] lambda^3.
   void cubic(const Rows& p, const Rows& d, double c[4]) const { volume_cubic(lists, p.data(), d.data(), c); }
@@ -293,15 +307,8 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   m.find_handles();
   std::vector<char> held(m.U, 0);
   for (const Impl::Handle& h : m.handles) held[h.vertex] = 1;
-  // The free unknowns, most faces around them first (for CornerSlots; H is reordered by its
-  // factorization anyway).
-  std::vector<int> faces_around(m.U, 0);
-  for (const auto& t : m.faces)
-    for (int v : t) ++faces_around[static_cast<std::size_t>(v)];
   for (std::size_t u = 0; u < m.U; ++u)
     if (!held[u]) m.unknown_of.push_back(static_cast<int>(u));
-  std::stable_sort(m.unknown_of.begin(), m.unknown_of.end(),
-                   [&](int a, int b) { return faces_around[static_cast<std::size_t>(a)] > faces_around[static_cast<std::size_t>(b)]; });
   m.row_of.assign(m.N, -1);
   for (std::size_t f = 0; f < m.unknown_of.size(); ++f) m.row_of[static_cast<std::size_t>(m.unknown_of[f])] = static_cast<int>(f);
   int next_row = static_cast<int>(m.unknown_of.size());
@@ -388,7 +395,7 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       m.free_gradient(p_star, G);
       pair = m.solved(G, rep);
     }
-    if (dir.rows() != p_star.rows()) dir.setZero(p_star.rows(), 3);
+    if (dir.rows() != p_star.rows()) dir.setZero(p_star.rows(), kRowStride);
     Eigen::MatrixXd& change = m.change;
     // The first step takes lambda from the cubic. A later step after a small one (the gradient
     // moved by less than kLinear) shifts the shape by a small fraction of the volume correction,

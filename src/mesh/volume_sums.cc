@@ -1,6 +1,6 @@
 #include "glossa/mesh/volume_sums.h"
 
-#include <stdexcept>
+#include <cstring>
 
 #include "lanes.h"
 
@@ -8,20 +8,21 @@ namespace glossa::mesh {
 
 namespace {
 
-constexpr int kLanes = 8;
+// Four lanes of a vertex row: loaded at offset 0 they are x y z (and x), at 1 y z x (and y), at
+// 2 z x y (and the next row's x). Arithmetic on them is lane by lane, so the results do not
+// depend on how wide the processor's registers are; the fourth lane is never summed.
+typedef double Lanes __attribute__((vector_size(32)));
+// Inlined into each clone, so Lanes never cross a call (the -Wpsabi warning is about that ABI).
+#define GLOSSA_INLINE inline __attribute__((always_inline))
 
-struct Corners {
-  double ax, ay, az, bx, by, bz, cx, cy, cz;
-};
-inline Corners load(const double* x, int a, int b, int c) {
-  return {x[a], x[a + 1], x[a + 2], x[b], x[b + 1], x[b + 2], x[c], x[c + 1], x[c + 2]};
+GLOSSA_INLINE Lanes load(const double* p) {
+  Lanes r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
 }
-
-double add_lanes(const double* s) {
-  double t = 0;
-  for (int j = 0; j < kLanes; ++j) t += s[j];
-  return t;
-}
+// p x q for rows p and q.
+GLOSSA_INLINE Lanes cross(const double* p, const double* q) { return load(p + 1) * load(q + 2) - load(p + 2) * load(q + 1); }
+GLOSSA_INLINE double xyz_sum(Lanes s) { return (s[0] + s[1]) + s[2]; }
 
 }  // namespace
 
@@ -30,97 +31,75 @@ FaceLists::FaceLists(const std::vector<std::array<int, 3>>& faces) {
   b.reserve(faces.size());
   c.reserve(faces.size());
   for (const auto& t : faces) {
-    a.push_back(3 * t[0]);
-    b.push_back(3 * t[1]);
-    c.push_back(3 * t[2]);
+    a.push_back(kRowStride * t[0]);
+    b.push_back(kRowStride * t[1]);
+    c.push_back(kRowStride * t[2]);
   }
 }
 
 GLOSSA_LANES
 double volume(const FaceLists& f, const double* x) {
-  double s[kLanes] = {};
+  Lanes s = {0, 0, 0, 0};
   const std::size_t m = f.a.size();
   const int *A = f.a.data(), *B = f.b.data(), *C = f.c.data();
-  auto face = [&](std::size_t i, int j) {
-    const Corners p = load(x, A[i], B[i], C[i]);
-    s[j] += p.ax * (p.by * p.cz - p.bz * p.cy) + p.ay * (p.bz * p.cx - p.bx * p.cz) + p.az * (p.bx * p.cy - p.by * p.cx);
-  };
-  std::size_t i = 0;
-  for (; i + kLanes <= m; i += kLanes)
-    for (int j = 0; j < kLanes; ++j) face(i + static_cast<std::size_t>(j), j);
-  for (int j = 0; i + static_cast<std::size_t>(j) < m; ++j) face(i + static_cast<std::size_t>(j), j);
-  return add_lanes(s) / 6;
+  for (std::size_t i = 0; i < m; ++i) s += load(x + A[i]) * cross(x + B[i], x + C[i]);
+  return xyz_sum(s) / 6;
 }
 
 GLOSSA_LANES
 void volume_cubic(const FaceLists& f, const double* x, const double* d, double c[4]) {
-  double s0[kLanes] = {}, s1[kLanes] = {}, s2[kLanes] = {}, s3[kLanes] = {};
+  Lanes s0 = {0, 0, 0, 0}, s1 = s0, s2 = s0, s3 = s0;
   const std::size_t m = f.a.size();
   const int *A = f.a.data(), *B = f.b.data(), *C = f.c.data();
   // det(a - l da, b - l db, c - l dc) expanded in l, from b x c, db x c + b x dc and db x dc.
-  auto face = [&](std::size_t i, int j) {
-    const Corners p = load(x, A[i], B[i], C[i]), q = load(d, A[i], B[i], C[i]);
-    const double e0 = p.by * p.cz - p.bz * p.cy, e1 = p.bz * p.cx - p.bx * p.cz, e2 = p.bx * p.cy - p.by * p.cx;
-    const double f0 = (q.by * p.cz - q.bz * p.cy) + (p.by * q.cz - p.bz * q.cy);
-    const double f1 = (q.bz * p.cx - q.bx * p.cz) + (p.bz * q.cx - p.bx * q.cz);
-    const double f2 = (q.bx * p.cy - q.by * p.cx) + (p.bx * q.cy - p.by * q.cx);
-    const double g0 = q.by * q.cz - q.bz * q.cy, g1 = q.bz * q.cx - q.bx * q.cz, g2 = q.bx * q.cy - q.by * q.cx;
-    s0[j] += p.ax * e0 + p.ay * e1 + p.az * e2;
-    s1[j] += (q.ax * e0 + q.ay * e1 + q.az * e2) + (p.ax * f0 + p.ay * f1 + p.az * f2);
-    s2[j] += (q.ax * f0 + q.ay * f1 + q.az * f2) + (p.ax * g0 + p.ay * g1 + p.az * g2);
-    s3[j] += q.ax * g0 + q.ay * g1 + q.az * g2;
-  };
-  std::size_t i = 0;
-  for (; i + kLanes <= m; i += kLanes)
-    for (int j = 0; j < kLanes; ++j) face(i + static_cast<std::size_t>(j), j);
-  for (int j = 0; i + static_cast<std::size_t>(j) < m; ++j) face(i + static_cast<std::size_t>(j), j);
-  c[0] = add_lanes(s0) / 6;
-  c[1] = -add_lanes(s1) / 6;
-  c[2] = add_lanes(s2) / 6;
-  c[3] = -add_lanes(s3) / 6;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double *pb = x + B[i], *pc = x + C[i], *qb = d + B[i], *qc = d + C[i];
+    const Lanes a = load(x + A[i]), da = load(d + A[i]);
+    const Lanes b1 = load(pb + 1), b2 = load(pb + 2), c1 = load(pc + 1), c2 = load(pc + 2);
+    const Lanes db1 = load(qb + 1), db2 = load(qb + 2), dc1 = load(qc + 1), dc2 = load(qc + 2);
+    const Lanes e = b1 * c2 - b2 * c1;
+    const Lanes g = (db1 * c2 - db2 * c1) + (b1 * dc2 - b2 * dc1);
+    const Lanes h = db1 * dc2 - db2 * dc1;
+    s0 += a * e;
+    s1 += da * e + a * g;
+    s2 += da * g + a * h;
+    s3 += da * h;
+  }
+  c[0] = xyz_sum(s0) / 6;
+  c[1] = -xyz_sum(s1) / 6;
+  c[2] = xyz_sum(s2) / 6;
+  c[3] = -xyz_sum(s3) / 6;
 }
 
-CornerSlots::CornerSlots(const std::vector<std::vector<std::array<int, 2>>>& corners) : rows_(corners.size()) {
-  for (std::size_t r = 1; r < corners.size(); ++r)
-    if (corners[r].size() > corners[r - 1].size()) throw std::invalid_argument("CornerSlots: rows must come with the most corners first");
-  const std::size_t slots = corners.empty() ? 0 : corners[0].size();
-  for (std::size_t s = 0; s < slots; ++s) {
-    start_.push_back(static_cast<int>(next_.size()));
-    std::size_t n = 0;
-    while (n < corners.size() && corners[n].size() > s) {
-      next_.push_back(3 * corners[n][s][0]);
-      prev_.push_back(3 * corners[n][s][1]);
-      ++n;
+CornerRings::CornerRings(const std::vector<std::vector<std::array<int, 2>>>& corners) {
+  start_.push_back(0);
+  for (const auto& ring : corners) {
+    for (const auto& nc : ring) {
+      next_.push_back(kRowStride * nc[0]);
+      prev_.push_back(kRowStride * nc[1]);
     }
-    count_.push_back(static_cast<int>(n));
+    start_.push_back(static_cast<int>(next_.size()));
   }
 }
 
 namespace {
 
-// One corner slot: g[r] += x[next[r]] x x[prev[r]] for its n rows.
 GLOSSA_LANES
-void add_corner_crosses(const double* __restrict x, const int* __restrict next, const int* __restrict prev, int n, double* __restrict gx,
-                        double* __restrict gy, double* __restrict gz) {
-  for (int r = 0; r < n; ++r) {
-    const int a = next[r], b = prev[r];  // indexed as x[a + k], which GCC gathers
-    gx[r] += x[a + 1] * x[b + 2] - x[a + 2] * x[b + 1];
-    gy[r] += x[a + 2] * x[b] - x[a] * x[b + 2];
-    gz[r] += x[a] * x[b + 1] - x[a + 1] * x[b];
+void ring_crosses(const double* __restrict x, const int* __restrict start, const int* __restrict next, const int* __restrict prev,
+                  std::size_t rows, double* __restrict gx, double* __restrict gy, double* __restrict gz) {
+  for (std::size_t r = 0; r < rows; ++r) {
+    Lanes s = {0, 0, 0, 0};
+    for (int k = start[r]; k < start[r + 1]; ++k) s += cross(x + next[k], x + prev[k]);
+    gx[r] = s[0] * (1.0 / 6);
+    gy[r] = s[1] * (1.0 / 6);
+    gz[r] = s[2] * (1.0 / 6);
   }
 }
 
 }  // namespace
 
-void CornerSlots::gradient(const double* x, double* gx, double* gy, double* gz) const {
-  for (std::size_t r = 0; r < rows_; ++r) gx[r] = gy[r] = gz[r] = 0;
-  for (std::size_t s = 0; s < count_.size(); ++s)
-    add_corner_crosses(x, next_.data() + start_[s], prev_.data() + start_[s], count_[s], gx, gy, gz);
-  for (std::size_t r = 0; r < rows_; ++r) {
-    gx[r] *= 1.0 / 6;
-    gy[r] *= 1.0 / 6;
-    gz[r] *= 1.0 / 6;
-  }
+void CornerRings::gradient(const double* x, double* gx, double* gy, double* gz) const {
+  ring_crosses(x, start_.data(), next_.data(), prev_.data(), rows(), gx, gy, gz);
 }
 
 }  // namespace glossa::mesh
