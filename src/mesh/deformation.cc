@@ -84,8 +84,9 @@ struct TongueDeformer::Impl {
   // enough, and one solve adds the part they miss to them.
   struct Pair {
     Eigen::MatrixXd G, D;
-    double miss = 0;  // a bound on |H D - G| (norms of the parts not followed, added up)
-    double missed() const { return miss / G.norm(); }
+    double miss = 0;    // a bound on |H D - G| (norms of the parts not followed, added up)
+    double g_norm = 0;  // |G|, kept with G
+    double missed() const { return miss / g_norm; }
   };
   Pair last, before, spare;  // the last two frames' pairs, and storage for the next
   static constexpr int kKept = 24;
@@ -103,6 +104,7 @@ struct TongueDeformer::Impl {
     Eigen::VectorXd beta = Qk.transpose() * cv;
     Eigen::Map<Eigen::VectorXd> d(pair.D.data(), n);
     pair.G += c;
+    pair.g_norm = size;
     // Q is orthonormal to rounding: the part of c it misses has |c|^2 - |beta|^2 for its square.
     const double left = std::sqrt(std::max(0.0, cv.squaredNorm() - beta.squaredNorm()));
     if (left <= 0.25 * opt.stationarity_tolerance * size) {
@@ -128,8 +130,42 @@ struct TongueDeformer::Impl {
     d += missed * R.col(slot);
   }
 
-  // The pair for G itself, by one solve.
-  Pair solved(const Eigen::MatrixXd& G, FrameReport& rep) { return {G, timed_solve(G, rep), 0.0}; }
+  // D for the pair's G by one solve.
+  void solve_again(Pair& pair, FrameReport& rep) {
+    pair.D = timed_solve(pair.G, rep);
+    pair.miss = 0;
+  }
+
+  // After a step: the gradient g at the new shape (replaced by its change from G), and in one
+  // pass |g|, the change's norm, and g . D (V's slope along D there). Four partial sums each,
+  // added in a fixed order.
+  struct StepSums {
+    double size, change, along;
+  };
+  static StepSums step_sums(Eigen::MatrixXd& g, const Eigen::MatrixXd& G, const Eigen::MatrixXd& D) {
+    const Eigen::Index n = g.size();
+    double* x = g.data();
+    const double *y = G.data(), *d = D.data();
+    double s[4] = {}, c[4] = {}, a[4] = {};
+    Eigen::Index i = 0;
+    for (; i + 4 <= n; i += 4)
+      for (int j = 0; j < 4; ++j) {
+        const double gi = x[i + j], ci = gi - y[i + j];
+        s[j] += gi * gi;
+        c[j] += ci * ci;
+        a[j] += gi * d[i + j];
+        x[i + j] = ci;
+      }
+    for (int j = 0; i < n; ++i, ++j) {
+      const double gi = x[i], ci = gi - y[i];
+      s[j] += gi * gi;
+      c[j] += ci * ci;
+      a[j] += gi * d[i];
+      x[i] = ci;
+    }
+    auto sum = [](const double* t) { return (t[0] + t[1]) + (t[2] + t[3]); };
+    return {std::sqrt(sum(s)), std::sqrt(sum(c)), sum(a)};
+  }
 
   // H^-1 of three columns, in one sweep over the factor's nonzeros for all three.
   LdltSweep sweep;
@@ -373,9 +409,9 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
   Rows &p_star = m.star_rows, &p = m.shape_rows, &dir = m.dir_rows;
   m.put_keys(X, p_star);
   m.put_free(ustar, p_star);
-  p = p_star;
   FrameReport rep;
   if (m.opt.preserve_volume) {
+    m.put_keys(X, p);  // its free rows are written by every step
     // Stationarity of the Lagrangian: H u = H u* - lambda G(u), G = dV/du, with V(u) = V0. Each
     // step takes D = H^-1 G at the current guess of G and the lambda that makes V(u* - lambda D)
     // V0 (exactly: a cubic in lambda; or linearised, below); it stops when G at the new point is
@@ -388,12 +424,13 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       pair.G = 2 * m.last.G - m.before.G;
       pair.D = 2 * m.last.D - m.before.D;
       pair.miss = 2 * m.last.miss + m.before.miss;
+      pair.g_norm = pair.G.norm();
     } else if (m.last.G.rows() == nf) {
       pair = m.last;
     } else {
-      Eigen::MatrixXd G;
-      m.free_gradient(p_star, G);
-      pair = m.solved(G, rep);
+      m.free_gradient(p_star, pair.G);
+      pair.g_norm = pair.G.norm();
+      m.solve_again(pair, rep);
     }
     if (dir.rows() != p_star.rows()) dir.setZero(p_star.rows(), kRowStride);
     Eigen::MatrixXd& change = m.change;
@@ -409,14 +446,17 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     double lam = 0, lam_before = 0, residual = 0, along_before = 0;  // residual: V - V0 at the last shape
     bool linear_ok = false, volume_done = false;
     for (int step = 0; step < m.opt.max_newton; ++step) {
-      if (pair.missed() > 0.5 * m.opt.stationarity_tolerance) pair = m.solved(pair.G, rep);
+      if (pair.missed() > 0.5 * m.opt.stationarity_tolerance) m.solve_again(pair, rep);
       const bool linear = linear_ok;
       if (!linear) {
         m.put_free(pair.D, dir);
         double c[4];
         m.cubic(p_star, dir, c);
         c[0] -= m.V0;
-        if (!(std::abs(c[1]) > 0)) break;
+        if (!(std::abs(c[1]) > 0)) {
+          m.put_free(ustar, p);
+          break;
+        }
         lam = solve_cubic(c);
         ++rep.cubic_steps;
         residual = c[0] + lam * (c[1] + lam * (c[2] + lam * c[3]));
@@ -431,9 +471,8 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
       rep.newton_steps = step + 1;
       m.free_gradient(p, change);
       const double volume_here = linear ? m.volume_from_gradient(p, change) : 0.0;
-      const double size = change.norm();
-      change -= pair.G;
-      const double moved = change.norm() / size;
+      const Impl::StepSums sums = Impl::step_sums(change, pair.G, pair.D);
+      const double size = sums.size, moved = sums.change / size;
       if (moved + pair.missed() <= m.opt.stationarity_tolerance) {
         if (!linear) break;
         rep.volume = volume_here;
@@ -443,7 +482,7 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
         continue;
       }
       // The gradient at this shape along this step's direction, for the next step's lambda.
-      along_before = (flat(pair.G) + flat(change)).dot(flat(pair.D));
+      along_before = sums.along;
       lam_before = lam;
       linear_ok = moved <= kLinear;
       m.add_change(pair, change, size, rep);
@@ -453,6 +492,7 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     m.before = std::move(m.last);
     m.last = std::move(pair);
   } else {
+    p = p_star;
     rep.volume = volume(m.lists, p.data());
   }
   out.resize(m.N);
