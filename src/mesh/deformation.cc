@@ -70,7 +70,6 @@ struct TongueDeformer::Impl {
   // the keys hold: a step's free rows are then one block, and a row below n_f is the free index.
   std::vector<int> row_of;                         // vertex -> row of the shape arrays
   Eigen::SparseMatrix<double> Af, Ak;              // columns of A: free, keys
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   // The unconstrained solution is linear in the key targets X (3 x 3):
   // u* = H^-1 (Af' b - Af' Ak X) = Z0 - Zk X, so a frame needs no solve for it.
   Eigen::MatrixXd Z0, Zk;                          // n_f x 3 each
@@ -376,16 +375,17 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
   m.Ak = m.A * Sk;
   m.B -= m.A * offsets;
   Eigen::SparseMatrix<double> H = Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Af;
-  m.ldlt.compute(H);
-  if (m.ldlt.info() != Eigen::Success)
+  // The factor is needed here for u*'s precomputed parts; per frame only the sweep's copy of it.
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H);
+  if (ldlt.info() != Eigen::Success)
     throw Error("the deformation's normal equations cannot be factored (a part of the mesh not connected to the keys?)");
   {
-    const auto& L = m.ldlt.matrixL().nestedExpression();
-    m.sweep = LdltSweep(static_cast<std::size_t>(L.rows()), m.ldlt.permutationP().indices().data(), L.outerIndexPtr(), L.innerNonZeroPtr(),
-                        L.innerIndexPtr(), L.valuePtr(), m.ldlt.vectorD().data());
+    const auto& L = ldlt.matrixL().nestedExpression();
+    m.sweep = LdltSweep(static_cast<std::size_t>(L.rows()), ldlt.permutationP().indices().data(), L.outerIndexPtr(), L.innerNonZeroPtr(),
+                        L.innerIndexPtr(), L.valuePtr(), ldlt.vectorD().data());
   }
-  m.Z0 = m.ldlt.solve(Eigen::MatrixXd(m.Af.transpose() * m.B));
-  m.Zk = m.ldlt.solve(Eigen::MatrixXd(Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Ak));
+  m.Z0 = ldlt.solve(Eigen::MatrixXd(m.Af.transpose() * m.B));
+  m.Zk = ldlt.solve(Eigen::MatrixXd(Eigen::SparseMatrix<double>(m.Af.transpose()) * m.Ak));
   m.V0 = mesh_volume(m.rest, m.faces);
   if (!(std::abs(m.V0) > 0)) throw Error("the rest mesh encloses no volume");
 }
@@ -492,14 +492,14 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     m.before = std::move(m.last);
     m.last = std::move(pair);
   } else {
-    p = p_star;
-    rep.volume = volume(m.lists, p.data());
+    rep.volume = volume(m.lists, p_star.data());
   }
+  const Rows& shape = m.opt.preserve_volume ? p : p_star;
   out.resize(m.N);
   for (std::size_t v = 0; v < m.N; ++v)
-    for (int r = 0; r < 3; ++r) out[v][static_cast<std::size_t>(r)] = p(m.row_of[v], r);
-  // The free unknowns are needed only for the energy: taken from p here, not formed every step.
-  if (m.opt.report_energy) rep.energy = m.energy(m.free_rows(p), X);
+    for (int r = 0; r < 3; ++r) out[v][static_cast<std::size_t>(r)] = shape(m.row_of[v], r);
+  // The free unknowns are needed only for the energy: taken from the shape here, not formed every step.
+  if (m.opt.report_energy) rep.energy = m.energy(m.free_rows(shape), X);
   if (m.opt.preserve_volume && !(std::abs(rep.volume - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0)))
     throw Error("the volume constraint did not converge (relative error " + std::to_string(std::abs(rep.volume - m.V0) / std::abs(m.V0)) + ")");
   for (const Vec& q : out)
