@@ -40,7 +40,7 @@ tree_script() {  # THRESHOLD OUTDIR -> a tree.hed on stdout
 }
 
 root_question() {  # TREES PHONE STATE -> the root question, or "leaf"
-  awk -v h="{*-$2+*}[$3]" '$0 == h { getline; if ($0 == "{") { getline; print $2 } else print "leaf"; exit }' "$1"
+  awk -v h="$2[$3]" '$0 == h { getline; if ($0 == "{") { getline; gsub("'"'"'", "", $2); print $2 } else print "leaf"; exit }' "$1"
 }
 
 @test "the trees ask the planted question first, for the states it was planted in" {
@@ -132,4 +132,98 @@ root_question() {  # TREES PHONE STATE -> the root question, or "leaf"
   assert_success
   assert_output --partial "300 questions"
   [ "$(wc -l < "$GLOSSA_SOURCE/recipes/mandarin/conf/monophones")" -eq 61 ]
+}
+
+# Against files the real HTK 3.4.1 and HTS-2.3alpha HHEd wrote (../shared/data/htk-written).
+HTKW="$DATA/htk-written"
+
+need_htk_written() {
+  [ -d "$HTKW" ] || skip "no HTK-written files at $HTKW"
+  mkdir -p "$T/htk"
+  cd "$T/htk"
+  [ -e tri2.stats ] || zcat "$HTKW/tri2.stats.gz" > tri2.stats
+  [ -e tri2.hmmdefs ] || zcat "$HTKW/tri2.hmmdefs.gz" > tri2.hmmdefs
+}
+
+# trees_like WRITTEN REFERENCE: the reference's questions (as pattern sets) and, line for line, the same
+# trees — headers, node numbers, questions, children and leaf names; blanks and quotes aside.
+trees_like() {
+  qs() { grep '^QS' "$1" | tr -d "'" | perl -ne '/^QS (\S+) \{ (.*) \}$/ or die "bad QS line: $_"; print "$1 ", join(",", sort split /,/, $2), "\n"' | sort; }
+  body() { grep -v '^QS' "$1" | tr -d "'" | sed 's/  */ /g; s/^ //; s/ $//' | grep -v '^$'; }
+  [ -z "$(comm -13 <(qs "$1") <(qs "$2"))" ] || fail "questions of $2 missing from $1"  # HTS writes only those it used
+  diff <(body "$1") <(body "$2") || fail "$1 and $2 have different trees"
+}
+
+# A trees file as the HTK Book's HHEd writes and reads it (docs/formats/trees.md):
+#   file     = {question} blank {tree}
+#   question = "QS" name "{" pattern {"," pattern} "}"          (one line)
+#   tree     = header (leaf | "{" node {node} "}") blank         (header: phone[N] or {(patterns)}[N])
+#   node     = id question child child                         (ids 0, -1, ... in order; child: -id or leaf)
+follows_trees_grammar() {
+  perl -e '
+    my $q = q{(?:\x27(?:[^\x27\\\\]|\\\\.)*\x27)}; my $s = q{(?:"(?:[^"\\\\]|\\\\.)*")};
+    my @l = <>; chomp @l; my $i = 0; my %qs;
+    while ($i < @l && $l[$i] =~ /^QS ($q) \{ $s(?:,$s)* \}$/) { $qs{$1} = 1; $i++ }
+    die "line ", $i + 1, ": expected a blank line after the questions\n" unless $l[$i++] eq "";
+    while ($i < @l) {
+      $l[$i] =~ /^(?:[^\s\{\}"\x27,\\\\]+|\{\([^\s"\x27]+\)\})\[\d+\]$/ or die "line ", $i + 1, ": bad tree header: $l[$i]\n"; $i++;
+      if ($l[$i] =~ /^   $s$/) { $i++ }
+      elsif ($l[$i++] eq "{") {
+        my $id = 0;
+        while ($l[$i] ne "}") {
+          $l[$i] =~ /^ +(-?\d+) +($q) +(-\d+|$s) +(-\d+|$s) *$/ or die "line ", $i + 1, ": bad node: $l[$i]\n";
+          die "line ", $i + 1, ": node $1 out of order\n" unless $1 == -$id++;
+          die "line ", $i + 1, ": question $2 not defined\n" unless $qs{$2};
+          $i++;
+        }
+        $i++;
+      } else { die "line $i: expected a leaf or {\n" }
+      die "line ", $i + 1, ": expected a blank line after a tree\n" unless $l[$i++] eq "";
+    }' "$1"
+}
+
+@test "TB on HERest's triphones and statistics grows HHEd's trees: with the leaf merge, without it, and HTS's MDL" {
+  need_htk_written
+  run hhed-cluster -H tri2.hmmdefs -w merge.mmf "$HTKW/htk.hed" "$HTKW/trilist"
+  assert_success
+  assert_output --partial "wrote merge.mmf: 4332 models, 364 states"
+  trees_like trees.htk "$HTKW/trees-htk/trees"
+  run hhed-cluster -C "$HTKW/nomerge.conf" -H tri2.hmmdefs -w nomerge.mmf "$HTKW/htk_nomerge.hed" "$HTKW/trilist"
+  assert_success
+  assert_output --partial "wrote nomerge.mmf: 4332 models, 372 states"
+  trees_like trees.htk_nomerge "$HTKW/trees-htk-nomerge/trees"
+  run hhed-cluster -m -a 1 -H tri2.hmmdefs -w mdl.mmf "$HTKW/hts_mdl.hed" "$HTKW/trilist"
+  assert_success
+  assert_output --partial "wrote mdl.mmf: 4332 models, 468 states"
+  trees_like trees.hts_mdl "$HTKW/trees-hts-mdl/trees"
+  for t in trees.htk trees.htk_nomerge trees.hts_mdl; do follows_trees_grammar "$t"; done
+}
+
+@test "LT of HHEd's trees, AU and CO give HHEd's tied list, line for line" {
+  need_htk_written
+  zcat "$HTKW/trees-htk-nomerge/hmmdefs.gz" > tied.hmmdefs
+  printf 'LT %s\nAU %s\nCO tied.out\n' "$HTKW/trees-htk-nomerge/trees" "$HTKW/fulllist" > lt.hed
+  run hhed-cluster -H tied.hmmdefs -w lt.mmf lt.hed "$HTKW/trilist"
+  assert_success
+  assert_output --partial "AU: 300 models synthesised from the trees, 4632 in all"
+  cmp tied.out "$HTKW/trees-htk-nomerge/tiedlist.after-LT-AU"
+}
+
+@test "a trees file hhed-cluster writes follows HHEd's grammar and reads back with the same tying" {
+  need_htk_written
+  hhed-cluster -H tri2.hmmdefs -w merge.mmf "$HTKW/htk.hed" "$HTKW/trilist" 2>/dev/null
+  follows_trees_grammar trees.htk
+  # the tying through the written trees, and through HHEd's own: every model of the full list
+  printf 'LT %s\nAU %s\nCO %s\n' trees.htk "$HTKW/fulllist" ours.tied > ours.hed
+  printf 'LT %s\nAU %s\nCO %s\n' "$HTKW/trees-htk/trees" "$HTKW/fulllist" theirs.tied > theirs.hed
+  hhed-cluster -H merge.mmf -w ours.mmf ours.hed "$HTKW/trilist" 2>/dev/null
+  zcat "$HTKW/trees-htk/hmmdefs.gz" > htk.hmmdefs
+  hhed-cluster -H htk.hmmdefs -w theirs.mmf theirs.hed "$HTKW/trilist" 2>/dev/null
+  cmp ours.tied theirs.tied
+  # a broken copy is refused with its line
+  sed '0,/^   0 /s//  -3 /' trees.htk > broken
+  printf 'LT broken\n' > broken.hed
+  run --separate-stderr hhed-cluster -H merge.mmf -w x.mmf broken.hed "$HTKW/trilist"
+  assert_failure 1
+  [[ "$stderr" == *"broken: line "*"node ids of a tree must be"* ]] || fail "$stderr"
 }

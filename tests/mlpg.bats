@@ -133,3 +133,23 @@ random_pdfs() {
   run bash -c "mlpg -l 4 -d -0.5 0 0.5 -d 1 -2 1 '$T/big.f32' 2> '$T/err' | head -c 8 > /dev/null; echo \${PIPESTATUS[0]}"
   [ ! -s "$T/err" ]
 }
+
+@test "the trees HHEd and HTS wrote drive generation; through HHEd's trees as through HHEd's own tied list" {
+  H="$DATA/htk-written"
+  [ -d "$H" ] || skip "no HTK-written files at $H"
+  W="$GLOSSA_SOURCE/recipes/mandarin/conf/win"
+  # seen and unseen triphones (sil-m+ing, a-ang+t, ... are not in the trained list)
+  printf '%s\n' sil sil-m+ing a-ang+t a-ii+c a-ou+ei a-r+iang en-t+en sil > "$T/u.lab"
+  for d in trees-htk trees-htk-nomerge trees-hts-mdl; do
+    zcat "$H/$d/hmmdefs.gz" > "$T/$d.mmf"
+    run mlpg -H "$T/$d.mmf" --tree "$H/$d/trees" -w "$W/win1" -w "$W/win2" -w "$W/win3" -o "$T/$d.f32" "$T/u.lab"
+    assert_success
+    [ "$(stat -c %s "$T/$d.f32")" -gt 0 ]
+  done
+  # HHEd's LT, AU and CO of the same trees: its tied list names the same states for every model
+  printf 'LT %s\nAU %s\nCO %s\n' "$H/trees-htk-nomerge/trees" "$H/fulllist" "$T/tied" > "$T/lt.hed"
+  hhed-cluster -H "$T/trees-htk-nomerge.mmf" -w "$T/tied.mmf" "$T/lt.hed" "$H/trilist" 2>/dev/null
+  mlpg -H "$T/tied.mmf" --list "$H/trees-htk-nomerge/tiedlist.after-LT-AU" -w "$W/win1" -w "$W/win2" -w "$W/win3" \
+    -o "$T/tied.f32" "$T/u.lab"
+  cmp "$T/tied.f32" "$T/trees-htk-nomerge.f32"
+}

@@ -7,6 +7,7 @@
 //
 // Commands (hhed_script.h): CL TI LS RO QS TB AU CO ST LT SH TR. With -m, TB's threshold is
 // replaced by HTS's MDL rule, alpha (-a) * 1/2 * (2 x vector size) * ln(root occupancy).
+// Configuration (-C, HHEd's keys): TREEMERGE (T) merges similar leaves after a tree is grown.
 //
 // Example (the usual triphone step after hmmrest -s stats on the cloned models):
 //   hhed-cluster -H hmm5/hmmdefs -M hmm6 tree.hed triphones
@@ -14,6 +15,7 @@
 #include <iostream>
 
 #include "glossa/hmm/mmf.h"
+#include "glossa/io/htk_config.h"
 #include "glossa/tree/hhed_editor.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/error.h"
@@ -23,7 +25,7 @@ namespace {
 using namespace glossa;
 
 struct Options {
-  std::vector<std::string> mmfs;
+  std::vector<std::string> mmfs, configs;
   std::string out_file, out_dir, script, list;
   bool mdl = false, echo = false;
   double alpha = 1.0;
@@ -35,7 +37,9 @@ int run(const Options& o, int argc, char** argv) {
   if (o.out_file.empty() == o.out_dir.empty()) throw CLI::ValidationError("-w/-M", "give -w FILE or -M DIR");
   const auto commands = tree::read_hhed_script(o.script);  // a bad script fails before any work
   hmm::ModelSet set = hmm::read_mmfs(o.mmfs);
-  tree::HhedEditor editor(set, hmm::read_hmm_list(o.list), {o.mdl, o.alpha, o.trace}, std::cerr);
+  const io::HtkConfig config = io::read_htk_configs(o.configs);
+  tree::EditorOptions eo{o.mdl, o.alpha, config.get_bool("TREEMERGE").value_or(true), o.trace};
+  tree::HhedEditor editor(set, hmm::read_hmm_list(o.list), eo, std::cerr);
   editor.run(commands, o.script);
   if (const std::string l = editor.leaves_per_state(); !l.empty()) std::cerr << "hhed-cluster: clustered " << l << "\n";
   std::string out = o.out_file;
@@ -56,6 +60,7 @@ int main(int argc, char** argv) {
   CLI::App app{"HHEd's clustering subset: CL TI LS RO QS TB AU CO ST LT SH.\n"
                "Usage: hhed-cluster [-H MMF]... (-w OUT | -M DIR) EDIT.hed HMMLIST",
                "hhed-cluster"};
+  app.add_option("-C", o.configs, "HTK configuration file (TREEMERGE), repeatable")->type_name("CONFIG")->allow_extra_args(false);
   app.add_option("-H", o.mmfs, "model file, repeatable")->type_name("MMF")->required()->allow_extra_args(false);
   app.add_option("-w", o.out_file, "write the edited models to this file")->type_name("FILE");
   app.add_option("-M", o.out_dir, "write the edited models into this folder")->type_name("DIR");

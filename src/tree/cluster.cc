@@ -2,45 +2,153 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "glossa/util/error.h"
 
 namespace glossa::tree {
 namespace {
 
+// HHEd's constants: its 2 pi, its log of zero and the smallest argument it takes a log of.
+constexpr double kTwoPi = 6.28318530717959;
+constexpr double kLogZero = -1.0e10;
+constexpr double kLogSmall = -0.5e10;
+constexpr double kMinLogArg = 2.45e-308;
+
 // Sufficient statistics of a set of states: occupancy, sum of G*mean, sum of G*(var + mean^2).
-struct Stats {
+struct Acc {
   double occ = 0;
-  std::vector<double> s1, s2;
-  explicit Stats(std::size_t D = 0) : s1(D, 0), s2(D, 0) {}
-  void add(const Stats& o) {
+  std::vector<double> sum, sqr;
+  explicit Acc(std::size_t D = 0) : sum(D, 0), sqr(D, 0) {}
+  void add(const Acc& o) {
     occ += o.occ;
-    for (std::size_t d = 0; d < s1.size(); ++d) {
-      s1[d] += o.s1[d];
-      s2[d] += o.s2[d];
+    for (std::size_t d = 0; d < sum.size(); ++d) {
+      sum[d] += o.sum[d];
+      sqr[d] += o.sqr[d];
     }
   }
 };
 
-double log_likelihood(const Stats& s, double floor) {
-  if (s.occ <= 0) return 0;
-  const double D = static_cast<double>(s.s1.size());
-  double sum_log = 0;
-  for (std::size_t d = 0; d < s.s1.size(); ++d) {
-    const double m = s.s1[d] / s.occ;
-    sum_log += std::log(std::max(s.s2[d] / s.occ - m * m, floor));
+// HHEd's AccSumProb: a collapsed variance makes the cluster impossible rather than floored.
+double log_likelihood(const Acc& a, const std::vector<double>* floor) {
+  if (!(a.occ > 0)) return 0;
+  double prob = 0;
+  for (std::size_t d = 0; d < a.sum.size(); ++d) {
+    double v = (a.sqr[d] - a.sum[d] * a.sum[d] / a.occ) / a.occ;
+    if (v <= kMinLogArg) return kLogZero;
+    if (floor && v < (*floor)[d]) v = (*floor)[d];
+    prob += -0.5 * a.occ * (1.0 + std::log(kTwoPi * v));
   }
-  return -0.5 * s.occ * (D * (1.0 + std::log(2.0 * std::numbers::pi)) + sum_log);
+  return prob;
 }
 
-hmm::State pooled(const Stats& s, double floor, const std::string& macro) {
+struct Node {
+  std::vector<std::size_t> members;
+  double occ = 0, t_prob = 0, s_prob = 0;  // HHEd's names: this node's L, L after its best split
+  int quest = -1;
+  int yes = -1, no = -1;
+  int snum = -1;           // split order = node number in the trees file
+  std::vector<int> qlist;  // HTS: the questions this node's children may ask, in HTS's order
+  double gain() const { return s_prob - t_prob; }
+};
+
+class Grower {
+ public:
+  Grower(const std::vector<ClusterItem>& items, const std::vector<Question>& questions, const ClusterOptions& o)
+      : o_(o), D_(items.front().mean.size()) {
+    for (const ClusterItem& it : items) {
+      Acc a(D_);
+      a.occ = it.occ;
+      for (std::size_t d = 0; d < D_; ++d) {
+        a.sum[d] = it.mean[d] * it.occ;
+        a.sqr[d] = (it.var[d] + it.mean[d] * it.mean[d]) * it.occ;
+      }
+      acc_.push_back(std::move(a));
+    }
+    answer_.assign(questions.size(), std::vector<char>(items.size()));
+    for (std::size_t q = 0; q < questions.size(); ++q)
+      for (std::size_t i = 0; i < items.size(); ++i) answer_[q][i] = questions[q].matches(items[i].model);
+    // HTS keeps its questions in a list it prepends to: the last defined comes first.
+    for (std::size_t q = 0; q < questions.size(); ++q) {
+      in_order_.push_back(static_cast<int>(q));
+      hts_order_.push_back(static_cast<int>(questions.size() - 1 - q));
+    }
+    if (o.mdl && !o.var_floor.empty()) floor_ = &o_.var_floor;
+  }
+
+  Acc pooled(const std::vector<std::size_t>& members) const {
+    Acc a(D_);
+    for (std::size_t i : members) a.add(acc_[i]);
+    return a;
+  }
+  double log_likelihood_of(const std::vector<std::size_t>& members) const { return log_likelihood(pooled(members), floor_); }
+
+  // HHEd's ValidProbNode: the node's likelihood and its best question.
+  void evaluate(Node& n, const Node* parent) {
+    const Acc all = pooled(n.members);
+    n.t_prob = log_likelihood(all, floor_);
+    n.occ = all.occ;
+    n.quest = -1;
+    double best = n.t_prob;
+    std::vector<int> added;  // HTS: prepended to the node's list, so reversed at the end
+    const std::vector<int>& asked = !o_.mdl ? in_order_ : parent ? parent->qlist : hts_order_;
+    for (int q : asked) {
+      const std::vector<char>& ans = answer_[static_cast<std::size_t>(q)];
+      Acc yes(D_), no(D_);
+      for (std::size_t i : n.members) (ans[i] ? yes : no).add(acc_[i]);
+      std::size_t n_yes = 0;
+      for (std::size_t i : n.members) n_yes += ans[i] ? 1 : 0;
+      if (n_yes == 0 || n_yes == n.members.size()) continue;  // no split: HHEd's gain is 0 here too
+      double s = log_likelihood(no, floor_) + log_likelihood(yes, floor_);
+      if (n.occ <= 0 || (o_.min_occupancy >= 0 && (no.occ < o_.min_occupancy || yes.occ < o_.min_occupancy))) s = n.t_prob;
+      if (s > best) {
+        if (n.quest >= 0) added.push_back(n.quest);
+        best = s;
+        n.quest = q;
+      } else if (s > kLogSmall) {
+        added.push_back(q);
+      }
+    }
+    n.s_prob = best;
+    if (o_.mdl) n.qlist.assign(added.rbegin(), added.rend());
+  }
+
+  int split(std::vector<Node>& nodes, int id, int snum) {
+    nodes[static_cast<std::size_t>(id)].snum = snum;
+    Node yes, no;
+    const Node& p = nodes[static_cast<std::size_t>(id)];
+    const std::vector<char>& ans = answer_[static_cast<std::size_t>(p.quest)];
+    for (std::size_t i : p.members) (ans[i] ? yes : no).members.push_back(i);
+    nodes.push_back(std::move(yes));
+    nodes.push_back(std::move(no));
+    const int y = static_cast<int>(nodes.size() - 2);
+    nodes[static_cast<std::size_t>(id)].yes = y;
+    nodes[static_cast<std::size_t>(id)].no = y + 1;
+    nodes[static_cast<std::size_t>(id)].members.clear();
+    evaluate(nodes[static_cast<std::size_t>(y)], &nodes[static_cast<std::size_t>(id)]);
+    evaluate(nodes[static_cast<std::size_t>(y + 1)], &nodes[static_cast<std::size_t>(id)]);
+    nodes[static_cast<std::size_t>(id)].qlist.clear();
+    return y;
+  }
+
+  const std::vector<double>* floor() const { return floor_; }
+
+ private:
+  const ClusterOptions& o_;
+  std::size_t D_;
+  std::vector<Acc> acc_;
+  std::vector<std::vector<char>> answer_;
+  std::vector<int> hts_order_, in_order_;
+  const std::vector<double>* floor_ = nullptr;  // HTS floors the variances it scores; HTK does not
+};
+
+hmm::State leaf_state(const Acc& a, const std::vector<double>& var_floor) {
   hmm::State st;
-  st.macro = macro;
-  for (std::size_t d = 0; d < s.s1.size(); ++d) {
-    const double m = s.s1[d] / s.occ;
+  for (std::size_t d = 0; d < a.sum.size(); ++d) {
+    const double m = a.sum[d] / a.occ;
+    double v = a.sqr[d] / a.occ - m * m;
+    if (d < var_floor.size() && v < var_floor[d]) v = var_floor[d];
     st.mean.push_back(m);
-    st.var.push_back(std::max(s.s2[d] / s.occ - m * m, floor));
+    st.var.push_back(std::max(v, 1e-30));  // a pooled variance cannot be zero; HHEd would write it so
   }
   return st;
 }
@@ -48,103 +156,123 @@ hmm::State pooled(const Stats& s, double floor, const std::string& macro) {
 }  // namespace
 
 ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Question>& questions,
-                      const ClusterOptions& o, const std::string& leaf_prefix,
-                      const std::vector<std::string>& patterns, int state) {
+                      const ClusterOptions& o, const std::string& leaf_prefix) {
   if (items.empty()) throw Error("clustering " + leaf_prefix + ": no states to cluster");
-  const std::size_t D = items.front().mean.size();
-  std::vector<Stats> item_stats;
-  Stats root(D);
-  for (const ClusterItem& it : items) {
-    Stats s(D);
-    s.occ = it.occ;
-    for (std::size_t d = 0; d < D; ++d) {
-      s.s1[d] = it.occ * it.mean[d];
-      s.s2[d] = it.occ * (it.var[d] + it.mean[d] * it.mean[d]);
-    }
-    root.add(s);
-    item_stats.push_back(std::move(s));
-  }
-  if (!(root.occ > 0)) throw Error("clustering " + leaf_prefix + ": the states have no occupancy (load statistics with LS)");
-  // Which items each question says yes to, once.
-  std::vector<std::vector<char>> answer(questions.size(), std::vector<char>(items.size()));
-  for (std::size_t q = 0; q < questions.size(); ++q)
-    for (std::size_t i = 0; i < items.size(); ++i) answer[q][i] = questions[q].matches(items[i].model);
-
-  const double min_gain = o.mdl ? o.mdl_factor * 0.5 * static_cast<double>(2 * D) * std::log(root.occ) : o.threshold;
-
+  Grower g(items, questions, o);
+  std::vector<Node> nodes(1);
+  for (std::size_t i = 0; i < items.size(); ++i) nodes[0].members.push_back(i);
+  g.evaluate(nodes[0], nullptr);
+  if (!(nodes[0].occ > 0)) throw Error("clustering " + leaf_prefix + ": the states have no occupancy (load statistics with LS)");
+  const double threshold = o.mdl ? std::max(0.0, o.mdl_factor * 0.5 * static_cast<double>(2 * items.front().mean.size()) *
+                                                     std::log(nodes[0].occ))
+                                 : o.threshold;
   ClusterResult r;
-  r.tree.patterns = patterns;
-  r.tree.state = state;
-  r.log_likelihood_root = log_likelihood(root, o.var_floor);
+  r.log_likelihood_root = nodes[0].t_prob;
 
-  struct Work {
-    std::vector<std::size_t> members;
-    Stats stats;
-    int parent;      // node index, -1 for the root
-    bool yes_side;
-  };
-  std::vector<Work> stack{{{}, root, -1, false}};
-  for (std::size_t i = 0; i < items.size(); ++i) stack[0].members.push_back(i);
-  std::vector<std::pair<int, bool>> leaf_slots;  // where each leaf hangs: (node, yes side)
-  while (!stack.empty()) {
-    Work w = std::move(stack.back());
-    stack.pop_back();
-    const double here = log_likelihood(w.stats, o.var_floor);
-    double best_gain = -1;
-    int best_q = -1;
-    Stats best_yes(D), best_no(D);
-    for (std::size_t q = 0; q < questions.size(); ++q) {
-      Stats yes(D);
-      std::size_t n_yes = 0;
-      for (std::size_t i : w.members)
-        if (answer[q][i]) {
-          yes.add(item_stats[i]);
-          ++n_yes;
+  // Grow. `chain` is HHEd's leaf chain: the order its leaves are merged and named in.
+  std::vector<int> chain{0};
+  int snum = 0;
+  if (!o.mdl) {
+    for (;;) {  // HTK: the largest gain anywhere; the split node's place goes to yes, then no
+      std::size_t best = chain.size();
+      double imp = 0;
+      for (std::size_t k = 0; k < chain.size(); ++k) {
+        const double s = nodes[static_cast<std::size_t>(chain[k])].gain();
+        if (s > imp && s > threshold) {
+          best = k;
+          imp = s;
         }
-      if (n_yes == 0 || n_yes == w.members.size()) continue;
-      Stats no = w.stats;
-      no.occ -= yes.occ;
-      for (std::size_t d = 0; d < D; ++d) {
-        no.s1[d] -= yes.s1[d];
-        no.s2[d] -= yes.s2[d];
       }
-      if (yes.occ < o.min_occupancy || no.occ < o.min_occupancy || yes.occ <= 0 || no.occ <= 0) continue;
-      const double gain = log_likelihood(yes, o.var_floor) + log_likelihood(no, o.var_floor) - here;
-      if (gain > best_gain) {
-        best_gain = gain;
-        best_q = static_cast<int>(q);
-        best_yes = std::move(yes);
-        best_no = std::move(no);
+      if (best == chain.size()) break;
+      const int y = g.split(nodes, chain[best], snum++);
+      chain[best] = y;
+      chain.insert(chain.begin() + static_cast<long>(best) + 1, y + 1);
+    }
+  } else {
+    auto insert = [&](int id) {  // HTS's AddLeafList: sorted by gain, before the first one below threshold
+      const double imp = nodes[static_cast<std::size_t>(id)].gain();
+      std::size_t k = 0;
+      while (k < chain.size() && imp < nodes[static_cast<std::size_t>(chain[k])].gain()) {
+        if (nodes[static_cast<std::size_t>(chain[k])].gain() < threshold) break;
+        ++k;
       }
+      chain.insert(chain.begin() + static_cast<long>(k), id);
+    };
+    while (!chain.empty() && nodes[static_cast<std::size_t>(chain.front())].gain() > threshold) {
+      const int head = chain.front();
+      const int y = g.split(nodes, head, snum++);
+      chain.erase(chain.begin());
+      insert(y);
+      insert(y + 1);
     }
-    if (best_q < 0 || best_gain < min_gain) {
-      const std::size_t k = r.members.size();
-      const std::string leaf = leaf_prefix + std::to_string(k + 1);
-      r.members.push_back(w.members);
-      r.leaf_states.push_back(pooled(w.stats, o.var_floor, leaf));
-      r.log_likelihood_leaves += here;
-      if (w.parent < 0) {
-        r.tree.single_leaf = leaf;
-      } else {
-        TreeNode::Child& c = w.yes_side ? r.tree.nodes[static_cast<std::size_t>(w.parent)].yes
-                                        : r.tree.nodes[static_cast<std::size_t>(w.parent)].no;
-        c.node = -1;
-        c.leaf = leaf;
+  }
+
+  // HTK's MergeLeaves: each leaf in turn absorbs the later leaf that costs least, if below threshold.
+  std::vector<int> rep(nodes.size());
+  for (std::size_t n = 0; n < nodes.size(); ++n) rep[n] = static_cast<int>(n);
+  if (!o.mdl && o.merge) {
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      Node& a = nodes[static_cast<std::size_t>(chain[k])];
+      double min_cost = threshold;
+      std::size_t min = chain.size();
+      for (std::size_t j = k + 1; j < chain.size(); ++j) {
+        const Node& b = nodes[static_cast<std::size_t>(chain[j])];
+        std::vector<std::size_t> both = a.members;
+        both.insert(both.end(), b.members.begin(), b.members.end());
+        const double cost = a.t_prob + b.t_prob - g.log_likelihood_of(both);
+        if (cost < min_cost) {
+          min_cost = cost;
+          min = j;
+        }
       }
-      continue;
+      if (min == chain.size()) continue;
+      Node& b = nodes[static_cast<std::size_t>(chain[min])];
+      a.members.insert(a.members.end(), b.members.begin(), b.members.end());
+      a.t_prob += b.t_prob - min_cost;
+      a.occ += b.occ;
+      rep[static_cast<std::size_t>(chain[min])] = chain[k];
+      chain.erase(chain.begin() + static_cast<long>(min));
+      ++r.merged;
     }
-    const int id = static_cast<int>(r.tree.nodes.size());
-    r.tree.nodes.push_back({best_q, {}, {}});
-    if (w.parent >= 0) {
-      TreeNode::Child& c = w.yes_side ? r.tree.nodes[static_cast<std::size_t>(w.parent)].yes
-                                      : r.tree.nodes[static_cast<std::size_t>(w.parent)].no;
-      c.node = id;
-    }
-    Work yes{{}, std::move(best_yes), id, true}, no{{}, std::move(best_no), id, false};
-    for (std::size_t i : w.members) (answer[static_cast<std::size_t>(best_q)][i] ? yes : no).members.push_back(i);
-    // The 'no' side is expanded first, so node ids follow HHEd's written order top-down.
-    stack.push_back(std::move(yes));
-    stack.push_back(std::move(no));
+  }
+
+  // Name the leaves along the chain, from the number of leaves down to 1.
+  const std::size_t n_leaves = chain.size();
+  std::vector<std::string> leaf_name(nodes.size());
+  r.members.resize(n_leaves);
+  r.leaf_states.resize(n_leaves);
+  for (std::size_t k = 0; k < n_leaves; ++k) {
+    const std::size_t number = n_leaves - k;
+    const Node& leaf = nodes[static_cast<std::size_t>(chain[k])];
+    leaf_name[static_cast<std::size_t>(chain[k])] = leaf_prefix + std::to_string(number);
+    r.members[number - 1] = leaf.members;
+    const Acc a = g.pooled(leaf.members);
+    r.leaf_states[number - 1] = leaf_state(a, o.var_floor);
+    r.leaf_states[number - 1].macro = leaf_prefix + std::to_string(number);
+    r.log_likelihood_leaves += log_likelihood(a, g.floor());
+  }
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (rep[n] != static_cast<int>(n)) leaf_name[n] = leaf_name[static_cast<std::size_t>(rep[n])];
+
+  // The written tree: node k is the k-th split.
+  if (snum == 0) {
+    r.tree.single_leaf = leaf_name[0];
+    return r;
+  }
+  r.tree.nodes.resize(static_cast<std::size_t>(snum));
+  for (const Node& n : nodes) {
+    if (n.snum < 0) continue;
+    TreeNode& t = r.tree.nodes[static_cast<std::size_t>(n.snum)];
+    t.question = n.quest;
+    auto child = [&](int c) {
+      TreeNode::Child ch;
+      const Node& cn = nodes[static_cast<std::size_t>(c)];
+      if (cn.snum >= 0) ch.node = cn.snum;
+      else ch.leaf = leaf_name[static_cast<std::size_t>(c)];
+      return ch;
+    };
+    t.yes = child(n.yes);
+    t.no = child(n.no);
   }
   return r;
 }

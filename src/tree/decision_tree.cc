@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <optional>
 
+#include "glossa/tree/context.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/glob.h"
@@ -18,6 +21,7 @@ bool Question::matches(std::string_view model) const {
 
 bool DecisionTree::covers(std::string_view model, int state_number) const {
   if (state_number != state) return false;
+  if (!base.empty()) return centre_phone(std::string(model)) == base;
   for (const auto& p : patterns)
     if (glob_match(p, model)) return true;
   return false;
@@ -46,29 +50,41 @@ const std::string* TreeSet::leaf_for(std::string_view model, int state_number) c
 
 namespace {
 
-// Double quotes as HHEd writes them; single quotes for a name that holds a double quote.
-std::string quote(const std::string& s) {
-  const char q = s.find('"') == std::string::npos ? '"' : '\'';
-  return q + s + q;
+// HTK's ReWriteString: wrapped in q, with a backslash before a backslash or q, and
+// unprintable bytes as \ooo. With q = 0: not wrapped, and a leading quote is escaped too.
+std::string rewrite(const std::string& s, char q) {
+  std::string out;
+  if (q) out += q;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c == '\\' || (q && c == q) || (!q && i == 0 && (c == '"' || c == '\''))) {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (std::isprint(c)) {
+      out += static_cast<char>(c);
+    } else {
+      out += '\\';
+      out += static_cast<char>('0' + (c / 64) % 8);
+      out += static_cast<char>('0' + (c / 8) % 8);
+      out += static_cast<char>('0' + c % 8);
+    }
+  }
+  if (q) out += q;
+  return out;
 }
 
-// A question name in a node line as HHEd writes it, bare, unless the tokenizer would split it.
-std::string word(const std::string& s) {
-  const bool bare = !s.empty() && std::none_of(s.begin(), s.end(), [](char c) {
-    return std::isspace(static_cast<unsigned char>(c)) || c == '{' || c == '}' || c == '"' || c == '\'' || c == ',';
-  });
-  return bare ? s : quote(s);
+std::string child(const TreeNode::Child& c) {
+  char buf[64];
+  if (c.node >= 0) {
+    std::snprintf(buf, sizeof buf, "  %5d    ", -c.node);
+    return buf;
+  }
+  std::string leaf = rewrite(c.leaf, '"');
+  if (leaf.size() < 9) leaf.insert(0, 9 - leaf.size(), ' ');
+  return " " + leaf + " ";
 }
 
-std::string child(const TreeNode::Child& c) { return c.node < 0 ? quote(c.leaf) : std::to_string(-c.node); }
-
-std::string pattern_list(const std::vector<std::string>& p) {
-  std::string s;
-  for (std::size_t i = 0; i < p.size(); ++i) s += (i ? "," : "") + p[i];
-  return s;
-}
-
-// Tokens of the ST format: quoted strings, braces, bracketed state numbers, words.
+// Tokens of the ST format: quoted strings, braces, words (HTK's ReadString escapes apply).
 struct Tok {
   std::string text;
   bool quoted = false;
@@ -78,15 +94,33 @@ struct Tok {
 std::vector<Tok> tokenize(std::string_view s, const std::string& name) {
   std::vector<Tok> out;
   long line = 1;
+  // A backslash takes the next character as it is, or three octal digits as one byte.
+  auto escaped = [&](std::size_t& i, std::string& text) {
+    if (i + 1 >= s.size()) throw Error(name, at_line(line), "the file ends after a backslash");
+    if (s[i + 1] >= '0' && s[i + 1] <= '7') {
+      if (i + 3 >= s.size() + 0 || s[i + 2] < '0' || s[i + 2] > '7' || s[i + 3] < '0' || s[i + 3] > '7')
+        throw Error(name, at_line(line), "expected three octal digits after the backslash");
+      text += static_cast<char>((s[i + 1] - '0') * 64 + (s[i + 2] - '0') * 8 + (s[i + 3] - '0'));
+      i += 4;
+    } else {
+      text += s[i + 1];
+      i += 2;
+    }
+  };
   for (std::size_t i = 0; i < s.size();) {
     const char c = s[i];
     if (c == '\n') { ++line; ++i; continue; }
     if (std::isspace(static_cast<unsigned char>(c)) || c == ',') { ++i; continue; }
     if (c == '"' || c == '\'') {
-      const std::size_t j = s.find(c, i + 1);
-      if (j == std::string_view::npos || s.substr(i, j - i).find('\n') != std::string_view::npos)
-        throw Error(name, at_line(line), "string has no closing quote on its line");
-      out.push_back({std::string(s.substr(i + 1, j - i - 1)), true, line});
+      Tok t{"", true, line};
+      std::size_t j = i + 1;
+      for (;;) {
+        if (j >= s.size() || s[j] == '\n') throw Error(name, at_line(line), "string has no closing quote on its line");
+        if (s[j] == c) break;
+        if (s[j] == '\\') escaped(j, t.text);
+        else t.text += s[j++];
+      }
+      out.push_back(std::move(t));
       i = j + 1;
       continue;
     }
@@ -95,14 +129,23 @@ std::vector<Tok> tokenize(std::string_view s, const std::string& name) {
       ++i;
       continue;
     }
-    std::size_t j = i;
-    while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '{' && s[j] != '}' &&
-           s[j] != '"' && s[j] != ',')
-      ++j;
-    out.push_back({std::string(s.substr(i, j - i)), false, line});
-    i = j;
+    Tok t{"", false, line};
+    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])) && s[i] != '{' && s[i] != '}' && s[i] != '"' &&
+           s[i] != ',') {
+      if (s[i] == '\\') escaped(i, t.text);
+      else t.text += s[i++];
+    }
+    out.push_back(std::move(t));
   }
   return out;
+}
+
+// "[N]" at the end of a tree header -> N; nullopt if it is not there.
+std::optional<long long> state_of(std::string_view header) {
+  if (header.size() < 3 || header.back() != ']') return std::nullopt;
+  const std::size_t open = header.rfind('[');
+  if (open == std::string_view::npos) return std::nullopt;
+  return parse_int(header.substr(open + 1, header.size() - open - 2));
 }
 
 }  // namespace
@@ -110,23 +153,34 @@ std::vector<Tok> tokenize(std::string_view s, const std::string& name) {
 std::string format_trees(const TreeSet& ts) {
   std::string out;
   for (const Question& q : ts.questions) {
-    out += "QS " + quote(q.name) + " {";
-    for (std::size_t i = 0; i < q.patterns.size(); ++i) out += (i ? "," : " ") + quote(q.patterns[i]);
+    out += "QS " + rewrite(q.name, '\'') + " {";
+    for (std::size_t i = 0; i < q.patterns.size(); ++i) out += (i ? "," : " ") + rewrite(q.patterns[i], '"');
     out += " }\n";
   }
+  out += "\n";
   for (const DecisionTree& t : ts.trees) {
-    out += "\n{" + pattern_list(t.patterns) + "}[" + std::to_string(t.state) + "]\n";
+    if (!t.base.empty()) {
+      out += rewrite(t.base, 0);
+    } else {  // HTS's HHEd -p names a tree by its item list
+      out += "{(";
+      for (std::size_t i = 0; i < t.patterns.size(); ++i) out += (i ? "," : "") + t.patterns[i];
+      out += ")}";
+    }
+    out += "[" + std::to_string(t.state) + "]\n";
     if (t.nodes.empty()) {
-      out += "   " + quote(t.single_leaf) + "\n";
+      out += "   " + rewrite(t.single_leaf, '"') + "\n\n";
       continue;
     }
     out += "{\n";
+    char buf[64];
     for (std::size_t n = 0; n < t.nodes.size(); ++n) {
       const TreeNode& node = t.nodes[n];
-      out += "  " + std::to_string(-static_cast<long>(n)) + " " + word(ts.questions[static_cast<std::size_t>(node.question)].name) +
-             " " + child(node.no) + " " + child(node.yes) + "\n";
+      std::snprintf(buf, sizeof buf, " %3ld ", -static_cast<long>(n));
+      std::string q = rewrite(ts.questions[static_cast<std::size_t>(node.question)].name, '\'');
+      if (q.size() < 24) q.insert(0, 24 - q.size(), ' ');
+      out += buf + q + " " + child(node.no) + child(node.yes) + "\n";
     }
-    out += "}\n";
+    out += "}\n\n";
   }
   return out;
 }
@@ -155,29 +209,39 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
     ts.questions.push_back(std::move(q));
   }
   while (i < t.size()) {
-    // "{patterns}[state]": the header's tokens are '{', the patterns, '}' and "[N]".
-    if (t[i].text != "{") throw fail("expected a tree header '{patterns}[state]', found '" + t[i].text + "'");
-    ++i;
+    // The header: HTK's "base[state]" (one word), or "{patterns}[state]" ('{', the patterns, '}', "[N]").
     DecisionTree tree;
-    while (i < t.size() && t[i].text != "}") {
-      if (t[i].quoted) throw fail("expected a model pattern in the tree header, found the string '" + t[i].text + "'");
-      tree.patterns.push_back(t[i++].text);
+    std::string header;
+    if (!t[i].quoted && t[i].text == "{") {
+      ++i;
+      while (i < t.size() && t[i].text != "}") {
+        if (t[i].quoted) throw fail("expected a model pattern in the tree header, found the string '" + t[i].text + "'");
+        tree.patterns.push_back(t[i++].text);
+      }
+      // HHEd puts the list in parentheses, "{(*-a+*,*-b+*)}[2]": one pair around the whole list.
+      if (!tree.patterns.empty() && tree.patterns.front().front() == '(' && tree.patterns.back().back() == ')') {
+        tree.patterns.front().erase(0, 1);
+        tree.patterns.back().pop_back();
+      }
+      for (const std::string& p : tree.patterns) {
+        if (p.empty()) throw fail("empty model pattern in the tree header");
+        if (p.find_first_of("()") != std::string::npos) throw fail("unbalanced parentheses in the tree header pattern '" + p + "'");
+      }
+      if (tree.patterns.empty()) throw fail("the tree header '{}' names no models");
+      need("'}'");
+      header = need("the state number [N]").text;
+      if (header.empty() || header.front() != '[') throw fail("expected the state number as [N], found '" + header + "'");
+    } else {
+      if (t[i].quoted) throw fail("expected a tree header 'phone[state]' or '{patterns}[state]', found the string '" + t[i].text + "'");
+      header = t[i++].text;
+      const std::size_t open = header.rfind('[');
+      if (open == std::string::npos || open == 0)
+        throw fail("expected a tree header 'phone[state]' or '{patterns}[state]', found '" + header + "' (trees over whole models are not supported)");
+      tree.base = header.substr(0, open);
     }
-    // HHEd may put the list in parentheses, "{(*-a+*,*-b+*)}[2]": one pair around the whole list.
-    if (!tree.patterns.empty() && tree.patterns.front().front() == '(' && tree.patterns.back().back() == ')') {
-      tree.patterns.front().erase(0, 1);
-      tree.patterns.back().pop_back();
-    }
-    for (const std::string& p : tree.patterns) {
-      if (p.empty()) throw fail("empty model pattern in the tree header");
-      if (p.find_first_of("()") != std::string::npos) throw fail("unbalanced parentheses in the tree header pattern '" + p + "'");
-    }
-    need("'}'");
-    const Tok& st = need("the state number [N]");
-    std::string_view sv = st.text;
-    const std::size_t open = sv.find('['), close = sv.find(']');
-    auto n = open != std::string_view::npos && close != std::string_view::npos ? parse_int(sv.substr(open + 1, close - open - 1)) : std::nullopt;
-    if (!n || *n < 2 || *n > kMaxNodes) throw fail("expected the state number as [N], found '" + st.text + "'");
+    if (header.find(".stream[") != std::string::npos) throw fail("tree '" + header + "' is for one stream; glossa's models have one stream");
+    const auto n = state_of(header);
+    if (!n || *n < 2 || *n > kMaxNodes) throw fail("expected the state number as [N] with N >= 2, found '" + header + "'");
     tree.state = static_cast<int>(*n);
     if (i < t.size() && t[i].quoted) {
       tree.single_leaf = t[i++].text;
@@ -188,12 +252,14 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
     std::vector<std::pair<long, TreeNode>> nodes;
     auto child_of = [&](const Tok& tok) {
       TreeNode::Child c;
-      if (tok.quoted) {
+      auto id = tok.quoted ? std::nullopt : parse_int(tok.text);
+      if (!id && !tok.quoted && !tok.text.empty() && (std::isdigit(static_cast<unsigned char>(tok.text[0])) || tok.text[0] == '-'))
+        throw fail("expected a node id (0, -1, ...) or a leaf, found '" + tok.text + "'");
+      if (!id) {  // a leaf: HHEd quotes it, and reads it bare too
         c.leaf = tok.text;
         return c;
       }
-      auto id = parse_int(tok.text);
-      if (!id || *id > 0 || *id < -kMaxNodes) throw fail("expected a node id (0, -1, ...) or a quoted leaf, found '" + tok.text + "'");
+      if (*id > 0 || *id < -kMaxNodes) throw fail("expected a node id (0, -1, ...) or a quoted leaf, found '" + tok.text + "'");
       c.node = static_cast<int>(-*id);
       if (c.node == 0) throw fail("a node cannot lead back to the root");
       return c;

@@ -32,6 +32,7 @@ HhedEditor::HhedEditor(hmm::ModelSet& set, std::vector<hmm::HmmListEntry> list, 
   }
   set_.models = std::move(keep);
   set_.compact();
+  names_.load_list(list_);
 }
 
 void HhedEditor::run(const std::vector<Command>& commands, const std::string& script) {
@@ -113,6 +114,9 @@ void HhedEditor::clone(const std::string& list_path) {
   set_.compact();
   list_.clear();
   for (const auto& m : set_.models) list_.push_back({m.name, m.name});
+  HtkNameTable cloned;
+  cloned.load_list(list_);
+  names_.replace_with(cloned);
   log_ << "hhed-cluster: CL: " << set_.models.size() << " models\n";
 }
 
@@ -180,9 +184,18 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
   co.mdl = options_.mdl;
   co.mdl_factor = options_.mdl_factor;
   co.min_occupancy = min_occupancy_;
-  if (const auto* vf = set_.variance_floor()) co.var_floor = std::max(co.var_floor, *std::min_element(vf->begin(), vf->end()));
-  std::vector<std::string> patterns = items.patterns;
-  ClusterResult r = cluster(ci, trees_.questions, co, prefix, patterns, s);
+  co.merge = options_.tree_merge;
+  if (const auto* vf = set_.variance_floor()) co.var_floor = *vf;
+  ClusterResult r = cluster(ci, trees_.questions, co, prefix);
+  // HTK names a tree by the base phone its models share; a tree over several (HTS's -p) by its patterns.
+  r.tree.state = s;
+  r.tree.base = centre_phone(set_.models[static_cast<std::size_t>(ms.front())].name);
+  for (int mi : ms)
+    if (centre_phone(set_.models[static_cast<std::size_t>(mi)].name) != r.tree.base) {
+      r.tree.base.clear();
+      r.tree.patterns = items.patterns;
+      break;
+    }
   for (std::size_t leaf = 0; leaf < r.members.size(); ++leaf) {
     set_.states.push_back(r.leaf_states[leaf]);
     const int pool = static_cast<int>(set_.states.size() - 1);
@@ -194,8 +207,8 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
   clustered_[s].second += r.members.size();
   trees_.trees.push_back(std::move(r.tree));
   char buf[200];
-  std::snprintf(buf, sizeof buf, "hhed-cluster: TB %s: %zu states -> %zu leaves, log likelihood %.1f -> %.1f\n",
-                prefix.c_str(), ci.size(), r.members.size(), r.log_likelihood_root, r.log_likelihood_leaves);
+  std::snprintf(buf, sizeof buf, "hhed-cluster: TB %s: %zu states -> %zu leaves (%zu merged), log likelihood %.1f -> %.1f\n",
+                prefix.c_str(), ci.size(), r.members.size(), r.merged, r.log_likelihood_root, r.log_likelihood_leaves);
   log_ << buf;
 }
 
@@ -228,26 +241,30 @@ void HhedEditor::add_unseen(const std::string& list_path) {
     ++added;
   }
   list_ = std::move(list);
+  HtkNameTable fresh;
+  fresh.load_list(list_);
+  names_.replace_with(fresh);
   log_ << "hhed-cluster: AU: " << added << " models synthesised from the trees, " << set_.models.size() << " in all\n";
 }
 
 void HhedEditor::compact_list(const std::string& list_path) {
-  std::map<std::pair<std::vector<int>, int>, std::string> physical;
   std::map<std::string, std::string> physical_of;
-  std::vector<hmm::Model> keep;
-  for (const hmm::Model& m : set_.models) {
-    auto [it, fresh] = physical.emplace(std::make_pair(m.states, m.trans), m.name);
-    physical_of[m.name] = it->second;
-    if (fresh) keep.push_back(m);
-  }
+  for (const auto& e : list_) physical_of[e.logical] = e.physical;
+  auto same = [&](const std::string& a, const std::string& b) {
+    const hmm::Model* x = set_.find(a);
+    const hmm::Model* y = set_.find(b);
+    return x && y && x->trans == y->trans && x->states == y->states;
+  };
+  std::vector<hmm::HmmListEntry> list = names_.compact(physical_of, same);
+  std::set<std::string> physical;
   std::string out;
-  std::vector<hmm::HmmListEntry> list;
-  for (const auto& e : list_) {
-    auto it = physical_of.find(e.physical);
-    const std::string& p = it == physical_of.end() ? e.physical : it->second;
-    list.push_back({e.logical, p});
-    out += e.logical == p ? e.logical + "\n" : e.logical + " " + p + "\n";
+  for (const auto& e : list) {
+    physical.insert(e.physical);
+    out += e.logical == e.physical ? e.logical + "\n" : e.logical + " " + e.physical + "\n";
   }
+  std::vector<hmm::Model> keep;
+  for (const hmm::Model& m : set_.models)
+    if (physical.count(m.name)) keep.push_back(m);
   set_.models = std::move(keep);
   set_.compact();
   list_ = std::move(list);

@@ -11,12 +11,14 @@
 #include "glossa/tree/cluster.h"
 #include "glossa/tree/decision_tree.h"
 #include "glossa/tree/hhed_script.h"
+#include "glossa/tree/htk_name_table.h"
 
 namespace glossa::tree {
 
 struct EditorOptions {
   bool mdl = false;         // TB uses HTS's MDL rule instead of its threshold
   double mdl_factor = 1.0;  // alpha
+  bool tree_merge = true;   // HHEd's TREEMERGE: TB merges similar leaves after growing a tree
   int trace = 0;
 };
 
@@ -49,7 +51,8 @@ class HhedEditor {
   std::ostream& log_;
   TreeSet trees_;
   hmm::StatsTable stats_;
-  double min_occupancy_ = 0;
+  double min_occupancy_ = -1;  // RO's threshold; none until RO
+  HtkNameTable names_;          // HHEd's order of model names, for CO
   std::map<int, std::pair<std::size_t, std::size_t>> clustered_;  // state -> (states in, leaves out)
 };
 

@@ -58,7 +58,28 @@ TEST(Trees, RoundTripAndLookup) {
   EXPECT_EQ(*back.leaf_for("c-b+x", 3), "b_s3_1");
   EXPECT_EQ(*back.leaf_for("c-b+x", 2), "b_s2_1");
   EXPECT_EQ(back.leaf_for("c-d+x", 3), nullptr);
-  EXPECT_NE(text.find("  0 R-Nasal -1 \"b_s3_3\""), std::string::npos);  // id, question, no, yes
+  // HTK 3.4.1's layout: id, question (single-quoted), no, yes; a tree over patterns as HHEd -p names it.
+  EXPECT_NE(text.find("{(*-b+*)}[3]\n{\n   0                'R-Nasal'      -1      \"b_s3_3\" \n"), std::string::npos) << text;
+}
+
+TEST(Trees, HtkBasePhoneTreesServeEveryModelOfThatPhone) {
+  const std::string htk =
+      "QS 'L-a' { \"a-*\" }\nQS 'R\\'q' { \"*+q\" }\n\n"
+      "b[2]\n{\n   0  'L-a'  -1  \"ST_b_2_1\" \n  -1  'R\\'q'  \"ST_b_2_2\"  \"ST_b_2_1\" \n}\n\n"
+      "sil[3]\n   \"ST_sil_3_1\"\n\n";
+  TreeSet ts = parse_trees(htk, "trees");
+  ASSERT_EQ(ts.trees.size(), 2u);
+  EXPECT_EQ(ts.trees[0].base, "b");
+  EXPECT_EQ(ts.questions[1].name, "R'q");
+  EXPECT_EQ(*ts.leaf_for("a-b+x", 2), "ST_b_2_1");
+  EXPECT_EQ(*ts.leaf_for("b+q", 2), "ST_b_2_1");  // a merged leaf under two parents
+  EXPECT_EQ(*ts.leaf_for("b", 2), "ST_b_2_2");
+  EXPECT_EQ(*ts.leaf_for("sil", 3), "ST_sil_3_1");
+  EXPECT_EQ(ts.leaf_for("a-c+x", 2), nullptr);
+  EXPECT_EQ(format_trees(parse_trees(format_trees(ts), "again")), format_trees(ts));
+  EXPECT_NE(format_trees(ts).find("QS 'R\\'q' { \"*+q\" }\n"), std::string::npos);
+  EXPECT_GLOSSA_ERROR(parse_trees("QS 'a' { \"a-*\" }\nb\n   \"x\"\n", "t"), "trees over whole models are not supported");
+  EXPECT_GLOSSA_ERROR(parse_trees("QS 'a' { \"a-*\" }\nb[2].stream[1]\n   \"x\"\n", "t"), "is for one stream");
 }
 
 TEST(Trees, ReadsHtsStyleTreesAndRejectsBrokenOnes) {
@@ -79,7 +100,7 @@ TEST(Cluster, SplitsOnTheQuestionThatSeparatesTheMeans) {
   std::vector<Question> qs = {{"L-a", {"a-*"}}, {"R-Nasal", {"*+m", "*+n"}}};
   ClusterOptions o;
   o.threshold = 1;
-  ClusterResult r = cluster(items, qs, o, "b_s2_", {"*-b+*"}, 2);
+  ClusterResult r = cluster(items, qs, o, "b_s2_");
   ASSERT_EQ(r.tree.nodes.size(), 1u);
   EXPECT_EQ(r.tree.nodes[0].question, 1);
   ASSERT_EQ(r.members.size(), 2u);
@@ -92,14 +113,14 @@ TEST(Cluster, SplitsOnTheQuestionThatSeparatesTheMeans) {
   EXPECT_NEAR(r.log_likelihood_leaves - r.log_likelihood_root, 0.5 * 400 * std::log(26.0), 1e-9);
   // A threshold above the gain, a minimum occupancy above a side, or MDL with a large factor: no split.
   o.threshold = 1e6;
-  EXPECT_EQ(cluster(items, qs, o, "p", {"*"}, 2).members.size(), 1u);
+  EXPECT_EQ(cluster(items, qs, o, "p").members.size(), 1u);
   o.threshold = 0;
   o.min_occupancy = 250;
-  EXPECT_EQ(cluster(items, qs, o, "p", {"*"}, 2).members.size(), 1u);
+  EXPECT_EQ(cluster(items, qs, o, "p").members.size(), 1u);
   o.min_occupancy = 0;
   o.mdl = true;
   o.mdl_factor = 1;  // 1/2 * 2 * ln 400 = 6.0, far below the gain
-  EXPECT_EQ(cluster(items, qs, o, "p", {"*"}, 2).members.size(), 2u);
+  EXPECT_EQ(cluster(items, qs, o, "p").members.size(), 2u);
 }
 
 TEST(Context, NamesAndCentres) {
