@@ -53,7 +53,7 @@ setup_file() {
   assert_bad_input "$T/o.mlf" "bad.tsv: utterance $id: syllable 'hoa3' is not in the lexicon"
   ema2feat --corpus glossa "$W/c/ema/$id.tsv" "$T/$id.htk"
   run --separate-stderr hmmalign -H "$W/hmm2/hmmdefs" -I "$W/test.mlf" -i "$T/o.mlf" "$W/phones" "$T/$id.htk"
-  assert_bad_input "$T/o.mlf" "$id.htk: frames of 18 values, but the models expect 39"
+  assert_bad_input "$T/o.mlf" "$id.htk: byte 8: features of kind USER_D_A with 18 values a frame, the models MFCC_D_A_0 with 39"
   printf '%s\t%s\n' "$id" "$(printf 'ma1 %.0s' $(seq 200)) ." > "$T/long.tsv"
   run --separate-stderr hmmalign -H "$W/hmm2/hmmdefs" --pinyin "$T/long.tsv" --lexicon "$R/conf/lexicon" -i "$T/o.mlf" "$W/phones" "$W/mfc/$id.mfc"
   assert_bad_input "$T/o.mlf" "cannot hold the 402 models of the transcript"

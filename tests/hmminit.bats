@@ -113,3 +113,23 @@ P
   run hmminit --states 0 -S x -M y list
   assert_failure 2
 }
+
+@test "without a prototype the models take the data's kind (USER_D_A here); --kind writes another" {
+  HTKW="$DATA/htk-written"
+  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
+  C="$T/bench"
+  /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$C" --seed 360 --utts 40 > /dev/null
+  cd "$C"
+  hmminit -S train.scp -I mono.mlf -M "$T/a" monolist 2>/dev/null
+  grep -q '^<VECSIZE> 18<NULLD><USER_D_A><DIAGC>$' "$T/a/hmmdefs"
+  grep -q '<USER_D_A>' "$T/a/vFloors"
+  hmminit --kind USER -S train.scp -I mono.mlf -M "$T/b" monolist 2>/dev/null
+  grep -q '<USER><DIAGC>' "$T/b/hmmdefs"
+  # a prototype of another kind than the data is refused, as HInit's CheckData does
+  sed 's/<USER_D_A>/<USER>/' proto > "$T/proto.user"
+  run --separate-stderr hmminit -H "$T/proto.user" -S train.scp -I mono.mlf -M "$T/c" monolist
+  assert_failure 1
+  [[ "$stderr" == *"features of kind USER_D_A"*"the models USER"* ]] || fail "$stderr"
+  run hmminit --kind NOPE -S train.scp -I mono.mlf -M "$T/d" monolist
+  assert_failure 2
+}

@@ -130,7 +130,7 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
   hmmsample --truth 6 --dim 4 --states 5 --seed 1 -M "$T/d4"
   run --separate-stderr hmmrest -H "$T/d4/truth.mmf" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/o" "$D/list"
   assert_failure 1
-  [[ "$stderr" == *"frames have 3 values, the models 4"* ]]
+  [[ "$stderr" == *"byte 8: features of kind USER with 3 values a frame, the models USER with 4"* ]] || fail "$stderr"
 
   [ ! -e "$T/o/hmmdefs" ]
   hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/acc" -p 1 "$D/list" 2>/dev/null
@@ -154,4 +154,33 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
   assert_failure 2
   run hmmrest -H "$H0" -M "$T/u" -u xyz -S s list
   assert_failure 2
+}
+
+# HERest's own MMFs (../shared/data/htk-written) on the corpus they were trained on (its first utterances).
+htk_corpus() {
+  HTKW="$DATA/htk-written"
+  [ -d "$HTKW" ] || skip "no HTK-written files at $HTKW"
+  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
+  C="$BATS_FILE_TMPDIR/bench40"
+  [ -d "$C" ] || /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$C" --seed 360 --utts 40 > /dev/null
+}
+
+@test "HERest's monophone and triphone MMFs load, re-estimate and keep their kind; data of another kind is refused" {
+  htk_corpus
+  cd "$C"
+  zcat "$HTKW/mono/hmmdefs.HERest.gz" > "$T/mono"
+  zcat "$HTKW/tri2.hmmdefs.gz" > "$T/tri2"
+  run hmmrest -H "$T/mono" -S train.scp -I mono.mlf -M "$T/m1" monolist
+  assert_success
+  assert_output --partial "40 utterances (0 skipped)"
+  grep -q '<USER_D_A>' "$T/m1/mono"
+  run hmmrest -H "$T/tri2" -S train.scp -I tri.mlf -M "$T/t1" "$HTKW/trilist"
+  assert_success
+  [ "$(grep -c '^~h' "$T/t1/tri2")" -eq 4332 ]
+  # HERest's CheckData: a USER set does not take USER_D_A features
+  sed 's/<USER_D_A>/<USER>/' "$T/mono" > "$T/mono.user"
+  run --separate-stderr hmmrest -H "$T/mono.user" -S train.scp -I mono.mlf -M "$T/m2" monolist
+  assert_failure 1
+  [[ "$stderr" == *"utt001.htk: byte 10: features of kind USER_D_A with 18 values a frame, the models USER with 18"* ]] || fail "$stderr"
+  [ ! -e "$T/m2/mono.user" ]
 }

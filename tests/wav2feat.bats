@@ -36,7 +36,7 @@ setup_file() {
   wav2feat -C "$CONF" "$SPEECH.wav" "$T/a.mfc"
   read -r n period size kind < <(htk_header "$T/a.mfc")
   [ "$size" -eq $((39 * 4)) ] && [ "$period" -eq 50000 ]
-  [ "$kind" -eq $((6 + 256 + 512 + 8192)) ]
+  [ "$kind" -eq $((6 + 256 + 512 + 8192 + 4096)) ]  # MFCC_D_A_0 with _K: HCopy saves with its checksum
   # the same run twice gives the same bytes (the dither is seeded)
   wav2feat -C "$CONF" "$SPEECH.wav" "$T/b.mfc"
   cmp "$T/a.mfc" "$T/b.mfc"
@@ -73,4 +73,25 @@ setup_file() {
   assert_bad_input "$T/o/a.mfc" "TARGETKIND: only MFCC and FBANK analyses are supported"
   run wav2feat -C "$CONF" "$SPEECH.wav"
   assert_failure 2
+}
+
+@test "HCopy's own files: the same header (with _K, as SAVEWITHCRC's default asks), a valid checksum, values within 1e-4" {
+  need_data
+  H="$DATA/htk-written/mfcc"
+  [ -d "$H" ] || skip "no HTK-written files at $H"
+  for k in MFCC_0_E MFCC_E_D_A; do
+    wav2feat -C "$H/$k.conf" "$EMA/mocha/fsew0_001.wav" "$T/$k.mfc"
+    cmp -n 12 "$T/$k.mfc" "$H/htk_fsew0_001_$k.mfc"  # nSamples, period, size, kind with _K
+    [ "$(stat -c %s "$T/$k.mfc")" -eq "$(stat -c %s "$H/htk_fsew0_001_$k.mfc")" ]
+    # the checksum as the HTK book defines it: crc = (crc * 65536 + u16) mod 36897 over the data
+    perl -0777 -ne 'my $d = substr($_, 12, -2); my $c = 0; $c = ($c * 65536 + $_) % 36897 for unpack("n*", $d);
+      exit($c == unpack("n", substr($_, -2)) ? 0 : 1)' "$T/$k.mfc" || fail "$k: checksum does not match the data"
+    perl -0777 -ne 'print pack("f*", unpack("f>*", substr($_, 12, length($_) - 14)))' "$T/$k.mfc" > "$T/$k.ours"
+    perl -0777 -ne 'print pack("f*", unpack("f>*", substr($_, 12, length($_) - 14)))' "$H/htk_fsew0_001_$k.mfc" > "$T/$k.htk"
+    aeq -a 1e-4 "$T/$k.ours" "$T/$k.htk"
+  done
+  printf 'SAVEWITHCRC = F\n' > "$T/nocrc.conf"
+  wav2feat -C "$H/MFCC_0_E.conf" -C "$T/nocrc.conf" "$EMA/mocha/fsew0_001.wav" "$T/nocrc.mfc"
+  [ "$(htk_header "$T/nocrc.mfc" | cut -d' ' -f4)" -eq $((06 | 020000 | 0100)) ]
+  [ "$(stat -c %s "$T/nocrc.mfc")" -eq $(($(stat -c %s "$T/MFCC_0_E.mfc") - 2)) ]
 }

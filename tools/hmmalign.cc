@@ -158,8 +158,7 @@ int run(const Options& o, int argc, char** argv) {
   for (const std::string& f : feats)
     batch.item([&] {
       io::ParamFile p = io::read_param_file(f, {order});
-      if (p.dim != set.vecsize())
-        throw Error(f, "", "frames of " + std::to_string(p.dim) + " values, but the models expect " + std::to_string(set.vecsize()));
+      check_features(p, set, f);
       std::vector<AlignItem> seq = transcripts.sequence(f, list);
       Alignment a = viterbi_align(set, seq, p, o.beam > 0 ? o.beam : std::numeric_limits<double>::infinity(), f);
       io::Labels labels = to_labels(a, seq, set, p.sample_period, o);

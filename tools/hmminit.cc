@@ -1,8 +1,8 @@
 // hmminit — initial HMMs from data: HInit's segmental k-means, or HCompV's flat start.
 //
 // In:  HTK feature files (-S), their labels (-I MLF or -L folder), a prototype (-H, an HTK
-//      definition file) or prototype options (--states, --kind; the vector size comes from
-//      the data), and the phones to initialise: -l PHONE, or an HMM list.
+//      definition file, whose kind the data must have) or prototype options (--states; the
+//      kind and vector size come from the data; --kind writes another), and the phones to initialise: -l PHONE, or an HMM list.
 // Out: in -M DIR an HTK text MMF: DIR/PHONE (with -l; -o renames the model) or DIR/hmmdefs
 //      (every phone of the list), and DIR/vFloors, the ~v "varFloor1" macro at -f times the
 //      global variance (HCompV's file; hmmdefs carries the same macro).
@@ -33,7 +33,7 @@ using namespace glossa::hmm;
 
 struct Options {
   DataOptions data;
-  std::string proto, out_dir, label, out_name, list, mmf_name = "hmmdefs", kind = "USER";
+  std::string proto, out_dir, label, out_name, list, mmf_name = "hmmdefs", kind;
   int states = 5, max_iterations = 20, min_examples = 3, trace = 0;
   double epsilon = 1e-4, min_variance = 0, floor_fraction = 0.01, self_loop = 0.6;
   bool flat = false, echo = false;
@@ -72,13 +72,23 @@ int run(Options& o, int argc, char** argv) {
 
   const io::ByteOrder order = o.data.byte_order();
   const std::vector<std::string> files = o.data.feature_files();
+  std::string declared;  // --kind: the kind written, whatever the data say
+  if (!o.kind.empty()) {
+    try {
+      declared = io::ParamKind::parse(o.kind).to_string();
+    } catch (const Error& e) {
+      throw CLI::ValidationError("--kind", e.what());
+    }
+  }
   ModelSet proto;
   if (!o.proto.empty()) {
     load_mmf(o.proto, proto);
     if (proto.models.size() != 1) throw Error(o.proto, "", "a prototype file must define exactly one model");
   } else {
-    int vecsize = io::read_param_file(files.front(), {order}).dim;
-    proto = make_prototype("proto", o.states, vecsize, o.kind, o.self_loop);
+    // As HInit's prototype would have to: the kind and vector size of the data.
+    const io::ParamFile first = io::read_param_file(files.front(), {order});
+    const std::string kind = first.kind.without(io::qual::C).without(io::qual::K).to_string();
+    proto = make_prototype("proto", o.states, first.dim, kind, o.self_loop);
   }
 
   ModelSet set;
@@ -123,6 +133,7 @@ int run(Options& o, int argc, char** argv) {
 
   std::filesystem::create_directories(o.out_dir);
   const std::string out = (std::filesystem::path(o.out_dir) / (o.label.empty() ? o.mmf_name : set.models.front().name)).string();
+  if (!declared.empty()) set.options.kind = declared;
   write_mmf(out, set);
   if (auto* f = set.variance_floor()) {
     ModelSet floors;
@@ -152,7 +163,7 @@ int main(int argc, char** argv) {
   app.add_option("--mmf", o.mmf_name, "file name of the MMF written for a list")->capture_default_str();
   app.add_option("--states", o.states, "emitting states of the prototype (without -H)")
       ->capture_default_str()->check(CLI::Range(1, 100));
-  app.add_option("--kind", o.kind, "parameter kind of the prototype (without -H)")->capture_default_str();
+  app.add_option("--kind", o.kind, "parameter kind to write in the models [the data's, or the prototype's]");
   app.add_option("--self-loop", o.self_loop, "initial self-loop probability (without -H)")
       ->capture_default_str()->check(CLI::Range(0.0, 0.99));
   app.add_flag("--flat", o.flat, "HCompV flat start: the global mean and variance everywhere");

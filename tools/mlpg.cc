@@ -58,11 +58,12 @@ struct Options {
   bool htk = false, text = false;
 };
 
-void write_output(const Options& o, const std::vector<double>& c, int dim) {
+void write_output(const Options& o, const std::vector<double>& c, int dim,
+                  io::ParamKind kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)}) {
   if (o.htk) {
     io::ParamFile p;
     p.sample_period = static_cast<std::int32_t>(o.period);
-    p.kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)};
+    p.kind = kind;
     p.dim = dim;
     p.data.assign(c.begin(), c.end());
     io::write_param_file(o.out, p);
@@ -92,6 +93,14 @@ int model_mode(const Options& o) {
   std::vector<io::Window> windows;
   for (const auto& w : o.window_files) windows.push_back(io::read_window(w));
   if (windows.empty()) windows = io::default_windows();
+  // The models' kind says how many blocks a frame has when it names _D and _A (USER_D_A: 3).
+  const io::ParamKind kind = io::ParamKind::parse(set.options.kind);
+  if ((kind.has(io::qual::D) || kind.has(io::qual::A)) && static_cast<int>(windows.size()) != kind.blocks())
+    throw Error(o.mmfs.front(), "", "models of kind " + kind.to_string() + " have " + std::to_string(kind.blocks()) +
+                                        " blocks a frame, but " + std::to_string(windows.size()) + " windows were given");
+  if (set.vecsize() % static_cast<int>(windows.size()) != 0)
+    throw Error(o.mmfs.front(), "", "vector size " + std::to_string(set.vecsize()) + " is not a multiple of the " +
+                                        std::to_string(windows.size()) + " windows");
 
   io::Labels labels = io::read_htk_labels(o.label);
   if (labels.empty()) throw Error(o.label, "", "no labels");
@@ -121,7 +130,7 @@ int model_mode(const Options& o) {
     }
     io::write_htk_labels(o.state_labels, st);
   }
-  write_output(o, c, pdfs.static_dim);
+  write_output(o, c, pdfs.static_dim, kind.without(io::qual::D).without(io::qual::A));
   return 0;
 }
 

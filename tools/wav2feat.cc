@@ -4,6 +4,9 @@
 //      configuration files (-C) with HCopy's keys (TARGETKIND, TARGETRATE, WINDOWSIZE, ...).
 // Out: HTK parameter files (big-endian), e.g. MFCC_0_D_A.
 //
+// As HCopy saves: with the _K checksum unless SAVEWITHCRC = F (or with it when TARGETKIND says
+// _K), big-endian unless NATURALWRITEORDER = T.
+//
 // SOURCERATE in the configuration fixes the rate the analysis (and so the models) expect: a
 // file at another rate is an error unless --resample lets libsamplerate convert it.
 //
@@ -31,7 +34,8 @@ struct Options {
   bool resample = false, echo = false;
 };
 
-void analyse(const audio::MfccConfig& m, const std::string& in, const std::string& out, const Options& o) {
+void analyse(const audio::MfccConfig& m, const io::ParamWriteOptions& save, const std::string& in, const std::string& out,
+             const Options& o) {
   audio::Sound s = audio::read_sound(in);
   std::vector<float> mono(s.frames());
   if (s.channels != 1 && o.channel == 0)
@@ -51,21 +55,26 @@ void analyse(const audio::MfccConfig& m, const std::string& in, const std::strin
       rate = want;
     }
   }
-  io::write_param_file(out, audio::compute_mfcc(mono, rate, m, in));
+  io::write_param_file(out, audio::compute_mfcc(mono, rate, m, in), save);
 }
 
 int run(const Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
   const std::string where = o.configs.empty() ? "configuration" : o.configs.back();
-  const audio::MfccConfig m = audio::mfcc_config(io::read_htk_configs(o.configs), where);
+  const io::HtkConfig config = io::read_htk_configs(o.configs);
+  const audio::MfccConfig m = audio::mfcc_config(config, where);
+  io::ParamWriteOptions save;
+  const auto target = config.get("TARGETKIND");
+  save.crc = config.get_bool("SAVEWITHCRC").value_or(true) || (target && io::ParamKind::parse(*target).has(io::qual::K));
+  if (config.get_bool("NATURALWRITEORDER").value_or(false)) save.order = io::native_order();
   if (o.script.empty()) {
     if (o.args.size() != 2) throw CLI::ValidationError("IN OUT", "expected IN OUT, or -S list");
-    analyse(m, o.args[0], o.args[1], o);
+    analyse(m, save, o.args[0], o.args[1], o);
     return 0;
   }
   if (!o.args.empty()) throw CLI::ValidationError("-S", "give IN OUT or -S list, not both");
   cli::Batch batch("wav2feat");
-  for (const auto& e : io::read_script(o.script, io::ScriptColumns::two)) batch.item([&] { analyse(m, e.in, e.out, o); });
+  for (const auto& e : io::read_script(o.script, io::ScriptColumns::two)) batch.item([&] { analyse(m, save, e.in, e.out, o); });
   return batch.finish();
 }
 

@@ -94,11 +94,11 @@ void regression(const std::vector<double>& in, std::size_t frames, int dim, int 
 
 MfccConfig mfcc_config(const io::HtkConfig& c, const std::string& where) {
   MfccConfig m;
-  if (auto k = c.get("TARGETKIND")) m.kind = io::ParamKind::parse(*k);
+  if (auto k = c.get("TARGETKIND")) m.kind = io::ParamKind::parse(*k).without(io::qual::K);  // _K: how it is saved
   const io::BaseKind base = m.kind.base();
   if (base != io::BaseKind::mfcc && base != io::BaseKind::fbank)
     throw Error(where, "TARGETKIND", "only MFCC and FBANK analyses are supported, not " + m.kind.to_string());
-  for (auto [q, name] : {std::pair{io::qual::N, "_N"}, {io::qual::C, "_C"}, {io::qual::K, "_K"}})
+  for (auto [q, name] : {std::pair{io::qual::N, "_N"}, {io::qual::C, "_C"}})
     if (m.kind.has(q)) throw Error(where, "TARGETKIND", std::string("qualifier ") + name + " is not supported");
   if (m.kind.has(io::qual::A) && !m.kind.has(io::qual::D)) throw Error(where, "TARGETKIND", "_A needs _D");
   m.target_rate = number(c, "TARGETRATE", m.target_rate, 1, 1e8, where);

@@ -69,14 +69,21 @@ int ModelList::find(const std::string& logical) const {
   return it == index_.end() ? -1 : it->second;
 }
 
+void check_features(const io::ParamFile& feats, const ModelSet& set, const std::string& path) {
+  const io::ParamKind models = io::ParamKind::parse(set.options.kind).without(io::qual::C).without(io::qual::K);
+  const io::ParamKind data = feats.kind.without(io::qual::C).without(io::qual::K);
+  if (!(data == models) || feats.dim != set.vecsize())
+    throw Error(path, at_byte(feats.dim != set.vecsize() ? 8 : 10),
+                "features of kind " + data.to_string() + " with " + std::to_string(feats.dim) + " values a frame, the models " +
+                    models.to_string() + " with " + std::to_string(set.vecsize()));
+}
+
 Utterance load_utterance(const std::string& path, const LabelSource& labels, const ModelSet& set,
                          const ModelList& list, io::ByteOrder order) {
   Utterance u;
   u.path = path;
   u.feats = io::read_param_file(path, {order});
-  if (u.feats.dim != set.vecsize())
-    throw Error(path, at_byte(8), "frames have " + std::to_string(u.feats.dim) + " values, the models " +
-                                      std::to_string(set.vecsize()));
+  check_features(u.feats, set, path);
   if (u.feats.frames() == 0) throw Error(path, at_byte(0), "no frames");
   u.labels = labels.labels_for(path, u.label_source);
   if (u.labels.empty()) throw Error(u.label_source, "", "no labels for " + path);

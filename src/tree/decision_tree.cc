@@ -34,8 +34,10 @@ int TreeSet::find_question(std::string_view name) const {
 }
 
 const std::string* TreeSet::leaf_for(std::string_view model, int state_number) const {
+  const std::string centre = centre_phone(std::string(model));
   for (const DecisionTree& t : trees) {
-    if (!t.covers(model, state_number)) continue;
+    if (t.state != state_number) continue;
+    if (t.base.empty() ? !t.covers(model, state_number) : t.base != centre) continue;
     if (t.nodes.empty()) return &t.single_leaf;
     int n = 0;
     for (;;) {

@@ -215,29 +215,33 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
 void HhedEditor::add_unseen(const std::string& list_path) {
   std::size_t added = 0;
   std::vector<hmm::HmmListEntry> list;
+  std::set<std::string> present;
+  std::map<std::string, std::size_t> like_of;  // centre phone -> the first model with it (its transitions)
+  for (std::size_t i = 0; i < set_.models.size(); ++i) {
+    present.insert(set_.models[i].name);
+    like_of.emplace(centre_phone(set_.models[i].name), i);
+  }
+  std::map<std::string, int> pool_of;
+  for (std::size_t i = 0; i < set_.states.size(); ++i)
+    if (!set_.states[i].macro.empty()) pool_of.emplace(set_.states[i].macro, static_cast<int>(i));
   for (const std::string& name : read_names(list_path)) {
     list.push_back({name, name});
-    if (set_.find(name)) continue;
+    if (!present.insert(name).second) continue;
     const std::string centre = centre_phone(name);
-    const hmm::Model* like = nullptr;
-    for (const hmm::Model& m : set_.models)
-      if (centre_phone(m.name) == centre) {
-        like = &m;
-        break;
-      }
-    if (!like) throw Error(list_path + ": no model with centre phone '" + centre + "' to build '" + name + "' like");
+    const auto like = like_of.find(centre);
+    if (like == like_of.end()) throw Error(list_path + ": no model with centre phone '" + centre + "' to build '" + name + "' like");
+    const hmm::Model& proto = set_.models[like->second];
     hmm::Model m;
     m.name = name;
-    m.trans = like->trans;
-    for (int s = 2; s < like->num_states(); ++s) {
+    m.trans = proto.trans;
+    for (int s = 2; s < proto.num_states(); ++s) {
       const std::string* leaf = trees_.leaf_for(name, s);
       if (!leaf) throw Error(list_path + ": no tree covers state " + std::to_string(s) + " of '" + name + "'");
-      const int pool = set_.state_macro(*leaf);
-      if (pool < 0) throw Error("tree leaf ~s \"" + *leaf + "\" is not in the models (load the clustered MMF with the trees)");
-      m.states.push_back(pool);
+      const auto pool = pool_of.find(*leaf);
+      if (pool == pool_of.end()) throw Error("tree leaf ~s \"" + *leaf + "\" is not in the models (load the clustered MMF with the trees)");
+      m.states.push_back(pool->second);
     }
-    const hmm::Model copy = m;
-    set_.models.push_back(copy);
+    set_.models.push_back(std::move(m));
     ++added;
   }
   list_ = std::move(list);
@@ -250,12 +254,17 @@ void HhedEditor::add_unseen(const std::string& list_path) {
 void HhedEditor::compact_list(const std::string& list_path) {
   std::map<std::string, std::string> physical_of;
   for (const auto& e : list_) physical_of[e.logical] = e.physical;
-  auto same = [&](const std::string& a, const std::string& b) {
-    const hmm::Model* x = set_.find(a);
-    const hmm::Model* y = set_.find(b);
-    return x && y && x->trans == y->trans && x->states == y->states;
+  std::map<std::string, const hmm::Model*> by_name;
+  for (const hmm::Model& m : set_.models) by_name.emplace(m.name, &m);
+  auto identity = [&](const std::string& name) {  // HHEd's EquivHMM: the same states and transitions
+    std::vector<int> id;
+    if (auto it = by_name.find(name); it != by_name.end()) {
+      id.push_back(it->second->trans);
+      id.insert(id.end(), it->second->states.begin(), it->second->states.end());
+    }
+    return id;
   };
-  std::vector<hmm::HmmListEntry> list = names_.compact(physical_of, same);
+  std::vector<hmm::HmmListEntry> list = names_.compact(physical_of, identity);
   std::set<std::string> physical;
   std::string out;
   for (const auto& e : list) {

@@ -58,7 +58,11 @@ class ModelList {
   bool allow_unknown_ = false;
 };
 
-// Loads and checks one utterance: vector size against the set's, every label a model of the
+// HERest's CheckData: the features' parameter kind (storage qualifiers _C and _K aside) and
+// vector size must be the models'. Throws glossa::Error naming the file and both kinds.
+void check_features(const io::ParamFile& feats, const ModelSet& set, const std::string& path);
+
+// Loads and checks one utterance: kind and vector size against the set's (check_features), every label a model of the
 // list, no label past the end of the features (one frame of slack). Throws glossa::Error.
 Utterance load_utterance(const std::string& path, const LabelSource& labels, const ModelSet& set,
                          const ModelList& list, io::ByteOrder order);

@@ -23,10 +23,11 @@ class HtkNameTable {
   void load_list(const std::vector<hmm::HmmListEntry>& list);
   // HHEd's SwapLists: this table's model names replaced by those of `other`, in its order.
   void replace_with(const HtkNameTable& other);
-  // HHEd's CO: `physical_of` maps each logical name to its model and `same` says whether two
-  // physical models are identical. Returns the tied list in HHEd's order (logical, physical).
-  template <class Same>
-  std::vector<hmm::HmmListEntry> compact(const std::map<std::string, std::string>& physical_of, Same same);
+  // HHEd's CO: `physical_of` maps each logical name to its model, and `identity` gives each
+  // physical model what makes two of them the same model (empty: like no other). Returns the
+  // tied list in HHEd's order (logical, physical).
+  template <class Identity>
+  std::vector<hmm::HmmListEntry> compact(const std::map<std::string, std::string>& physical_of, Identity identity);
 
   std::vector<std::string> names(char type) const;  // 'l' logical or 'h' physical, in table order
 
@@ -39,22 +40,18 @@ class HtkNameTable {
   std::map<std::uint32_t, std::vector<Entry>> buckets_;  // each bucket newest first
 };
 
-template <class Same>
-std::vector<hmm::HmmListEntry> HtkNameTable::compact(const std::map<std::string, std::string>& physical_of, Same same) {
+template <class Identity>
+std::vector<hmm::HmmListEntry> HtkNameTable::compact(const std::map<std::string, std::string>& physical_of, Identity identity) {
   // The physical models in table order; each takes the first identical one before it.
-  std::vector<std::string> kept;
+  std::map<std::vector<int>, std::string> first;
   std::map<std::string, std::string> rep;
   for (auto& [h, bucket] : buckets_)
     for (Entry& e : bucket) {
       if (e.type != 'h') continue;
+      const std::vector<int> id = identity(e.name);
       std::string to = e.name;
-      for (const std::string& k : kept)
-        if (same(e.name, k)) {
-          to = k;
-          break;
-        }
-      if (to == e.name) kept.push_back(e.name);
-      else e.type = '*';
+      if (!id.empty()) to = first.emplace(id, e.name).first->second;
+      if (to != e.name) e.type = '*';
       rep[e.name] = to;
     }
   // A logical name whose model went is entered anew at the head of its bucket.
