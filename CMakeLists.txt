@@ -105,7 +105,8 @@ add_library(glossa_tree
   src/tree/hhed_script.cc
   src/tree/hhed_editor.cc
   src/tree/context.cc
-  src/tree/htk_name_table.cc)
+  src/tree/htk_name_table.cc
+  src/tree/hled_editor.cc)
 target_link_libraries(glossa_tree PUBLIC glossa_hmm)
 
 # gen: trajectory generation from models (MLPG, durations, global variance)

@@ -42,3 +42,65 @@ load test_helper
   [[ "$stderr" == *"bad.mlf: line 1: expected '#!MLF!#'"* ]]
   [ ! -e "$T/t.mlf" ]
 }
+
+# hled SCRIPT LABELS... -> the names mono2tri --led gives one utterance, space-separated
+hled() {
+  printf '%s\n' "$1" > "$T/e.led"
+  shift
+  { echo '#!MLF!#'; echo '"*/u.lab"'; local t=0; for n in "$@"; do echo "$t $((t + 10)) $n"; t=$((t + 10)); done; echo .; } > "$T/in.mlf"
+  mono2tri --led "$T/e.led" -i "$T/out.mlf" "$T/in.mlf" 2>/dev/null
+  grep -v '^[#".]' "$T/out.mlf" | awk '{ print $3 }' | paste -sd' '
+}
+
+@test "--led: HLEd's TC edge rule, WB, NB and TC's arguments" {
+  [ "$(hled TC sil m a sp b sil)" = "sil sil-m+a m-a+sp a-sp+b sp-b+sil sil" ]
+  [ "$(hled $'WB sp\nTC' sil m a sp b sil)" = "sil sil-m+a m-a sp b+sil sil" ]
+  [ "$(hled $'NB sp\nTC' sil m a sp b sil)" = "sil sil-m+a m-a+b a-sp+b a-b+sil sil" ]
+  [ "$(hled $'WB sil\nTC' sil m a sil)" = "sil m+a m-a sil" ]
+  [ "$(hled 'TC x' m a b)" = "x-m+a m-a+b a-b+x" ]
+  [ "$(hled 'TC x y' m a b)" = "x-m+a m-a+b a-b+y" ]
+  [ "$(hled LC m a b)" = "m m-a b" ]  # the edge rule holds for LC and RC too
+  [ "$(hled RC m a b)" = "m a+b b" ]
+  [ "$(hled 'LC x' m a b)" = "x-m m-a a-b" ]
+}
+
+@test "--led: DE, RE, ME, IS, CH with DC and SB, EX, IT, and SO first" {
+  [ "$(hled 'DE sp' a sp b sp)" = "a b" ]
+  [ "$(hled 'RE sil h#' h# a h#)" = "sil a sil" ]
+  [ "$(hled 'ME ai a i' a i x a i)" = "ai x ai" ]
+  grep -q '^0 20 ai$' "$T/out.mlf"
+  [ "$(hled 'IS sil sil' a b)" = "sil a b sil" ]
+  grep -q '^20 20 sil$' "$T/out.mlf"
+  [ "$(hled $'DC V a e\nCH A V x *\nCH x * A *' a x x A)" = "a A x x" ]  # a run of CH sees the labels before it
+  [ "$(hled $'SB !\nDC E !\nCH y E x *' x x)" = "y x" ]
+  [ "$(hled EX a_b c)" = "a b c" ]
+  grep -q '^5 10 b$' "$T/out.mlf"
+  [ "$(hled $'TC\nIT\nDE a\nIT\nDE b' m a b)" = "m" ]  # with IT, m-a+b is an a
+  printf '#!MLF!#\n"*/u.lab"\n10 20 b\n0 10 a\n.\n' > "$T/in.mlf"
+  printf 'SO\nTC x\n' > "$T/e.led"
+  mono2tri --led "$T/e.led" -i "$T/out.mlf" "$T/in.mlf" 2>/dev/null
+  grep -q '^0 10 x-a+b$' "$T/out.mlf"
+}
+
+@test "--led TC on HERest's training corpus gives its triphone MLF, byte for byte; -n lists the names as HLEd does" {
+  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
+  C="$T/bench"
+  /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$C" --seed 360 --utts 40 > /dev/null
+  echo TC > "$T/tc.led"
+  mono2tri --led "$T/tc.led" -i "$T/tri.mlf" -n "$T/new" "$C/mono.mlf"
+  cmp "$T/tri.mlf" "$C/tri.mlf"
+  grep -v '^[#".]' "$C/tri.mlf" | awk '!seen[$3]++ { print $3 }' | cmp - "$T/new"
+}
+
+@test "--led: a bad script fails with its line" {
+  printf 'TC\nXX a\n' > "$T/bad.led"
+  printf '#!MLF!#\n"*/u.lab"\n0 10 a\n.\n' > "$T/in.mlf"
+  run --separate-stderr mono2tri --led "$T/bad.led" -i "$T/o.mlf" "$T/in.mlf"
+  assert_failure 1
+  [[ "$stderr" == *"bad.led: line 2: unknown or unsupported HLEd command 'XX'"* ]] || fail "$stderr"
+  printf 'CH x L a *\n' > "$T/bad2.led"
+  run --separate-stderr mono2tri --led "$T/bad2.led" -i "$T/o.mlf" "$T/in.mlf"
+  assert_failure 1
+  [[ "$stderr" == *"bad2.led: line 1: context 'L' is not defined by a DC command"* ]] || fail "$stderr"
+  [ ! -e "$T/o.mlf" ]
+}

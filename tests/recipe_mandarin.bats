@@ -32,6 +32,17 @@ setup_file() {
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 10 && $5 >= -1 && $5 <= 1) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
 }
 
+@test "every final MMF says the kind of the features it was trained on, as HERest and HVite require" {
+  kind_of() { sed -n 's/^<VECSIZE> [0-9]*<NULLD><\([A-Z0-9_]*\)><DIAGC>$/\1/p' "$1"; }
+  for sys in mono tri; do [ "$(kind_of "$E/$sys/final/hmmdefs")" = USER_D_A ] || fail "$sys: $(kind_of "$E/$sys/final/hmmdefs")"; done
+  [ "$(kind_of "$E/am/final/hmmdefs")" = MFCC_D_A_0 ] || fail "am: $(kind_of "$E/am/final/hmmdefs")"
+  # and the features say the same: USER_D_A = 9 + 0400 + 01000; MFCC_D_A_0 with HCopy's _K
+  f=$(ls "$E"/feats/train/*.htk | head -1)
+  [ "$(htk_header "$f" | cut -d' ' -f4)" -eq $((9 + 0400 + 01000)) ]
+  m=$(find "$E/am" -name '*.mfc' | head -1)
+  [ "$(htk_header "$m" | cut -d' ' -f4)" -eq $((6 + 0400 + 01000 + 020000 + 010000)) ]
+}
+
 @test "an animation: OBJ sequences with and without volume, pictures, tracks, a video" {
   id=$(head -1 "$E/anim.list")
   a="$E/anim/$id"

@@ -1,20 +1,24 @@
 // mono2tri — monophone labels to triphone labels, and the triphone lists (HLEd's TC).
 //
-// In:  an MLF of monophone labels (or HTK label files with -S).
+// In:  an MLF of monophone labels; optionally an HLEd edit script (--led) to apply instead of
+//      the built-in expansion: TC, WB, NB, ME, DE, RE, ... exactly as HLEd applies them.
 // Out: -i MLF of triphone labels "a-b+c" with the same times; -l the list of models the
 //      labels use (sorted); --full-list every triphone of the phones in --phones, for HHEd's AU.
 //      Context-independent phones (--ci, default sil,sp) keep their names and are context for
 //      their neighbours; skip phones (--skip, default sp) are looked through; ends of an
-//      utterance give biphones (HTS's convention).
+//      utterance give biphones (HTS's convention). -n writes, as HLEd -n does, every label name
+//      the output uses, in the order they first appear.
 //
 // Example:
 //   mono2tri -i tri.mlf -l triphones --phones monophones --full-list fulllist mono.mlf
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "glossa/hmm/model_set.h"
 #include "glossa/io/mlf.h"
 #include "glossa/tree/context.h"
+#include "glossa/tree/hled_editor.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/text.h"
@@ -33,14 +37,16 @@ std::set<std::string> names(const std::string& csv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string in, out_mlf, list, phones, full, ci = "sil,sp", skip = "sp";
+  std::string in, out_mlf, list, new_list, phones, full, led, ci = "sil,sp", skip = "sp";
   bool echo = false;
   CLI::App app{"Monophone labels to triphone labels and lists (HLEd TC).\n"
-               "Usage: mono2tri -i OUT.mlf [-l LIST] [--phones P --full-list FULL] IN.mlf",
+               "Usage: mono2tri -i OUT.mlf [--led EDIT.led] [-l LIST] [-n LIST] [--phones P --full-list FULL] IN.mlf",
                "mono2tri"};
   app.add_option("IN", in, "monophone MLF")->required()->type_name("MLF");
   app.add_option("-i", out_mlf, "triphone MLF to write")->required()->type_name("MLF");
+  app.add_option("--led", led, "HLEd edit script to apply instead of the built-in expansion")->type_name("FILE");
   app.add_option("-l", list, "write the sorted list of models the labels use")->type_name("FILE");
+  app.add_option("-n", new_list, "write the label names in the order they first appear (HLEd -n)")->type_name("FILE");
   app.add_option("--phones", phones, "monophone list for --full-list")->type_name("FILE");
   app.add_option("--full-list", full, "write every triphone of --phones")->type_name("FILE");
   app.add_option("--ci", ci, "context-independent phones, comma-separated")->capture_default_str();
@@ -50,13 +56,22 @@ int main(int argc, char** argv) {
     if (echo) cli::echo_command_line(argc, argv);
     if (full.empty() != phones.empty()) throw CLI::ValidationError("--full-list", "--full-list and --phones go together");
     tree::ContextOptions opt{names(ci), names(skip)};
+    std::optional<tree::HledScript> script;
+    if (!led.empty()) script = tree::read_hled_script(led);
     io::Mlf mlf = io::read_mlf(in);
     std::set<std::string> used;
+    std::vector<std::string> first_seen;
     for (auto& e : mlf.entries) {
-      e.labels = tree::expand_triphones(e.labels, opt);
-      for (const auto& l : e.labels) used.insert(l.name);
+      e.labels = script ? tree::apply_hled(*script, std::move(e.labels)) : tree::expand_triphones(e.labels, opt);
+      for (const auto& l : e.labels)
+        if (used.insert(l.name).second) first_seen.push_back(l.name);
     }
     io::write_mlf(out_mlf, mlf);
+    if (!new_list.empty()) {
+      std::string text;
+      for (const auto& n : first_seen) text += n + "\n";
+      write_file(new_list, text);
+    }
     if (!list.empty()) {
       std::string text;
       for (const auto& n : used) text += n + "\n";
