@@ -9,3 +9,18 @@ make_hmm_data() {
 
 # ll LOGFILE -> the log likelihood per frame an hmmrest pass reported
 ll() { sed -n 's/.*log likelihood per frame \([-0-9.e]*\) over.*/\1/p' "$1" | tail -1; }
+
+# make_tee_sp IN.mmf OUT.mmf: sp as HTS and the HTK book make it, a tee model — one emitting
+# state (a copy of sil's middle one) and an entry-to-exit transition of 0.3.
+make_tee_sp() {
+  perl -0777 -pe '
+    my ($mid) = /~h "sil"\n<BEGINHMM>.*?<STATE> 4\n(.*?)<STATE> 5/s or die "no sil state 4";
+    s{~h "sp"\n<BEGINHMM>.*?<ENDHMM>\n}{~h "sp"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n$mid<TRANSP> 3\n 0 0.7 0.3\n 0 0.6 0.4\n 0 0 0\n<ENDHMM>\n}s or die "no sp";
+  ' "$1" > "$2"
+}
+
+# bench_corpus DIR: the first 40 utterances of the HTK interchange corpus (make_train_bench.py)
+bench_corpus() {
+  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
+  [ -s "$1/train.scp" ] || /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$1" --seed 360 --utts 40 > /dev/null
+}

@@ -60,3 +60,18 @@ setup_file() {
   run hmmalign -H "$W/hmm2/hmmdefs" "$W/phones"
   assert_failure 2
 }
+
+@test "a tee model in the set: sp may take no frames, and a skipped sp leaves no label" {
+  load hmm_helper
+  C="$BATS_FILE_TMPDIR/bench40"
+  bench_corpus "$C"
+  cd "$C"
+  hmminit -S train.scp -I mono.mlf -M "$T/h0" monolist 2>/dev/null
+  make_tee_sp "$T/h0/hmmdefs" "$T/tee.mmf"
+  # a tee that is almost always taken: every sp is skipped, every other phone is aligned
+  perl -0777 -pi -e 's{(~h "sp".*?<TRANSP> 3\n)\s*0 0.7 0.3\n}{$1 0 1e-6 0.999999\n}s' "$T/tee.mmf"
+  run hmmalign -H "$T/tee.mmf" -I mono.mlf -i "$T/al.mlf" monolist $(head -3 train.scp)
+  assert_success
+  ! grep -q ' sp$' "$T/al.mlf"
+  [ "$(grep -c '^[0-9]' "$T/al.mlf")" -eq "$(awk '/utt00[123]/ { on = 1; next } /^\.$/ { on = 0 } on && $3 != "sp"' mono.mlf | wc -l)" ]
+}

@@ -115,10 +115,8 @@ P
 }
 
 @test "without a prototype the models take the data's kind (USER_D_A here); --kind writes another" {
-  HTKW="$DATA/htk-written"
-  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
   C="$T/bench"
-  /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$C" --seed 360 --utts 40 > /dev/null
+  bench_corpus "$C"
   cd "$C"
   hmminit -S train.scp -I mono.mlf -M "$T/a" monolist 2>/dev/null
   grep -q '^<VECSIZE> 18<NULLD><USER_D_A><DIAGC>$' "$T/a/hmmdefs"

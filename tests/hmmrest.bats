@@ -160,9 +160,8 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
 htk_corpus() {
   HTKW="$DATA/htk-written"
   [ -d "$HTKW" ] || skip "no HTK-written files at $HTKW"
-  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
   C="$BATS_FILE_TMPDIR/bench40"
-  [ -d "$C" ] || /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$C" --seed 360 --utts 40 > /dev/null
+  bench_corpus "$C"
 }
 
 @test "HERest's monophone and triphone MMFs load, re-estimate and keep their kind; data of another kind is refused" {
@@ -183,4 +182,18 @@ htk_corpus() {
   assert_failure 1
   [[ "$stderr" == *"utt001.htk: byte 10: features of kind USER_D_A with 18 values a frame, the models USER with 18"* ]] || fail "$stderr"
   [ ! -e "$T/m2/mono.user" ]
+}
+
+@test "a tee model (sp with an entry-to-exit transition) trains: its skip is re-estimated with its state" {
+  C="$BATS_FILE_TMPDIR/bench40"
+  bench_corpus "$C"
+  cd "$C"
+  hmminit -S train.scp -I mono.mlf -M "$T/h0" monolist 2>/dev/null
+  make_tee_sp "$T/h0/hmmdefs" "$T/tee.mmf"
+  run hmmrest -H "$T/tee.mmf" -S train.scp -I mono.mlf -M "$T/h1" monolist
+  assert_success
+  assert_output --partial "40 utterances (0 skipped)"
+  # sp keeps 3 states; its rows sum to 1 and the skip moved from 0.3
+  perl -0777 -ne '/~h "sp"\n<BEGINHMM>\n<NUMSTATES> 3\n.*?<TRANSP> 3\n\s*(\S+) (\S+) (\S+)\n\s*(\S+) (\S+) (\S+)\n/s or die "no tee sp";
+    abs($1 + $2 + $3 - 1) < 1e-9 && abs($4 + $5 + $6 - 1) < 1e-9 && abs($3 - 0.3) > 1e-3 or die "tee row: $1 $2 $3 / $4 $5 $6"' "$T/h1/tee.mmf"
 }

@@ -153,3 +153,22 @@ random_pdfs() {
     -o "$T/tied.f32" "$T/u.lab"
   cmp "$T/tied.f32" "$T/trees-htk-nomerge.f32"
 }
+
+@test "a tee model generates: a zero-length sp takes no frames; untimed, a tee above one half is skipped" {
+  load hmm_helper
+  C="$BATS_FILE_TMPDIR/bench40"
+  bench_corpus "$C"
+  W="$GLOSSA_SOURCE/recipes/mandarin/conf/win"
+  (cd "$C" && hmminit -S train.scp -I mono.mlf -M "$T/h0" monolist 2>/dev/null)
+  make_tee_sp "$T/h0/hmmdefs" "$T/tee.mmf"
+  printf '0 500000 sil\n500000 1000000 a\n1000000 1000000 sp\n1000000 1500000 b\n1500000 2000000 sil\n' > "$T/t.lab"
+  mlpg -H "$T/tee.mmf" -w "$W/win1" -w "$W/win2" -w "$W/win3" -o "$T/t.f32" --state-labels "$T/t.st" "$T/t.lab"
+  [ "$(stat -c %s "$T/t.f32")" -eq $((40 * 6 * 4)) ]  # 0.2 s at 5 ms
+  grep -q '^1000000 1000000 sp\[2\] sp$' "$T/t.st"
+  printf 'sil\na\nsp\nb\nsil\n' > "$T/u.lab"
+  mlpg -H "$T/tee.mmf" -w "$W/win1" -w "$W/win2" -w "$W/win3" -o "$T/u.f32" --state-labels "$T/u.st" "$T/u.lab"
+  awk '$3 == "sp[2]" { exit !($2 > $1) }' "$T/u.st"  # a tee of 0.3: visited
+  perl -0777 -pi -e 's{(~h "sp".*?<TRANSP> 3\n)\s*0 0.7 0.3\n}{$1 0 0.4 0.6\n}s' "$T/tee.mmf"
+  mlpg -H "$T/tee.mmf" -w "$W/win1" -w "$W/win2" -w "$W/win3" -o "$T/v.f32" --state-labels "$T/v.st" "$T/u.lab"
+  awk '$3 == "sp[2]" { exit !($2 == $1) }' "$T/v.st"  # a tee of 0.6: skipped
+}

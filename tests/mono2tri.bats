@@ -83,9 +83,9 @@ hled() {
 }
 
 @test "--led TC on HERest's training corpus gives its triphone MLF, byte for byte; -n lists the names as HLEd does" {
-  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
+  load hmm_helper
   C="$T/bench"
-  /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$C" --seed 360 --utts 40 > /dev/null
+  bench_corpus "$C"
   echo TC > "$T/tc.led"
   mono2tri --led "$T/tc.led" -i "$T/tri.mlf" -n "$T/new" "$C/mono.mlf"
   cmp "$T/tri.mlf" "$C/tri.mlf"

@@ -132,6 +132,8 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
       const int frames = frames_of(l.start, l.end, period);
       if (frames < 0) throw Error(source, place, "label ends before it starts");
       split = split_frames(frames, expected);
+    } else if (tr.at(0, tr.n - 1) >= 0.5) {
+      split.assign(expected.size(), 0);  // a tee model (sp) more likely skipped than visited: skipped
     } else {
       for (double d : expected) split.push_back(std::max(1, static_cast<int>(std::lround(d))));
     }
