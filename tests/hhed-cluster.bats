@@ -11,7 +11,7 @@ setup_file() {
   hmmsample --truth 6 --dim 3 --states 5 --seed 3 -M "$D"
   hmmsample -H "$D/truth.mmf" --list "$D/list" --utts 400 --seed 5 \
     --plant-centres p4,p5 --plant-right p2,p3 --plant-state 4 --plant-shift 4 -M "$D"
-  hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$D/mono0" "$D/list" 2>/dev/null
+  hmminit --rounded-segments -S "$D/train.scp" -I "$D/train.mlf" -M "$D/mono0" "$D/list" 2>/dev/null
   hmmrest -H "$D/mono0/hmmdefs" -S "$D/train.scp" -I "$D/train.mlf" -M "$D/mono1" "$D/list" 2>/dev/null
   hmmrest -H "$D/mono1/hmmdefs" -S "$D/train.scp" -I "$D/train.mlf" -M "$D/mono2" "$D/list" 2> "$D/mono2.log"
   mono2tri -i "$D/tri.mlf" -l "$D/tri.list" --phones "$D/list" --full-list "$D/full.list" "$D/train.mlf" 2>/dev/null

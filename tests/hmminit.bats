@@ -12,7 +12,9 @@ setup_file() {
 
 @test "segmental k-means recovers the generating models" {
   make_hmm_data
-  run hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$T/hmm0" "$D/list"
+  # The sampled phones differ by many standard deviations: the frame HTK's segments take from
+  # the next phone would swamp the variances, so these segments end where their labels end.
+  run hmminit --rounded-segments -S "$D/train.scp" -I "$D/train.mlf" -M "$T/hmm0" "$D/list"
   assert_success
   assert_output --partial "sil: 400 segments"
   # Means within 0.25 standard deviations, variances within 35%, transitions within 0.08.
@@ -73,7 +75,24 @@ P
   sed '0,/^650000 1450000 p4$/s//650000 650000 p4\n650000 1450000 p4/' "$D/train.mlf" > "$T/zero.mlf"
   run hmminit -S "$D/train.scp" -I "$T/zero.mlf" -M "$T/z" "$D/list"
   assert_success
+  assert_output --partial "segment of 1 frames is shorter than the 5 model p4 needs: skipped"  # HTK's frame at the end
+  run hmminit --rounded-segments -S "$D/train.scp" -I "$T/zero.mlf" -M "$T/z2" "$D/list"
   assert_output --partial "segment of 0 frames is shorter than the 5 model p4 needs: skipped"
+}
+
+@test "HInit's segments: frames floor(start/period) to floor(end/period), inclusive; -e, --rel-e, -w" {
+  make_hmm_data
+  period=$(htk_header "$(head -1 "$D/train.scp")" | cut -d' ' -f2)
+  want=$(awk -v p="$period" '$3 == "p2" { s = int($1 / p); e = int($2 / p); n += e - s + 1 } END { print n }' "$D/train.mlf")
+  run hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$T/h" "$D/list"
+  assert_success
+  assert_output --partial "p2: 241 segments, $want frames"
+  # -e is HInit's absolute change of the average log likelihood per segment: a huge one stops
+  # after the second pass, which changes nothing (HInit keeps the models of the pass before)
+  run hmminit -e 1e9 -S "$D/train.scp" -I "$D/train.mlf" -M "$T/e" "$D/list"
+  assert_output --partial "p2: 241 segments, $want frames, 2 iterations"
+  run hmminit --rel-e 0.5 -w 2 -S "$D/train.scp" -I "$D/train.mlf" -M "$T/r" "$D/list"
+  assert_output --partial "p2: 241 segments, $want frames, 2 iterations"
 }
 
 @test "bad data: missing phone, label past the end, wrong vector size, NaN" {

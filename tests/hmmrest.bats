@@ -6,7 +6,8 @@ load hmm_helper
 
 setup_file() {
   make_hmm_data
-  hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm0" "$D/list" 2>/dev/null
+  # sampled phones are far apart: segments end where their labels do (not HTK's extra frame)
+  hmminit --rounded-segments -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm0" "$D/list" 2>/dev/null
   hmminit --flat -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/flat0" "$D/list" 2>/dev/null
 }
 
@@ -76,11 +77,15 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
 
 @test "isolated re-estimation (HRest) on each phone's segments" {
   make_hmm_data
-  run hmmrest --isolated -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/iso" "$D/list"
+  run hmmrest --isolated --rounded-segments -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/iso" "$D/list"
   assert_success
   assert_output --partial "p4: "
   run mmfcmp --mean 0.25 --var 0.35 --trans 0.08 "$T/iso/hmmdefs" "$D/truth.mmf"
   assert_success
+  # HRest's own segments (with the frame each label ends in) and its -e: a huge -e stops after two passes
+  run hmmrest --isolated -e 1e9 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/iso2" "$D/list"
+  assert_success
+  assert_output --regexp "p4: 2 iterations"
 }
 
 @test "a beam too narrow skips utterances with a warning; -t f i l widens it until they fit" {

@@ -6,7 +6,7 @@ load hmm_helper
 
 setup_file() {
   make_hmm_data
-  hmminit -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm0" "$D/list" 2>/dev/null
+  hmminit --rounded-segments -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm0" "$D/list" 2>/dev/null
   hmmrest -H "$BATS_FILE_TMPDIR/hmm0/hmmdefs" -S "$D/train.scp" -I "$D/train.mlf" -M "$BATS_FILE_TMPDIR/hmm1" "$D/list" 2>/dev/null
 }
 

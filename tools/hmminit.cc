@@ -7,10 +7,12 @@
 //      (every phone of the list), and DIR/vFloors, the ~v "varFloor1" macro at -f times the
 //      global variance (HCompV's file; hmmdefs carries the same macro).
 //
-//   default  HInit: each phone's labelled segments are cut uniformly among its emitting
-//            states, then re-aligned by Viterbi and re-estimated until the log likelihood
-//            per frame changes by less than -e (relative) or -i iterations pass. A phone with
-//            fewer than -m usable examples keeps the flat start, with a warning.
+//   default  HInit: each phone's labelled segments (HTK's frames: floor(start/period) to
+//            floor(end/period), inclusive) are cut uniformly among its emitting states, then
+//            re-aligned by Viterbi and re-estimated until the average log likelihood per
+//            segment changes by less than -e or -i iterations pass (HInit's rules; --rel-e
+//            and --rounded-segments are glossa's alternatives). A phone with fewer than -m
+//            usable examples keeps the flat start, with a warning.
 //   --flat   HCompV: the global mean and variance in every state of every model.
 //
 // Example (the paper's 5-state models on 18-dimensional articulatory features):
@@ -35,7 +37,8 @@ struct Options {
   DataOptions data;
   std::string proto, out_dir, label, out_name, list, mmf_name = "hmmdefs", kind;
   int states = 5, max_iterations = 20, min_examples = 3, trace = 0;
-  double epsilon = 1e-4, min_variance = 0, floor_fraction = 0.01, self_loop = 0.6;
+  double epsilon = 1e-4, relative_epsilon = 0, min_variance = 0, mix_floor = 0, floor_fraction = 0.01, self_loop = 0.6;
+  bool rounded_segments = false;
   bool flat = false, echo = false;
 };
 
@@ -110,12 +113,14 @@ int run(Options& o, int argc, char** argv) {
     InitOptions io;
     io.max_iterations = o.max_iterations;
     io.epsilon = o.epsilon;
+    io.relative_epsilon = o.relative_epsilon;
     io.min_examples = o.min_examples;
     io.min_variance = o.min_variance;
     for (std::size_t i = 0; i < set.models.size(); ++i) {
       const std::string& name = set.models[i].name;
       try {
-        InitReport r = segmental_kmeans(set, static_cast<int>(i), segments_of(data, name), io);
+        InitReport r = segmental_kmeans(set, static_cast<int>(i),
+                                         segments_of(data, name, o.rounded_segments ? SegmentFrames::rounded : SegmentFrames::htk), io);
         for (const auto& w : r.warnings) cli::warn("hmminit", "warning: " + w);
         if (o.trace > 0)
           for (std::size_t k = 0; k < r.history.size(); ++k)
@@ -170,10 +175,16 @@ int main(int argc, char** argv) {
   app.add_option("-f", o.floor_fraction, "variance floor macro at this fraction of the global variance (0: none)")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("-i", o.max_iterations, "maximum Viterbi iterations")->capture_default_str()->check(CLI::Range(0, 1000));
-  app.add_option("-e", o.epsilon, "convergence: relative change of log likelihood per frame")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("-e", o.epsilon, "convergence: absolute change of the average log likelihood per segment (HInit's)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
+  app.add_option("--rel-e", o.relative_epsilon, "convergence instead: relative change of the log likelihood per frame")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--rounded-segments", o.rounded_segments, "segments without the frame their label ends in (not HTK's)");
   app.add_option("-m", o.min_examples, "minimum examples of a phone")->capture_default_str()->check(CLI::Range(1, 1000000));
-  app.add_option("-v", o.min_variance, "variance floor (beside varFloor1)")->capture_default_str()->check(CLI::Range(0.0, 1e30));
+  app.add_option("-v", o.min_variance, "minimum variance where the models have no varFloor1 (HTK's)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
+  app.add_option("-w", o.mix_floor, "mixture weight floor (HTK's; one Gaussian per state has weight 1)")
+      ->check(CLI::Range(0.0, 1e30));
   app.add_option("-T", o.trace, "trace level: 1 = each iteration of each phone")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });

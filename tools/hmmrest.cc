@@ -7,8 +7,9 @@
 //
 //   default     HERest: one pass over whole utterances, each aligned to its label sequence
 //               by forward-backward (labels' times are ignored); -t f [i l] prunes.
-//   --isolated  HRest: each listed phone re-estimated on its labelled segments alone, until
-//               the log likelihood per frame changes by less than -e or -i passes.
+//   --isolated  HRest: each listed phone re-estimated on its labelled segments alone (HTK's
+//               frames, as in hmminit), until the average log likelihood per segment
+//               changes by less than -e or -i passes (--rel-e: a relative rule per frame).
 //   -p N (N>0)  accumulate this job's share (its own -S list) into DIR/HERN.acc, no update;
 //   -p 0        merge the accumulator files given after the HMM list and update.
 //   -j N        threads (up to 8 are used) sharing the utterances of this job; the model is
@@ -44,7 +45,8 @@ struct Options {
   std::vector<std::string> mmfs, rest;  // rest: HMMLIST [ACC...]
   std::string out_dir, stats, label;
   int part = -1, threads = 1, max_iterations = 20, trace = 0;
-  double epsilon = 1e-4;
+  double epsilon = 1e-4, relative_epsilon = 0, mix_floor = 0;
+  bool rounded_segments = false;
   bool isolated = false, echo = false;
 };
 
@@ -77,7 +79,9 @@ int run(Options& o, int argc, char** argv) {
       const std::string name = set.models[static_cast<std::size_t>(mi)].name;
       if (!o.label.empty() && name != o.label) continue;
       try {
-        IsolatedReport r = isolated_reestimate(set, mi, segments_of(data, name), update, o.max_iterations, o.epsilon, beam);
+        IsolatedReport r = isolated_reestimate(
+            set, mi, segments_of(data, name, o.rounded_segments ? SegmentFrames::rounded : SegmentFrames::htk), update,
+            o.max_iterations, o.epsilon, o.relative_epsilon, beam);
         for (const auto& w : r.warnings) cli::warn("hmmrest", "warning: " + w);
         if (o.trace > 0)
           for (std::size_t k = 0; k < r.history.size(); ++k)
@@ -147,7 +151,12 @@ int main(int argc, char** argv) {
   app.add_flag("--isolated", o.isolated, "HRest: each phone on its own labelled segments");
   app.add_option("-l", o.label, "with --isolated: only this phone")->type_name("PHONE");
   app.add_option("-i", o.max_iterations, "with --isolated: maximum iterations")->capture_default_str()->check(CLI::Range(1, 1000));
-  app.add_option("-e", o.epsilon, "with --isolated: convergence threshold")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("-e", o.epsilon, "with --isolated: convergence, absolute change of the average log likelihood per segment (HRest's)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
+  app.add_option("--rel-e", o.relative_epsilon, "with --isolated: convergence instead by the relative change per frame")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--rounded-segments", o.rounded_segments, "with --isolated: segments without the frame their label ends in");
+  app.add_option("-w", o.mix_floor, "mixture weight floor (HTK's; one Gaussian per state has weight 1)")->check(CLI::Range(0.0, 1e30));
   app.add_option("-T", o.trace, "trace level: 1 = each utterance (each iteration with --isolated)")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });

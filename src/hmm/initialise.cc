@@ -1,5 +1,6 @@
 #include "glossa/hmm/initialise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -54,9 +55,14 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
   return best;
 }
 
-// Means, variances and transitions from hard assignments.
+// HTK's SetVFloor: the set's varFloor1 where it has one, else the minimum variance.
+double floor_of(const std::vector<double>* vfloor, double min_variance, std::size_t d) {
+  return vfloor ? (*vfloor)[d] : min_variance;
+}
+
+// Means and variances (and, with `transitions`, the transitions) from hard assignments.
 void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
-              const std::vector<std::vector<int>>& paths, const InitOptions& o) {
+              const std::vector<std::vector<int>>& paths, const InitOptions& o, bool transitions) {
   const std::size_t D = static_cast<std::size_t>(set.vecsize());
   const int n = static_cast<int>(m.states.size());
   std::vector<double> occ(static_cast<std::size_t>(n), 0), sum(static_cast<std::size_t>(n) * D, 0), sq(static_cast<std::size_t>(n) * D, 0);
@@ -86,13 +92,14 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
     for (std::size_t d = 0; d < D; ++d) {
       const double mu = sum[static_cast<std::size_t>(j) * D + d] / N;
       double v = sq[static_cast<std::size_t>(j) * D + d] / N - mu * mu;
-      double floor = o.min_variance;
-      if (vfloor) floor = std::max(floor, (*vfloor)[d]);
-      if (!(v > floor)) v = floor > 0 ? floor : std::max(s.var[d] * 1e-3, 1e-10);
+      const double floor = floor_of(vfloor, o.min_variance, d);
+      if (v < floor) v = floor;
+      if (!(v > 0)) v = std::max(s.var[d] * 1e-3, 1e-10);  // a constant dimension and no floor: HTK would write 0
       s.mean[d] = mu;
       s.var[d] = v;
     }
   }
+  if (!transitions) return;
   for (int i = 0; i < tr.n - 1; ++i) {
     double rowsum = 0;
     for (int j = 0; j < tr.n; ++j)
@@ -109,14 +116,14 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
                             const InitOptions& o) {
   const Model& m = set.models[static_cast<std::size_t>(model)];
   const Transitions& tr = set.transitions[static_cast<std::size_t>(m.trans)];
-  const int need = min_duration(tr);
-  if (need < 0) throw Error("model " + m.name + ": its exit cannot be reached");
+  if (min_duration(tr) < 0) throw Error("model " + m.name + ": its exit cannot be reached");
+  const int n = static_cast<int>(m.states.size());
   InitReport r;
   std::vector<Segment> usable;
   for (const Segment& s : segments) {
-    if (static_cast<int>(s.length()) < std::max(need, 1)) {
+    if (static_cast<int>(s.length()) < std::max(n, 1)) {  // HInit: at least one frame per emitting state
       r.warnings.push_back(s.where + ": segment of " + std::to_string(s.length()) + " frames is shorter than the " +
-                           std::to_string(std::max(need, 1)) + " model " + m.name + " needs: skipped");
+                           std::to_string(std::max(n, 1)) + " model " + m.name + " needs: skipped");
       continue;
     }
     usable.push_back(s);
@@ -127,16 +134,17 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
   r.segments = static_cast<int>(usable.size());
   for (const Segment& s : usable) r.frames += static_cast<long long>(s.length());
 
-  // Uniform segmentation.
-  const int n = static_cast<int>(m.states.size());
+  // Uniform segmentation, as HInit's float arithmetic cuts it: frame j goes to state
+  // (int)(j / (L / n)).
   std::vector<std::vector<int>> paths(usable.size());
   for (std::size_t k = 0; k < usable.size(); ++k) {
     const std::size_t L = usable[k].length();
+    const float per_state = static_cast<float>(L) / static_cast<float>(n);
     paths[k].resize(L);
-    for (std::size_t t = 0; t < L; ++t) paths[k][t] = static_cast<int>(t * static_cast<std::size_t>(n) / L);
+    for (std::size_t t = 0; t < L; ++t) paths[k][t] = std::min(n - 1, static_cast<int>(static_cast<float>(t) / per_state));
   }
-  estimate(set, m, usable, paths, o);
-  double previous = kNegInf;
+  estimate(set, m, usable, paths, o, false);
+  double previous = kNegInf, previous_per_frame = kNegInf;
   for (int it = 1; it <= o.max_iterations; ++it) {
     double total = 0;
     std::vector<std::vector<int>> next(usable.size());
@@ -148,13 +156,19 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
       }
       total += ll;
     }
-    paths = std::move(next);
-    estimate(set, m, usable, paths, o);
     r.iterations = it;
     r.log_likelihood_per_frame = total / static_cast<double>(r.frames);
     r.history.push_back(r.log_likelihood_per_frame);
-    if (previous != kNegInf && std::abs(r.log_likelihood_per_frame - previous) <= o.epsilon * std::abs(previous)) break;
-    previous = r.log_likelihood_per_frame;
+    const double per_segment = total / static_cast<double>(usable.size());
+    const bool converged =
+        it > 1 && (o.relative_epsilon > 0
+                       ? std::abs(r.log_likelihood_per_frame - previous_per_frame) <= o.relative_epsilon * std::abs(previous_per_frame)
+                       : std::abs(per_segment - previous) < o.epsilon);
+    if (converged) break;  // HInit keeps the models of the pass before
+    paths = std::move(next);
+    estimate(set, m, usable, paths, o, true);
+    previous = per_segment;
+    previous_per_frame = r.log_likelihood_per_frame;
   }
   return r;
 }

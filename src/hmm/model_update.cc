@@ -48,8 +48,7 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
     if (o.variances)
       for (std::size_t d = 0; d < D; ++d) {
         double v = a.sq[d] / a.occ - 2 * mean[d] * a.sum[d] / a.occ + mean[d] * mean[d];
-        double floor = o.min_variance;
-        if (vfloor) floor = std::max(floor, (*vfloor)[d]);
+        const double floor = vfloor ? (*vfloor)[d] : o.min_variance;  // HTK: the varFloor1 macro, else -v
         if (!(v > floor)) {
           v = floor > 0 ? floor : st.var[d];
           ++r.floored;

@@ -69,10 +69,11 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
 }
 
 IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments,
-                                   const UpdateOptions& update, int max_iterations, double epsilon, const Beam& beam) {
+                                   const UpdateOptions& update, int max_iterations, double epsilon, double relative_epsilon,
+                                   const Beam& beam) {
   IsolatedReport r;
   const Model& m = set.models[static_cast<std::size_t>(model)];
-  const int need = std::max(1, min_duration(set.transitions[static_cast<std::size_t>(m.trans)]));
+  const int need = std::max(1, static_cast<int>(m.states.size()));  // HRest: a frame per emitting state
   std::vector<Segment> usable;
   for (const Segment& s : segments) {
     if (static_cast<int>(s.length()) < need)
@@ -85,7 +86,7 @@ IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<S
     throw Error("phone " + m.name + ": " + std::to_string(usable.size()) + " usable examples, fewer than the " +
                 std::to_string(update.min_examples) + " required (-m)");
   const std::vector<int> seq{model};
-  double previous = 0;
+  double previous = 0, previous_per_frame = 0;
   for (int it = 1; it <= max_iterations; ++it) {
     const ForwardBackward fb(set);
     Accumulators acc(set);
@@ -97,8 +98,14 @@ IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<S
     r.frames = acc.frames;
     r.log_likelihood_per_frame = acc.log_likelihood / static_cast<double>(acc.frames);
     r.history.push_back(r.log_likelihood_per_frame);
-    if (it > 1 && std::abs(r.log_likelihood_per_frame - previous) <= epsilon * std::abs(previous)) break;
-    previous = r.log_likelihood_per_frame;
+    // HRest: the average log likelihood per segment used, against -e as an absolute change.
+    const double per_segment = acc.log_likelihood / static_cast<double>(acc.utterances);
+    const bool converged = it > 1 && (relative_epsilon > 0 ? std::abs(r.log_likelihood_per_frame - previous_per_frame) <=
+                                                                 relative_epsilon * std::abs(previous_per_frame)
+                                                           : std::abs(per_segment - previous) < epsilon);
+    previous = per_segment;
+    previous_per_frame = r.log_likelihood_per_frame;
+    if (converged) break;
   }
   return r;
 }

@@ -1,17 +1,26 @@
 #include "glossa/hmm/segments.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "glossa/util/text.h"
 
 namespace glossa::hmm {
 
-std::vector<Segment> segments_of(const std::vector<Utterance>& data, const std::string& phone) {
+std::vector<Segment> segments_of(const std::vector<Utterance>& data, const std::string& phone, SegmentFrames frames) {
   std::vector<Segment> out;
   for (const Utterance& u : data)
     for (std::size_t k = 0; k < u.labels.size(); ++k) {
       if (u.labels[k].name != phone) continue;
       auto [first, last] = u.frames_of(k);
+      if (frames == SegmentFrames::htk && u.labels[k].timed() && u.feats.frames() > 0) {
+        const long long p = u.feats.sample_period;
+        const long long T = static_cast<long long>(u.feats.frames());
+        const long long st = u.labels[k].start / p, en = std::min(u.labels[k].end / p, T - 1);
+        if (st > en) continue;  // HTK: an empty segment
+        first = static_cast<std::size_t>(st);
+        last = static_cast<std::size_t>(en + 1);
+      }
       out.push_back({&u.feats, first, last, u.label_source + ": label " + std::to_string(k + 1) + " of " + stem_of(u.path)});
     }
   return out;

@@ -48,7 +48,7 @@ std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& l
 }
 
 void UpdateSwitches::add_to(CLI::App& app) {
-  app.add_option("-v", min_variance, "variance floor (beside the ~v \"varFloor1\" macro)")
+  app.add_option("-v", min_variance, "minimum variance where the models have no ~v \"varFloor1\" (HTK's)")
       ->capture_default_str()->check(CLI::Range(0.0, 1e30));
   app.add_option("-m", min_examples, "minimum examples for a model to be updated")
       ->capture_default_str()->check(CLI::Range(0, 1000000));

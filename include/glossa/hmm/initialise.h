@@ -1,8 +1,12 @@
 // Initial estimates for HMMs.
 //
-// segmental_kmeans — HInit: a phone's segments are cut uniformly among the emitting states,
-// then re-aligned by Viterbi and re-estimated until the log likelihood per frame changes by
-// less than epsilon (relative) or max_iterations pass. Means, variances and transitions.
+// segmental_kmeans — HInit: a phone's segments are cut uniformly among the emitting states
+// (means and variances; the prototype's transitions stay for the first alignment), then
+// re-aligned by Viterbi and re-estimated — means, variances, transitions — until the average
+// log likelihood per segment changes by less than epsilon (HTK's -e: absolute; the converged
+// pass updates nothing, as in HInit) or max_iterations pass. Segments shorter than the
+// model's emitting states are skipped. The variance floor is the set's varFloor1 if it has
+// one, else min_variance (HTK's SetVFloor).
 //
 // flat_start — HCompV: every state of every model gets the global mean and variance of the
 // data, and the set gets a ~v "varFloor1" macro at floor_fraction times the global variance.
@@ -18,9 +22,10 @@ namespace glossa::hmm {
 
 struct InitOptions {
   int max_iterations = 20;     // HInit -i
-  double epsilon = 1e-4;       // HInit -e
+  double epsilon = 1e-4;       // HInit -e: absolute change of the average log likelihood per segment
+  double relative_epsilon = 0; // > 0: stop instead when the log likelihood per frame changes by less than this, relative
   int min_examples = 3;        // HInit -m
-  double min_variance = 0;     // -v, beside varFloor1
+  double min_variance = 0;     // -v, when the set has no varFloor1
 };
 
 struct InitReport {

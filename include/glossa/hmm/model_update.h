@@ -14,7 +14,7 @@ namespace glossa::hmm {
 
 struct UpdateOptions {
   bool means = true, variances = true, transitions = true;  // HERest's -u m v t
-  double min_variance = 0;     // absolute floor (-v), beside varFloor1
+  double min_variance = 0;     // -v: the floor where the set has no varFloor1 macro (HTK)
   double trans_floor = 0;      // non-zero transition probabilities are kept at least this
   int min_examples = 3;        // -m: models with fewer examples are not updated
   double min_occupancy = 0;    // states with less occupancy keep their parameters

@@ -5,8 +5,10 @@
 // depends neither on scheduling nor on the number of threads; more than eight threads idle). An utterance with no path within the beam is retried with a wider beam
 // (HERest's -t f i l) and skipped with a warning if none works.
 //
-// isolated_reestimate — HRest: one model re-estimated on its own segments until the log
-// likelihood per frame changes by less than epsilon (relative).
+// isolated_reestimate — HRest: one model re-estimated on its own segments (those with at least
+// a frame per emitting state) until the average log likelihood per segment changes by less
+// than epsilon (HRest's -e, absolute), or with relative_epsilon > 0 until the log likelihood
+// per frame changes by less than that, relative.
 #pragma once
 
 #include <string>
@@ -39,6 +41,7 @@ struct IsolatedReport {
 };
 
 IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments,
-                                   const UpdateOptions& update, int max_iterations, double epsilon, const Beam& beam);
+                                   const UpdateOptions& update, int max_iterations, double epsilon, double relative_epsilon,
+                                   const Beam& beam);
 
 }  // namespace glossa::hmm

@@ -15,8 +15,15 @@ struct Segment {
   std::size_t length() const { return last - first; }
 };
 
+// Which frames a label [start, end) gives. HTK's HInit and HRest (LoadSegment) take frames
+// floor(start/period) to floor(end/period) inclusive, so a segment also holds the frame its
+// end falls in; `rounded` takes the frames the label covers after rounding both times, as the
+// embedded tools do, so neighbouring segments never share a frame.
+enum class SegmentFrames { htk, rounded };
+
 // Every segment labelled `phone` in the utterances.
-std::vector<Segment> segments_of(const std::vector<Utterance>& data, const std::string& phone);
+std::vector<Segment> segments_of(const std::vector<Utterance>& data, const std::string& phone,
+                                 SegmentFrames frames = SegmentFrames::htk);
 
 // The fewest frames a path through the model can take (entry to exit), or -1 if the exit
 // cannot be reached.
