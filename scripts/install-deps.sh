@@ -14,7 +14,7 @@ packages=(
   bats bats-support bats-assert                   # program tests
   sptk                                            # reference tools for tests and benchmarks
   python3-numpy                                   # the HTK interchange corpus (make_train_bench.py) in tests and benchmarks
-  bc perl curl                                    # arithmetic, binary and HTTP helpers in tests and benchmarks
+  bc perl curl time                               # arithmetic, binary and HTTP helpers, peak memory in tests and benchmarks
   gnuplot-nox ffmpeg                              # plots and the tongue video in docs and recipes
   chromium                                        # the viewer's tests, in a real browser
   clang libclang-rt-14-dev                        # libFuzzer and its sanitizers (make fuzz)

@@ -65,8 +65,14 @@ int run(Options& o, int argc, char** argv) {
   if (o.part == 0 && acc_files.empty()) throw CLI::ValidationError("-p 0", "expected accumulator files after the HMM list");
   if (o.isolated && o.part >= 0) throw CLI::ValidationError("-p", "parallel jobs are for embedded training");
 
+  auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   ModelSet set = read_mmfs(o.mmfs);
+  std::fprintf(stderr, "hmmrest: read %zu models, %zu states in %.3f s\n", set.models.size(), set.states.size(),
+               seconds_since(started));
   const ModelList list(set, read_hmm_list(list_path));
+  const auto pass_started = std::chrono::steady_clock::now();  // the pass: data and statistics
   const UpdateOptions update = o.update.options();
   const Beam beam = o.beam.beam();
   std::filesystem::create_directories(o.out_dir);
@@ -99,11 +105,12 @@ int run(Options& o, int argc, char** argv) {
     return 0;
   }
 
-  Accumulators acc(set);
+  Accumulators acc;
   if (o.part == 0) {
+    acc = Accumulators(set);
     for (const auto& f : acc_files) acc.add(read_accumulators(f, set));
   } else {
-    std::vector<Utterance> data = o.data.load(set, list, "hmmrest");
+    std::vector<Utterance> data = o.data.load(set, list, "hmmrest", false);  // read again one at a time
     std::vector<std::string> warnings;
     std::vector<double> per_utt;
     acc = accumulate_embedded(set, data, beam, o.threads, warnings, o.trace > 0 ? &per_utt : nullptr);
@@ -111,9 +118,9 @@ int run(Options& o, int argc, char** argv) {
     for (std::size_t u = 0; u < per_utt.size(); ++u)
       if (!std::isnan(per_utt[u]))
         std::fprintf(stderr, "hmmrest: %s: %zu frames, log likelihood per frame %.6f\n", data[u].path.c_str(),
-                     data[u].feats.frames(), per_utt[u] / static_cast<double>(data[u].feats.frames()));
+                     data[u].frame_count, per_utt[u] / static_cast<double>(data[u].frame_count));
   }
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double secs = seconds_since(pass_started);
   if (acc.frames == 0) throw Error(o.data.script, "", "no utterance could be aligned; models not updated");
   std::fprintf(stderr, "hmmrest: log likelihood per frame %.6f over %lld frames, %lld utterances (%lld skipped), %.2f s (%.0f frames/s)\n",
                acc.log_likelihood / static_cast<double>(acc.frames), acc.frames, acc.utterances, acc.failed, secs,
@@ -126,8 +133,9 @@ int run(Options& o, int argc, char** argv) {
   }
   if (!o.stats.empty()) write_stats_file(o.stats, set, list.models(), acc);
   report(update_models(set, acc, update));
+  const auto writing = std::chrono::steady_clock::now();
   write_mmf(out, set);
-  std::fprintf(stderr, "hmmrest: wrote %s\n", out.c_str());
+  std::fprintf(stderr, "hmmrest: wrote %s in %.3f s\n", out.c_str(), seconds_since(writing));
   return 0;
 }
 

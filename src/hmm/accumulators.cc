@@ -1,5 +1,7 @@
 #include "glossa/hmm/accumulators.h"
 
+#include <algorithm>
+
 #include <cstring>
 
 #include "glossa/util/atomic_file.h"
@@ -7,27 +9,32 @@
 
 namespace glossa::hmm {
 
-Accumulators::Accumulators(const ModelSet& set) {
-  const std::size_t D = static_cast<std::size_t>(set.vecsize());
-  states.resize(set.states.size());
-  for (StateAcc& s : states) {
-    s.sum.assign(D, 0.0);
-    s.sq.assign(D, 0.0);
-  }
+Accumulators::Accumulators(const ModelSet& set) : dim(static_cast<std::size_t>(set.vecsize())) {
+  occ.assign(set.states.size(), 0.0);
+  sum.assign(set.states.size() * dim, 0.0);
+  sq.assign(set.states.size() * dim, 0.0);
   for (const Transitions& t : set.transitions) trans.emplace_back(t.a.size(), 0.0);
   examples.assign(set.models.size(), 0.0);
 }
 
+void Accumulators::clear() {
+  std::fill(occ.begin(), occ.end(), 0.0);
+  std::fill(sum.begin(), sum.end(), 0.0);
+  std::fill(sq.begin(), sq.end(), 0.0);
+  for (auto& t : trans) std::fill(t.begin(), t.end(), 0.0);
+  std::fill(examples.begin(), examples.end(), 0.0);
+  log_likelihood = 0;
+  frames = utterances = failed = 0;
+}
+
 void Accumulators::add(const Accumulators& o) {
-  if (o.states.size() != states.size() || o.trans.size() != trans.size() || o.examples.size() != examples.size())
+  if (o.occ.size() != occ.size() || o.trans.size() != trans.size() || o.examples.size() != examples.size())
     throw Error("accumulators are for different model sets");
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    if (o.states[i].sum.size() != states[i].sum.size()) throw Error("accumulators have different vector sizes");
-    states[i].occ += o.states[i].occ;
-    for (std::size_t d = 0; d < states[i].sum.size(); ++d) {
-      states[i].sum[d] += o.states[i].sum[d];
-      states[i].sq[d] += o.states[i].sq[d];
-    }
+  if (o.dim != dim) throw Error("accumulators have different vector sizes");
+  for (std::size_t i = 0; i < occ.size(); ++i) occ[i] += o.occ[i];
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    sum[i] += o.sum[i];
+    sq[i] += o.sq[i];
   }
   for (std::size_t i = 0; i < trans.size(); ++i) {
     if (o.trans[i].size() != trans[i].size()) throw Error("accumulators have different transition matrices");
@@ -83,8 +90,8 @@ void write_accumulators(const std::string& path, const Accumulators& acc) {
   put(out, kMagic, sizeof kMagic);
   auto u64 = [&](std::uint64_t v) { put(out, &v, 8); };
   auto f64 = [&](double v) { put(out, &v, 8); };
-  u64(acc.states.size());
-  u64(acc.states.empty() ? 0 : acc.states[0].sum.size());
+  u64(acc.states());
+  u64(acc.states() == 0 ? 0 : acc.dim);
   u64(acc.trans.size());
   u64(acc.examples.size());
   for (const auto& t : acc.trans) u64(t.size());
@@ -92,10 +99,10 @@ void write_accumulators(const std::string& path, const Accumulators& acc) {
   u64(static_cast<std::uint64_t>(acc.frames));
   u64(static_cast<std::uint64_t>(acc.utterances));
   u64(static_cast<std::uint64_t>(acc.failed));
-  for (const StateAcc& s : acc.states) {
-    f64(s.occ);
-    for (double v : s.sum) f64(v);
-    for (double v : s.sq) f64(v);
+  for (std::size_t s = 0; s < acc.states(); ++s) {
+    f64(acc.occ[s]);
+    for (std::size_t d = 0; d < acc.dim; ++d) f64(acc.sum_of(s)[d]);
+    for (std::size_t d = 0; d < acc.dim; ++d) f64(acc.sq_of(s)[d]);
   }
   for (const auto& t : acc.trans)
     for (double v : t) f64(v);
@@ -108,7 +115,7 @@ Accumulators read_accumulators(const std::string& path, const ModelSet& set) {
   if (r.bytes().compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) throw Error(path, at_byte(0), "not a glossa accumulator file");
   r.skip(sizeof kMagic);
   Accumulators acc(set);
-  r.expect(acc.states.size(), "states");
+  r.expect(acc.states(), "states");
   r.expect(static_cast<std::uint64_t>(set.vecsize()), "vector size");
   r.expect(acc.trans.size(), "transition matrices");
   r.expect(acc.examples.size(), "models");
@@ -117,10 +124,10 @@ Accumulators read_accumulators(const std::string& path, const ModelSet& set) {
   acc.frames = static_cast<long long>(r.get<std::uint64_t>());
   acc.utterances = static_cast<long long>(r.get<std::uint64_t>());
   acc.failed = static_cast<long long>(r.get<std::uint64_t>());
-  for (StateAcc& s : acc.states) {
-    s.occ = r.get<double>();
-    for (double& v : s.sum) v = r.get<double>();
-    for (double& v : s.sq) v = r.get<double>();
+  for (std::size_t s = 0; s < acc.states(); ++s) {
+    acc.occ[s] = r.get<double>();
+    for (std::size_t d = 0; d < acc.dim; ++d) acc.sum_of(s)[d] = r.get<double>();
+    for (std::size_t d = 0; d < acc.dim; ++d) acc.sq_of(s)[d] = r.get<double>();
   }
   for (auto& t : acc.trans)
     for (double& v : t) v = r.get<double>();

@@ -35,86 +35,94 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   if (last <= first || models.empty()) return std::nullopt;
   const std::size_t T = last - first, Q = models.size();
   const std::size_t D = static_cast<std::size_t>(set_.vecsize());
+  constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
-  // The composite model and the distinct pooled states it uses.
+  // The composite model: model q's emitting states occupy [offset, offset + n).
   std::vector<Segment> seg(Q);
-  std::vector<int> pool_of;   // composite state -> pool state
-  std::vector<int> col_of;    // composite state -> emission column
-  std::vector<int> cols;      // emission column -> pool state
-  std::vector<int> col_index(set_.states.size(), -1);
+  std::vector<int> pool_of;  // composite state -> pool state
   std::size_t S = 0;
   for (std::size_t q = 0; q < Q; ++q) {
     const Model& m = set_.models[static_cast<std::size_t>(models[q])];
     const Transitions& tr = set_.transitions[static_cast<std::size_t>(m.trans)];
     seg[q] = {&tr, static_cast<int>(m.states.size()), S, tr.at(0, tr.n - 1)};
-    for (int p : m.states) {
-      pool_of.push_back(p);
-      if (col_index[static_cast<std::size_t>(p)] < 0) {
-        col_index[static_cast<std::size_t>(p)] = static_cast<int>(cols.size());
-        cols.push_back(p);
-      }
-      col_of.push_back(col_index[static_cast<std::size_t>(p)]);
-    }
+    pool_of.insert(pool_of.end(), m.states.begin(), m.states.end());
     S += m.states.size();
   }
-  const std::size_t C = cols.size();
-
-  // log b_j(o_t) per column.
-  std::vector<double> logb(T * C);
-  for (std::size_t t = 0; t < T; ++t) {
+  auto log_density = [&](std::size_t t, std::size_t s) {
+    const std::size_t p = static_cast<std::size_t>(pool_of[s]);
     const float* x = feats.frame(first + t);
-    for (std::size_t c = 0; c < C; ++c) {
-      const State& s = set_.states[static_cast<std::size_t>(cols[c])];
-      const double* iv = inv_var_[static_cast<std::size_t>(cols[c])].data();
-      double q = 0;
-      for (std::size_t d = 0; d < D; ++d) {
-        const double e = x[d] - s.mean[d];
-        q += e * e * iv[d];
-      }
-      logb[t * C + c] = -0.5 * (gconst_[static_cast<std::size_t>(cols[c])] + q);
+    const State& st = set_.states[p];
+    const double* iv = inv_var_[p].data();
+    double q = 0;
+    for (std::size_t d = 0; d < D; ++d) {
+      const double e = x[d] - st.mean[d];
+      q += e * e * iv[d];
     }
-  }
+    return -0.5 * (gconst_[p] + q);
+  };
 
   // Forward. A[t*S + s] scaled so that each frame sums to 1; ent[t*(Q+1) + q] is the
   // probability of entering model q before frame t in frame t-1's scale (ent[.. + Q]: the end).
-  std::vector<double> A(T * S, 0.0), ent((T + 1) * (Q + 1), 0.0), m(T), c(T);
+  // Only models [lo[t], hi[t]] have forward mass at frame t: where the mass has underflowed
+  // (or the beam cut it), nothing is computed, not even the state's output probability; A and
+  // logb hold values only inside that band.
+  std::vector<double> A(T * S), logb(T * S), ent((T + 1) * (Q + 1), 0.0), m(T), c(T);
+  std::vector<std::size_t> lo(T), hi(T);
   const double prune = beam > 0 ? std::exp(-beam) : 0.0;
   ent[0] = 1.0;
   for (std::size_t q = 1; q <= Q; ++q) ent[q] = ent[q - 1] * seg[q - 1].tee;
   std::vector<double> v(S);
+  auto in_band = [&](std::size_t t, std::size_t q) { return q >= lo[t] && q <= hi[t]; };
   for (std::size_t t = 0; t < T; ++t) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (std::size_t q = 0; q < Q; ++q) {
+    const double* e = &ent[t * (Q + 1)];
+    std::size_t qlo = Q, qhi = 0;
+    for (std::size_t q = 0; q < Q; ++q)
+      if (e[q] > 0) { qlo = std::min(qlo, q); qhi = q; }
+    if (t > 0 && lo[t - 1] <= hi[t - 1]) { qlo = std::min(qlo, lo[t - 1]); qhi = std::max(qhi, hi[t - 1]); }
+    if (qlo > qhi) return std::nullopt;
+    double best = kNegInf;
+    for (std::size_t q = qlo; q <= qhi; ++q) {
       const Segment& g = seg[q];
-      const double e = ent[t * (Q + 1) + q];
+      const bool had = t > 0 && in_band(t - 1, q);
       for (int j = 1; j <= g.n; ++j) {
-        double pred = e * g.t->at(0, j);
-        if (t > 0)
+        double pred = e[q] * g.t->at(0, j);
+        if (had)
           for (int i = 1; i <= g.n; ++i) pred += A[(t - 1) * S + g.offset + static_cast<std::size_t>(i - 1)] * g.t->at(i, j);
         const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
-        v[s] = pred > 0 ? std::log(pred) + logb[t * C + static_cast<std::size_t>(col_of[s])]
-                        : -std::numeric_limits<double>::infinity();
+        if (pred > 0) {
+          logb[t * S + s] = log_density(t, s);
+          v[s] = std::log(pred) + logb[t * S + s];
+        } else {
+          v[s] = kNegInf;
+        }
         best = std::max(best, v[s]);
       }
     }
     if (!std::isfinite(best)) return std::nullopt;
     double sum = 0;
-    for (std::size_t s = 0; s < S; ++s) {
-      double a = std::exp(v[s] - best);
-      if (a < prune) a = 0;
-      A[t * S + s] = a;
-      sum += a;
-    }
+    std::size_t nlo = Q, nhi = 0;
+    for (std::size_t q = qlo; q <= qhi; ++q)
+      for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) {
+        double a = v[s] == kNegInf ? 0.0 : std::exp(v[s] - best);
+        if (a < prune) a = 0;
+        A[t * S + s] = a;
+        sum += a;
+        if (a > 0) { nlo = std::min(nlo, q); nhi = q; }
+      }
+    lo[t] = nlo;
+    hi[t] = nhi;
     m[t] = best;
     c[t] = sum;
-    for (std::size_t s = 0; s < S; ++s) A[t * S + s] /= sum;
+    for (std::size_t q = nlo; q <= nhi && nlo <= nhi; ++q)
+      for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) A[t * S + s] /= sum;
     // Exits after frame t become entries before frame t+1 (tees pass straight through).
     double* next = &ent[(t + 1) * (Q + 1)];
     next[0] = 0;
     for (std::size_t q = 0; q < Q; ++q) {
       const Segment& g = seg[q];
       double ex = 0;
-      for (int i = 1; i <= g.n; ++i) ex += A[t * S + g.offset + static_cast<std::size_t>(i - 1)] * g.t->at(i, g.n + 1);
+      if (in_band(t, q))
+        for (int i = 1; i <= g.n; ++i) ex += A[t * S + g.offset + static_cast<std::size_t>(i - 1)] * g.t->at(i, g.n + 1);
       next[q + 1] = ex + next[q] * g.tee;
     }
   }
@@ -123,23 +131,24 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   double log_like = std::log(final);
   for (std::size_t t = 0; t < T; ++t) log_like += m[t] + std::log(c[t]);
 
-  // Backward, accumulating as we go. W(t, s) = b~_t(s) / c_t turns B_{t} into the next frame's scale.
-  auto W = [&](std::size_t t, std::size_t s) {
-    return std::exp(logb[t * C + static_cast<std::size_t>(col_of[s])] - m[t]) / c[t];
-  };
+  // Backward, accumulating as we go. W(t, s) = b~_t(s) / c_t turns B_{t} into the next frame's
+  // scale. Bnext and Wnext hold values for the models in frame t+1's band only.
   std::vector<double> B(S, 0.0), Bnext(S, 0.0), Wnext(S, 0.0), xB(Q), eB(Q + 1);
   const double inv_final = 1.0 / final;
   for (std::size_t t1 = T + 1; t1-- > 0;) {  // t1 = t + 1 runs T .. 0; t = t1 - 1 runs T-1 .. -1
     const bool has_next = t1 < T;            // frame t+1 exists
     if (has_next)
-      for (std::size_t s = 0; s < S; ++s) Wnext[s] = A[t1 * S + s] > 0 ? W(t1, s) : 0.0;
+      for (std::size_t q = lo[t1]; q <= hi[t1]; ++q)
+        for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s)
+          Wnext[s] = A[t1 * S + s] > 0 ? std::exp(logb[t1 * S + s] - m[t1]) / c[t1] : 0.0;
+    auto next_band = [&](std::size_t q) { return has_next && in_band(t1, q); };
     // Exit and entry values around the boundary between frame t and t+1.
     eB[Q] = 0;
     for (std::size_t q = Q; q-- > 0;) {
       const Segment& g = seg[q];
       xB[q] = q + 1 < Q ? eB[q + 1] : (t1 == T ? 1.0 : 0.0);
       double in = 0;
-      if (has_next)
+      if (next_band(q))
         for (int j = 1; j <= g.n; ++j) {
           const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
           in += g.t->at(0, j) * Wnext[s] * Bnext[s];
@@ -153,7 +162,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
       if (e[q] == 0) continue;
       std::vector<double>& ta = acc.trans[static_cast<std::size_t>(set_.models[static_cast<std::size_t>(models[q])].trans)];
       const int n = g.t->n;
-      if (has_next)
+      if (next_band(q))
         for (int j = 1; j <= g.n; ++j) {
           const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
           ta[static_cast<std::size_t>(j)] += e[q] * g.t->at(0, j) * Wnext[s] * Bnext[s] * inv_final;
@@ -162,17 +171,19 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     }
     if (t1 == 0) break;
     const std::size_t t = t1 - 1;
-    for (std::size_t q = 0; q < Q; ++q) {
+    const float* x = feats.frame(first + t);
+    for (std::size_t q = lo[t]; q <= hi[t]; ++q) {
       const Segment& g = seg[q];
       std::vector<double>& ta = acc.trans[static_cast<std::size_t>(set_.models[static_cast<std::size_t>(models[q])].trans)];
       const int n = g.t->n;
+      const bool onward = next_band(q);
       for (int i = 1; i <= g.n; ++i) {
         const std::size_t si = g.offset + static_cast<std::size_t>(i - 1);
         const double a = A[t * S + si];
         if (a == 0) { B[si] = 0; continue; }
         double b = g.t->at(i, n - 1) * xB[q];
         ta[static_cast<std::size_t>(i * n + n - 1)] += a * g.t->at(i, n - 1) * xB[q] * inv_final;
-        if (has_next)
+        if (onward)
           for (int j = 1; j <= g.n; ++j) {
             const std::size_t sj = g.offset + static_cast<std::size_t>(j - 1);
             const double w = g.t->at(i, j) * Wnext[sj] * Bnext[sj];
@@ -182,12 +193,13 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         B[si] = b;
         const double gamma = a * b * inv_final;
         if (gamma <= 0) continue;
-        StateAcc& st = acc.states[static_cast<std::size_t>(pool_of[si])];
-        st.occ += gamma;
-        const float* x = feats.frame(first + t);
+        const std::size_t p = static_cast<std::size_t>(pool_of[si]);
+        acc.occ[p] += gamma;
+        double* sum = acc.sum_of(p);
+        double* sq = acc.sq_of(p);
         for (std::size_t d = 0; d < D; ++d) {
-          st.sum[d] += gamma * x[d];
-          st.sq[d] += gamma * x[d] * x[d];
+          sum[d] += gamma * x[d];
+          sq[d] += gamma * x[d] * x[d];
         }
       }
     }

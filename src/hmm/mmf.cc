@@ -1,6 +1,7 @@
 #include "glossa/hmm/mmf.h"
 
 #include <charconv>
+#include <functional>
 #include <cmath>
 #include <cctype>
 #include <map>
@@ -18,55 +19,76 @@ struct Token {
   long line;
 };
 
-std::vector<Token> tokenize(std::string_view s, const std::string& name) {
-  std::vector<Token> out;
-  long line = 1;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    char c = s[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
-    if (c == '<') {
-      std::size_t j = s.find('>', i);
-      if (j == std::string_view::npos) throw Error(name, at_line(line), "tag has no closing '>'");
-      std::string t(s.substr(i + 1, j - i - 1));
-      for (char& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-      out.push_back({Token::tag, t, line});
-      i = j + 1;
-      continue;
-    }
-    if (c == '~') {
-      if (i + 1 >= s.size() || std::isspace(static_cast<unsigned char>(s[i + 1])))
-        throw Error(name, at_line(line), "'~' without its macro type letter");
-      out.push_back({Token::macro, std::string(1, static_cast<char>(std::tolower(static_cast<unsigned char>(s[i + 1])))), line});
-      i += 2;
-      continue;
-    }
-    if (c == '"') {
-      std::size_t j = i + 1;
-      std::string w;
-      while (j < s.size() && s[j] != '"') {
-        if (s[j] == '\\' && j + 1 < s.size()) ++j;
-        if (s[j] == '\n') throw Error(name, at_line(line), "string has no closing quote");
-        w += s[j++];
-      }
-      if (j >= s.size()) throw Error(name, at_line(line), "string has no closing quote");
-      out.push_back({Token::word, w, line});
-      i = j + 1;
-      continue;
-    }
-    std::size_t j = i;
-    while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '<' && s[j] != '~' && s[j] != '"') ++j;
-    out.push_back({Token::word, std::string(s.substr(i, j - i)), line});
-    i = j;
+// Tokens one at a time, so a large MMF is never held as a token list beside its text.
+class Lexer {
+ public:
+  Lexer(std::string_view s, const std::string& name) : s_(s), name_(name) { advance(); }
+  const Token& peek() const { return next_; }
+  Token take() {
+    Token t = std::move(next_);
+    if (t.kind != Token::end) advance();
+    else next_ = t;
+    return t;
   }
-  out.push_back({Token::end, "", line});
-  return out;
-}
+
+ private:
+  void advance() {
+    const std::string_view s = s_;
+    const std::string& name = name_;
+    long& line = line_;
+    std::size_t& i = i_;
+    while (i < s.size()) {
+      char c = s[i];
+      if (c == '\n') { ++line; ++i; continue; }
+      if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+      if (c == '<') {
+        std::size_t j = s.find('>', i);
+        if (j == std::string_view::npos) throw Error(name, at_line(line), "tag has no closing '>'");
+        std::string t(s.substr(i + 1, j - i - 1));
+        for (char& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+        next_ = {Token::tag, std::move(t), line};
+        i = j + 1;
+        return;
+      }
+      if (c == '~') {
+        if (i + 1 >= s.size() || std::isspace(static_cast<unsigned char>(s[i + 1])))
+          throw Error(name, at_line(line), "'~' without its macro type letter");
+        next_ = {Token::macro, std::string(1, static_cast<char>(std::tolower(static_cast<unsigned char>(s[i + 1])))), line};
+        i += 2;
+        return;
+      }
+      if (c == '"') {
+        std::size_t j = i + 1;
+        std::string w;
+        while (j < s.size() && s[j] != '"') {
+          if (s[j] == '\\' && j + 1 < s.size()) ++j;
+          if (s[j] == '\n') throw Error(name, at_line(line), "string has no closing quote");
+          w += s[j++];
+        }
+        if (j >= s.size()) throw Error(name, at_line(line), "string has no closing quote");
+        next_ = {Token::word, std::move(w), line};
+        i = j + 1;
+        return;
+      }
+      std::size_t j = i;
+      while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '<' && s[j] != '~' && s[j] != '"') ++j;
+      next_ = {Token::word, std::string(s.substr(i, j - i)), line};
+      i = j;
+      return;
+    }
+    next_ = {Token::end, "", line};
+  }
+
+  std::string_view s_;
+  const std::string& name_;
+  std::size_t i_ = 0;
+  long line_ = 1;
+  Token next_{Token::end, "", 1};
+};
 
 class Parser {
  public:
-  Parser(std::vector<Token> t, const std::string& name, ModelSet& set) : t_(std::move(t)), name_(name), set_(set) {
+  Parser(std::string_view text, const std::string& name, ModelSet& set) : lex_(text, name), name_(name), set_(set) {
     for (std::size_t i = 0; i < set_.states.size(); ++i)
       if (!set_.states[i].macro.empty()) state_macros_[set_.states[i].macro] = static_cast<int>(i);
     for (std::size_t i = 0; i < set_.transitions.size(); ++i)
@@ -75,12 +97,11 @@ class Parser {
 
   void run() {
     while (peek().kind != Token::end) {
-      const Token& m = take();
-      if (m.kind == Token::tag && m.text == "BEGINHMM") {  // a bare definition file: model named later
-        --i_;
+      if (peek().kind == Token::tag && peek().text == "BEGINHMM") {  // a bare definition file: model named later
         parse_hmm("");
         continue;
       }
+      const Token m = take();
       if (m.kind != Token::macro) fail(m, "expected a macro (~o, ~h, ~s, ~t, ~v, ~u), found '" + m.text + "'");
       const std::string kind = m.text;
       if (kind == "o") { parse_options(); continue; }
@@ -95,8 +116,8 @@ class Parser {
   }
 
  private:
-  const Token& peek() const { return t_[i_]; }
-  const Token& take() { return t_[i_ < t_.size() - 1 ? i_++ : i_]; }
+  const Token& peek() const { return lex_.peek(); }
+  Token take() { return lex_.take(); }
   [[noreturn]] void fail(const Token& t, const std::string& msg) const { throw Error(name_, at_line(t.line), msg); }
   bool peek_tag(const char* tag) const { return peek().kind == Token::tag && peek().text == tag; }
   void expect_tag(const char* tag) {
@@ -115,13 +136,13 @@ class Parser {
     return *v;
   }
   int count(const char* what) {
-    const Token& t = peek();
+    const Token t = peek();
     double v = number();
     if (!(v >= 0 && v <= 1e7) || v != std::floor(v)) fail(t, std::string("expected ") + what + ", found '" + t.text + "'");
     return static_cast<int>(v);
   }
   std::vector<double> vector() {
-    const Token& t = peek();
+    const Token t = peek();
     int n = count("a vector size");
     if (set_.options.vecsize && n != set_.options.vecsize)
       fail(t, "vector of size " + std::to_string(n) + " in a set of vector size " + std::to_string(set_.options.vecsize));
@@ -134,7 +155,7 @@ class Parser {
   void parse_options() {
     for (;;) {
       if (peek().kind != Token::tag) return;
-      const Token& t = peek();
+      const Token t = peek();
       const std::string& tag = t.text;
       if (tag == "STREAMINFO") {
         take();
@@ -231,7 +252,7 @@ class Parser {
   }
 
   int define_state(const std::string& macro) {
-    const Token& at = peek();
+    const Token at = peek();
     if (state_macros_.count(macro)) fail(at, "~s \"" + macro + "\" is defined twice");
     State s = state_body();
     s.macro = macro;
@@ -241,7 +262,7 @@ class Parser {
 
   Transitions trans_body() {
     expect_tag("TRANSP");
-    const Token& t = peek();
+    const Token t = peek();
     int n = count("a number of states");
     if (n < 2) fail(t, "a transition matrix needs at least 2 states");
     Transitions tr;
@@ -255,7 +276,7 @@ class Parser {
   }
 
   int define_trans(const std::string& macro) {
-    const Token& at = peek();
+    const Token at = peek();
     if (trans_macros_.count(macro)) fail(at, "~t \"" + macro + "\" is defined twice");
     Transitions tr = trans_body();
     tr.macro = macro;
@@ -264,11 +285,11 @@ class Parser {
   }
 
   void parse_hmm(const std::string& macro) {
-    const Token& begin = peek();
+    const Token begin = peek();
     expect_tag("BEGINHMM");
     parse_options();
     expect_tag("NUMSTATES");
-    const Token& nt = peek();
+    const Token nt = peek();
     int n = count("a number of states");
     if (n < 3) fail(nt, "a model needs at least 3 states (entry, one emitting, exit)");
     Model m;
@@ -312,8 +333,7 @@ class Parser {
     set_.models.push_back(std::move(m));
   }
 
-  std::vector<Token> t_;
-  std::size_t i_ = 0;
+  Lexer lex_;
   const std::string& name_;
   ModelSet& set_;
   std::map<std::string, int> state_macros_, trans_macros_;
@@ -359,7 +379,7 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 void parse_mmf(std::string_view text, const std::string& name, ModelSet& set) {
-  Parser(tokenize(text, name), name, set).run();
+  Parser(text, name, set).run();
   try {
     set.check();
   } catch (const Error& e) {
@@ -375,23 +395,36 @@ ModelSet read_mmfs(const std::vector<std::string>& paths) {
   return set;
 }
 
-std::string format_mmf(const ModelSet& set) {
+namespace {
+
+// The MMF text item by item; `flush` takes what has built up every 64 KiB and at the end, so
+// writing a large model set never holds its whole text.
+void emit_mmf(const ModelSet& set, const std::function<void(std::string&)>& flush) {
   std::string out = "~o\n<STREAMINFO> 1 " + std::to_string(set.options.vecsize) + "\n<VECSIZE> " +
                     std::to_string(set.options.vecsize) + "<" + set.options.durkind + "><" + set.options.kind + "><" +
                     set.options.covkind + ">\n";
+  auto item_done = [&] {
+    if (out.size() >= (std::size_t{1} << 16)) {
+      flush(out);
+      out.clear();
+    }
+  };
   for (const auto& [name, v] : set.variance_floors) {
     out += "~v " + quoted(name) + "\n";
     put_vector(out, "VARIANCE", v);
+    item_done();
   }
   for (const State& s : set.states)
     if (!s.macro.empty()) {
       out += "~s " + quoted(s.macro) + "\n";
       put_state(out, s);
+      item_done();
     }
   for (const Transitions& t : set.transitions)
     if (!t.macro.empty()) {
       out += "~t " + quoted(t.macro) + "\n";
       put_trans(out, t);
+      item_done();
     }
   for (const Model& m : set.models) {
     out += "~h " + quoted(m.name) + "\n<BEGINHMM>\n<NUMSTATES> " + std::to_string(m.num_states()) + "\n";
@@ -405,13 +438,24 @@ std::string format_mmf(const ModelSet& set) {
     if (t.macro.empty()) put_trans(out, t);
     else out += "~t " + quoted(t.macro) + "\n";
     out += "<ENDHMM>\n";
+    item_done();
   }
-  return out;
+  flush(out);
+}
+
+}  // namespace
+
+std::string format_mmf(const ModelSet& set) {
+  std::string text;
+  emit_mmf(set, [&](std::string& piece) { text += piece; });
+  return text;
 }
 
 void write_mmf(const std::string& path, const ModelSet& set) {
   set.check();
-  write_file(path, format_mmf(set));
+  AtomicFile f(path);  // the same bytes write_file would write
+  emit_mmf(set, [&](std::string& piece) { f.write(piece); });
+  f.commit();
 }
 
 }  // namespace glossa::hmm

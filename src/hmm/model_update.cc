@@ -33,21 +33,23 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
   const std::vector<double>* vfloor = set.variance_floor();
   for (std::size_t s = 0; s < set.states.size(); ++s) {
     if (!state_ok[s]) continue;
-    const StateAcc& a = acc.states[s];
-    if (!(a.occ > std::max(o.min_occupancy, 0.0))) {
+    const double occ = acc.occ[s];
+    const double* sum = acc.sum_of(s);
+    const double* sq = acc.sq_of(s);
+    if (!(occ > std::max(o.min_occupancy, 0.0))) {
       char buf[200];
       std::snprintf(buf, sizeof buf, "%s%s kept: occupancy %.3g", state_owner[s].c_str(),
-                    set.states[s].macro.empty() ? "" : (" (~s \"" + set.states[s].macro + "\")").c_str(), a.occ);
+                    set.states[s].macro.empty() ? "" : (" (~s \"" + set.states[s].macro + "\")").c_str(), occ);
       r.kept.emplace_back(buf);
       continue;
     }
     State& st = set.states[s];
     std::vector<double> mean = st.mean;
     if (o.means)
-      for (std::size_t d = 0; d < D; ++d) mean[d] = a.sum[d] / a.occ;
+      for (std::size_t d = 0; d < D; ++d) mean[d] = sum[d] / occ;
     if (o.variances)
       for (std::size_t d = 0; d < D; ++d) {
-        double v = a.sq[d] / a.occ - 2 * mean[d] * a.sum[d] / a.occ + mean[d] * mean[d];
+        double v = sq[d] / occ - 2 * mean[d] * sum[d] / occ + mean[d] * mean[d];
         const double floor = vfloor ? (*vfloor)[d] : o.min_variance;  // HTK: the varFloor1 macro, else -v
         if (!(v > floor)) {
           v = floor > 0 ? floor : st.var[d];

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 #include "glossa/hmm/forward_backward.h"
@@ -31,30 +33,61 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
   const ForwardBackward fb(set);
   // The utterances fall into a fixed number of chunks, each accumulated in order and the chunks
   // summed in order, whatever the number of threads: floating-point sums then come out the same
-  // with -j 1 and -j 8, so a model does not depend on the machine it was trained on.
+  // with -j 1 and -j 8, so a model does not depend on the machine it was trained on. A chunk is
+  // added to the total as soon as those before it are, and its storage serves the next chunk,
+  // so one thread holds two accumulators, not one per chunk.
   constexpr std::size_t kChunks = 8;
   const std::size_t chunks = std::clamp<std::size_t>(data.size(), 1, kChunks);
   const std::size_t jobs = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, chunks);
-  std::vector<Accumulators> acc(chunks, Accumulators(set));
   std::vector<std::vector<std::string>> notes(chunks);
   if (per_utterance) per_utterance->assign(data.size(), std::numeric_limits<double>::quiet_NaN());
-  auto accumulate_chunk = [&](std::size_t c) {
+  std::mutex lock;
+  std::optional<Accumulators> total;
+  std::vector<std::optional<Accumulators>> finished(chunks);  // done, waiting for the chunks before
+  std::vector<Accumulators> spare;                           // merged storage, cleared for reuse
+  std::size_t merged = 0;
+  auto accumulate_chunk = [&](std::size_t c, Accumulators& acc) {
+    io::ParamFile scratch;
     const std::size_t from = data.size() * c / chunks, to = data.size() * (c + 1) / chunks;
     for (std::size_t u = from; u < to; ++u) {
       const Utterance& x = data[u];
-      auto ll = with_beam(fb, x.feats, 0, x.feats.frames(), x.models, beam, acc[c]);
+      const io::ParamFile& f = x.frames(scratch);
+      auto ll = with_beam(fb, f, 0, f.frames(), x.models, beam, acc);
       if (ll && per_utterance) (*per_utterance)[u] = *ll;  // each chunk writes its own slots
       if (!ll) {
-        acc[c].failed += 1;
+        acc.failed += 1;
         notes[c].push_back(x.path + ": no alignment of its " + std::to_string(x.models.size()) + " labels to its " +
-                           std::to_string(x.feats.frames()) + " frames" + (beam.width > 0 ? " within the beam" : "") +
+                           std::to_string(x.frame_count) + " frames" + (beam.width > 0 ? " within the beam" : "") +
                            "; skipped");
       }
     }
   };
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t c; (c = next.fetch_add(1)) < chunks;) accumulate_chunk(c);
+    for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
+      Accumulators acc;
+      {
+        std::lock_guard<std::mutex> g(lock);
+        if (!spare.empty()) {
+          acc = std::move(spare.back());
+          spare.pop_back();
+        }
+      }
+      if (acc.occ.empty()) acc = Accumulators(set);
+      accumulate_chunk(c, acc);
+      std::lock_guard<std::mutex> g(lock);
+      finished[c] = std::move(acc);
+      for (; merged < chunks && finished[merged]; ++merged) {
+        if (!total) {
+          total = std::move(finished[merged]);
+        } else {
+          total->add(*finished[merged]);
+          finished[merged]->clear();
+          spare.push_back(std::move(*finished[merged]));
+        }
+        finished[merged].reset();
+      }
+    }
   };
   if (jobs == 1) {
     work();
@@ -63,9 +96,8 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
     for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(work);
     for (auto& t : pool) t.join();
   }
-  for (std::size_t c = 1; c < chunks; ++c) acc[0].add(acc[c]);
   for (auto& n : notes) warnings.insert(warnings.end(), n.begin(), n.end());
-  return std::move(acc[0]);
+  return std::move(*total);
 }
 
 IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments,

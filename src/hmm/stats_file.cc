@@ -21,7 +21,7 @@ void write_stats_file(const std::string& path, const ModelSet& set, const std::v
     std::snprintf(buf, sizeof buf, " %4.0f", acc.examples[static_cast<std::size_t>(mi)]);
     out += buf;
     for (int s : m.states) {
-      std::snprintf(buf, sizeof buf, " %.6f", acc.states[static_cast<std::size_t>(s)].occ);
+      std::snprintf(buf, sizeof buf, " %.6f", acc.occ[static_cast<std::size_t>(s)]);
       out += buf;
     }
     out += "\n";

@@ -30,7 +30,8 @@ std::vector<std::string> DataOptions::feature_files() const {
   return out;
 }
 
-std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& list, const std::string& program) const {
+std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& list, const std::string& program,
+                                         bool keep_frames) const {
   const LabelSource labels(mlf, label_dir, label_ext);
   const io::ByteOrder order = byte_order();
   std::vector<Utterance> out;
@@ -38,6 +39,7 @@ std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& l
   for (const std::string& f : feature_files()) {
     try {
       out.push_back(load_utterance(f, labels, set, list, order));
+      if (!keep_frames) out.back().release_frames();
     } catch (const Error& e) {
       if (++bad <= 10) std::cerr << program << ": " << e.what() << "\n";
     }

@@ -69,6 +69,20 @@ int ModelList::find(const std::string& logical) const {
   return it == index_.end() ? -1 : it->second;
 }
 
+void Utterance::release_frames() {
+  feats.data.clear();
+  feats.data.shrink_to_fit();
+}
+
+const io::ParamFile& Utterance::frames(io::ParamFile& scratch) const {
+  if (!feats.data.empty() || frame_count == 0) return feats;
+  scratch = io::read_param_file(path, {order});
+  if (scratch.frames() != frame_count || scratch.dim != feats.dim)
+    throw Error(path, "", "the file changed while training: " + std::to_string(scratch.frames()) + " frames, " +
+                              std::to_string(frame_count) + " when it was checked");
+  return scratch;
+}
+
 void check_features(const io::ParamFile& feats, const ModelSet& set, const std::string& path) {
   const io::ParamKind models = io::ParamKind::parse(set.options.kind).without(io::qual::C).without(io::qual::K);
   const io::ParamKind data = feats.kind.without(io::qual::C).without(io::qual::K);
@@ -83,6 +97,8 @@ Utterance load_utterance(const std::string& path, const LabelSource& labels, con
   Utterance u;
   u.path = path;
   u.feats = io::read_param_file(path, {order});
+  u.order = order;
+  u.frame_count = u.feats.frames();
   check_features(u.feats, set, path);
   if (u.feats.frames() == 0) throw Error(path, at_byte(0), "no frames");
   u.labels = labels.labels_for(path, u.label_source);

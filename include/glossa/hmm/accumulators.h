@@ -11,13 +11,12 @@
 
 namespace glossa::hmm {
 
-struct StateAcc {
-  double occ = 0;
-  std::vector<double> sum, sq;  // vecsize each
-};
-
+// Kept flat (a few large arrays rather than two small vectors per state): an accumulator of
+// a triphone system is then a handful of allocations that go back to the system when freed.
 struct Accumulators {
-  std::vector<StateAcc> states;              // parallel to ModelSet::states
+  std::size_t dim = 0;                       // vector size
+  std::vector<double> occ;                   // per pooled state (parallel to ModelSet::states)
+  std::vector<double> sum, sq;               // state s, dimension d at s * dim + d
   std::vector<std::vector<double>> trans;    // parallel to ModelSet::transitions, n x n
   std::vector<double> examples;              // parallel to ModelSet::models
   double log_likelihood = 0;
@@ -27,8 +26,14 @@ struct Accumulators {
 
   explicit Accumulators(const ModelSet& set);
   Accumulators() = default;
+  std::size_t states() const { return occ.size(); }
+  double* sum_of(std::size_t s) { return sum.data() + s * dim; }
+  double* sq_of(std::size_t s) { return sq.data() + s * dim; }
+  const double* sum_of(std::size_t s) const { return sum.data() + s * dim; }
+  const double* sq_of(std::size_t s) const { return sq.data() + s * dim; }
   // Throws glossa::Error if the shapes differ.
   void add(const Accumulators& other);
+  void clear();  // all sums back to zero, shapes kept
 };
 
 // Binary accumulator files (native byte order, a shape header checked on read).

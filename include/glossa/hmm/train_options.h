@@ -24,7 +24,10 @@ struct DataOptions {
   // Loads every file; a bad one is reported and counted (Kaldi style), and if any fails the
   // whole load fails after all are reported, so a model is never trained on part of the data
   // by accident.
-  std::vector<Utterance> load(const ModelSet& set, const ModelList& list, const std::string& program) const;
+  // keep_frames = false: each file is checked and its frames dropped at once (embedded
+  // training reads them again in turn; Utterance::frames).
+  std::vector<Utterance> load(const ModelSet& set, const ModelList& list, const std::string& program,
+                              bool keep_frames = true) const;
 };
 
 // -v -m -u and floors.

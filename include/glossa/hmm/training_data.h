@@ -33,9 +33,16 @@ struct Utterance {
   io::ParamFile feats;
   io::Labels labels;
   std::vector<int> models;   // model index of each label, in order
+  io::ByteOrder order = io::ByteOrder::big;
+  std::size_t frame_count = 0;  // the file's frames, also after release_frames()
 
   // Frames of label k: [first, last) by HTK's rounding of 100 ns times to frames.
   std::pair<std::size_t, std::size_t> frames_of(std::size_t k) const;
+  // Drops the frames (the checks are done): embedded training reads each file again when it
+  // comes to it, as HERest does, so a corpus is never held in memory whole.
+  void release_frames();
+  // The frames: `feats`, or the file read again into `scratch` (and checked to be the same size).
+  const io::ParamFile& frames(io::ParamFile& scratch) const;
 };
 
 // The models training may use, by the names labels give them: an HMM list maps logical

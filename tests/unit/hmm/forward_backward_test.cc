@@ -101,7 +101,7 @@ TEST(ForwardBackward, MatchesBruteForceWithTeeModels) {
     auto ll = fb.accumulate(f, 0, f.frames(), seq, 0, acc);
     ASSERT_TRUE(ll);
     EXPECT_NEAR(*ll, std::log(b.total), 1e-10);
-    for (std::size_t s = 0; s < set.states.size(); ++s) EXPECT_NEAR(acc.states[s].occ, b.occ[s] / b.total, 1e-10) << s;
+    for (std::size_t s = 0; s < set.states.size(); ++s) EXPECT_NEAR(acc.occ[s], b.occ[s] / b.total, 1e-10) << s;
     for (std::size_t m = 0; m < set.transitions.size(); ++m)
       for (std::size_t k = 0; k < b.trans[m].size(); ++k)
         EXPECT_NEAR(acc.trans[m][k], b.trans[m][k] / b.total, 1e-10) << "matrix " << m << " entry " << k;
@@ -124,8 +124,10 @@ TEST(ModelUpdate, FloorsMinimumExamplesAndKeptStates) {
   set.variance_floors["varFloor1"] = {0.3};
   Accumulators acc(set);
   acc.examples = {5, 1, 5};
-  acc.states[0] = {2.0, {2.0}, {2.02}};  // mean 1, variance 0.01 -> floored to 0.3
-  acc.states[1] = {0.0, {0.0}, {0.0}};   // no occupancy -> kept
+  acc.occ[0] = 2.0;  // mean 1, variance 0.01 -> floored to 0.3
+  acc.sum_of(0)[0] = 2.0;
+  acc.sq_of(0)[0] = 2.02;
+  acc.occ[1] = 0.0;  // no occupancy -> kept
   UpdateOptions o;
   UpdateReport r = update_models(set, acc, o);
   EXPECT_DOUBLE_EQ(set.states[0].mean[0], 1.0);
