@@ -53,13 +53,15 @@ const std::string* TreeSet::leaf_for(std::string_view model, int state_number) c
 namespace {
 
 // HTK's ReWriteString: wrapped in q, with a backslash before a backslash or q, and
-// unprintable bytes as \ooo. With q = 0: not wrapped, and a leading quote is escaped too.
+// unprintable bytes as \ooo. With q = 0 (a bare word): not wrapped, and a backslash also before
+// a quote, a blank, ',', '{' or '}', which would end the word for a reader.
 std::string rewrite(const std::string& s, char q) {
   std::string out;
   if (q) out += q;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c == '\\' || (q && c == q) || (!q && i == 0 && (c == '"' || c == '\''))) {
+    const bool ends_word = c == '"' || c == '\'' || c == ' ' || c == ',' || c == '{' || c == '}';
+    if (c == '\\' || (q && c == q) || (!q && ends_word)) {
       out += '\\';
       out += static_cast<char>(c);
     } else if (std::isprint(c)) {
@@ -165,7 +167,7 @@ std::string format_trees(const TreeSet& ts) {
       out += rewrite(t.base, 0);
     } else {  // HTS's HHEd -p names a tree by its item list
       out += "{(";
-      for (std::size_t i = 0; i < t.patterns.size(); ++i) out += (i ? "," : "") + t.patterns[i];
+      for (std::size_t i = 0; i < t.patterns.size(); ++i) out += (i ? "," : "") + rewrite(t.patterns[i], 0);
       out += ")}";
     }
     out += "[" + std::to_string(t.state) + "]\n";

@@ -82,6 +82,30 @@ TEST(Trees, HtkBasePhoneTreesServeEveryModelOfThatPhone) {
   EXPECT_GLOSSA_ERROR(parse_trees("QS 'a' { \"a-*\" }\nb[2].stream[1]\n   \"x\"\n", "t"), "is for one stream");
 }
 
+TEST(Trees, ReadsHtsPatternHeadersAndWritesThemBack) {
+  // HTS's HHEd -p names a tree by its TB item list: {(sil)}[2], {(*-a+*,a+*)}[3]; bare QS names.
+  TreeSet ts = parse_trees("QS R-x { \"*+x\" }\n\n{(sil)}[2]\n   \"s2\"\n\n{(*-a+*,a+*)}[3]\n{\n   0 R-x \"a3_1\" \"a3_2\"\n}\n", "t");
+  ASSERT_EQ(ts.trees.size(), 2u);
+  EXPECT_TRUE(ts.trees[0].base.empty());
+  EXPECT_EQ(ts.trees[0].patterns, std::vector<std::string>{"sil"});
+  EXPECT_EQ(*ts.leaf_for("sil", 2), "s2");
+  EXPECT_EQ(*ts.leaf_for("a+x", 3), "a3_2");
+  EXPECT_EQ(ts.leaf_for("x-a", 3), nullptr);  // not one of its patterns
+  const std::string text = format_trees(ts);
+  EXPECT_NE(text.find("{(*-a+*,a+*)}[3]\n"), std::string::npos) << text;
+  EXPECT_EQ(format_trees(parse_trees(text, "again")), text);
+  // names that would end a bare word are escaped and read back
+  TreeSet odd;
+  odd.questions = {{"q", {"*"}}};
+  DecisionTree t;
+  t.base = "a,b c";
+  t.state = 2;
+  t.single_leaf = "x";
+  odd.trees.push_back(t);
+  const std::string o = format_trees(odd);
+  EXPECT_EQ(parse_trees(o, "odd").trees.at(0).base, "a,b c") << o;
+}
+
 TEST(Trees, ReadsHtsStyleTreesAndRejectsBrokenOnes) {
   TreeSet ts = parse_trees("QS C-a { \"*-a+*\" }\nQS R-b { \"*+b\" }\n\n{*}[2]\n{\n   0 C-a  -1  \"s2_1\"\n  -1 R-b  \"s2_2\"  \"s2_3\"\n}\n\n{*}[3]\n   \"s3_1\"\n", "t");
   ASSERT_EQ(ts.trees.size(), 2u);
