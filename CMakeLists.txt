@@ -94,6 +94,7 @@ add_library(glossa_hmm
   src/hmm/reestimate.cc
   src/hmm/train_options.cc
   src/hmm/stats_file.cc
+  src/hmm/state_durations.cc
   src/hmm/viterbi_align.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(glossa_hmm PUBLIC glossa_io Threads::Threads)
@@ -163,7 +164,7 @@ endif()
 
 # --- programs: one .cc per program in tools/ ------------------------------------------------
 set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
-set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg hmmalign)
+set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg hmmalign hmmdur)
 set(GLOSSA_MESH_PROGRAMS mrcontour2mesh mesh2contours tdeform)
 set(GLOSSA_SYNTH_PROGRAMS pinyin2wav emasynth wav2feat)
 set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS} ${GLOSSA_MESH_PROGRAMS} ${GLOSSA_SYNTH_PROGRAMS})

@@ -172,3 +172,31 @@ random_pdfs() {
   mlpg -H "$T/tee.mmf" -w "$W/win1" -w "$W/win2" -w "$W/win3" -o "$T/v.f32" --state-labels "$T/v.st" "$T/u.lab"
   awk '$3 == "sp[2]" { exit !($2 == $1) }' "$T/v.st"  # a tee of 0.6: skipped
 }
+
+@test "state-duration models share a timed phone as HTS does: the sum kept, every state a frame, the means when they fit" {
+  load hmm_helper
+  make_hmm_data
+  W="$GLOSSA_SOURCE/recipes/mandarin/conf/win"
+  hmmalign -f -H "$D/truth.mmf" -I "$D/train.mlf" -i "$T/states.mlf" -S "$D/train.scp" "$D/list" 2>/dev/null
+  hmmdur -I "$T/states.mlf" -M "$T/dur" 2>/dev/null
+  # p2's duration means, rounded, and a label that lasts exactly their sum
+  read -r -a mu < <(awk '/~h "p2"/ { p = 1 } p && /<MEAN>/ { getline; for (i = 1; i <= NF; i++) printf "%d ", $i + 0.5; print ""; exit }' "$T/dur/durations.mmf")
+  n=$(( ${mu[0]} + ${mu[1]} + ${mu[2]} + ${mu[3]} + ${mu[4]} ))
+  printf '0 500000 sil\n500000 %d p2\n%d %d sil\n' $((500000 + n * 50000)) $((500000 + n * 50000)) $((1000000 + n * 50000)) > "$T/a.lab"
+  run mlpg -H "$D/truth.mmf" --dur-mmf "$T/dur/durations.mmf" --state-labels "$T/a.st" -o "$T/a.f32" "$T/a.lab"
+  assert_success
+  got=$(awk '$3 ~ /^p2\[/ { printf "%d ", ($2 - $1) / 50000 }' "$T/a.st")
+  [ "$got" = "${mu[*]} " ] || fail "split $got, means ${mu[*]}"
+  # a short p2 (7 frames) and a long one (60): the frames are kept and every state has one
+  printf '0 500000 sil\n500000 850000 p2\n850000 3850000 p2\n3850000 4350000 sil\n' > "$T/b.lab"
+  mlpg -H "$D/truth.mmf" --dur-mmf "$T/dur/durations.mmf" --state-labels "$T/b.st" -o "$T/b.f32" "$T/b.lab"
+  awk '$3 ~ /^p2\[/ { f = ($2 - $1) / 50000; if (f < 1) bad = 1; s[int(NR / 6)] += f } END { exit bad }' "$T/b.st"
+  [ "$(awk '$3 ~ /^p2\[/ && $1 >= 850000 { s += ($2 - $1) / 50000 } END { print s }' "$T/b.st")" -eq 60 ]
+  [ "$(awk '$3 ~ /^p2\[/ && $1 < 850000 { s += ($2 - $1) / 50000 } END { print s }' "$T/b.st")" -eq 7 ]
+  # --split proportional ignores the duration models; --dur-tree alone is a usage error
+  mlpg -H "$D/truth.mmf" --dur-mmf "$T/dur/durations.mmf" --split proportional --state-labels "$T/p.st" -o "$T/p.f32" "$T/b.lab"
+  mlpg -H "$D/truth.mmf" --state-labels "$T/q.st" -o "$T/q.f32" "$T/b.lab"
+  cmp "$T/p.st" "$T/q.st"
+  run mlpg -H "$D/truth.mmf" --dur-tree x -o "$T/x.f32" "$T/b.lab"
+  assert_failure 2
+}

@@ -4,9 +4,11 @@
 // Model mode (-H given):
 //   mlpg -H MMF [--tree TREES | --list TIEDLIST] [-w WIN]... LABEL > trajectory
 //   The label's models (directly, through the tied list, or through the trees) are joined;
-//   state durations come from a state-level label, else the phone's duration shared among its
-//   states by expected duration, else expected durations; then the static trajectory that
-//   maximises the likelihood of [c, dc, d2c] is solved exactly.
+//   state durations come from a state-level label; else, with state-duration models
+//   (--dur-mmf, found like the models through --dur-list or --dur-tree), a timed phone's
+//   frames are shared as HTS shares them (d = mu + rho sigma^2) and an untimed one takes the
+//   means; else (or --split proportional) by expected duration 1/(1 - a_ii). Then the static
+//   trajectory that maximises the likelihood of [c, dc, d2c] is solved exactly.
 // Pdf mode (SPTK's interface):
 //   mlpg [-m M | -l L] [-d COEF... | -d FILE]... [-r N T1 [T2]] [-i 0|1|2] [-s S] [PDFS] > params
 //   Each input frame: L*W means then L*W variances (-i 0), inverse variances (-i 1), or
@@ -25,6 +27,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "glossa/gen/global_variance.h"
 #include "glossa/gen/mlpg.h"
@@ -46,6 +49,7 @@ struct Options {
   // model mode
   std::vector<std::string> mmfs, window_files;
   std::string tree_file, list_file, label, state_labels, gv_file, ci = "sil,sp", skip = "sp";
+  std::string dur_mmf, dur_tree, dur_list, split = "durations";
   long long period = 50000;
   bool triphones = false;
   int gv_iterations = 20;
@@ -113,7 +117,22 @@ int model_mode(const Options& o) {
     labels = tree::expand_triphones(labels, co);
   }
   const gen::ModelResolver resolver(set, o.list_file.empty() ? nullptr : &list, o.tree_file.empty() ? nullptr : &trees);
-  const auto spans = gen::assign_states(labels, resolver, set, o.period, o.label);
+  // State-duration models, found as the models are: by name, a tied list, or their trees.
+  if ((!o.dur_tree.empty() || !o.dur_list.empty()) && o.dur_mmf.empty())
+    throw CLI::ValidationError("--dur-tree/--dur-list", "go with --dur-mmf");
+  hmm::ModelSet dur_set;
+  std::vector<hmm::HmmListEntry> dur_list;
+  tree::TreeSet dur_trees;
+  std::optional<gen::ModelResolver> dur_resolver;
+  gen::DurationModels durations;
+  if (!o.dur_mmf.empty() && o.split == "durations") {
+    dur_set = hmm::read_mmfs({o.dur_mmf});
+    if (!o.dur_list.empty()) dur_list = hmm::read_hmm_list(o.dur_list);
+    if (!o.dur_tree.empty()) dur_trees = tree::read_trees(o.dur_tree);
+    dur_resolver.emplace(dur_set, o.dur_list.empty() ? nullptr : &dur_list, o.dur_tree.empty() ? nullptr : &dur_trees);
+    durations = {&dur_set, &*dur_resolver};
+  }
+  const auto spans = gen::assign_states(labels, resolver, set, o.period, o.label, durations);
   const gen::PdfSequence pdfs = gen::pdfs_of(spans, set, static_cast<int>(windows.size()));
   if (pdfs.frames == 0) throw Error(o.label, "", "the labels last no frames");
   std::vector<double> c = gen::mlpg(pdfs, windows);
@@ -215,6 +234,12 @@ int main(int argc, char** argv) {
   app.add_option("-H", o.mmfs, "model file (MMF), repeatable: model mode")->type_name("MMF")->allow_extra_args(false);
   app.add_option("--tree", o.tree_file, "decision trees (HHEd ST format) for models the MMF lacks")->type_name("FILE");
   app.add_option("--list", o.list_file, "tied HMM list (logical physical)")->type_name("FILE");
+  app.add_option("--dur-mmf", o.dur_mmf, "state-duration models (hmmdur): they share each timed phone among its states")
+      ->type_name("MMF");
+  app.add_option("--dur-tree", o.dur_tree, "decision trees of the duration models (for contexts they lack)")->type_name("FILE");
+  app.add_option("--dur-list", o.dur_list, "tied list of the duration models")->type_name("FILE");
+  app.add_option("--split", o.split, "how a timed phone's frames go to its states: durations (with --dur-mmf) or proportional")
+      ->capture_default_str()->check(CLI::IsMember({"durations", "proportional"}));
   app.add_option("-w,--window", o.window_files, "HTS window file, repeatable [eq. 1-2]")->type_name("FILE")->allow_extra_args(false);
   app.add_flag("--triphones", o.triphones, "expand monophone labels to triphones first (mono2tri's convention)");
   app.add_option("--ci", o.ci, "with --triphones: context-independent phones")->capture_default_str();

@@ -83,6 +83,18 @@ std::vector<int> split_frames(int frames, const std::vector<double>& weights) {
   return out;
 }
 
+std::vector<int> split_by_durations(int frames, const std::vector<double>& mean, const std::vector<double>& var) {
+  double sum_mean = 0, sum_var = 0;
+  for (std::size_t i = 0; i < mean.size(); ++i) {
+    sum_mean += mean[i];
+    sum_var += var[i];
+  }
+  const double rho = sum_var > 0 ? (frames - sum_mean) / sum_var : 0.0;
+  std::vector<double> d;
+  for (std::size_t i = 0; i < mean.size(); ++i) d.push_back(std::max(mean[i] + rho * var[i], 1e-6));
+  return split_frames(frames, d);  // shares of d, which sum to frames: d itself, rounded
+}
+
 namespace {
 
 // "name[3]" -> ("name", 3); state -1 if the name has no [k] suffix.
@@ -104,7 +116,7 @@ int frames_of(long long start, long long end, long long period) {
 }  // namespace
 
 std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set,
-                                     long long period, const std::string& source) {
+                                     long long period, const std::string& source, const DurationModels& durations) {
   std::vector<StateSpan> out;
   const bool state_level = !labels.empty() && std::all_of(labels.begin(), labels.end(), [](const io::Label& l) {
     return state_name(l.name).second >= 0 && l.timed();
@@ -128,7 +140,25 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
     }
     const std::vector<double> expected = expected_durations(tr);
     std::vector<int> split;
-    if (l.timed()) {
+    if (durations.set) {
+      ModelResolver::Resolved d;
+      try {
+        d = durations.resolver->resolve(l.name);
+      } catch (const Error& e) {
+        throw Error(source, place, std::string("duration models: ") + e.what());
+      }
+      const hmm::State& ds = durations.set->states[static_cast<std::size_t>(d.states.front())];
+      if (ds.mean.size() != r.states.size())
+        throw Error(source, place, "the duration model of '" + l.name + "' has " + std::to_string(ds.mean.size()) +
+                                       " state durations, the model " + std::to_string(r.states.size()) + " states");
+      if (l.timed()) {
+        const int frames = frames_of(l.start, l.end, period);
+        if (frames < 0) throw Error(source, place, "label ends before it starts");
+        split = split_by_durations(frames, ds.mean, ds.var);
+      } else {
+        for (double m : ds.mean) split.push_back(std::max(1, static_cast<int>(std::lround(m))));
+      }
+    } else if (l.timed()) {
       const int frames = frames_of(l.start, l.end, period);
       if (frames < 0) throw Error(source, place, "label ends before it starts");
       split = split_frames(frames, expected);

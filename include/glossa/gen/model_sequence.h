@@ -3,9 +3,11 @@
 // Each label names a model: directly in the MMF, through a tied HMM list (logical ->
 // physical), or through decision trees (a leaf per state, the transitions of a model with
 // the same centre phone), in that order. State durations come from a state-level label
-// (HSMMAlign's "name[k]" lines), else from the phone's own duration shared among its states in
-// proportion to their expected durations 1/(1 - a_ii) (largest remainders, so the phone keeps
-// its frame count), else the expected durations alone.
+// (HSMMAlign's "name[k]" lines); else, with state-duration models (hmm/state_durations.h), a
+// timed phone's frames go to its states as HTS shares them, d_i = mu_i + rho sigma_i^2 with the
+// one rho that makes them sum to the phone, and an untimed phone takes the means; else the
+// phone's frames are shared in proportion to the expected durations 1/(1 - a_ii) (largest
+// remainders, so the phone keeps its frame count), or an untimed phone takes those.
 #pragma once
 
 #include <string>
@@ -41,6 +43,17 @@ std::vector<double> expected_durations(const hmm::Transitions& t);
 // when frames allows it.
 std::vector<int> split_frames(int frames, const std::vector<double>& weights);
 
+// HTS's split of `frames` among states with duration means and variances: d_i = mu_i +
+// rho sigma_i^2, rho = (frames - sum mu) / sum sigma^2, rounded by largest remainders to sum to
+// frames, every state at least one frame when frames allows it.
+std::vector<int> split_by_durations(int frames, const std::vector<double>& mean, const std::vector<double>& var);
+
+// State-duration models and how to find a label's: by name, a tied list, or their own trees.
+struct DurationModels {
+  const hmm::ModelSet* set = nullptr;
+  const ModelResolver* resolver = nullptr;
+};
+
 struct StateSpan {
   std::size_t label = 0;  // index of the label (phone) it belongs to
   int state = 2;          // HTK state number
@@ -50,7 +63,8 @@ struct StateSpan {
 
 // period: frame period in 100 ns. Throws glossa::Error naming `source` and the label.
 std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set,
-                                     long long period, const std::string& source);
+                                     long long period, const std::string& source,
+                                     const DurationModels& durations = {});
 
 // The pdf sequence of the spans: windows x static_dim must be the set's vector size.
 PdfSequence pdfs_of(const std::vector<StateSpan>& spans, const hmm::ModelSet& set, int windows);

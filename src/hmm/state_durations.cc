@@ -1,0 +1,113 @@
+#include "glossa/hmm/state_durations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace glossa::hmm {
+namespace {
+
+// "name[3]" -> ("name", 3); k = -1 if there is no [k].
+std::pair<std::string, int> split_state(const std::string& n) {
+  if (n.size() > 3 && n.back() == ']') {
+    const std::size_t open = n.rfind('[');
+    if (open != std::string::npos && open > 0)
+      if (auto k = parse_int(std::string_view(n).substr(open + 1, n.size() - open - 2)); k && *k >= 2 && *k <= 1000)
+        return {n.substr(0, open), static_cast<int>(*k)};
+  }
+  return {n, -1};
+}
+
+long long frame_of(long long t, long long period) {
+  return std::llround(static_cast<double>(t) / static_cast<double>(period));
+}
+
+}  // namespace
+
+void add_state_durations(const io::Labels& states, long long period, DurationTable& table, const std::string& source) {
+  if (period <= 0) throw Error(source, "", "the frame period must be positive");
+  std::string model;
+  int last_state = 0;
+  std::vector<double> frames;  // of the phone being read, per state k - 2
+  auto finish = [&] {
+    if (model.empty()) return;
+    DurationCounts& c = table[model];
+    if (c.sum.size() < frames.size()) {
+      c.sum.resize(frames.size(), 0.0);
+      c.sum_sq.resize(frames.size(), 0.0);
+    }
+    frames.resize(c.sum.size(), 0.0);
+    c.examples += 1;
+    for (std::size_t s = 0; s < frames.size(); ++s) {
+      c.sum[s] += frames[s];
+      c.sum_sq[s] += frames[s] * frames[s];
+    }
+    model.clear();
+    frames.clear();
+  };
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const io::Label& l = states[i];
+    const std::string place = "label " + std::to_string(i + 1);
+    auto [name, k] = split_state(l.name);
+    if (k < 0) throw Error(source, place, "expected a state-level label 'model[k]', found '" + l.name + "' (hmmalign -f writes them)");
+    if (!l.timed()) throw Error(source, place, "a state-level label needs its start and end times");
+    const long long n = frame_of(l.end, period) - frame_of(l.start, period);
+    if (n < 0) throw Error(source, place, "label ends before it starts");
+    if (name != model || k <= last_state) finish();
+    model = name;
+    last_state = k;
+    if (frames.size() < static_cast<std::size_t>(k - 1)) frames.resize(static_cast<std::size_t>(k - 1), 0.0);
+    frames[static_cast<std::size_t>(k - 2)] += static_cast<double>(n);
+  }
+  finish();
+}
+
+ModelSet duration_models(const DurationTable& table, double var_floor) {
+  ModelSet set;
+  std::size_t dim = 0;
+  for (const auto& [name, c] : table) dim = std::max(dim, c.sum.size());
+  if (table.empty() || dim == 0) throw Error("no state durations to model");
+  set.options.vecsize = static_cast<int>(dim);
+  set.options.kind = "USER";
+  Transitions t;  // one visit, shared by all: the durations are in the state's vector
+  t.n = 3;
+  t.a = {0, 1, 0, 0, 0, 1, 0, 0, 0};
+  t.macro = "T_dur";
+  set.transitions.push_back(t);
+  for (const auto& [name, c] : table) {
+    State st;
+    for (std::size_t s = 0; s < dim; ++s) {
+      const double sum = s < c.sum.size() ? c.sum[s] : 0.0, sq = s < c.sum_sq.size() ? c.sum_sq[s] : 0.0;
+      const double mean = sum / c.examples;
+      st.mean.push_back(mean);
+      st.var.push_back(std::max(sq / c.examples - mean * mean, var_floor));
+    }
+    set.states.push_back(std::move(st));
+    Model m;
+    m.name = name;
+    m.states = {static_cast<int>(set.states.size() - 1)};
+    m.trans = 0;
+    set.models.push_back(std::move(m));
+  }
+  return set;
+}
+
+void write_duration_stats(const std::string& path, const DurationTable& table) {
+  std::string out;
+  char buf[64];
+  int index = 0;
+  for (const auto& [name, c] : table) {
+    std::snprintf(buf, sizeof buf, "%4d ", ++index);
+    out += buf;
+    out += "\"" + name + "\"";
+    std::snprintf(buf, sizeof buf, " %4.0f %.6f\n", c.examples, c.examples);
+    out += buf;
+  }
+  write_file(path, out);
+}
+
+}  // namespace glossa::hmm

@@ -1,0 +1,75 @@
+// hmmdur — state-duration models from state-level alignments (HTS's duration models).
+//
+// In:  state-level alignments of training data: an MLF (-I) or label files, as hmmalign -f
+//      (or HSMMAlign) writes them: "start end model[k]" per state.
+// Out: in -M DIR: durations.mmf, one model per model name whose one emitting state holds the
+//      mean and variance of each state's duration in frames; durations.list, their names (the
+//      HMM list for hhed-cluster); durations.stats, HERest's statistics format with the number
+//      of examples as occupancy (for HHEd's RO and TB, so the duration models cluster with
+//      their own trees and AU gives unseen contexts durations).
+//
+// Example:
+//   hmmalign -f -H final/hmmdefs -I train.mlf -i states.mlf -S train.scp phones
+//   hmmdur -I states.mlf -M dur
+//   mlpg -H final/hmmdefs --dur-mmf dur/durations.mmf ... utt.lab
+#include <filesystem>
+#include <iostream>
+
+#include "glossa/hmm/mmf.h"
+#include "glossa/hmm/state_durations.h"
+#include "glossa/io/mlf.h"
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/cli.h"
+#include "glossa/util/error.h"
+
+namespace {
+
+using namespace glossa;
+
+struct Options {
+  std::string mlf, out_dir;
+  std::vector<std::string> labels;
+  long long period = 50000;
+  double floor = 0.01;
+  bool echo = false;
+};
+
+int run(const Options& o, int argc, char** argv) {
+  if (o.echo) cli::echo_command_line(argc, argv);
+  if (o.mlf.empty() == o.labels.empty()) throw CLI::ValidationError("-I/LABELS", "give -I MLF or label files, not both");
+  hmm::DurationTable table;
+  long long phones = 0;
+  if (!o.mlf.empty()) {
+    for (const auto& e : io::read_mlf(o.mlf).entries) hmm::add_state_durations(e.labels, o.period, table, o.mlf + ": " + e.pattern);
+  } else {
+    for (const auto& f : o.labels) hmm::add_state_durations(io::read_htk_labels(f), o.period, table, f);
+  }
+  for (const auto& [name, c] : table) phones += static_cast<long long>(c.examples);
+  const hmm::ModelSet set = hmm::duration_models(table, o.floor);
+  std::filesystem::create_directories(o.out_dir);
+  const std::filesystem::path d(o.out_dir);
+  std::string list;
+  for (const auto& m : set.models) list += m.name + "\n";
+  hmm::write_mmf((d / "durations.mmf").string(), set);
+  write_file((d / "durations.list").string(), list);
+  hmm::write_duration_stats((d / "durations.stats").string(), table);
+  std::cerr << "hmmdur: " << phones << " phones of " << set.models.size() << " models, " << set.vecsize()
+            << " states each; wrote " << (d / "durations.mmf").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"State-duration models from state-level alignments (hmmalign -f).\n"
+               "Usage: hmmdur (-I states.mlf | LABELS...) -M DIR",
+               "hmmdur"};
+  app.add_option("LABELS", o.labels, "state-level label files (or -I)")->type_name("FILE");
+  app.add_option("-I", o.mlf, "state-level alignments as an MLF")->type_name("MLF");
+  app.add_option("-M", o.out_dir, "output folder")->type_name("DIR")->required();
+  app.add_option("--period", o.period, "frame period in 100 ns")->capture_default_str()->check(CLI::Range(1LL, 100000000LL));
+  app.add_option("--floor", o.floor, "variance floor in frames^2")->capture_default_str()->check(CLI::Range(1e-9, 1e9));
+  app.add_flag("-A", o.echo, "echo the command line to stderr");
+  return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
+}
