@@ -92,6 +92,16 @@ TEST(Mlpg, RegressionWindowsAreSptks) {
   EXPECT_EQ(w[2].coef, (std::vector<double>{1.0, -2.0, 1.0}));
 }
 
+TEST(Durations, DurationModelSplitIsHtsRule) {
+  // A phone as long as the means: the means. Longer or shorter: rho sigma^2 on top, summing.
+  EXPECT_EQ(split_by_durations(11, {3, 5, 3}, {1, 1, 1}), (std::vector<int>{3, 5, 3}));
+  EXPECT_EQ(split_by_durations(14, {3, 5, 3}, {1, 4, 1}), (std::vector<int>{4, 7, 3}));  // d = 3.5, 7, 3.5; a tie to the earlier
+  std::vector<int> s = split_by_durations(4, {3, 5, 3}, {1, 4, 1});
+  EXPECT_EQ(s[0] + s[1] + s[2], 4);
+  for (int f : s) EXPECT_GE(f, 1);
+  EXPECT_EQ(split_by_durations(2, {3, 5, 3}, {1, 1, 1}).size(), 3u);  // fewer frames than states: what fits
+}
+
 TEST(Durations, SplitKeepsTheFrameCountInProportion) {
   EXPECT_EQ(split_frames(10, {1, 1, 1, 1, 1}), (std::vector<int>{2, 2, 2, 2, 2}));
   EXPECT_EQ(split_frames(13, {1, 2, 1}), (std::vector<int>{3, 7, 3}) );
