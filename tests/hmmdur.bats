@@ -13,11 +13,9 @@ setup_file() {
 
 D="$BATS_FILE_TMPDIR/dur"
 
-@test "the duration means are the generating models' 1/(1 - a_ii) within 5 %, states with 50 examples or more" {
-  run hmmdur -I "$D/states.mlf" -M "$T/d"
-  assert_success
-  assert_output --partial "6 models, 5 states each"
-  # truth: the self-loops of each model; estimate: the duration model's mean vector
+# durations_match_truth DURATIONS.mmf DURATIONS.stats: every state's mean duration within 5 % of
+# the generating model's 1/(1 - a_ii), for models with at least 50 examples
+durations_match_truth() {
   perl -0777 -e '
     open T, $ARGV[0]; my $t = <T>; open E, $ARGV[1]; my $e = <E>; open S, $ARGV[2]; my $s = <S>; my %n = $s =~ /"([^"]+)"\s+(\d+)/g;
     my $checked = 0;
@@ -27,8 +25,21 @@ D="$BATS_FILE_TMPDIR/dur"
       next if $n{$m} < 50;
       for my $k (1 .. 5) { my $want = 1 / (1 - $r[$k][$k]); my $got = $mu[$k - 1]; $checked++;
         abs($got - $want) / $want < 0.05 or die "$m state ", $k + 1, ": mean $got, truth $want\n" } }
-    $checked == 30 or die "checked $checked states\n"' "$D/truth.mmf" "$T/d/durations.mmf" "$T/d/durations.stats"
+    $checked == 30 or die "checked $checked states\n"' "$D/truth.mmf" "$1" "$2"
+}
+
+@test "the duration means are the generating models' 1/(1 - a_ii) within 5 %, states with 50 examples or more" {
+  run hmmdur -I "$D/states.mlf" -M "$T/d"
+  assert_success
+  assert_output --partial "6 models, 5 states each"
+  durations_match_truth "$T/d/durations.mmf" "$T/d/durations.stats"
   [ "$(wc -l < "$T/d/durations.list")" -eq 6 ]
+}
+
+@test "-H: each phone aligned to its model inside its labelled frames, the same within 5 %" {
+  run hmmdur -H "$D/truth.mmf" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/h"
+  assert_success
+  durations_match_truth "$T/h/durations.mmf" "$T/h/durations.stats"
 }
 
 @test "the duration models cluster with hhed-cluster and give unseen contexts durations through their trees" {

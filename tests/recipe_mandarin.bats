@@ -14,7 +14,7 @@ setup_file() {
 
 @test "every stage runs and logs: corpus, features, mono, tri, acoustic, alignment, generation, animation" {
   for l in corpus feats.train feats.test mono.init mono.rest1 tri.clone tri.cluster tri.tied1 am.mfcc am.align \
-           gen.mono.aligned gen.tri.true evaluate; do
+           mono.durations tri.durations tri.durations.cluster gen.mono.aligned.durations gen.tri.true.proportional evaluate; do
     [ -s "$E/log/$l.log" ] || [ -e "$E/log/$l.log" ] || fail "no log for step $l"
   done
   grep -q "done; results in" "$BATS_FILE_TMPDIR/err"
@@ -27,9 +27,20 @@ setup_file() {
   [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 14 ]
   grep -q "SYNTHETIC" "$E/results.md"
   grep -q "| Average | .* | .* | 2.58 | 2.06 |" "$E/results.md"
-  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 28 ]
+  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 56 ]  # 2 systems x 2 durations x 2 splits x 7
   # every RMS finite and plausible (a tongue sensor predicted within 10 mm), correlations in [-1, 1]
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 10 && $5 >= -1 && $5 <= 1) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
+}
+
+@test "Table 1 has both state splits; the duration models' split beats the proportional one on average" {
+  grep -q '^| aligned | duration models |' "$E/results.md"
+  grep -q '^| true | proportional |' "$E/results.md"
+  for sys in mono tri; do for dur in aligned true; do
+    awk -F'\t' -v s=$sys -v d=$dur '$1 == s && $2 == d && $3 == "Average" { r[$7] = $4 }
+      END { if (!(r["durations"] < r["proportional"])) { print s, d, r["durations"], r["proportional"]; exit 1 } }' "$E/results.tsv" ||
+      fail "$sys $dur: the duration models do not beat the proportional split"
+  done; done
+  [ -s "$E/tri/dur/trees" ] && [ -s "$E/tri/dur/tiedlist" ]
 }
 
 @test "every final MMF says the kind of the features it was trained on, as HERest and HVite require" {

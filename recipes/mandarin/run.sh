@@ -8,11 +8,14 @@
 # Stages (--stage N starts at N, --stop-stage M ends after M; every step logs to EXP/log/):
 #   0  corpus: the virtual speaker (SYNTHETIC; local/make_corpus.sh), unless --corpus DIR
 #   1  articulatory features: ema2feat, x Δx Δ²x (eq. 1-3), normalised by training statistics
-#   2  monophones: hmminit (HInit), hmmrest (HERest) x --iters
-#   3  triphones: clone, re-estimate, cluster by decision trees (questions.hed), re-estimate
+#   2  monophones: hmminit (HInit), hmmrest (HERest) x --iters; their state-duration models
+#      (hmmdur: each training phone aligned to its model inside its labelled frames)
+#   3  triphones: clone, re-estimate, cluster by decision trees (questions.hed), re-estimate;
+#      state-duration models per triphone, clustered by trees of their own
 #   4  acoustic models on wav2feat MFCCs, forced alignment of the test speech (hmmalign)
-#   5  generation (mlpg) for the test sentences, durations from the alignment and, to compare,
-#      from the true labels, with monophones and triphones
+#   5  generation (mlpg) for the test sentences, phone durations from the alignment and, to
+#      compare, from the true labels, with monophones and triphones; each phone's frames shared
+#      among its states by the duration models and, to compare, in proportion (1/(1 - a_ii))
 #   6  evaluation: Table 1 (RMS in mm and correlation per channel) -> EXP/results.{md,tsv}
 #   7  animation: tdeform on the default tongue for --anim test sentences (OBJ sequences, with
 #      and without volume preservation), pictures, track plots, a video with the sound, and a
@@ -123,6 +126,8 @@ if in_stage 2; then
   d=$exp/mono
   step mono.init hmminit -A -m 1 -f 0.01 -S "$train_scp" -I "$train_mlf" -M "$d/hmm0" "$exp/phones"
   reestimate mono.rest "$d" hmm "$train_scp" "$train_mlf" "$exp/phones" "$d/hmm0/vFloors"
+  # state durations: where the final models put the state boundaries inside each training phone
+  step mono.durations hmmdur -A -H "$d/final/hmmdefs" -S "$train_scp" -I "$train_mlf" -M "$d/dur"
 fi
 
 # --- 3: triphones ----------------------------------------------------------------------------
@@ -143,6 +148,12 @@ if in_stage 3; then
     echo "ST $d/trees"; echo "AU $d/fulllist"; echo "CO $d/tiedlist"; } > "$d/tree.hed"
   step tri.cluster hhed-cluster -m -H "$d/hmm2/hmmdefs" -H "$exp/mono/hmm0/vFloors" -M "$d/tied0" "$d/tree.hed" "$d/triphones"
   reestimate tri.tied "$d" tied "$train_scp" "$d/tri.mlf" "$d/tiedlist" "$exp/mono/hmm0/vFloors"
+  # state durations per triphone, clustered (MDL) with trees of their own for unseen contexts
+  step tri.durations hmmdur -A -H "$d/final/hmmdefs" --list "$d/tiedlist" -S "$train_scp" -I "$d/tri.mlf" -M "$d/dur"
+  { echo "RO 3 $d/dur/durations.stats"; grep '^QS' "$conf/questions.hed"
+    while read -r p; do echo "TB 0 \"dur_${p}_\" {($p,*-$p+*,$p+*,*-$p).state[2]}"; done < "$exp/phones"
+    echo "ST $d/dur/trees"; echo "AU $d/fulllist"; echo "CO $d/dur/tiedlist"; } > "$d/dur/tree.hed"
+  step tri.durations.cluster hhed-cluster -m -H "$d/dur/durations.mmf" -M "$d/dur/tied" "$d/dur/tree.hed" "$d/dur/durations.list"
 fi
 
 # --- 4: acoustic models and forced alignment of the test speech -------------------------------
@@ -179,14 +190,22 @@ if in_stage 5; then
     for id in \$(cat '$corpus/test.list'); do lab2htk '$corpus/lab/'\$id.lab '$exp/gen/labels/true/'\$id.lab || exit 1; done"
   for sys in mono tri; do
     model=(-H "$exp/$sys/final/hmmdefs")
-    [ "$sys" = tri ] && model+=(--triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist")
+    durs=(--dur-mmf "$exp/$sys/dur/durations.mmf")
+    if [ "$sys" = tri ]; then
+      model+=(--triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist")
+      durs=(--dur-mmf "$exp/tri/dur/tied/durations.mmf" --dur-tree "$exp/tri/dur/trees" --dur-list "$exp/tri/dur/tiedlist")
+    fi
     for dur in aligned true; do
-      out=$exp/gen/$sys.$dur
-      mkdir -p "$out"
-      step "gen.$sys.$dur" bash -c "for id in \$(cat '$corpus/test.list'); do
-          mlpg ${model[*]} ${windows[*]} -o '$out/'\$id.norm.f32 '$exp/gen/labels/$dur/'\$id.lab || exit 1
-          '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
-        done"
+      # gen/SYS.DUR: states by the duration models (the default); gen/SYS.DUR.prop: in proportion
+      for split in durations proportional; do
+        out=$exp/gen/$sys.$dur
+        [ "$split" = proportional ] && out=$out.prop
+        mkdir -p "$out"
+        step "gen.$sys.$dur.$split" bash -c "for id in \$(cat '$corpus/test.list'); do
+            mlpg ${model[*]} ${durs[*]} --split $split ${windows[*]} -o '$out/'\$id.norm.f32 '$exp/gen/labels/$dur/'\$id.lab || exit 1
+            '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
+          done"
+      done
     done
   done
 fi

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "glossa/hmm/viterbi_align.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -64,6 +66,42 @@ void add_state_durations(const io::Labels& states, long long period, DurationTab
     frames[static_cast<std::size_t>(k - 2)] += static_cast<double>(n);
   }
   finish();
+}
+
+std::size_t add_aligned_durations(const ModelSet& set, const Utterance& u, DurationTable& table) {
+  std::size_t skipped = 0;
+  for (std::size_t k = 0; k < u.labels.size(); ++k) {
+    if (u.models[k] < 0) continue;
+    const Model& m = set.models[static_cast<std::size_t>(u.models[k])];
+    auto [first, last] = u.frames_of(k);
+    if (last - first < m.states.size() || last - first == 0) {
+      ++skipped;
+      continue;
+    }
+    io::ParamFile seg;
+    seg.dim = u.feats.dim;
+    seg.sample_period = u.feats.sample_period;
+    seg.kind = u.feats.kind;
+    seg.data.assign(u.feats.data.begin() + static_cast<long>(first * static_cast<std::size_t>(seg.dim)),
+                    u.feats.data.begin() + static_cast<long>(last * static_cast<std::size_t>(seg.dim)));
+    const Alignment a = viterbi_align(set, {{u.models[k], u.labels[k].name, false}}, seg,
+                                      std::numeric_limits<double>::infinity(), u.path);
+    std::vector<double> frames(m.states.size(), 0.0);
+    for (const AlignedItem& it : a.items)
+      for (std::size_t s = 0; s < it.states.size() && s < frames.size(); ++s)
+        frames[s] += static_cast<double>(it.states[s].last - it.states[s].first);
+    DurationCounts& c = table[u.labels[k].name];
+    if (c.sum.size() < frames.size()) {
+      c.sum.resize(frames.size(), 0.0);
+      c.sum_sq.resize(frames.size(), 0.0);
+    }
+    c.examples += 1;
+    for (std::size_t s = 0; s < frames.size(); ++s) {
+      c.sum[s] += frames[s];
+      c.sum_sq[s] += frames[s] * frames[s];
+    }
+  }
+  return skipped;
 }
 
 ModelSet duration_models(const DurationTable& table, double var_floor) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "glossa/hmm/model_set.h"
+#include "glossa/hmm/training_data.h"
 #include "glossa/io/label.h"
 
 namespace glossa::hmm {
@@ -26,6 +27,12 @@ using DurationTable = std::map<std::string, DurationCounts>;
 // lines of one model with rising k; a state it skips counts 0 frames. Times become frames at
 // `period` (100 ns) as HTK rounds them. Throws glossa::Error naming `source` and the line.
 void add_state_durations(const io::Labels& states, long long period, DurationTable& table, const std::string& source);
+
+// Aligns each labelled phone of the utterance to its own model inside the phone's frames
+// (Viterbi; the phone boundaries are the labels', as generation from timed labels has them)
+// and adds its state durations under the label's name. A phone with fewer frames than its
+// model's states is passed over; returns how many were.
+std::size_t add_aligned_durations(const ModelSet& set, const Utterance& u, DurationTable& table);
 
 // One model per entry: <NUMSTATES> 3, its state's mean and variance the duration mean and
 // variance of each emitting state (variances floored at var_floor frames^2), kind USER.

@@ -2,7 +2,8 @@
 # Table 1 of the paper from a run: RMS error (mm) and correlation of the predicted tongue
 # sensors against the reference, per channel and on average, monophone against triphone;
 # durations from the forced alignment of the speech (the paper's setting) and, to compare,
-# from the true labels. Writes EXP/results.tsv and EXP/results.md.
+# from the true labels; each phone's frames shared among its states by the state-duration
+# models and, to compare, in proportion. Writes EXP/results.tsv and EXP/results.md.
 #
 #   recipes/mandarin/local/table1.sh --corpus DIR --exp DIR
 set -euo pipefail
@@ -17,9 +18,11 @@ done
 [ -n "$corpus" ] && [ -n "$exp" ] || { sed -n '7p' "$0" >&2; exit 2; }
 ids=$(cat "$corpus/test.list")
 {
-  printf 'system\tdurations\tchannel\trms_mm\tcorrelation\tframes\n'
-  for sys in mono tri; do for dur in aligned true; do
-    SYS=$sys DUR=$dur perl -e '
+  printf 'system\tdurations\tchannel\trms_mm\tcorrelation\tframes\tsplit\n'
+  for sys in mono tri; do for dur in aligned true; do for split in durations proportional; do
+    gen=$exp/gen/$sys.$dur
+    [ "$split" = proportional ] && gen=$gen.prop
+    SYS=$sys DUR=$dur SPLIT=$split perl -e '
       my ($ref, $gen, @ids) = @ARGV; my @ch = qw(T1x T1y T2x T2y T3x T3y); my (@se, @sx, @sy, @sxx, @syy, @sxy); my $n = 0;
       for my $id (@ids) {
         local $/; open R, "$ref/$id.f32" or die "$ref/$id.f32: $!\n"; binmode R; my @r = unpack("f*", <R>);
@@ -33,16 +36,17 @@ ids=$(cat "$corpus/test.list")
       for my $c (0 .. 5) { my $rms = sqrt($se[$c] / $n);
         my $cov = $sxy[$c] / $n - $sx[$c] * $sy[$c] / $n / $n; my $vx = $sxx[$c] / $n - ($sx[$c] / $n) ** 2; my $vy = $syy[$c] / $n - ($sy[$c] / $n) ** 2;
         my $r = $vx > 0 && $vy > 0 ? $cov / sqrt($vx * $vy) : 0; $ra += $rms / 6; $ca += $r / 6;
-        printf "%s\t%s\t%s\t%.3f\t%.3f\t%d\n", $ENV{SYS}, $ENV{DUR}, $ch[$c], $rms, $r, $n }
-      printf "%s\t%s\tAverage\t%.3f\t%.3f\t%d\n", $ENV{SYS}, $ENV{DUR}, $ra, $ca, $n' "$exp/feats/ref" "$exp/gen/$sys.$dur" $ids
-  done; done
+        printf "%s\t%s\t%s\t%.3f\t%.3f\t%d\t%s\n", $ENV{SYS}, $ENV{DUR}, $ch[$c], $rms, $r, $n, $ENV{SPLIT} }
+      printf "%s\t%s\tAverage\t%.3f\t%.3f\t%d\t%s\n", $ENV{SYS}, $ENV{DUR}, $ra, $ca, $n, $ENV{SPLIT}' "$exp/feats/ref" "$gen" $ids
+  done; done; done
 } > "$exp/results.tsv"
 
 # The Markdown table, laid out like Table 1, the paper's numbers beside ours.
 synthetic="the virtual speaker (SYNTHETIC: espeak-ng speech, emasynth tongue tracks; docs/corpus.md)"
 [ -f "$corpus/README.md" ] && grep -q SYNTHETIC "$corpus/README.md" || synthetic="$corpus (as given)"
 awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v ntrain="$(wc -l < "$corpus/train.list")" '
-  NR > 1 { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; frames = $6 }
+  NR > 1 && $7 == "durations" { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; frames = $6 }
+  NR > 1 && $7 == "proportional" { prop[$1, $2, $3] = $4 }
   END {
     split("T1x T1y T2x T2y T3x T3y Average", ch, " ")
     split("2.56 2.47 2.61 2.32 2.41 3.11 2.58", pm, " "); split("2.06 1.91 1.88 2.02 2.12 2.41 2.06", pt, " ")
@@ -63,4 +67,16 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
     print "| channel | monophone HMM | triphone HMM | corr. mono | corr. tri |"
     print "|---|---|---|---|---|"
     for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "true", ch[i]], rms["tri", "true", ch[i]], cor["mono", "true", ch[i]], cor["tri", "true", ch[i]]
+    print ""
+    print "Where the states of each phone begin and end: above, its frames are shared as the state-duration"
+    print "models (hmmdur, clustered for triphones) make most likely; here the same runs with the frames"
+    print "shared in proportion to 1/(1 - a_ii). Average RMS (mm):"
+    print ""
+    print "| phone durations | state split | monophone HMM | triphone HMM |"
+    print "|---|---|---|---|"
+    for (d = 1; d <= 2; d++) {
+      dur = d == 1 ? "aligned" : "true"
+      printf "| %s | duration models | %s | %s |\n", dur, rms["mono", dur, "Average"], rms["tri", dur, "Average"]
+      printf "| %s | proportional | %s | %s |\n", dur, prop["mono", dur, "Average"], prop["tri", dur, "Average"]
+    }
   }' "$exp/results.tsv" > "$exp/results.md"
