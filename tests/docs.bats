@@ -23,3 +23,32 @@ examples_of() {  # FILE -> the example command lines
   done
   [ "$n" -ge 5 ] || fail "found only $n examples"
 }
+
+# switches_of_help PROGRAM / switches_of_page PAGE -> the switches, one a line, sorted
+switches_of_help() {
+  "$1" --help | perl -ne '$on = 1, next if /^Options:/; $on = 0 if /^[A-Z][a-z]*:/;
+    next unless $on && /^  (-\S+)/; print "$_\n" for grep { $_ ne "-h" && $_ ne "--help" } split /,/, $1' | sort -u
+}
+switches_of_page() {
+  perl -ne '$on = 1, next if /^\| option \| meaning \|/; $on = 0 unless /^\|/;
+    next unless $on && /^\| ([^|]*(?:\\\|[^|]*)*) \|/; my $c = $1; next if $c =~ /^-+$/;
+    while ($c =~ /`([^`]*)`/g) { my $code = $1; print "$1\n" while $code =~ /(?<![\w-])(--?[A-Za-z0-9][-A-Za-z0-9]*)/g }' "$1" | sort -u
+}
+
+@test "every program's page has an option table with exactly the options its --help lists" {
+  for src in "$GLOSSA_SOURCE"/tools/*.cc; do
+    p=$(basename "$src" .cc)
+    page="$GLOSSA_SOURCE/docs/tools/$p.md"
+    [ -f "$page" ] || fail "no page for $p"
+    grep -q '^| option | meaning |$' "$page" || fail "$p.md has no '| option | meaning |' table"
+    diff <(switches_of_help "$p") <(switches_of_page "$page") > "$T/$p.diff" ||
+      fail "$p: --help (<) and docs/tools/$p.md's table (>) differ: $(cat "$T/$p.diff")"
+  done
+}
+
+@test "every program's page has examples that tests/docs.bats runs" {
+  for src in "$GLOSSA_SOURCE"/tools/*.cc; do
+    p=$(basename "$src" .cc)
+    [ -n "$(examples_of "$GLOSSA_SOURCE/docs/tools/$p.md")" ] || fail "docs/tools/$p.md has no '## Examples' lines"
+  done
+}

@@ -229,7 +229,9 @@ std::vector<char*> take_sptk_windows(int argc, char** argv, Options& o) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{"Maximum-likelihood parameter generation: from models and a label (-H), or from a pdf stream "
-               "(SPTK mlpg's interface; -d and -r as in SPTK).",
+               "(SPTK mlpg's interface; -d and -r as in SPTK).\n"
+               "Usage: mlpg -H MMF [--tree TREES | --list TIEDLIST] [--dur-mmf DUR] [-w WIN]... LABEL\n"
+               "       mlpg [-m M | -l L] [-d COEF... | -d FILE]... [-r N T1 [T2]] [-i 0|1|2] [PDFS]",
                "mlpg"};
   app.add_option("-H", o.mmfs, "model file (MMF), repeatable: model mode")->type_name("MMF")->allow_extra_args(false);
   app.add_option("--tree", o.tree_file, "decision trees (HHEd ST format) for models the MMF lacks")->type_name("FILE");

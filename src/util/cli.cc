@@ -2,13 +2,25 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "glossa/util/error.h"
 
 namespace glossa::cli {
+namespace {
+
+// Every program's description carries its own "Usage:" line, with the HTK-style switches in
+// it; CLI11's generic one would say it a second time.
+class DescribedUsage : public CLI::Formatter {
+ public:
+  std::string make_usage(const CLI::App*, std::string) const override { return ""; }
+};
+
+}  // namespace
 
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   const std::string program = app.get_name();
+  app.formatter(std::make_shared<DescribedUsage>());
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
