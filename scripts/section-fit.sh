@@ -5,7 +5,7 @@
 #   scripts/section-fit.sh
 #
 # mesh2contours --fit at 400 coronal planes (0.18 mm apart), 18 closest-fitting and 18 evenly
-# spaced points, against issue 6's 1.5 mm; the planes of the default 40-slice stack are marked.
+# spaced points, against an aim of 1.5 mm; the planes of the default 40-slice stack are marked.
 # Needs the Badin mesh in ../shared/data/meshes and a built tree. Plot by gnuplot.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -31,6 +31,6 @@ set grid ytics
 plot "$tmp/even" with lines lc rgb "#bbbbbb" title "18 evenly spaced points", \
      "$tmp/fit" with lines lw 2 lc rgb "#1f77b4" title "18 closest-fitting points (mesh2contours)", \
      "$tmp/forty" with points pt 7 ps 0.6 lc rgb "#d62728" title "the default stack's 40 planes", \
-     1.5 with lines dt 2 lc rgb "black" title "issue 6: 1.5 mm"
+     1.5 with lines dt 2 lc rgb "black" title "aim: 1.5 mm"
 PLOT
 echo "$0: wrote docs/img/section-fit.svg" >&2

@@ -52,3 +52,13 @@ switches_of_page() {
     [ -n "$(examples_of "$GLOSSA_SOURCE/docs/tools/$p.md")" ] || fail "docs/tools/$p.md has no '## Examples' lines"
   done
 }
+
+@test "nothing in the product speaks of how it was developed" {
+  # the words, put together here so this file does not match itself
+  local w1="sess""ion" w2="iss""ue" w3="by ""hand"
+  cd "$GLOSSA_SOURCE"
+  run grep -rniIE --exclude-dir=node_modules --exclude-dir=regressions --exclude-dir=corpora \
+    "\\b${w1}s?\\b|\\b${w2}s? ?#?[0-9]+\\b|\\b${w3}\\b" docs src include tools tests scripts recipes bench viewer fuzz \
+    README.md Makefile CMakeLists.txt
+  [ "$status" -eq 1 ] || fail "process words in the product: $output"
+}

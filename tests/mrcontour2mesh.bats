@@ -16,7 +16,7 @@ keys_on_upper_midline() {
   run mrcontour2mesh "$T/c18" "$T/m18.off" "$T/k18"
   assert_success
   assert_output --partial "40 contours -> "
-  # issue 6 asks for 1.5 mm; measured 1.95 (a crease of the Badin mesh at z = +-12.76 that
+  # the aim is 1.5 mm; measured 1.95 (a crease of the Badin mesh at z = +-12.76 that
   # 18 points a slice do not follow; docs/tools/mrcontour2mesh.md)
   run meshcmp --where --scale-b 1000 --axes-b=-x,z,y --mean 0.3 --volume 0.02 --hausdorff 2.0 "$T/m18.off" "$BADIN"
   echo "18 points: $output" >&3

@@ -1,5 +1,5 @@
 // Forward-backward against brute force: every state path of a small composite model summed
-// by hand must give the same likelihood, occupancies and transition counts.
+// one by one must give the same likelihood, occupancies and transition counts.
 #include "glossa/hmm/forward_backward.h"
 
 #include <cmath>
