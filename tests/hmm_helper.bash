@@ -21,6 +21,8 @@ make_tee_sp() {
 
 # bench_corpus DIR: the first 40 utterances of the HTK interchange corpus (make_train_bench.py)
 bench_corpus() {
+  local maker="$DATA/../tools/make_train_bench.py"
+  [ -f "$maker" ] || skip "no $maker"
   /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
-  [ -s "$1/train.scp" ] || /usr/bin/python3 "$GLOSSA_SOURCE/../shared/tools/make_train_bench.py" "$1" --seed 360 --utts 40 > /dev/null
+  [ -s "$1/train.scp" ] || /usr/bin/python3 "$maker" "$1" --seed 360 --utts 40 > /dev/null
 }
