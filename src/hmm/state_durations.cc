@@ -24,6 +24,20 @@ std::pair<std::string, int> split_state(const std::string& n) {
   return {n, -1};
 }
 
+// One example of a model: its states' frames added to the sums.
+void add_example(DurationCounts& c, std::vector<double> frames) {
+  if (c.sum.size() < frames.size()) {
+    c.sum.resize(frames.size(), 0.0);
+    c.sum_sq.resize(frames.size(), 0.0);
+  }
+  frames.resize(c.sum.size(), 0.0);
+  c.examples += 1;
+  for (std::size_t s = 0; s < frames.size(); ++s) {
+    c.sum[s] += frames[s];
+    c.sum_sq[s] += frames[s] * frames[s];
+  }
+}
+
 long long frame_of(long long t, long long period) {
   return std::llround(static_cast<double>(t) / static_cast<double>(period));
 }
@@ -37,17 +51,7 @@ void add_state_durations(const io::Labels& states, long long period, DurationTab
   std::vector<double> frames;  // of the phone being read, per state k - 2
   auto finish = [&] {
     if (model.empty()) return;
-    DurationCounts& c = table[model];
-    if (c.sum.size() < frames.size()) {
-      c.sum.resize(frames.size(), 0.0);
-      c.sum_sq.resize(frames.size(), 0.0);
-    }
-    frames.resize(c.sum.size(), 0.0);
-    c.examples += 1;
-    for (std::size_t s = 0; s < frames.size(); ++s) {
-      c.sum[s] += frames[s];
-      c.sum_sq[s] += frames[s] * frames[s];
-    }
+    add_example(table[model], frames);
     model.clear();
     frames.clear();
   };
@@ -90,16 +94,7 @@ std::size_t add_aligned_durations(const ModelSet& set, const Utterance& u, Durat
     for (const AlignedItem& it : a.items)
       for (std::size_t s = 0; s < it.states.size() && s < frames.size(); ++s)
         frames[s] += static_cast<double>(it.states[s].last - it.states[s].first);
-    DurationCounts& c = table[u.labels[k].name];
-    if (c.sum.size() < frames.size()) {
-      c.sum.resize(frames.size(), 0.0);
-      c.sum_sq.resize(frames.size(), 0.0);
-    }
-    c.examples += 1;
-    for (std::size_t s = 0; s < frames.size(); ++s) {
-      c.sum[s] += frames[s];
-      c.sum_sq[s] += frames[s] * frames[s];
-    }
+    add_example(table[u.labels[k].name], std::move(frames));
   }
   return skipped;
 }
