@@ -63,6 +63,9 @@ seed window "$src"/recipes/mandarin/conf/win/*
 seed mmf "$D/truth.mmf" "$D/mono1/hmmdefs" "$D/tied/hmmdefs"
 seed hhed_script "$D/tree.hed" "$D/mktri.hed" "$src/recipes/mandarin/conf/questions.hed"
 seed tree "$D/trees"
+printf 'WB sp\nNB sp\nTC\n' > "$D/tc.led"
+printf 'SO\nDC V a e\nSB !\nCH A V x *\nME ai a i\nDE sp\nRE sil h#\nIS sil sil\nEX\nIT\nTC x y\n' > "$D/all.led"
+seed hled_script "$D/tc.led" "$D/all.led"
 seed contours "$src/data/tongue/badin_tongue.contours"
 
 # Meshes and their side files from the default tongue.
