@@ -49,7 +49,7 @@ ledger=$state/ledger.tsv
 
 run_one() {  # TARGET -> one ledger line on stdout
   local t=$1 corpus=$state/corpus/$1 found=$state/findings/$1 log
-  mkdir -p "$corpus" "$found"
+  mkdir -p "$corpus" "$found" "$seeds/$t"  # a target newer than the seeds starts from nothing
   log=$(mktemp)
   local dict=() before after
   [ -f "$src/fuzz/dicts/$t.dict" ] && dict=(-dict="$src/fuzz/dicts/$t.dict")
