@@ -21,6 +21,7 @@
 #include "glossa/tree/hled_editor.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/cli.h"
+#include "glossa/util/error.h"
 #include "glossa/util/text.h"
 
 namespace {
@@ -62,7 +63,11 @@ int main(int argc, char** argv) {
     std::set<std::string> used;
     std::vector<std::string> first_seen;
     for (auto& e : mlf.entries) {
-      e.labels = script ? tree::apply_hled(*script, std::move(e.labels)) : tree::expand_triphones(e.labels, opt);
+      try {
+        e.labels = script ? tree::apply_hled(*script, std::move(e.labels)) : tree::expand_triphones(e.labels, opt);
+      } catch (const Error& err) {
+        throw Error(in, e.pattern, err.what());
+      }
       for (const auto& l : e.labels)
         if (used.insert(l.name).second) first_seen.push_back(l.name);
     }

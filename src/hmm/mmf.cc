@@ -265,6 +265,7 @@ class Parser {
     const Token t = peek();
     int n = count("a number of states");
     if (n < 2) fail(t, "a transition matrix needs at least 2 states");
+    if (n > 1000) fail(t, "a transition matrix of " + std::to_string(n) + " states; at most 1000 are supported");
     Transitions tr;
     tr.n = n;
     tr.a.resize(static_cast<std::size_t>(n * n));

@@ -50,6 +50,8 @@ constexpr Arity kCommands[] = {{"TC", 0, 2}, {"LC", 0, 1}, {"RC", 0, 1}, {"DE", 
                                {"ME", 3, 1000}, {"IS", 2, 2}, {"CH", 4, 4}, {"EX", 0, 0}, {"IT", 0, 0},
                                {"SO", 0, 0}, {"WB", 1, 1}, {"NB", 1, 1}, {"SB", 1, 1}, {"DC", 2, 1000}};
 
+constexpr std::size_t kMaxName = 1024;
+
 class Editor {
  public:
   explicit Editor(const HledScript& s) : s_(s) {}
@@ -86,6 +88,11 @@ class Editor {
       if (wb || (l && s_.word_bounds.count(*l))) l.reset();
       if (wb || (r && s_.word_bounds.count(*r))) r.reset();
       ll[k].name = (l ? *l + "-" : "") + c + (r ? "+" + *r : "");
+      // Context applied to context grows the names threefold each time; HLEd stops at its
+      // string limit too.
+      if (ll[k].name.size() > kMaxName)
+        throw Error("label " + std::to_string(k + 1) + ": a name of " + std::to_string(ll[k].name.size()) +
+                    " characters, over " + std::to_string(kMaxName) + " (context expanded again and again?)");
     }
   }
 
