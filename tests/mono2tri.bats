@@ -104,3 +104,10 @@ hled() {
   [[ "$stderr" == *"bad2.led: line 1: context 'L' is not defined by a DC command"* ]] || fail "$stderr"
   [ ! -e "$T/o.mlf" ]
 }
+
+@test "--led: context expanded again and again stops at a name of 1,024 characters, naming the utterance" {
+  printf 'TC\n%.0s' $(seq 10) > "$T/many.led"
+  printf '#!MLF!#\n"*/u.lab"\n0 10 sil\n10 20 a\n20 30 b\n30 40 sil\n.\n' > "$T/in.mlf"
+  run --separate-stderr mono2tri --led "$T/many.led" -i "$T/o.mlf" "$T/in.mlf"
+  assert_bad_input "$T/o.mlf" "in.mlf: */u.lab: label 2: a name of"
+}
