@@ -93,11 +93,11 @@ class Grower {
     const std::vector<int>& asked = !o_.mdl ? in_order_ : parent ? parent->qlist : hts_order_;
     for (int q : asked) {
       const std::vector<char>& ans = answer_[static_cast<std::size_t>(q)];
-      Acc yes(D_), no(D_);
-      for (std::size_t i : n.members) (ans[i] ? yes : no).add(acc_[i]);
       std::size_t n_yes = 0;
       for (std::size_t i : n.members) n_yes += ans[i] ? 1 : 0;
       if (n_yes == 0 || n_yes == n.members.size()) continue;  // no split: HHEd's gain is 0 here too
+      Acc yes(D_), no(D_);
+      for (std::size_t i : n.members) (ans[i] ? yes : no).add(acc_[i]);
       double s = log_likelihood(no, floor_) + log_likelihood(yes, floor_);
       if (n.occ <= 0 || (o_.min_occupancy >= 0 && (no.occ < o_.min_occupancy || yes.occ < o_.min_occupancy))) s = n.t_prob;
       if (s > best) {
