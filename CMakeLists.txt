@@ -130,6 +130,10 @@ add_library(glossa_mesh
   src/mesh/key_vertices.cc
   src/mesh/remesh.cc
   src/mesh/deformation.cc
+  src/mesh/key_handles.cc
+  src/mesh/linear_deformation.cc
+  src/mesh/volume_newton.cc
+  src/mesh/plain_deformation.cc
   src/mesh/volume_sums.cc
   src/mesh/ldlt_sweep.cc
   src/mesh/registration.cc)

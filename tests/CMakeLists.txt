@@ -13,7 +13,7 @@ gtest_discover_tests(glossa_unit_tests DISCOVERY_TIMEOUT 60)
 # Test-only helpers (not installed): numeric comparison of float streams.
 add_executable(aeq support/aeq.cc)
 target_link_libraries(aeq PRIVATE glossa_util)
-foreach(helper meshcmp meshseq)
+foreach(helper meshcmp meshseq deformpaths)
   add_executable(${helper} support/${helper}.cc)
   target_link_libraries(${helper} PRIVATE glossa_mesh glossa_io)
 endforeach()

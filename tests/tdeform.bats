@@ -73,6 +73,24 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   assert_success
 }
 
+@test "the fast path equals the plain path (exact solves, no reuse) on the Haskins motion" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  for tsv in "$EMA"/haskins/*.tsv; do ema2feat --corpus haskins -w "$T/w1" --raw "$tsv" - 2>/dev/null; done > "$T/all.f32"
+  tdeform -m "$MESH" -k "$KEYS" --ref-frame 0 --save-registration "$T/reg" --raw /dev/null "$T/all.f32" 2>/dev/null
+  # the fast path stops at its stationarity tolerance: at 1e-10 both are the same optimum
+  for mode in "" "--handle-radius 3" "--no-volume"; do
+    run deformpaths --stationarity 1e-10 $mode "$MESH" "$KEYS" "$T/reg" "$T/all.f32"
+    echo "${mode:-default}: $output" >&3
+    assert_success
+    awk '{ for (i = 1; i <= NF; ++i) if ($i == "plain|") d = $(i + 1) } END { exit !(d + 0 <= 1e-9) }' <<< "$output"
+  done
+  # the default tolerance stays below float32's step at the tongue's coordinates
+  run deformpaths "$MESH" "$KEYS" "$T/reg" "$T/all.f32"
+  echo "default tolerance: $output" >&3
+  awk '{ for (i = 1; i <= NF; ++i) if ($i == "plain|") d = $(i + 1) } END { exit !(d + 0 <= 7.6e-6) }' <<< "$output"
+}
+
 @test "--fit-keys: keys move to this speaker's sensor spacing; the saved keys and registration repeat the run" {
   need_data
   echo "1 1.0" > "$T/w1"

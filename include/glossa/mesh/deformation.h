@@ -36,6 +36,9 @@ struct DeformOptions {
   // with it as a rigidly translated patch; 0: the key vertex alone (the paper's eq. 12).
   double handle_radius = 0;
   bool report_energy = true;           // compute E every frame (costs about a solve)
+  // The plain path: every frame from scratch and every Newton step solved exactly (slow; the
+  // reference the fast path is tested against).
+  bool plain = false;
 };
 
 struct FrameReport {
