@@ -56,6 +56,8 @@ add_library(glossa_io
   src/io/label.cc
   src/io/mlf.cc
   src/io/script.cc
+  src/io/text_lines.cc
+  src/io/prompts.cc
   src/io/window.cc
   src/io/textgrid.cc
   src/io/seconds_labels.cc
@@ -138,7 +140,7 @@ add_library(glossa_mesh
   src/mesh/ldlt_sweep.cc
   src/mesh/registration.cc)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
-target_link_libraries(glossa_mesh PUBLIC glossa_util CGAL::CGAL Eigen3::Eigen)
+target_link_libraries(glossa_mesh PUBLIC glossa_io CGAL::CGAL Eigen3::Eigen)
 # The volume sums and the factor's sweep give the same bits on every instruction set: no fused
 # multiply-adds (GCC contracts them in C++ even under -std=c++20). See src/mesh/lanes.h.
 set_source_files_properties(src/mesh/volume_sums.cc src/mesh/ldlt_sweep.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")

@@ -21,6 +21,7 @@
 #include "glossa/io/htk_config.h"
 #include "glossa/io/label.h"
 #include "glossa/io/lexicon.h"
+#include "glossa/io/prompts.h"
 #include "glossa/io/mlf.h"
 #include "glossa/io/script.h"
 #include "glossa/util/atomic_file.h"
@@ -45,17 +46,11 @@ struct Options {
 // Pinyin transcripts by utterance id (the feature file's stem).
 std::map<std::string, std::vector<std::string>> read_pinyin(const std::string& path) {
   std::map<std::string, std::vector<std::string>> out;
-  std::string text = read_file(path);
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    if (trim(line).empty() || trim(line).front() == '#') continue;
-    auto f = split_on(line, '\t');
-    if (f.size() < 2) throw Error(path, at_line(lines.number()), "expected 'id <TAB> [characters <TAB>] pinyin'");
+  for (const io::Prompt& p : io::read_prompts(path)) {
     std::vector<std::string> toks;
-    for (std::string& t : io::pinyin_tokens(f.back()))
+    for (std::string& t : io::pinyin_tokens(p.pinyin))
       if (!io::is_pinyin_pause(t)) toks.push_back(std::move(t));
-    out[std::string(f[0])] = toks;
+    out[p.id] = toks;
   }
   return out;
 }

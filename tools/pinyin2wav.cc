@@ -19,6 +19,7 @@
 #include "glossa/io/lexicon.h"
 #include "glossa/synth/pinyin_speaker.h"
 #include "glossa/synth/random_stream.h"
+#include "glossa/io/prompts.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/error.h"
@@ -38,24 +39,6 @@ struct Options {
   double rate_jitter = 0.05;
   std::uint64_t seed = 1;
 };
-
-struct Prompt { std::string id, pinyin; long line; };
-
-std::vector<Prompt> read_prompts(const std::string& path) {
-  std::string text = read_file(path);
-  std::vector<Prompt> out;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    if (trim(line).empty() || trim(line).front() == '#') continue;
-    std::vector<std::string_view> f = split_on(line, '\t');
-    if (f.size() < 2 || f[0].empty() || f.back().empty())
-      throw Error(path, at_line(lines.number()), "expected 'id <TAB> [characters <TAB>] pinyin'");
-    out.push_back({std::string(f[0]), std::string(f.back()), lines.number()});
-  }
-  if (out.empty()) throw Error(path, "", "no prompts");
-  return out;
-}
 
 void say(const synth::PinyinSpeaker& speaker, const Options& o, const std::string& id, const std::string& pinyin,
          const std::string& where, const std::string& wav, const std::string& lab) {
@@ -84,7 +67,7 @@ int run(const Options& o, int argc, char** argv) {
   std::filesystem::create_directories(o.wav_dir);
   std::filesystem::create_directories(o.lab_dir);
   cli::Batch batch("pinyin2wav");
-  for (const Prompt& p : read_prompts(o.prompts))
+  for (const io::Prompt& p : io::read_prompts(o.prompts))
     batch.item([&] {
       // One process per utterance, so what espeak-ng says does not depend on what it said
       // before (pinyin_speaker.h); the child reports its own error.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -54,19 +55,14 @@ void write_stats(const std::string& path, const ChannelStats& stats) {
 }
 
 ChannelStats read_stats(const std::string& path) {
-  std::string text = read_file(path);
+  io::TextLines lines = io::TextLines::read(path, io::kHashComments);
   ChannelStats s;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    auto tok = split_blanks(t);
-    auto m = tok.size() == 3 ? parse_double(tok[1]) : std::nullopt;
-    auto d = tok.size() == 3 ? parse_double(tok[2]) : std::nullopt;
-    if (!m || !d || !(*d > 0))
-      throw Error(path, at_line(lines.number()), "expected 'name mean stddev' with stddev > 0");
-    s.names.emplace_back(tok[0]);
+  while (lines.next()) {
+    const char* expected = "expected 'name mean stddev' with stddev > 0";
+    if (lines.size() != 3) lines.fail(expected);
+    const auto m = parse_double(lines[1]), d = parse_double(lines[2]);
+    if (!m || !d || !(*d > 0)) lines.fail(expected);
+    s.names.emplace_back(lines[0]);
     s.mean.push_back(*m);
     s.stddev.push_back(*d);
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "glossa/hmm/mmf.h"
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -23,15 +24,12 @@ GlobalVariance read_global_variance(const std::string& path) {
     g.var = s.var;
     return g;
   }
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto tok = split_blanks(line);
-    if (tok.empty()) continue;
-    auto m = tok.size() == 2 ? parse_double(tok[0]) : std::nullopt;
-    auto v = tok.size() == 2 ? parse_double(tok[1]) : std::nullopt;
-    if (!m || !v || !(*m > 0) || !(*v > 0))
-      throw Error(path, at_line(lines.number()), "expected 'mean variance' of the utterance variance, both positive");
+  io::TextLines lines(text, path);
+  while (lines.next()) {
+    const char* expected = "expected 'mean variance' of the utterance variance, both positive";
+    if (lines.size() != 2) lines.fail(expected);
+    const auto m = parse_double(lines[0]), v = parse_double(lines[1]);
+    if (!m || !v || !(*m > 0) || !(*v > 0)) lines.fail(expected);
     g.mean.push_back(*m);
     g.var.push_back(*v);
   }

@@ -97,17 +97,6 @@ std::vector<int> split_by_durations(int frames, const std::vector<double>& mean,
 
 namespace {
 
-// "name[3]" -> ("name", 3); state -1 if the name has no [k] suffix.
-std::pair<std::string, int> state_name(const std::string& n) {
-  if (n.size() > 3 && n.back() == ']') {
-    const std::size_t open = n.rfind('[');
-    if (open != std::string::npos)
-      if (auto k = parse_int(std::string_view(n).substr(open + 1, n.size() - open - 2)); k && *k >= 0 && *k <= 1000000)
-        return {n.substr(0, open), static_cast<int>(*k)};
-  }
-  return {n, -1};
-}
-
 int frames_of(long long start, long long end, long long period) {
   return static_cast<int>(std::llround(static_cast<double>(end) / static_cast<double>(period)) -
                           std::llround(static_cast<double>(start) / static_cast<double>(period)));
@@ -119,12 +108,14 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
                                      long long period, const std::string& source, const DurationModels& durations) {
   std::vector<StateSpan> out;
   const bool state_level = !labels.empty() && std::all_of(labels.begin(), labels.end(), [](const io::Label& l) {
-    return state_name(l.name).second >= 0 && l.timed();
+    return io::parse_state_name(l.name) && l.timed();
   });
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const io::Label& l = labels[k];
     const std::string place = "label " + std::to_string(k + 1);
-    auto [name, state] = state_name(l.name);
+    const auto named = state_level ? io::parse_state_name(l.name) : std::nullopt;
+    const std::string name = named ? named->model : l.name;
+    const int state = named ? named->state : -1;
     ModelResolver::Resolved r;
     try {
       r = resolver.resolve(state_level ? name : l.name);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -136,15 +137,11 @@ ModelSet make_prototype(const std::string& name, int emitting_states, int vecsiz
 }
 
 std::vector<HmmListEntry> read_hmm_list(const std::string& path) {
-  std::string text = read_file(path);
   std::vector<HmmListEntry> out;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto tok = split_blanks(line);
-    if (tok.empty()) continue;
-    if (tok.size() > 2) throw Error(path, at_line(lines.number()), "expected a model name (and optionally its physical name)");
-    out.push_back({std::string(tok[0]), std::string(tok.size() == 2 ? tok[1] : tok[0])});
+  io::TextLines lines = io::TextLines::read(path);
+  while (lines.next()) {
+    if (lines.size() > 2) lines.fail("expected a model name (and optionally its physical name)");
+    out.push_back({std::string(lines[0]), std::string(lines[lines.size() - 1])});
   }
   if (out.empty()) throw Error(path, "", "empty HMM list");
   return out;

@@ -13,17 +13,6 @@
 namespace glossa::hmm {
 namespace {
 
-// "name[3]" -> ("name", 3); k = -1 if there is no [k].
-std::pair<std::string, int> split_state(const std::string& n) {
-  if (n.size() > 3 && n.back() == ']') {
-    const std::size_t open = n.rfind('[');
-    if (open != std::string::npos && open > 0)
-      if (auto k = parse_int(std::string_view(n).substr(open + 1, n.size() - open - 2)); k && *k >= 2 && *k <= 1000)
-        return {n.substr(0, open), static_cast<int>(*k)};
-  }
-  return {n, -1};
-}
-
 // One example of a model: its states' frames added to the sums.
 void add_example(DurationCounts& c, std::vector<double> frames) {
   if (c.sum.size() < frames.size()) {
@@ -58,8 +47,10 @@ void add_state_durations(const io::Labels& states, long long period, DurationTab
   for (std::size_t i = 0; i < states.size(); ++i) {
     const io::Label& l = states[i];
     const std::string place = "label " + std::to_string(i + 1);
-    auto [name, k] = split_state(l.name);
-    if (k < 0) throw Error(source, place, "expected a state-level label 'model[k]', found '" + l.name + "' (hmmalign -f writes them)");
+    const auto state = io::parse_state_name(l.name);
+    if (!state) throw Error(source, place, "expected a state-level label 'model[k]', found '" + l.name + "' (hmmalign -f writes them)");
+    const auto& [name, k] = *state;
+    if (k < 2 || k > 1000) throw Error(source, place, "state " + std::to_string(k) + " of '" + name + "': emitting states are 2 to 1,000");
     if (!l.timed()) throw Error(source, place, "a state-level label needs its start and end times");
     const long long n = frame_of(l.end, period) - frame_of(l.start, period);
     if (n < 0) throw Error(source, place, "label ends before it starts");

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -30,16 +31,12 @@ void write_stats_file(const std::string& path, const ModelSet& set, const std::v
 }
 
 StatsTable read_stats_file(const std::string& path) {
-  std::string text = read_file(path);
   StatsTable t;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto tok = split_blanks(line);
-    if (tok.empty()) continue;
+  io::TextLines lines = io::TextLines::read(path);
+  while (lines.next()) {
+    const auto& tok = lines.fields();
     const std::string place = at_line(lines.number());
-    if (tok.size() < 4 || !parse_int(tok[0]))
-      throw Error(path, place, "expected 'index \"name\" examples occupancy...'");
+    if (tok.size() < 4 || !parse_int(tok[0])) lines.fail("expected 'index \"name\" examples occupancy...'");
     std::string name(tok[1]);
     if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
     ModelStats s;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "glossa/io/byte_order.h"
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -22,29 +23,24 @@ void add_frame(Track& track, std::vector<double>& times, double time, double fla
 
 void parse_ascii_rows(std::string_view text, long first_line, std::size_t channels, Track& track,
                       std::vector<double>& times, const std::string& name) {
-  LineReader lines(text);
-  std::string_view line;
+  TextLines lines(text, name, kNoComments, first_line);
   std::vector<double> values;
-  while (lines.next(line)) {
-    auto tok = split_blanks(line);
-    if (tok.empty()) continue;
-    const long ln = first_line + lines.number() - 1;
+  while (lines.next()) {
+    const auto& tok = lines.fields();
     if (channels == 0 && track.names.empty()) {  // headerless: the first row sets the width
-      if (tok.size() < 3) throw Error(name, at_line(ln), "expected 'time flag value...' with at least one value");
+      if (tok.size() < 3) lines.fail("expected 'time flag value...' with at least one value");
       for (std::size_t c = 0; c + 2 < tok.size(); ++c) track.names.push_back(std::to_string(c));
       channels = track.names.size();
     }
     if (tok.size() != channels + 2)
-      throw Error(name, at_line(ln), "expected " + std::to_string(channels + 2) +
-                                         " fields (time, flag, " + std::to_string(channels) +
-                                         " channels), found " + std::to_string(tok.size()));
+      lines.fail("expected " + std::to_string(channels + 2) + " fields (time, flag, " + std::to_string(channels) + " channels), found " +
+                 std::to_string(tok.size()));
     values.assign(channels, 0);
     double row[2];
     for (std::size_t k = 0; k < tok.size(); ++k) {
       auto v = parse_double_or_nan(tok[k]);
       if (!v || (k < 2 && std::isnan(*v)))
-        throw Error(name, at_line_column(ln, static_cast<long>(k) + 1),
-                    "expected a number, found '" + std::string(tok[k]) + "'");
+        lines.fail_at(k, "expected a number, found '" + std::string(tok[k]) + "'");
       if (k < 2) row[k] = *v; else values[k - 2] = *v;
     }
     add_frame(track, times, row[0], row[1], values.data());
@@ -57,10 +53,8 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw Error(name, at_line(1), "empty file, expected an EST track");
   Track track;
   std::vector<double> times;
-  LineReader lines(bytes);
-  std::string_view line;
-  lines.next(line);
-  if (trim(line) != "EST_File Track") {
+  TextLines lines(bytes, name);
+  if (!lines.next() || lines.number() != 1 || lines.line() != "EST_File Track") {
     parse_ascii_rows(bytes, 1, 0, track, times, name);
   } else {
     bool binary = true;  // EST's default
@@ -68,9 +62,8 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
     long long frames = -1, channels = -1;
     std::vector<std::pair<long long, std::string>> named;
     bool ended = false;
-    while (lines.next(line)) {
-      auto tok = split_blanks(line);
-      if (tok.empty()) continue;
+    while (lines.next()) {
+      const auto& tok = lines.fields();
       const std::string place = at_line(lines.number());
       if (tok[0] == "EST_Header_End") { ended = true; break; }
       if (tok.size() < 2) continue;
@@ -101,10 +94,7 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
     }
     if (binary) {
       // Binary data starts right after the end-of-header line.
-      const std::string_view marker = "EST_Header_End";
-      std::size_t at = bytes.find(marker);
-      std::size_t start = bytes.find('\n', at);
-      start = start == std::string_view::npos ? bytes.size() : start + 1;
+      const std::size_t start = lines.line_end();
       const std::size_t width = static_cast<std::size_t>(channels) + 2;
       const std::size_t want = static_cast<std::size_t>(frames) * width * 4;
       if (bytes.size() - start != want)
@@ -121,8 +111,7 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
         add_frame(track, times, time, flag, values.data());
       }
     } else {
-      parse_ascii_rows(bytes.substr(std::min(bytes.size(), bytes.find('\n', bytes.find("EST_Header_End")) + 1)),
-                       lines.number() + 1, static_cast<std::size_t>(channels), track, times, name);
+      parse_ascii_rows(bytes.substr(lines.line_end()), lines.number() + 1, static_cast<std::size_t>(channels), track, times, name);
       if (static_cast<long long>(times.size()) != frames)
         throw Error(name, "", "header promises " + std::to_string(frames) + " frames, file has " +
                                   std::to_string(times.size()));

@@ -3,7 +3,7 @@
 #include <cctype>
 #include <vector>
 
-#include "glossa/util/atomic_file.h"
+#include "glossa/io/text_lines.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 
@@ -28,21 +28,17 @@ std::optional<bool> HtkConfig::get_bool(const std::string& key) const {
 
 HtkConfig read_htk_config(const std::string& path) {
   HtkConfig c;
-  std::string text = read_file(path);
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto hash = line.find('#');
-    std::string_view t = trim(hash == std::string_view::npos ? line : line.substr(0, hash));
-    if (t.empty()) continue;
+  TextLines lines = TextLines::read(path, {'#', true});
+  while (lines.next()) {
+    const std::string_view t = lines.line();
     auto eq = t.find('=');
-    if (eq == std::string_view::npos) throw Error(path, at_line(lines.number()), "expected 'KEY = value'");
+    if (eq == std::string_view::npos) lines.fail("expected 'KEY = value'");
     std::string key(trim(t.substr(0, eq)));
     if (auto colon = key.rfind(':'); colon != std::string::npos) key = std::string(trim(key.substr(colon + 1)));
     std::string value(trim(t.substr(eq + 1)));
     if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front())
       value = value.substr(1, value.size() - 2);
-    if (key.empty()) throw Error(path, at_line(lines.number()), "empty configuration key");
+    if (key.empty()) lines.fail("empty configuration key");
     for (char& ch : key) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     c.values[key] = value;
   }

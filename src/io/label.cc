@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -25,16 +26,23 @@ std::string format_score(double s) {
 
 }  // namespace
 
+std::optional<StateName> parse_state_name(std::string_view n) {
+  if (n.size() < 4 || n.back() != ']') return std::nullopt;
+  const std::size_t open = n.rfind('[');
+  if (open == std::string_view::npos || open == 0) return std::nullopt;
+  const auto k = parse_int(n.substr(open + 1, n.size() - open - 2));
+  if (!k || *k < 0 || *k > 1000000) return std::nullopt;
+  return StateName{std::string(n.substr(0, open)), static_cast<int>(*k)};
+}
+
 long long seconds_to_htk(double seconds) { return std::llround(seconds * 1e7); }
 
 Labels parse_htk_labels(std::string_view text, const std::string& name, long first_line) {
   Labels out;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    const std::string place = at_line(first_line + lines.number() - 1);
-    auto tok = split_blanks(line);
-    if (tok.empty()) continue;
+  TextLines lines(text, name, kNoComments, first_line);
+  while (lines.next()) {
+    const std::string place = at_line(lines.number());
+    const auto& tok = lines.fields();
     if (tok[0] == "///")
       throw Error(name, place, "alternative transcriptions (///) are not supported");
     Label lab;

@@ -1,5 +1,6 @@
 #include "glossa/io/lexicon.h"
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -13,15 +14,12 @@ const std::vector<std::string>* Lexicon::find(const std::string& word) const {
 
 Lexicon parse_lexicon(std::string_view text, const std::string& name) {
   Lexicon lex;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    std::string_view t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    std::vector<std::string_view> f = split_blanks(t);
+  TextLines lines(text, name, kHashComments);
+  while (lines.next()) {
+    const auto& f = lines.fields();
     std::size_t first = 1;
     if (first < f.size() && f[first].size() >= 2 && f[first].front() == '[' && f[first].back() == ']') ++first;
-    if (first >= f.size()) throw Error(name, at_line(lines.number()), "word '" + std::string(f[0]) + "' has no phones");
+    if (first >= f.size()) lines.fail("word '" + std::string(f[0]) + "' has no phones");
     std::vector<std::string> phones(f.begin() + static_cast<long>(first), f.end());
     lex.entries[std::string(f[0])].push_back(std::move(phones));
   }

@@ -1,5 +1,6 @@
 #include "glossa/io/mlf.h"
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/glob.h"
@@ -30,13 +31,11 @@ const Labels* Mlf::find(const std::string& path, const std::string& label_ext) c
 
 Mlf parse_mlf(std::string_view text, const std::string& name) {
   Mlf mlf;
-  LineReader lines(text);
-  std::string_view line;
-  if (!lines.next(line) || trim(line) != "#!MLF!#")
+  TextLines lines(text, name);
+  if (!lines.next() || lines.number() != 1 || lines.line() != "#!MLF!#")
     throw Error(name, at_line(1), "expected '#!MLF!#' at the start of a master label file");
-  while (lines.next(line)) {
-    std::string_view t = trim(line);
-    if (t.empty()) continue;
+  while (lines.next()) {
+    const std::string_view t = lines.line();
     const long header_line = lines.number();
     if (t.size() < 2 || t.front() != '"')
       throw Error(name, at_line(header_line), "expected a quoted file pattern, found '" + std::string(t) + "'");
@@ -49,15 +48,16 @@ Mlf parse_mlf(std::string_view text, const std::string& name) {
     if (!rest.empty())
       throw Error(name, at_line(header_line),
                   "sub-directory search ('" + std::string(rest) + "') is not supported; use immediate transcriptions");
-    std::string body;
+    // The transcription is the text up to the '.' line, parsed as a label file that starts
+    // on the line after the pattern.
+    const std::size_t body_start = lines.line_end();
     bool ended = false;
-    while (lines.next(line)) {
-      if (trim(line) == ".") {
+    while (lines.next())
+      if (lines.line() == ".") {
         ended = true;
         break;
       }
-      body.append(line).push_back('\n');
-    }
+    const std::string_view body = text.substr(body_start, lines.line_start() - body_start);
     if (!ended)
       throw Error(name, at_line(lines.number()),
                   "transcription for \"" + entry.pattern + "\" is not ended by a '.' line");

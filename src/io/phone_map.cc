@@ -1,23 +1,17 @@
 #include "glossa/io/phone_map.h"
 
-#include "glossa/util/atomic_file.h"
+#include "glossa/io/text_lines.h"
 #include "glossa/util/error.h"
-#include "glossa/util/text.h"
 
 namespace glossa::io {
 
 PhoneMap read_phone_map(const std::string& path) {
   PhoneMap m;
-  std::string text = read_file(path);
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    auto tok = split_blanks(t);
-    if (tok.size() != 2) throw Error(path, at_line(lines.number()), "expected 'from to'");
-    if (!m.table.emplace(std::string(tok[0]), std::string(tok[1])).second)
-      throw Error(path, at_line(lines.number()), "phone '" + std::string(tok[0]) + "' is mapped twice");
+  TextLines lines = TextLines::read(path, kHashComments);
+  while (lines.next()) {
+    if (lines.size() != 2) lines.fail("expected 'from to'");
+    if (!m.table.emplace(std::string(lines[0]), std::string(lines[1])).second)
+      lines.fail("phone '" + std::string(lines[0]) + "' is mapped twice");
   }
   return m;
 }

@@ -1,5 +1,6 @@
 #include "glossa/io/seconds_labels.h"
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -8,11 +9,9 @@ namespace glossa::io {
 
 Labels parse_seconds_labels(std::string_view text, const std::string& name) {
   Labels out;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto tok = split_blanks(line);
-    if (tok.empty()) continue;
+  TextLines lines(text, name);
+  while (lines.next()) {
+    const auto& tok = lines.fields();
     const std::string place = at_line(lines.number());
     if (tok.size() < 3)
       throw Error(name, place, "expected 'start end name' in seconds, found " + std::to_string(tok.size()) + " fields");
@@ -35,10 +34,9 @@ Labels parse_seconds_labels(std::string_view text, const std::string& name) {
 Labels read_seconds_labels(const std::string& path) { return parse_seconds_labels(read_file(path), path); }
 
 bool looks_like_seconds(std::string_view text) {
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto tok = split_blanks(line);
+  TextLines lines(text, "");
+  while (lines.next()) {
+    const auto& tok = lines.fields();
     for (std::size_t i = 0; i < tok.size() && i < 2; ++i)
       if (parse_double(tok[i]) && tok[i].find_first_of(".eE") != std::string_view::npos) return true;
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -9,15 +10,11 @@
 namespace glossa::io {
 
 Track parse_table_track(std::string_view text, const std::string& name, char sep, double rate) {
-  LineReader lines(text);
-  std::string_view line;
+  TextLines lines(text, name, kHashComments);
   std::vector<std::string_view> header;
-  while (lines.next(line)) {
-    auto t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    if (sep == 0) sep = t.find('\t') != std::string_view::npos ? '\t' : ',';
-    header = split_on(t, sep);
-    break;
+  if (lines.next()) {
+    if (sep == 0) sep = lines.line().find('\t') != std::string_view::npos ? '\t' : ',';
+    header = split_on(lines.line(), sep);
   }
   if (header.empty()) throw Error(name, at_line(1), "empty file, expected a header row of column names");
   Track track;
@@ -25,26 +22,21 @@ Track parse_table_track(std::string_view text, const std::string& name, char sep
   for (std::size_t c = 0; c < header.size(); ++c) {
     std::string l = lower(header[c]);
     if (header[c].empty())
-      throw Error(name, at_line_column(lines.number(), static_cast<long>(c) + 1), "empty column name");
+      lines.fail_at(c, "empty column name");
     if (!time_col && (l == "time" || l == "time_s" || l == "t" || l == "sec" || l == "seconds"))
       time_col = c;
     else
       track.names.emplace_back(header[c]);
   }
   std::vector<double> times;
-  while (lines.next(line)) {
-    auto t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    auto cells = split_on(t, sep);
+  while (lines.next()) {
+    const auto cells = split_on(lines.line(), sep);
     if (cells.size() != header.size())
-      throw Error(name, at_line(lines.number()), "expected " + std::to_string(header.size()) +
-                                                     " cells as in the header, found " + std::to_string(cells.size()));
+      lines.fail("expected " + std::to_string(header.size()) + " cells as in the header, found " + std::to_string(cells.size()));
     for (std::size_t c = 0; c < cells.size(); ++c) {
       auto v = parse_double_or_nan(cells[c]);
       if (!v || (time_col == c && std::isnan(*v)))
-        throw Error(name, at_line_column(lines.number(), static_cast<long>(c) + 1),
-                    "expected a number in column '" + std::string(header[c]) + "', found '" +
-                        std::string(cells[c]) + "'");
+        lines.fail_at(c, "expected a number in column '" + std::string(header[c]) + "', found '" + std::string(cells[c]) + "'");
       if (time_col == c) times.push_back(*v);
       else track.data.push_back(*v);
     }

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -16,19 +17,12 @@ Track parse_txy_track(std::string_view text, const std::string& name) {
     track.names.push_back(std::string(p) + "_y");
   }
   std::vector<double> times;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto tok = split_blanks(line);
-    if (tok.empty()) continue;
-    if (tok.size() != 17)
-      throw Error(name, at_line(lines.number()),
-                  "expected 17 fields (time in us, x y of 8 pellets), found " + std::to_string(tok.size()));
-    for (std::size_t k = 0; k < tok.size(); ++k) {
-      auto v = parse_double(tok[k]);
-      if (!v)
-        throw Error(name, at_line_column(lines.number(), static_cast<long>(k) + 1),
-                    "expected a number, found '" + std::string(tok[k]) + "'");
+  TextLines lines(text, name);
+  while (lines.next()) {
+    if (lines.size() != 17) lines.fail("expected 17 fields (time in us, x y of 8 pellets), found " + std::to_string(lines.size()));
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      auto v = parse_double(lines[k]);
+      if (!v) lines.fail_at(k, "expected a number, found '" + std::string(lines[k]) + "'");
       if (k == 0) times.push_back(*v * 1e-6);
       else track.data.push_back(*v == 1000000.0 ? std::numeric_limits<double>::quiet_NaN() : *v);
     }

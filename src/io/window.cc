@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -10,10 +11,9 @@ namespace glossa::io {
 
 Window parse_window(std::string_view text, const std::string& name) {
   std::vector<std::pair<std::string_view, long>> tokens;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line))
-    for (auto t : split_blanks(line)) tokens.emplace_back(t, lines.number());
+  TextLines lines(text, name);
+  while (lines.next())
+    for (auto t : lines.fields()) tokens.emplace_back(t, lines.number());
   if (tokens.empty()) throw Error(name, at_line(1), "empty window file, expected 'N c1 ... cN'");
   auto n = parse_int(tokens[0].first);
   if (!n || *n < 1 || *n % 2 == 0 || *n > 1001)

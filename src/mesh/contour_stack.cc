@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -27,23 +28,20 @@ ContourStack parse_contours(std::string_view text, const std::string& name) {
   std::vector<Contour>& stack = out.contours;
   std::vector<long> starts;
   bool apex_after = false;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    auto tok = split_blanks(t);
+  io::TextLines lines(text, name, io::kHashComments);
+  while (lines.next()) {
+    const auto& tok = lines.fields();
     if (tok[0] == "apex") {
-      if (tok.size() != 4) throw Error(name, at_line(lines.number()), "expected 'apex x y z' in mm");
+      if (tok.size() != 4) lines.fail("expected 'apex x y z' in mm");
       const auto x = coordinate(tok[1]), y = coordinate(tok[2]), z = coordinate(tok[3]);
-      if (!x || !y || !z) throw Error(name, at_line(lines.number()), "expected 'apex x y z' in mm");
+      if (!x || !y || !z) lines.fail("expected 'apex x y z' in mm");
       auto& ridge = stack.empty() ? out.first_apex : out.last_apex;
-      if (ridge.size() >= kMaxApexes) throw Error(name, at_line(lines.number()), "more than " + std::to_string(kMaxApexes) + " apex points at one end");
+      if (ridge.size() >= kMaxApexes) lines.fail("more than " + std::to_string(kMaxApexes) + " apex points at one end");
       ridge.push_back(Vec3{*x, *y, *z});
       apex_after = !stack.empty();
       continue;
     }
-    if (apex_after) throw Error(name, at_line(lines.number()), "an apex line after the last contour must end the file");
+    if (apex_after) lines.fail("an apex line after the last contour must end the file");
     if (tok[0] == "contour") {
       std::string label;
       for (std::size_t i = 1; i < tok.size(); ++i) label += (i > 1 ? " " : "") + std::string(tok[i]);
@@ -51,13 +49,13 @@ ContourStack parse_contours(std::string_view text, const std::string& name) {
       starts.push_back(lines.number());
       continue;
     }
-    if (stack.empty()) throw Error(name, at_line(lines.number()), "points before the first 'contour' line");
-    if (tok.size() != 3) throw Error(name, at_line(lines.number()), "expected 'x y z' in mm");
+    if (stack.empty()) lines.fail("points before the first 'contour' line");
+    if (tok.size() != 3) lines.fail("expected 'x y z' in mm");
     Vec3 p;
     double* xyz[3] = {&p.x, &p.y, &p.z};
     for (int k = 0; k < 3; ++k) {
       auto v = coordinate(tok[static_cast<std::size_t>(k)]);
-      if (!v) throw Error(name, at_line_column(lines.number(), k + 1), "expected a finite number of mm (within 1e6), found '" + std::string(tok[static_cast<std::size_t>(k)]) + "'");
+      if (!v) lines.fail_at(k, "expected a finite number of mm (within 1e6), found '" + std::string(tok[static_cast<std::size_t>(k)]) + "'");
       *xyz[k] = *v;
     }
     stack.back().points.push_back(p);

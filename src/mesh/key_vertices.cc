@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_slicer.h>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -102,30 +103,20 @@ void write_keys(const std::string& path, const KeyVertices& k) {
 }
 
 KeyVertices read_keys(const std::string& path, std::size_t vertices) {
-  std::string text = read_file(path);
   KeyVertices k;
   int seen = 0;
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    auto tok = split_blanks(t);
-    const std::string place = at_line(lines.number());
+  io::TextLines lines = io::TextLines::read(path, io::kHashComments);
+  while (lines.next()) {
+    const auto& tok = lines.fields();
     if (tok.size() != 5 || tok[0].size() != 2 || tok[0][0] != 'T' || tok[0][1] < '1' || tok[0][1] > '3')
-      throw Error(path, place, "expected 'T1|T2|T3 index x y z'");
+      lines.fail("expected 'T1|T2|T3 index x y z'");
     const int i = tok[0][1] - '1';
-    auto idx = parse_int(tok[1]);
-    if (!idx || *idx < 0) throw Error(path, place, "expected a vertex index, found '" + std::string(tok[1]) + "'");
-    if (vertices > 0 && static_cast<std::size_t>(*idx) >= vertices)
-      throw Error(path, place, "vertex " + std::to_string(*idx) + " is out of range (the mesh has " + std::to_string(vertices) + ")");
-    double* xyz[3] = {&k.position[static_cast<std::size_t>(i)].x, &k.position[static_cast<std::size_t>(i)].y, &k.position[static_cast<std::size_t>(i)].z};
-    for (int c = 0; c < 3; ++c) {
-      auto v = parse_double(tok[static_cast<std::size_t>(2 + c)]);
-      if (!v) throw Error(path, place, "expected a coordinate, found '" + std::string(tok[static_cast<std::size_t>(2 + c)]) + "'");
-      *xyz[c] = *v;
-    }
-    k.index[static_cast<std::size_t>(i)] = static_cast<std::size_t>(*idx);
+    const long long idx = lines.integer(1, "a vertex index");
+    if (idx < 0) lines.fail("expected a vertex index, found '" + std::string(tok[1]) + "'");
+    if (vertices > 0 && static_cast<std::size_t>(idx) >= vertices)
+      lines.fail("vertex " + std::to_string(idx) + " is out of range (the mesh has " + std::to_string(vertices) + ")");
+    k.position[i] = {lines.real(2, "a coordinate"), lines.real(3, "a coordinate"), lines.real(4, "a coordinate")};
+    k.index[i] = static_cast<std::size_t>(idx);
     seen |= 1 << i;
   }
   if (seen != 7) throw Error(path, "", "expected the three keys T1, T2 and T3");

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <optional>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 
@@ -14,10 +15,8 @@ namespace {
 
 constexpr long long kMaxCount = 100000000;  // vertices or faces in one file
 
-std::string_view strip_comment(std::string_view line) {
-  const auto hash = line.find('#');
-  return hash == std::string_view::npos ? line : line.substr(0, hash);
-}
+// OFF and OBJ: '#' starts a comment anywhere on a line.
+constexpr io::LineSyntax kMeshText{'#', true};
 
 double coordinate(std::string_view token, const std::string& name, long line) {
   const auto v = parse_double(token);
@@ -29,21 +28,19 @@ double coordinate(std::string_view token, const std::string& name, long line) {
 }  // namespace
 
 PolygonSoup parse_off(std::string_view text, const std::string& name) {
-  LineReader lines(text);
-  std::string_view raw;
+  io::TextLines lines(text, name, kMeshText);
   // The numbers of the file, line by line, after the optional header keyword.
   std::vector<std::pair<long, std::vector<std::string_view>>> rows;
   bool first = true;
-  while (lines.next(raw)) {
-    auto tok = split_blanks(strip_comment(raw));
-    if (tok.empty()) continue;
+  while (lines.next()) {
+    auto tok = lines.fields();
     if (first) {
       first = false;
       const std::string_view head = tok.front();
       if (head.size() >= 3 && head.substr(head.size() - 3) == "OFF") {
         if (head != "OFF" && head != "COFF" && head != "NOFF" && head != "CNOFF")
-          throw Error(name, at_line(lines.number()), "unsupported OFF variant '" + std::string(head) + "'");
-        if (tok.size() > 1 && tok[1] == "BINARY") throw Error(name, at_line(lines.number()), "binary OFF is not supported");
+          lines.fail("unsupported OFF variant '" + std::string(head) + "'");
+        if (tok.size() > 1 && tok[1] == "BINARY") lines.fail("binary OFF is not supported");
         tok.erase(tok.begin());
         if (tok.empty()) continue;
       }
@@ -83,12 +80,10 @@ PolygonSoup parse_off(std::string_view text, const std::string& name) {
 }
 
 PolygonSoup parse_obj(std::string_view text, const std::string& name) {
-  LineReader lines(text);
-  std::string_view raw;
+  io::TextLines lines(text, name, kMeshText);
   PolygonSoup soup;
-  while (lines.next(raw)) {
-    const auto tok = split_blanks(strip_comment(raw));
-    if (tok.empty()) continue;
+  while (lines.next()) {
+    const auto& tok = lines.fields();
     const long line = lines.number();
     if (tok[0] == "v") {
       if (tok.size() < 4) throw Error(name, at_line(line), "expected a vertex 'v x y z'");
@@ -152,23 +147,22 @@ struct PlyHeader {
 };
 
 PlyHeader parse_ply_header(std::string_view bytes, const std::string& name) {
-  LineReader lines(bytes);
-  std::string_view raw;
+  io::TextLines lines(bytes, name);
   PlyHeader h;
   bool format = false;
-  std::size_t offset = 0;
-  while (lines.next(raw)) {
+  long last = 0;
+  while (lines.next()) {
     const long line = lines.number();
-    offset = static_cast<std::size_t>(raw.data() - bytes.data()) + raw.size();
-    if (offset < bytes.size() && bytes[offset] == '\r') ++offset;
-    if (offset < bytes.size() && bytes[offset] == '\n') ++offset;
-    const auto tok = split_blanks(raw);
-    auto bad = [&](const std::string& what) { return Error(name, at_line(line), what); };
+    const auto& tok = lines.fields();
     if (line == 1) {
-      if (tok.size() != 1 || tok[0] != "ply") throw bad("a PLY file starts with the line 'ply'");
+      if (tok.size() != 1 || tok[0] != "ply") lines.fail("a PLY file starts with the line 'ply'");
+      last = line;
       continue;
     }
-    if (tok.empty()) throw bad("empty line in the PLY header");
+    auto bad = [&](const std::string& what) { return Error(name, at_line(line), what); };
+    if (last == 0) throw Error(name, at_line(1), "a PLY file starts with the line 'ply'");
+    if (line != last + 1) throw Error(name, at_line(last + 1), "empty line in the PLY header");
+    last = line;
     const std::string_view key = tok[0];
     if (key == "comment" || key == "obj_info") continue;
     if (key == "format") {
@@ -196,7 +190,7 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::string& name) {
       h.elements.back().properties.push_back(std::move(prop));
     } else if (key == "end_header") {
       if (h.elements.empty()) throw bad("the PLY header declares no element");
-      h.body = offset;
+      h.body = lines.line_end();
       h.body_line = line + 1;
       return h;
     } else {

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <numbers>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
-#include "glossa/util/text.h"
 
 namespace glossa::mesh {
 
@@ -42,21 +42,12 @@ Registration estimate_registration(const std::array<double, 6>& p, const std::ar
 }
 
 Registration read_registration(const std::string& path) {
-  std::string text = read_file(path);
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    auto t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    auto tok = split_blanks(t);
-    if (tok.size() != 4) throw Error(path, at_line(lines.number()), "expected 'scale angle_degrees tx ty'");
+  io::TextLines lines = io::TextLines::read(path, io::kHashComments);
+  while (lines.next()) {
+    if (lines.size() != 4) lines.fail("expected 'scale angle_degrees tx ty'");
     double v[4];
-    for (int i = 0; i < 4; ++i) {
-      auto d = parse_double(tok[static_cast<std::size_t>(i)]);
-      if (!d) throw Error(path, at_line(lines.number()), "expected a number, found '" + std::string(tok[static_cast<std::size_t>(i)]) + "'");
-      v[i] = *d;
-    }
-    if (!(v[0] > 0)) throw Error(path, at_line(lines.number()), "scale must be positive");
+    for (int i = 0; i < 4; ++i) v[i] = lines.real(i);
+    if (!(v[0] > 0)) lines.fail("scale must be positive");
     return {v[0], v[1] * std::numbers::pi / 180.0, v[2], v[3]};
   }
   throw Error(path, "", "no registration in the file");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "glossa/io/text_lines.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -51,12 +52,9 @@ class Parser {
 Articulation parse_articulation(std::string_view text, const std::string& name) {
   Articulation a;
   std::map<std::string, long> target_lines, phone_lines;
-  LineReader lines(text);
-  std::string_view raw;
-  while (lines.next(raw)) {
-    std::string_view line = raw.substr(0, raw.find('#'));
-    std::vector<std::string_view> f = split_blanks(line);
-    if (f.empty()) continue;
+  io::TextLines lines(text, name, {'#', true});
+  while (lines.next()) {
+    const auto& f = lines.fields();
     Parser p(name, lines.number());
     const std::string key(f[0]);
     if (key == "rate") {

@@ -69,16 +69,6 @@ std::vector<std::string_view> split_on(std::string_view line, char sep) {
   return out;
 }
 
-bool LineReader::next(std::string_view& line) {
-  if (pos_ >= text_.size()) return false;
-  std::size_t end = text_.find('\n', pos_);
-  if (end == std::string_view::npos) end = text_.size();
-  line = text_.substr(pos_, end - pos_);
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  pos_ = end + 1;
-  ++number_;
-  return true;
-}
 
 std::string lower(std::string_view s) {
   std::string out(s);

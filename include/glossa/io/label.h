@@ -30,6 +30,14 @@ using Labels = std::vector<Label>;
 
 // Parses label lines; `name` and `first_line` locate errors (an MLF passes its own line offset).
 Labels parse_htk_labels(std::string_view text, const std::string& name, long first_line = 1);
+
+// A state-level label's name, "model[k]" (k a state number, 0 to 1,000,000), split; nullopt
+// for any other name.
+struct StateName {
+  std::string model;
+  int state;
+};
+std::optional<StateName> parse_state_name(std::string_view name);
 Labels read_htk_labels(const std::string& path);
 
 std::string format_htk_labels(const Labels& labels);

@@ -1,4 +1,4 @@
-// Strict number parsing and line splitting for text formats.
+// Strict number parsing and field splitting for text formats (their lines: io/text_lines.h).
 //
 // Every text reader in glossa goes through these, so "12abc", "", "1e999" and "nan" are rejected
 // (or accepted, where a format allows it) the same way everywhere.
@@ -23,19 +23,6 @@ std::vector<std::string_view> split_blanks(std::string_view line);
 // Splits on one separator character, keeping empty fields; strips CR and surrounding blanks.
 std::vector<std::string_view> split_on(std::string_view line, char sep);
 std::string_view trim(std::string_view s);
-
-// Iterates over the lines of a buffer, counting from 1; strips a trailing CR.
-class LineReader {
- public:
-  explicit LineReader(std::string_view text) : text_(text) {}
-  bool next(std::string_view& line);
-  long number() const { return number_; }
-
- private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  long number_ = 0;
-};
 
 bool ends_with_ci(std::string_view s, std::string_view suffix);
 std::string lower(std::string_view s);
