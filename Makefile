@@ -7,7 +7,8 @@
 #   make fuzz      every fuzz target FUZZ_SECONDS (default 180; or FUZZ_CPU_SECONDS of CPU) on its
 #                  kept corpus (clang, libFuzzer)
 #   make fuzz-ci   every fuzz target for a few seconds on a throw-away corpus: a regression shows
-#   make bench     benchmarks against the reference tools (SPTK), reported as ratios
+#   make bench     benchmarks against the reference tools (SPTK), as ratios, into docs/bench.tsv
+#                  and docs/bench.md (BENCH=NAME: bench/NAME.bench only)
 #   make demo      the paper's experiment on the built-in (synthetic) corpus: recipes/mandarin/run.sh
 #   make install   install programs, headers and docs under PREFIX (default /usr/local)
 #   make clean     remove the build trees
@@ -56,7 +57,7 @@ fuzz-ci: fuzz-build
 
 bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target arap_frames
-	@./bench/run.sh $(BUILD)
+	@./bench/run.sh $(BUILD) $(BENCH)
 
 # Everything goes to exp/demo; Table 1 is printed and kept in exp/demo/results.md.
 demo: build

@@ -32,3 +32,14 @@ report_instructions() {
   [ -n "$2" ] && [ -n "$3" ] || return 0
   printf '%-44s glossa %8.3g ins   reference %8.3g ins   ratio %.2f\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)"
 }
+
+# record WORK REFERENCE RATIO MEASURED [NAME] -> the benchmark's row in docs/bench.tsv (NAME
+# defaults to the benchmark's file name). RATIO: glossa / reference, or "-" where there is
+# no reference tool; MEASURED: the numbers behind it, short.
+record() {
+  local name=${5:-$BENCH_NAME}
+  printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$1" "$2" "$3" "$4" "make bench BENCH=$BENCH_NAME" >> "$BENCH_RESULTS"
+}
+
+# ratio A B -> A / B to 3 significant digits
+ratio() { printf '%.3g' "$(echo "$1 / $2" | bc -l)"; }
