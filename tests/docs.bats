@@ -62,3 +62,12 @@ switches_of_page() {
     README.md Makefile CMakeLists.txt
   [ "$status" -eq 1 ] || fail "process words in the product: $output"
 }
+
+@test "docs/bench.md is the table make bench wrote into docs/bench.tsv: one row per benchmark, each with its rerun command" {
+  cd "$GLOSSA_SOURCE"
+  diff <(scripts/bench-doc.sh) docs/bench.md || fail "docs/bench.md differs from scripts/bench-doc.sh's table of docs/bench.tsv"
+  for b in bench/*.bench; do
+    grep -q "make bench BENCH=$(basename "$b" .bench)\$" docs/bench.tsv || fail "no row of $b in docs/bench.tsv"
+  done
+  awk -F'\t' '!/^#/ && (NF != 6 || $4 == "") { print "bad row: " $0; bad = 1 } END { exit bad }' docs/bench.tsv
+}
