@@ -58,6 +58,7 @@ add_library(glossa_io
   src/io/script.cc
   src/io/text_lines.cc
   src/io/prompts.cc
+  src/io/file_batch.cc
   src/io/window.cc
   src/io/textgrid.cc
   src/io/seconds_labels.cc

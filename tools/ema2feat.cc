@@ -24,7 +24,7 @@
 #include "glossa/feat/resample.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
-#include "glossa/io/script.h"
+#include "glossa/io/file_batch.h"
 #include "glossa/io/track_format.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/error.h"
@@ -41,10 +41,6 @@ struct Options {
   bool raw = false, echo = false;
   int dim = 0;
   double source_rate = 0, rate = 200.0, max_gap = 0.05, lowpass = 0;
-};
-
-struct Job {
-  std::string in, out;
 };
 
 class Converter {
@@ -123,24 +119,18 @@ int convert(const Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
   if (!o.norm_in.empty() && !o.norm_out.empty())
     throw CLI::ValidationError("--norm-in", "use --norm-out on training data or --norm-in, not both");
-  std::vector<Job> jobs;
-  if (!o.script.empty()) {
-    if (!o.in.empty()) throw CLI::ValidationError("IN", "give IN OUT or -S list, not both");
-    for (const auto& e : io::read_script(o.script, io::ScriptColumns::two)) jobs.push_back({e.in, e.out});
-  } else {
-    if (o.in.empty() || o.out.empty()) throw CLI::ValidationError("IN OUT", "expected IN OUT (or -S list)");
-    jobs.push_back({o.in, o.out});
-  }
+  std::vector<std::string> args;
+  for (const std::string& a : {o.in, o.out})
+    if (!a.empty()) args.push_back(a);
+  const io::FileBatch files(args, o.script);
   Converter conv(o);
-  cli::Batch batch("ema2feat");
-  if (o.norm_out.empty()) {
-    for (const Job& j : jobs) batch.item([&] { conv.write(conv.statics(j.in), j.out); });
-    return jobs.size() == 1 && batch.errors() ? 1 : batch.finish();
-  }
+  if (o.norm_out.empty()) return files.run("ema2feat", [&](const io::FilePair& f) { conv.write(conv.statics(f.in), f.out); });
   // Normalising from these files: statistics need every file before any is written.
-  std::vector<std::pair<const Job*, io::Track>> done;
+  const std::vector<io::FilePair>& jobs = files.pairs();
+  cli::Batch batch("ema2feat");
+  std::vector<std::pair<const io::FilePair*, io::Track>> done;
   feat::StatsAccumulator acc;
-  for (const Job& j : jobs)
+  for (const io::FilePair& j : jobs)
     batch.item([&] {
       io::Track t = conv.statics(j.in);
       acc.add(t);

@@ -13,7 +13,7 @@
 #include <cstdio>
 
 #include "glossa/io/label.h"
-#include "glossa/io/script.h"
+#include "glossa/io/file_batch.h"
 #include "glossa/synth/articulation.h"
 #include "glossa/synth/sensor_synthesis.h"
 #include "glossa/util/atomic_file.h"
@@ -71,16 +71,7 @@ int run(const Options& o, int argc, char** argv) {
   a.variation.timing *= o.variation_scale;
   a.variation.drift *= o.variation_scale;
   a.variation.noise *= o.variation_scale;
-  if (o.script.empty()) {
-    if (o.args.size() != 2) throw CLI::ValidationError("LAB OUT", "expected LAB OUT, or -S list");
-    synthesise(a, o.args[0], o.args[1], o);
-    return 0;
-  }
-  if (!o.args.empty()) throw CLI::ValidationError("-S", "give LAB OUT or -S list, not both");
-  cli::Batch batch("emasynth");
-  for (const auto& e : io::read_script(o.script, io::ScriptColumns::two))
-    batch.item([&] { synthesise(a, e.in, e.out, o); });
-  return batch.finish();
+  return io::FileBatch(o.args, o.script, "LAB OUT").run("emasynth", [&](const io::FilePair& f) { synthesise(a, f.in, f.out, o); });
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "glossa/io/label_bounds.h"
 #include "glossa/io/mlf.h"
 #include "glossa/io/phone_map.h"
+#include "glossa/io/file_batch.h"
 #include "glossa/io/script.h"
 #include "glossa/io/seconds_labels.h"
 #include "glossa/io/textgrid.h"
@@ -110,33 +111,29 @@ class Converter {
 
 int run(const Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
-  struct Job { std::string in, out; };
-  std::vector<Job> jobs;
+  if (o.mlf.empty()) {
+    const io::FileBatch files(o.args, o.script);
+    if (!o.features.empty() && files.pairs().size() > 1)
+      throw CLI::ValidationError("--features", "one feature file for many label files; use --feature-dir");
+    Converter conv(o);
+    return files.run("lab2htk", [&](const io::FilePair& f) { io::write_htk_labels(f.out, conv.convert(f.in)); });
+  }
+  // Gathering into one MLF: the label files from the command line, or one a line of the script.
+  std::vector<std::string> ins = o.args;
   if (!o.script.empty()) {
     if (!o.args.empty()) throw CLI::ValidationError("FILES", "give files or -S list, not both");
-    for (const auto& e : io::read_script(o.script, o.mlf.empty() ? io::ScriptColumns::two : io::ScriptColumns::one))
-      jobs.push_back({e.in, e.out});
-  } else if (!o.mlf.empty()) {
-    if (o.args.empty()) throw CLI::ValidationError("FILES", "expected label files to gather into the MLF");
-    for (const auto& a : o.args) jobs.push_back({a, ""});
-  } else {
-    if (o.args.size() != 2) throw CLI::ValidationError("IN OUT", "expected IN OUT (or -i MLF with files, or -S list)");
-    jobs.push_back({o.args[0], o.args[1]});
+    for (const auto& e : io::read_script(o.script, io::ScriptColumns::one)) ins.push_back(e.in);
   }
-  if (!o.features.empty() && jobs.size() > 1)
+  if (ins.empty()) throw CLI::ValidationError("FILES", "expected label files to gather into the MLF");
+  if (!o.features.empty() && ins.size() > 1)
     throw CLI::ValidationError("--features", "one feature file for many label files; use --feature-dir");
-
   Converter conv(o);
   cli::Batch batch("lab2htk");
   io::Mlf mlf;
-  for (const Job& j : jobs)
-    batch.item([&] {
-      io::Labels labels = conv.convert(j.in);
-      if (o.mlf.empty()) io::write_htk_labels(j.out, labels);
-      else mlf.entries.push_back({"*/" + stem_of(j.in) + ".lab", std::move(labels)});
-    });
-  if (!o.mlf.empty() && batch.done() > 0) io::write_mlf(o.mlf, mlf);
-  return jobs.size() == 1 && batch.errors() ? 1 : batch.finish();
+  for (const std::string& in : ins)
+    batch.item([&] { mlf.entries.push_back({"*/" + stem_of(in) + ".lab", conv.convert(in)}); });
+  if (batch.done() > 0) io::write_mlf(o.mlf, mlf);
+  return ins.size() == 1 && batch.errors() ? 1 : batch.finish();
 }
 
 }  // namespace

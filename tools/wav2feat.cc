@@ -19,7 +19,7 @@
 #include "glossa/audio/sound_file.h"
 #include "glossa/io/htk_config.h"
 #include "glossa/io/htk_param.h"
-#include "glossa/io/script.h"
+#include "glossa/io/file_batch.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
@@ -67,15 +67,7 @@ int run(const Options& o, int argc, char** argv) {
   const auto target = config.get("TARGETKIND");
   save.crc = config.get_bool("SAVEWITHCRC").value_or(true) || (target && io::ParamKind::parse(*target).has(io::qual::K));
   if (config.get_bool("NATURALWRITEORDER").value_or(false)) save.order = io::native_order();
-  if (o.script.empty()) {
-    if (o.args.size() != 2) throw CLI::ValidationError("IN OUT", "expected IN OUT, or -S list");
-    analyse(m, save, o.args[0], o.args[1], o);
-    return 0;
-  }
-  if (!o.args.empty()) throw CLI::ValidationError("-S", "give IN OUT or -S list, not both");
-  cli::Batch batch("wav2feat");
-  for (const auto& e : io::read_script(o.script, io::ScriptColumns::two)) batch.item([&] { analyse(m, save, e.in, e.out, o); });
-  return batch.finish();
+  return io::FileBatch(o.args, o.script).run("wav2feat", [&](const io::FilePair& f) { analyse(m, save, f.in, f.out, o); });
 }
 
 }  // namespace
