@@ -37,22 +37,9 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 conf=$root/recipes/mandarin/conf
 steps=$root/recipes/steps
 jobs=$root/recipes/utils/run_jobs.sh
-exp=$root/recipes/mandarin/exp corpus="" context_dir="" limit=0 iters=4 anim=2 nj=2 stage=0 stop_stage=7
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --exp) exp=$2; shift 2 ;;
-    --corpus) corpus=$2; shift 2 ;;
-    --context) context_dir=$2; shift 2 ;;
-    --limit) limit=$2; shift 2 ;;
-    --iters) iters=$2; shift 2 ;;
-    --anim) anim=$2; shift 2 ;;
-    --nj) nj=$2; shift 2 ;;
-    --stage) stage=$2; shift 2 ;;
-    --stop-stage) stop_stage=$2; shift 2 ;;
-    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
-    *) echo "$0: unknown option $1 (see --help)" >&2; exit 2 ;;
-  esac
-done
+exp=$root/recipes/mandarin/exp corpus="" context="" limit=0 iters=4 anim=2 nj=2 stage=0 stop_stage=7
+. "$root/recipes/utils/parse_options.sh"
+[ $# -eq 0 ] || { echo "$0: unexpected argument $1 (see --help)" >&2; exit 2; }
 for v in limit iters anim nj stage stop_stage; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "$0: --${v//_/-} must be a non-negative integer" >&2; exit 2; }
 done
@@ -230,19 +217,19 @@ if in_stage 7; then
   # the browser viewer's bundle of the first animated sentence, with the Badin palate and jaw
   # for context when --context names them
   id=$(head -1 "$exp/anim.list")
-  context=()
-  if [ -n "$context_dir" ]; then
+  context_opts=()
+  if [ -n "$context" ]; then
     for m in badin_palate badin_jaw; do
-      [ -s "$context_dir/$m.obj" ] || { echo "$0: --context: no $context_dir/$m.obj" >&2; exit 1; }
+      [ -s "$context/$m.obj" ] || { echo "$0: --context: no $context/$m.obj" >&2; exit 1; }
     done
-    context=(--context "$context_dir/badin_palate.obj" --context "$context_dir/badin_jaw.obj" --context-axes -x,z,y --context-scale 1000)
+    context_opts=(--context "$context/badin_palate.obj" --context "$context/badin_jaw.obj" --context-axes -x,z,y --context-scale 1000)
   fi
   synthetic=()
   grep -qs SYNTHETIC "$corpus/README.md" && synthetic=(--synthetic)
   step "viewer.$id" "$steps/make_viewer_bundle.sh" --mesh "$tongue/tongue.off" --keys "$tongue/tongue.keys" \
     --trajectory "$exp/gen/tri.aligned/$id.f32" --registration "$exp/anim/$id/registration" \
     --reference "$exp/feats/ref/$id.f32" --wav "$corpus/wav/$id.wav" --title "$id (triphones, aligned durations)" \
-    "${synthetic[@]}" "${context[@]}" "$exp/viewer/$id"
+    "${synthetic[@]}" "${context_opts[@]}" "$exp/viewer/$id"
   echo "$0: to watch $id with its sound: python3 -m http.server -d $exp/viewer/$id 8000, then open http://localhost:8000/" >&2
 fi
 echo "$0: done; results in $exp/results.md" >&2

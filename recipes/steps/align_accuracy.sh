@@ -8,15 +8,9 @@
 # within the tolerance (20 ms), the mean and the 95th percentile of |error| in ms, and counts.
 # An utterance whose phone sequences differ is an error.
 set -euo pipefail
-tol=20 skip=sp
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --tolerance) tol=$2; shift 2 ;;
-    --skip) skip=$2; shift 2 ;;
-    -*) echo "$0: unknown option $1" >&2; exit 2 ;;
-    *) break ;;
-  esac
-done
+root=$(cd "$(dirname "$0")/../.." && pwd)
+tolerance=20 skip=sp
+. "$root/recipes/utils/parse_options.sh"
 [ $# -eq 2 ] || { sed -n '4p' "$0" >&2; exit 2; }
 tmp=$(mktemp)
 trap 'rm -f "$tmp"' EXIT
@@ -43,7 +37,7 @@ awk -v skip="$skip" '
   }' "$1" "$2" > "$tmp"
 utts=$(awk '$1 == "utterances" { print $2 }' "$tmp")
 [ -n "$utts" ] && [ "$utts" -gt 0 ] || { echo "$0: no utterances in common" >&2; exit 1; }
-grep -v utterances "$tmp" | sort -g | awk -v tol="$tol" -v utts="$utts" '
+grep -v utterances "$tmp" | sort -g | awk -v tol="$tolerance" -v utts="$utts" '
   { a[NR] = $1; s += $1; if ($1 <= tol) ok++ }
   END { p = int(0.95 * NR); if (p < 1) p = 1
         printf "boundaries within %g ms: %.1f %% (%d of %d, %d utterances); mean |error| %.1f ms, 95th percentile %.1f ms\n",

@@ -18,19 +18,9 @@
 set -euo pipefail
 echo "$0 $*" >&2
 
+root=$(cd "$(dirname "$0")/../.." && pwd)
 corpus="" ema2feat_opts="" lab2htk_opts="" nj=2 stats="" train=false
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --corpus) corpus=$2; shift 2 ;;
-    --ema2feat-opts) ema2feat_opts=$2; shift 2 ;;
-    --lab2htk-opts) lab2htk_opts=$2; shift 2 ;;
-    --nj) nj=$2; shift 2 ;;
-    --stats) stats=$2; shift 2 ;;
-    --train) train=true; shift ;;
-    -*) echo "$0: unknown option $1" >&2; exit 2 ;;
-    *) break ;;
-  esac
-done
+. "$root/recipes/utils/parse_options.sh"
 [ $# -eq 2 ] || { sed -n '4,5p' "$0" >&2; exit 2; }
 data=$1 feat=$2
 [[ "$nj" =~ ^[1-9][0-9]*$ ]] || { echo "$0: --nj must be a positive integer" >&2; exit 2; }
@@ -57,19 +47,10 @@ elif [ -n "$stats" ]; then
 fi
 n=$(wc -l < "$feat/ema2feat.scp")
 [ "$nj" -le "$n" ] || nj=$n
-split -n "l/$nj" -d -a 3 "$feat/ema2feat.scp" "$feat/ema2feat.scp."
-pids=()
-job=0
-for part in "$feat"/ema2feat.scp.[0-9][0-9][0-9]; do
-  job=$((job + 1))
-  ema2feat -A "${opts[@]}" -S "$part" > "$feat/log/ema2feat.$job.log" 2>&1 &
-  pids+=($!)
-done
+"$root/recipes/utils/split_scp.sh" "$nj" "$feat/ema2feat.scp" "$feat/ema2feat.scp"
 failed=0
-for i in "${!pids[@]}"; do
-  wait "${pids[$i]}" || { echo "$0: job $((i + 1)) failed; see $feat/log/ema2feat.$((i + 1)).log" >&2; failed=1; }
-done
-rm -f "$feat"/ema2feat.scp.[0-9][0-9][0-9]
+"$root/recipes/utils/run_jobs.sh" JOB=1:"$nj" "$feat/log/ema2feat.JOB.log" ema2feat -A "${opts[@]}" -S "$feat/ema2feat.scp.JOB" || failed=1
+rm -f "$feat"/ema2feat.scp.[0-9]*
 errors=$(grep -h "with errors" "$feat"/log/ema2feat.*.log | awk '{ s += $(NF - 2) } END { print s + 0 }')
 if [ "$failed" -ne 0 ] || [ "$errors" -ne 0 ]; then
   echo "$0: ema2feat failed ($errors files with errors); see $feat/log/ema2feat.*.log" >&2

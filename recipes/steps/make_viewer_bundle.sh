@@ -20,30 +20,14 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 app=${GLOSSA_VIEWER:-${GLOSSA_BUILD:-$root/build}/share/glossa/viewer}
-mesh="" keys="" traj="" positions="" reg=() reference="" wav="" contexts=() axes="x,y,z" scale=1 fps=25 rate=200 title="" synthetic=0
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --mesh) mesh=$2; shift 2 ;;
-    --keys) keys=$2; shift 2 ;;
-    --trajectory) traj=$2; shift 2 ;;
-    --positions) positions=$2; shift 2 ;;
-    --registration) reg=(--registration "$2"); shift 2 ;;
-    --ref-positions) reg=(--ref-positions "$2"); shift 2 ;;
-    --reference) reference=$2; shift 2 ;;
-    --wav) wav=$2; shift 2 ;;
-    --context) contexts+=("$2"); shift 2 ;;
-    --context-axes) axes=$2; shift 2 ;;
-    --context-scale) scale=$2; shift 2 ;;
-    --fps) fps=$2; shift 2 ;;
-    --rate) rate=$2; shift 2 ;;
-    --title) title=$2; shift 2 ;;
-    --synthetic) synthetic=1; shift ;;
-    --no-app) app=""; shift ;;
-    -*) echo "$0: unknown option $1" >&2; exit 2 ;;
-    *) break ;;
-  esac
-done
-[ $# -eq 1 ] && [ -n "$mesh" ] && [ -n "$keys" ] && [ -n "$traj" ] || { sed -n '4p' "$0" >&2; exit 2; }
+mesh="" keys="" trajectory="" positions="" registration="" ref_positions="" reference="" wav="" context=() context_axes="x,y,z" context_scale=1
+fps=25 rate=200 title="" synthetic=false no_app=false
+. "$root/recipes/utils/parse_options.sh"
+reg=()
+[ -n "$registration" ] && reg=(--registration "$registration")
+[ -n "$ref_positions" ] && reg=(--ref-positions "$ref_positions")
+$no_app && app=""
+[ $# -eq 1 ] && [ -n "$mesh" ] && [ -n "$keys" ] && [ -n "$trajectory" ] || { sed -n '4p' "$0" >&2; exit 2; }
 out=$1
 mkdir -p "$out"
 tmp=$(mktemp -d)
@@ -51,17 +35,17 @@ trap 'rm -rf "$tmp"' EXIT
 if [ -n "$positions" ]; then
   cp "$positions" "$tmp/positions.f32"
 else
-  tdeform -m "$mesh" -k "$keys" "${reg[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$traj"
+  tdeform -m "$mesh" -k "$keys" "${reg[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$trajectory"
 fi
-cp "$traj" "$tmp/predicted.f32"
+cp "$trajectory" "$tmp/predicted.f32"
 [ -z "$reference" ] || cp "$reference" "$tmp/reference.f32"
 [ -z "$wav" ] || cp "$wav" "$tmp/audio.wav"
 mesh=$(cd "$(dirname "$mesh")" && pwd)/$(basename "$mesh")
 keys=$(cd "$(dirname "$keys")" && pwd)/$(basename "$keys")
 ctx_abs=()
-for c in "${contexts[@]}"; do ctx_abs+=("$(cd "$(dirname "$c")" && pwd)/$(basename "$c")"); done
+for c in "${context[@]}"; do ctx_abs+=("$(cd "$(dirname "$c")" && pwd)/$(basename "$c")"); done
 cd "$tmp"
-MESH=$mesh KEYS=$keys FPS=$fps RATE=$rate TITLE=${title:-$(basename "$traj" .f32)} SYNTH=$synthetic AXES=$axes SCALE=$scale \
+MESH=$mesh KEYS=$keys FPS=$fps RATE=$rate TITLE=${title:-$(basename "$trajectory" .f32)} SYNTH=$($synthetic && echo 1 || echo 0) AXES=$context_axes SCALE=$context_scale \
 HAVE_REF=${reference:+1} HAVE_WAV=${wav:+1} perl -MJSON::PP -e '
   sub read_mesh {  # OFF or OBJ -> (positions, faces), triangles only
     my ($path) = @_; open my $f, "<", $path or die "$path: $!\n"; my (@p, @t);

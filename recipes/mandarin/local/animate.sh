@@ -9,23 +9,14 @@
 # PRED/REF: float32 frames of T1x..T3y in mm at 200 Hz. --ref: the sensor positions the rest
 # tongue stands for (the training corpus' means), so tdeform can register EMA to the mesh.
 set -euo pipefail
-tongue="" ref="" wav="" pred="" reference="" out="" fps=25
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --tongue) tongue=$2; shift 2 ;;
-    --ref) ref=$2; shift 2 ;;
-    --wav) wav=$2; shift 2 ;;
-    --prediction) pred=$2; shift 2 ;;
-    --reference) reference=$2; shift 2 ;;
-    --out) out=$2; shift 2 ;;
-    *) echo "$0: unknown option $1" >&2; exit 2 ;;
-  esac
-done
-[ -n "$tongue" ] && [ -n "$ref" ] && [ -n "$pred" ] && [ -n "$out" ] || { sed -n '5,6p' "$0" >&2; exit 2; }
+root=$(cd "$(dirname "$0")/../../.." && pwd)
+tongue="" ref="" wav="" prediction="" reference="" out="" fps=25
+. "$root/recipes/utils/parse_options.sh"
+[ -n "$tongue" ] && [ -n "$ref" ] && [ -n "$prediction" ] && [ -n "$out" ] || { sed -n '5,6p' "$0" >&2; exit 2; }
 mkdir -p "$out"
 mesh=$tongue/tongue.off keys=$tongue/tongue.keys
-tdeform -m "$mesh" -k "$keys" --ref-positions "$ref" --save-registration "$out/registration" --fps "$fps" -o "$out/frames" "$pred"
-tdeform -m "$mesh" -k "$keys" --registration "$out/registration" --no-volume --fps "$fps" -o "$out/frames-novol" "$pred"
+tdeform -m "$mesh" -k "$keys" --ref-positions "$ref" --save-registration "$out/registration" --fps "$fps" -o "$out/frames" "$prediction"
+tdeform -m "$mesh" -k "$keys" --registration "$out/registration" --no-volume --fps "$fps" -o "$out/frames-novol" "$prediction"
 
 # OBJ -> gnuplot line segments of the profile view (x anterior, y up; z, lateral, dropped)
 profile() {
@@ -68,7 +59,7 @@ gnuplot -e "set terminal pngcairo size 800,360 font 'sans,10'; set output '$out/
   set title '(b) with volume preservation'; plot '$out/vol.dat' w l lc rgb '#c0392b' lw 0.5 notitle; unset multiplot"
 
 # predicted against reference tracks
-od -An -v -f -w24 "$pred" | awk '{ print NR / 200, $0 }' > "$out/pred.dat"
+od -An -v -f -w24 "$prediction" | awk '{ print NR / 200, $0 }' > "$out/pred.dat"
 cols="plot '$out/pred.dat' u 1:(column(c + 1)) w l lw 1.5 lc rgb '#c0392b' t 'predicted'"
 if [ -n "$reference" ]; then
   od -An -v -f -w24 "$reference" | awk '{ print NR / 200, $0 }' > "$out/ref.dat"

@@ -19,17 +19,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 conf=$root/recipes/mandarin/conf
 nj=2 seed=1 limit=0 prompts=$root/data/mandarin/prompts.tsv
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --nj) nj=$2; shift 2 ;;
-    --seed) seed=$2; shift 2 ;;
-    --limit) limit=$2; shift 2 ;;
-    --prompts) prompts=$2; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
-    -*) echo "$0: unknown option $1" >&2; exit 2 ;;
-    *) break ;;
-  esac
-done
+. "$root/recipes/utils/parse_options.sh"
 [ $# -eq 1 ] || { sed -n '4p' "$0" >&2; exit 2; }
 for v in nj seed limit; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "$0: --$v must be a non-negative integer" >&2; exit 2; }
@@ -65,21 +55,20 @@ awk -F'\t' -v n="$n" 'BEGIN { t = int(n / 19 + 0.5); if (t < 1 && n > 1) t = 1
 touch "$out/train.list" "$out/test.list"
 
 [ "$nj" -le "$n" ] || nj=$n
-split -n "l/$nj" -d -a 3 "$out/prompts.tsv" "$out/log/prompts."
-pids=()
-for part in "$out"/log/prompts.[0-9][0-9][0-9]; do
-  j=${part##*.}
-  ( pinyin2wav -l "$conf/lexicon" --seed "$seed" --prompts "$part" --wav-dir "$out/wav" --lab-dir "$out/lab" &&
-    awk -F'\t' -v d="$out" '{ print d "/lab/" $1 ".lab", d "/ema/" $1 ".tsv" }' "$part" > "$part.scp" &&
-    emasynth -C "$conf/articulation.conf" --seed "$seed" -S "$part.scp" ) > "$out/log/corpus.$j.log" 2>&1 &
-  pids+=($!)
-done
-failed=0
-for i in "${!pids[@]}"; do
-  wait "${pids[$i]}" || { echo "$0: job $i failed; see $out/log/corpus.$(printf %03d "$i").log" >&2; failed=1; }
-done
-rm -f "$out"/log/prompts.[0-9][0-9][0-9] "$out"/log/prompts.*.scp
-[ "$failed" -eq 0 ] || exit 1
+"$root/recipes/utils/split_scp.sh" "$nj" "$out/prompts.tsv" "$out/log/prompts"
+# A job: its prompts spoken (speech and labels), then its tongue tracks along those labels.
+job() {
+  local part=$1
+  pinyin2wav -l "$conf/lexicon" --seed "$seed" --prompts "$part" --wav-dir "$out/wav" --lab-dir "$out/lab"
+  awk -F'\t' -v d="$out" '{ print d "/lab/" $1 ".lab", d "/ema/" $1 ".tsv" }' "$part" > "$part.scp"
+  emasynth -C "$conf/articulation.conf" --seed "$seed" -S "$part.scp"
+}
+export -f job
+export conf seed out PATH
+status=0
+"$root/recipes/utils/run_jobs.sh" JOB=1:"$nj" "$out/log/corpus.JOB.log" bash -euo pipefail -c 'job "$0"' "$out/log/prompts.JOB" || status=1
+rm -f "$out"/log/prompts.[0-9]* "$out"/log/prompts.*.scp
+[ "$status" -eq 0 ] || exit 1
 
 end=$(date +%s.%N)
 printf '%s: %d utterances (%d train, %d test) in %.1f s with %d jobs -> %s\n' "$(basename "$0")" "$n" \

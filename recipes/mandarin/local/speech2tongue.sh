@@ -9,15 +9,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 conf=$root/recipes/mandarin/conf
-exp=$root/recipes/mandarin/exp resample=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --exp) exp=$2; shift 2 ;;
-    --resample) resample=(--resample); shift ;;
-    -*) echo "$0: unknown option $1" >&2; exit 2 ;;
-    *) break ;;
-  esac
-done
+exp=$root/recipes/mandarin/exp resample=false
+. "$root/recipes/utils/parse_options.sh"
 [ $# -eq 3 ] || { sed -n '6p' "$0" >&2; exit 2; }
 wav=$1 pinyin=$2 out=$3
 build=${GLOSSA_BUILD:-$root/build}
@@ -27,7 +20,9 @@ for f in "$exp/am/final/hmmdefs" "$exp/tri/final/hmmdefs" "$exp/feats/norm.stats
 done
 mkdir -p "$out"
 id=$(basename "$wav" .wav)
-wav2feat -C "$conf/mfcc.conf" "${resample[@]}" "$wav" "$out/$id.mfc"
+resample_opt=()
+$resample && resample_opt=(--resample)
+wav2feat -C "$conf/mfcc.conf" "${resample_opt[@]}" "$wav" "$out/$id.mfc"
 printf '%s\t%s\n' "$id" "$pinyin" > "$out/prompt.tsv"
 hmmalign -H "$exp/am/final/hmmdefs" --pinyin "$out/prompt.tsv" --lexicon "$conf/lexicon" --sp sp -l "$out" "$exp/phones" "$out/$id.mfc" 2>/dev/null
 mlpg -H "$exp/tri/final/hmmdefs" --triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist" \

@@ -7,14 +7,9 @@
 #
 #   recipes/mandarin/local/table1.sh --corpus DIR --exp DIR
 set -euo pipefail
+root=$(cd "$(dirname "$0")/../../.." && pwd)
 corpus="" exp=""
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --corpus) corpus=$2; shift 2 ;;
-    --exp) exp=$2; shift 2 ;;
-    *) echo "$0: unknown option $1" >&2; exit 2 ;;
-  esac
-done
+. "$root/recipes/utils/parse_options.sh"
 [ -n "$corpus" ] && [ -n "$exp" ] || { sed -n '7p' "$0" >&2; exit 2; }
 ids=$(cat "$corpus/test.list")
 {
