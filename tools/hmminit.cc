@@ -48,12 +48,12 @@ void add_model(ModelSet& set, const ModelSet& proto, const std::string& name) {
   Model m;
   m.name = name;
   for (int s : p.states) {
-    State st = proto.states[static_cast<std::size_t>(s)];
+    State st = proto.states[s];
     st.macro.clear();
     set.states.push_back(std::move(st));
     m.states.push_back(static_cast<int>(set.states.size() - 1));
   }
-  Transitions t = proto.transitions[static_cast<std::size_t>(p.trans)];
+  Transitions t = proto.transitions[p.trans];
   t.macro.clear();
   set.transitions.push_back(std::move(t));
   m.trans = static_cast<int>(set.transitions.size() - 1);

@@ -82,7 +82,7 @@ int run(Options& o, int argc, char** argv) {
     std::vector<Utterance> data = o.data.load(set, list, "hmmrest");
     int failed = 0;
     for (int mi : list.models()) {
-      const std::string name = set.models[static_cast<std::size_t>(mi)].name;
+      const std::string name = set.models[mi].name;
       if (!o.label.empty() && name != o.label) continue;
       try {
         IsolatedReport r = isolated_reestimate(

@@ -28,7 +28,7 @@ std::array<std::pair<int, double>, 3> parse_axes(const std::string& s) {
   std::array<std::pair<int, double>, 3> out{};
   int used = 0;
   for (int i = 0; i < 3; ++i) {
-    std::string a(f[static_cast<std::size_t>(i)]);
+    std::string a(f[i]);
     double sign = 1;
     if (!a.empty() && (a[0] == '-' || a[0] == '+')) {
       sign = a[0] == '-' ? -1 : 1;
@@ -38,7 +38,7 @@ std::array<std::pair<int, double>, 3> parse_axes(const std::string& s) {
     const int idx = a[0] - 'x';
     if (used & (1 << idx)) throw CLI::ValidationError("--axes", "each source axis once");
     used |= 1 << idx;
-    out[static_cast<std::size_t>(i)] = {idx, sign};
+    out[i] = {idx, sign};
   }
   return out;
 }
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
       const Point& p = m.point(v);
       const double src[3] = {p.x(), p.y(), p.z()};
       double t[3];
-      for (int i = 0; i < 3; ++i) t[i] = scale * ax[static_cast<std::size_t>(i)].second * src[ax[static_cast<std::size_t>(i)].first];
+      for (int i = 0; i < 3; ++i) t[i] = scale * ax[i].second * src[ax[i].first];
       m.point(v) = Point(t[0], t[1], t[2]);
     }
     SliceOptions o;

@@ -33,9 +33,9 @@ std::array<double, 3> three_numbers(const std::string& s, const char* what) {
   if (f.size() != 3) throw CLI::ValidationError(what, "expected three comma-separated numbers");
   std::array<double, 3> out{};
   for (int i = 0; i < 3; ++i) {
-    auto v = parse_double(f[static_cast<std::size_t>(i)]);
-    if (!v) throw CLI::ValidationError(what, "expected a number, found '" + std::string(f[static_cast<std::size_t>(i)]) + "'");
-    out[static_cast<std::size_t>(i)] = *v;
+    auto v = parse_double(f[i]);
+    if (!v) throw CLI::ValidationError(what, "expected a number, found '" + std::string(f[i]) + "'");
+    out[i] = *v;
   }
   return out;
 }
@@ -69,11 +69,11 @@ int main(int argc, char** argv) {
       auto pts = split_on(landmarks, ';');
       if (pts.size() != 3) throw CLI::ValidationError("--landmarks", "expected three points separated by ';'");
       for (int i = 0; i < 3; ++i) {
-        auto c = split_blanks(pts[static_cast<std::size_t>(i)]);
+        auto c = split_blanks(pts[i]);
         auto x = c.size() == 3 ? parse_double(c[0]) : std::nullopt, y = c.size() == 3 ? parse_double(c[1]) : std::nullopt,
              z = c.size() == 3 ? parse_double(c[2]) : std::nullopt;
         if (!x || !y || !z) throw CLI::ValidationError("--landmarks", "each point is 'x y z'");
-        marks[static_cast<std::size_t>(i)] = {*x, *y, *z};
+        marks[i] = {*x, *y, *z};
       }
     }
     const ContourStack stack = read_contours(in);

@@ -54,7 +54,7 @@ class FrameSource {
       if (p.dim < 6) throw Error(path, at_byte(8), "frames have " + std::to_string(p.dim) + " values, 6 needed");
       for (std::size_t t = 0; t < p.frames(); ++t) {
         Frame f;
-        for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = p.frame(t)[j];
+        for (int j = 0; j < 6; ++j) f[j] = p.frame(t)[j];
         htk_.push_back(f);
       }
       rate_ = p.rate_hz();
@@ -66,7 +66,7 @@ class FrameSource {
     if (raw_) {
       float v[6];
       if (!raw_->next(v)) return false;
-      for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = v[j];
+      for (int j = 0; j < 6; ++j) f[j] = v[j];
       return true;
     }
     if (htk_.empty()) return false;
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
     };
     if (!fit_keys) make_deformer();  // a bad mesh is reported before any input is waited for
     std::array<std::array<double, 2>, 3> key_xy{};
-    for (int k = 0; k < 3; ++k) key_xy[static_cast<std::size_t>(k)] = {rest[keys.index[static_cast<std::size_t>(k)]][0], rest[keys.index[static_cast<std::size_t>(k)]][1]};
+    for (int k = 0; k < 3; ++k) key_xy[k] = {rest[keys.index[k]][0], rest[keys.index[k]][1]};
     std::array<double, 6> reference{};
 
     FrameSource src(input, htk);
@@ -153,9 +153,9 @@ int main(int argc, char** argv) {
       std::array<double, 6> p{};
       if (tok.size() != 6) throw CLI::ValidationError("--ref-positions", "expected six numbers");
       for (int j = 0; j < 6; ++j) {
-        auto v = parse_double(tok[static_cast<std::size_t>(j)]);
+        auto v = parse_double(tok[j]);
         if (!v) throw CLI::ValidationError("--ref-positions", "expected numbers");
-        p[static_cast<std::size_t>(j)] = *v;
+        p[j] = *v;
       }
       reference = p;
       reg = estimate_registration(p, key_xy);
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
       while (static_cast<int>(pending.size()) <= ref_frame && src.next(f)) pending.push_back(f);
       if (static_cast<int>(pending.size()) <= ref_frame)
         throw Error(input, "", "the trajectory has " + std::to_string(pending.size()) + " frames; --ref-frame " + std::to_string(ref_frame) + " is beyond it");
-      reference = pending[static_cast<std::size_t>(ref_frame)];
+      reference = pending[ref_frame];
       reg = estimate_registration(reference, key_xy);
     }
     if (fit_keys) {
@@ -196,8 +196,8 @@ int main(int argc, char** argv) {
     auto emit = [&](const Frame& f) {
       std::array<std::array<double, 3>, 3> targets{};
       for (int k = 0; k < 3; ++k) {
-        const auto xy = reg->apply(f[static_cast<std::size_t>(2 * k)], f[static_cast<std::size_t>(2 * k + 1)]);
-        targets[static_cast<std::size_t>(k)] = {xy[0], xy[1], rest[keys.index[static_cast<std::size_t>(k)]][2]};
+        const auto xy = reg->apply(f[2 * k], f[2 * k + 1]);
+        targets[k] = {xy[0], xy[1], rest[keys.index[k]][2]};
       }
       FrameReport r = deformer->deform(targets, out);
       max_verr = std::max(max_verr, std::abs(r.volume - deformer->rest_volume()) / deformer->rest_volume());
@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
         Frame f = cur;
         if (index > 0 && t_out < t_cur) {
           const double a = (t_out - t_prev) * rate;
-          for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = prev[static_cast<std::size_t>(j)] + a * (cur[static_cast<std::size_t>(j)] - prev[static_cast<std::size_t>(j)]);
+          for (int j = 0; j < 6; ++j) f[j] = prev[j] + a * (cur[j] - prev[j]);
         }
         emit(f);
       }

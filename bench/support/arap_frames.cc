@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
     arap.insert_roi_vertices(m.vertices().begin(), m.vertices().end());
     std::array<Mesh::Vertex_index, 3> handle;
     for (int k = 0; k < 3; ++k) {
-      handle[static_cast<std::size_t>(k)] = Mesh::Vertex_index(static_cast<Mesh::size_type>(keys.index[static_cast<std::size_t>(k)]));
-      arap.insert_control_vertex(handle[static_cast<std::size_t>(k)]);
+      handle[k] = Mesh::Vertex_index(static_cast<Mesh::size_type>(keys.index[k]));
+      arap.insert_control_vertex(handle[k]);
     }
     const auto start = std::chrono::steady_clock::now();
     if (!arap.preprocess()) throw Error(argv[1], "", "CGAL's ARAP preprocessing failed");
@@ -49,13 +49,13 @@ int main(int argc, char** argv) {
     while (frames.next(f)) {
       for (int k = 0; k < 3; ++k) {
         const auto xy = reg.apply(f[2 * k], f[2 * k + 1]);
-        arap.set_target_position(handle[static_cast<std::size_t>(k)],
-                                 Point(xy[0], xy[1], keys.position[static_cast<std::size_t>(k)].z));
+        arap.set_target_position(handle[k],
+                                 Point(xy[0], xy[1], keys.position[k].z));
       }
       arap.deform(iterations, 0);
       for (int k = 0; k < 3; ++k) {
         const auto xy = reg.apply(f[2 * k], f[2 * k + 1]);
-        const Point& p = m.point(handle[static_cast<std::size_t>(k)]);
+        const Point& p = m.point(handle[k]);
         key_miss = std::max(key_miss, std::hypot(p.x() - xy[0], p.y() - xy[1]));
       }
       volume_change = std::max(volume_change, std::abs(CGAL::Polygon_mesh_processing::volume(m) - v0) / v0);

@@ -21,10 +21,10 @@ std::vector<float> apply_windows(const std::vector<float>& x, int dim,
     for (long t = 0; t < T; ++t) {
       std::fill(acc.begin(), acc.end(), 0.0);
       for (long j = 0; j < static_cast<long>(w.size()); ++j) {
-        if (w[static_cast<std::size_t>(j)] == 0.0) continue;
+        if (w[j] == 0.0) continue;
         const long s = std::clamp(t + j - L, 0L, T - 1);
         const float* src = x.data() + static_cast<std::size_t>(s) * D;
-        const double c = w[static_cast<std::size_t>(j)];
+        const double c = w[j];
         for (std::size_t d = 0; d < D; ++d) acc[d] += c * src[d];
       }
       float* dst = out.data() + static_cast<std::size_t>(t) * out_dim + k * D;

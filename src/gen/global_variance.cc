@@ -19,7 +19,7 @@ GlobalVariance read_global_variance(const std::string& path) {
     hmm::parse_mmf(text, path, set);
     if (set.models.size() != 1 || set.models[0].states.size() != 1)
       throw Error(path, "", "a global variance MMF holds one model with one emitting state");
-    const hmm::State& s = set.states[static_cast<std::size_t>(set.models[0].states[0])];
+    const hmm::State& s = set.states[set.models[0].states[0]];
     g.mean = s.mean;
     g.var = s.var;
     return g;
@@ -51,16 +51,16 @@ struct Dim {
     double obj = 0;
     if (grad) grad->assign(static_cast<std::size_t>(T), 0.0);
     for (int k = 0; k < p.windows; ++k) {
-      const auto& coef = w[static_cast<std::size_t>(k)].coef;
-      const int h = w[static_cast<std::size_t>(k)].half(), n = static_cast<int>(coef.size());
+      const auto& coef = w[k].coef;
+      const int h = w[k].half(), n = static_cast<int>(coef.size());
       for (int t = 0; t < T; ++t) {
         bool inside = true;
         double o = 0;
         for (int j = 0; j < n; ++j) {
           const int s = t + j - h;
-          if (coef[static_cast<std::size_t>(j)] == 0) continue;
+          if (coef[j] == 0) continue;
           if (s < 0 || s >= T) { inside = false; break; }
-          o += coef[static_cast<std::size_t>(j)] * c[static_cast<std::size_t>(s)];
+          o += coef[j] * c[s];
         }
         if (!inside && k > 0) continue;  // HTS's edge rule, as in mlpg()
         const std::size_t e = static_cast<std::size_t>(t) * p.width() + static_cast<std::size_t>(k * p.static_dim + m);
@@ -69,7 +69,7 @@ struct Dim {
         if (grad)
           for (int j = 0; j < n; ++j) {
             const int s = t + j - h;
-            if (s >= 0 && s < T) (*grad)[static_cast<std::size_t>(s)] += coef[static_cast<std::size_t>(j)] * prec * d;
+            if (s >= 0 && s < T) (*grad)[s] += coef[j] * prec * d;
           }
       }
     }
@@ -100,8 +100,8 @@ GvReport apply_global_variance(const PdfSequence& p, const std::vector<io::Windo
   for (int m = 0; m < M; ++m) {
     Dim dim{p, windows, m};
     std::vector<double> x(static_cast<std::size_t>(T));
-    for (int t = 0; t < T; ++t) x[static_cast<std::size_t>(t)] = c[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)];
-    const double gm = gv.mean[static_cast<std::size_t>(m)], gvv = gv.var[static_cast<std::size_t>(m)];
+    for (int t = 0; t < T; ++t) x[t] = c[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)];
+    const double gm = gv.mean[m], gvv = gv.var[m];
     auto objective = [&](const std::vector<double>& y) {
       double mu, v;
       moments(y, mu, v);
@@ -121,8 +121,8 @@ GvReport apply_global_variance(const PdfSequence& p, const std::vector<io::Windo
       moments(y, mu, v);
       dim.ml(y, &grad);
       for (int t = 0; t < T; ++t) {
-        const double dev = y[static_cast<std::size_t>(t)] - mu;
-        grad[static_cast<std::size_t>(t)] = w * grad[static_cast<std::size_t>(t)] - (v - gm) / gvv * 2.0 * dev / T;
+        const double dev = y[t] - mu;
+        grad[t] = w * grad[t] - (v - gm) / gvv * 2.0 * dev / T;
       }
       // Precondition by the diagonal of the ML term's curvature.
       bool improved = false;
@@ -130,10 +130,10 @@ GvReport apply_global_variance(const PdfSequence& p, const std::vector<io::Windo
         for (int t = 0; t < T; ++t) {
           double h = 0;
           for (int k = 0; k < p.windows; ++k)
-            for (double cf : windows[static_cast<std::size_t>(k)].coef)
+            for (double cf : windows[k].coef)
               h += cf * cf * p.precision[static_cast<std::size_t>(t) * p.width() + static_cast<std::size_t>(k * M + m)];
           h = w * h + 2.0 / (T * gvv) * std::abs(v - gm) + 1e-12;
-          trial[static_cast<std::size_t>(t)] = y[static_cast<std::size_t>(t)] + step * grad[static_cast<std::size_t>(t)] / h;
+          trial[t] = y[t] + step * grad[t] / h;
         }
         const double f = objective(trial);
         if (f > best) {
@@ -148,7 +148,7 @@ GvReport apply_global_variance(const PdfSequence& p, const std::vector<io::Windo
       if (!improved) break;
     }
     r.objective_after.push_back(best);
-    for (int t = 0; t < T; ++t) c[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)] = y[static_cast<std::size_t>(t)];
+    for (int t = 0; t < T; ++t) c[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)] = y[t];
   }
   return r;
 }

@@ -40,11 +40,11 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
   // Which (window, frame) rows HTS's edge rule keeps.
   std::vector<char> keep(static_cast<std::size_t>(p.windows) * static_cast<std::size_t>(T), 1);
   for (int k = 1; k < p.windows; ++k) {
-    const auto& c = windows[static_cast<std::size_t>(k)].coef;
-    const int h = windows[static_cast<std::size_t>(k)].half();
+    const auto& c = windows[k].coef;
+    const int h = windows[k].half();
     for (int t = 0; t < T; ++t)
       for (int j = 0; j < static_cast<int>(c.size()); ++j)
-        if (c[static_cast<std::size_t>(j)] != 0 && (t + j - h < 0 || t + j - h >= T)) keep[static_cast<std::size_t>(k * T + t)] = 0;
+        if (c[j] != 0 && (t + j - h < 0 || t + j - h >= T)) keep[k * T + t] = 0;
   }
   std::vector<double> out(static_cast<std::size_t>(T) * static_cast<std::size_t>(M));
   // band[t][b] = R(t, t+b), b = 0..B
@@ -54,21 +54,21 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
     std::fill(band.begin(), band.end(), 0.0);
     std::fill(rhs.begin(), rhs.end(), 0.0);
     for (int k = 0; k < p.windows; ++k) {
-      const auto& c = windows[static_cast<std::size_t>(k)].coef;
-      const int h = windows[static_cast<std::size_t>(k)].half(), n = static_cast<int>(c.size());
+      const auto& c = windows[k].coef;
+      const int h = windows[k].half(), n = static_cast<int>(c.size());
       for (int t = 0; t < T; ++t) {
-        if (!keep[static_cast<std::size_t>(k * T + t)]) continue;
+        if (!keep[k * T + t]) continue;
         const std::size_t e = static_cast<std::size_t>(t) * p.width() + static_cast<std::size_t>(k * M + m);
         const double prec = p.precision[e];
         if (prec == 0) continue;
         const double pm = prec * p.mean[e];
         for (int a = 0; a < n; ++a) {
-          const double wa = c[static_cast<std::size_t>(a)];
+          const double wa = c[a];
           const int ta = t + a - h;
           if (wa == 0 || ta < 0 || ta >= T) continue;
-          rhs[static_cast<std::size_t>(ta)] += wa * pm;
+          rhs[ta] += wa * pm;
           for (int b = a; b < n; ++b) {
-            const double wb = c[static_cast<std::size_t>(b)];
+            const double wb = c[b];
             const int tb = t + b - h;
             if (wb == 0 || tb < 0 || tb >= T) continue;
             R(ta, tb - ta) += prec * wa * wb;
@@ -90,11 +90,11 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
     }
     // Forward (L y = r), scale (D z = y), backward (L' c = z).
     for (int t = 0; t < T; ++t)
-      for (int b = 1; b <= B && t - b >= 0; ++b) rhs[static_cast<std::size_t>(t)] -= R(t - b, b) * rhs[static_cast<std::size_t>(t - b)];
-    for (int t = 0; t < T; ++t) rhs[static_cast<std::size_t>(t)] /= R(t, 0);
+      for (int b = 1; b <= B && t - b >= 0; ++b) rhs[t] -= R(t - b, b) * rhs[t - b];
+    for (int t = 0; t < T; ++t) rhs[t] /= R(t, 0);
     for (int t = T - 1; t >= 0; --t)
-      for (int b = 1; b <= B && t + b < T; ++b) rhs[static_cast<std::size_t>(t)] -= R(t, b) * rhs[static_cast<std::size_t>(t + b)];
-    for (int t = 0; t < T; ++t) out[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)] = rhs[static_cast<std::size_t>(t)];
+      for (int b = 1; b <= B && t + b < T; ++b) rhs[t] -= R(t, b) * rhs[t + b];
+    for (int t = 0; t < T; ++t) out[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)] = rhs[t];
   }
   return out;
 }

@@ -63,22 +63,22 @@ std::vector<int> split_frames(int frames, const std::vector<double>& weights) {
   std::vector<std::pair<double, int>> rem;
   int given = 0;
   for (int i = 0; i < n; ++i) {
-    const double share = total > 0 ? frames * weights[static_cast<std::size_t>(i)] / total : static_cast<double>(frames) / n;
+    const double share = total > 0 ? frames * weights[i] / total : static_cast<double>(frames) / n;
     const int whole = static_cast<int>(std::floor(share));
-    out[static_cast<std::size_t>(i)] = whole;
+    out[i] = whole;
     given += whole;
     rem.emplace_back(share - whole, -i);  // ties go to the earlier state
   }
   std::sort(rem.begin(), rem.end(), std::greater<>());
-  for (int k = 0; k < frames - given; ++k) out[static_cast<std::size_t>(-rem[static_cast<std::size_t>(k)].second)] += 1;
+  for (int k = 0; k < frames - given; ++k) out[-rem[k].second] += 1;
   // A left-to-right model without skips visits every state: give each at least one frame,
   // taken from the longest, when the phone is long enough.
   if (frames >= n)
     for (int i = 0; i < n; ++i)
-      while (out[static_cast<std::size_t>(i)] == 0) {
+      while (out[i] == 0) {
         auto longest = std::max_element(out.begin(), out.end());
         --*longest;
-        ++out[static_cast<std::size_t>(i)];
+        ++out[i];
       }
   return out;
 }
@@ -122,11 +122,11 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
     } catch (const Error& e) {
       throw Error(source, place, e.what());
     }
-    const hmm::Transitions& tr = set.transitions[static_cast<std::size_t>(r.trans)];
+    const hmm::Transitions& tr = set.transitions[r.trans];
     if (state_level) {
       if (state < 2 || state > static_cast<int>(r.states.size()) + 1)
         throw Error(source, place, "model '" + name + "' has no state " + std::to_string(state));
-      out.push_back({k, state, r.states[static_cast<std::size_t>(state - 2)], frames_of(l.start, l.end, period)});
+      out.push_back({k, state, r.states[state - 2], frames_of(l.start, l.end, period)});
       continue;
     }
     const std::vector<double> expected = expected_durations(tr);
@@ -138,7 +138,7 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
       } catch (const Error& e) {
         throw Error(source, place, std::string("duration models: ") + e.what());
       }
-      const hmm::State& ds = durations.set->states[static_cast<std::size_t>(d.states.front())];
+      const hmm::State& ds = durations.set->states[d.states.front()];
       if (ds.mean.size() != r.states.size())
         throw Error(source, place, "the duration model of '" + l.name + "' has " + std::to_string(ds.mean.size()) +
                                        " state durations, the model " + std::to_string(r.states.size()) + " states");
@@ -175,11 +175,11 @@ PdfSequence pdfs_of(const std::vector<StateSpan>& spans, const hmm::ModelSet& se
   p.mean.reserve(static_cast<std::size_t>(p.frames) * static_cast<std::size_t>(D));
   p.precision.reserve(p.mean.capacity());
   for (const StateSpan& s : spans) {
-    const hmm::State& st = set.states[static_cast<std::size_t>(s.pool)];
+    const hmm::State& st = set.states[s.pool];
     for (int f = 0; f < s.frames; ++f)
       for (int d = 0; d < D; ++d) {
-        p.mean.push_back(st.mean[static_cast<std::size_t>(d)]);
-        p.precision.push_back(1.0 / st.var[static_cast<std::size_t>(d)]);
+        p.mean.push_back(st.mean[d]);
+        p.precision.push_back(1.0 / st.var[d]);
       }
   }
   return p;

@@ -42,8 +42,8 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   std::vector<int> pool_of;  // composite state -> pool state
   std::size_t S = 0;
   for (std::size_t q = 0; q < Q; ++q) {
-    const Model& m = set_.models[static_cast<std::size_t>(models[q])];
-    const Transitions& tr = set_.transitions[static_cast<std::size_t>(m.trans)];
+    const Model& m = set_.models[models[q]];
+    const Transitions& tr = set_.transitions[m.trans];
     seg[q] = {&tr, static_cast<int>(m.states.size()), S, tr.at(0, tr.n - 1)};
     pool_of.insert(pool_of.end(), m.states.begin(), m.states.end());
     S += m.states.size();
@@ -160,21 +160,21 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     for (std::size_t q = 0; q < Q; ++q) {
       const Segment& g = seg[q];
       if (e[q] == 0) continue;
-      std::vector<double>& ta = acc.trans[static_cast<std::size_t>(set_.models[static_cast<std::size_t>(models[q])].trans)];
+      std::vector<double>& ta = acc.trans[set_.models[models[q]].trans];
       const int n = g.t->n;
       if (next_band(q))
         for (int j = 1; j <= g.n; ++j) {
           const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
-          ta[static_cast<std::size_t>(j)] += e[q] * g.t->at(0, j) * Wnext[s] * Bnext[s] * inv_final;
+          ta[j] += e[q] * g.t->at(0, j) * Wnext[s] * Bnext[s] * inv_final;
         }
-      if (g.tee > 0) ta[static_cast<std::size_t>(n - 1)] += e[q] * g.tee * xB[q] * inv_final;
+      if (g.tee > 0) ta[n - 1] += e[q] * g.tee * xB[q] * inv_final;
     }
     if (t1 == 0) break;
     const std::size_t t = t1 - 1;
     const float* x = feats.frame(first + t);
     for (std::size_t q = lo[t]; q <= hi[t]; ++q) {
       const Segment& g = seg[q];
-      std::vector<double>& ta = acc.trans[static_cast<std::size_t>(set_.models[static_cast<std::size_t>(models[q])].trans)];
+      std::vector<double>& ta = acc.trans[set_.models[models[q]].trans];
       const int n = g.t->n;
       const bool onward = next_band(q);
       for (int i = 1; i <= g.n; ++i) {
@@ -182,13 +182,13 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         const double a = A[t * S + si];
         if (a == 0) { B[si] = 0; continue; }
         double b = g.t->at(i, n - 1) * xB[q];
-        ta[static_cast<std::size_t>(i * n + n - 1)] += a * g.t->at(i, n - 1) * xB[q] * inv_final;
+        ta[i * n + n - 1] += a * g.t->at(i, n - 1) * xB[q] * inv_final;
         if (onward)
           for (int j = 1; j <= g.n; ++j) {
             const std::size_t sj = g.offset + static_cast<std::size_t>(j - 1);
             const double w = g.t->at(i, j) * Wnext[sj] * Bnext[sj];
             b += w;
-            ta[static_cast<std::size_t>(i * n + j)] += a * w * inv_final;
+            ta[i * n + j] += a * w * inv_final;
           }
         B[si] = b;
         const double gamma = a * b * inv_final;
@@ -205,7 +205,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     }
     std::swap(B, Bnext);
   }
-  for (int q : models) acc.examples[static_cast<std::size_t>(q)] += 1;
+  for (int q : models) acc.examples[q] += 1;
   acc.log_likelihood += log_like;
   acc.frames += static_cast<long long>(T);
   acc.utterances += 1;

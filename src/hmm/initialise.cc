@@ -16,7 +16,7 @@ double safe_log(double p) { return p > 0 ? std::log(p) : kNegInf; }
 // State of each frame of the segment (0-based emitting index) by Viterbi; returns the log
 // likelihood, or -inf if no path fits.
 double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vector<int>& path) {
-  const Transitions& tr = set.transitions[static_cast<std::size_t>(m.trans)];
+  const Transitions& tr = set.transitions[m.trans];
   const int n = static_cast<int>(m.states.size());
   const std::size_t T = seg.length();
   std::vector<double> delta(T * static_cast<std::size_t>(n), kNegInf);
@@ -36,7 +36,7 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
       }
       if (best == kNegInf) continue;
       delta[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] =
-          best + set.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(j)])].log_density(x);
+          best + set.states[m.states[j]].log_density(x);
       from[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = arg;
     }
   }
@@ -66,12 +66,12 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
   const std::size_t D = static_cast<std::size_t>(set.vecsize());
   const int n = static_cast<int>(m.states.size());
   std::vector<double> occ(static_cast<std::size_t>(n), 0), sum(static_cast<std::size_t>(n) * D, 0), sq(static_cast<std::size_t>(n) * D, 0);
-  Transitions& tr = set.transitions[static_cast<std::size_t>(m.trans)];
+  Transitions& tr = set.transitions[m.trans];
   std::vector<double> count(tr.a.size(), 0);
   for (std::size_t k = 0; k < segs.size(); ++k) {
     const std::vector<int>& p = paths[k];
     if (p.empty()) continue;
-    count[static_cast<std::size_t>(p.front() + 1)] += 1;
+    count[p.front() + 1] += 1;
     for (std::size_t t = 0; t < p.size(); ++t) {
       const std::size_t j = static_cast<std::size_t>(p[t]);
       const float* x = segs[k].feats->frame(segs[k].first + t);
@@ -81,14 +81,14 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
         sq[j * D + d] += static_cast<double>(x[d]) * x[d];
       }
       const int next = t + 1 < p.size() ? p[t + 1] + 1 : n + 1;
-      count[static_cast<std::size_t>((p[t] + 1) * tr.n + next)] += 1;
+      count[(p[t] + 1) * tr.n + next] += 1;
     }
   }
   const std::vector<double>* vfloor = set.variance_floor();
   for (int j = 0; j < n; ++j) {
-    if (occ[static_cast<std::size_t>(j)] == 0) continue;  // no frames: keep
-    State& s = set.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(j)])];
-    const double N = occ[static_cast<std::size_t>(j)];
+    if (occ[j] == 0) continue;  // no frames: keep
+    State& s = set.states[m.states[j]];
+    const double N = occ[j];
     for (std::size_t d = 0; d < D; ++d) {
       const double mu = sum[static_cast<std::size_t>(j) * D + d] / N;
       double v = sq[static_cast<std::size_t>(j) * D + d] / N - mu * mu;
@@ -103,10 +103,10 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
   for (int i = 0; i < tr.n - 1; ++i) {
     double rowsum = 0;
     for (int j = 0; j < tr.n; ++j)
-      if (tr.at(i, j) > 0) rowsum += count[static_cast<std::size_t>(i * tr.n + j)];
+      if (tr.at(i, j) > 0) rowsum += count[i * tr.n + j];
     if (!(rowsum > 0)) continue;
     for (int j = 0; j < tr.n; ++j)
-      if (tr.at(i, j) > 0) tr.at(i, j) = count[static_cast<std::size_t>(i * tr.n + j)] / rowsum;
+      if (tr.at(i, j) > 0) tr.at(i, j) = count[i * tr.n + j] / rowsum;
   }
 }
 
@@ -114,8 +114,8 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
 
 InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>& segments,
                             const InitOptions& o) {
-  const Model& m = set.models[static_cast<std::size_t>(model)];
-  const Transitions& tr = set.transitions[static_cast<std::size_t>(m.trans)];
+  const Model& m = set.models[model];
+  const Transitions& tr = set.transitions[m.trans];
   if (min_duration(tr) < 0) throw Error("model " + m.name + ": its exit cannot be reached");
   const int n = static_cast<int>(m.states.size());
   InitReport r;

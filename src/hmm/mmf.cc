@@ -301,7 +301,7 @@ class Parser {
       const Token& st = take();
       int i = count("a state number");
       if (i < 2 || i > n - 1) fail(st, "state " + std::to_string(i) + " is not an emitting state of a " + std::to_string(n) + "-state model");
-      if (m.states[static_cast<std::size_t>(i - 2)] >= 0) fail(st, "state " + std::to_string(i) + " is defined twice");
+      if (m.states[i - 2] >= 0) fail(st, "state " + std::to_string(i) + " is defined twice");
       int idx;
       if (peek().kind == Token::macro && peek().text == "s") {
         take();
@@ -313,7 +313,7 @@ class Parser {
         set_.states.push_back(state_body());
         idx = static_cast<int>(set_.states.size() - 1);
       }
-      m.states[static_cast<std::size_t>(i - 2)] = idx;
+      m.states[i - 2] = idx;
     }
     for (std::size_t k = 0; k < m.states.size(); ++k)
       if (m.states[k] < 0) fail(peek(), "model \"" + m.name + "\" has no state " + std::to_string(k + 2));
@@ -327,9 +327,9 @@ class Parser {
       set_.transitions.push_back(trans_body());
       m.trans = static_cast<int>(set_.transitions.size() - 1);
     }
-    if (set_.transitions[static_cast<std::size_t>(m.trans)].n != n)
+    if (set_.transitions[m.trans].n != n)
       fail(peek(), "model \"" + m.name + "\" has " + std::to_string(n) + " states but its transition matrix " +
-                       std::to_string(set_.transitions[static_cast<std::size_t>(m.trans)].n));
+                       std::to_string(set_.transitions[m.trans].n));
     expect_tag("ENDHMM");
     set_.models.push_back(std::move(m));
   }
@@ -431,11 +431,11 @@ void emit_mmf(const ModelSet& set, const std::function<void(std::string&)>& flus
     out += "~h " + quoted(m.name) + "\n<BEGINHMM>\n<NUMSTATES> " + std::to_string(m.num_states()) + "\n";
     for (std::size_t k = 0; k < m.states.size(); ++k) {
       out += "<STATE> " + std::to_string(k + 2) + "\n";
-      const State& s = set.states[static_cast<std::size_t>(m.states[k])];
+      const State& s = set.states[m.states[k]];
       if (s.macro.empty()) put_state(out, s);
       else out += "~s " + quoted(s.macro) + "\n";
     }
-    const Transitions& t = set.transitions[static_cast<std::size_t>(m.trans)];
+    const Transitions& t = set.transitions[m.trans];
     if (t.macro.empty()) put_trans(out, t);
     else out += "~t " + quoted(t.macro) + "\n";
     out += "<ENDHMM>\n";

@@ -64,17 +64,17 @@ void ModelSet::check() const {
       if (s < 0 || static_cast<std::size_t>(s) >= states.size()) throw Error("model set: model " + m.name + " points at a missing state");
     if (m.trans < 0 || static_cast<std::size_t>(m.trans) >= transitions.size())
       throw Error("model set: model " + m.name + " has no transition matrix");
-    if (transitions[static_cast<std::size_t>(m.trans)].n != m.num_states())
+    if (transitions[m.trans].n != m.num_states())
       throw Error("model set: model " + m.name + " has " + std::to_string(m.num_states()) + " states but a " +
-                  std::to_string(transitions[static_cast<std::size_t>(m.trans)].n) + "-state transition matrix");
+                  std::to_string(transitions[m.trans].n) + "-state transition matrix");
   }
 }
 
 void ModelSet::compact() {
   std::vector<int> smap(states.size(), -1), tmap(transitions.size(), -1);
   for (const Model& m : models) {
-    for (int s : m.states) smap[static_cast<std::size_t>(s)] = 0;
-    tmap[static_cast<std::size_t>(m.trans)] = 0;
+    for (int s : m.states) smap[s] = 0;
+    tmap[m.trans] = 0;
   }
   std::vector<State> ns;
   for (std::size_t i = 0; i < states.size(); ++i)
@@ -89,8 +89,8 @@ void ModelSet::compact() {
       nt.push_back(std::move(transitions[i]));
     }
   for (Model& m : models) {
-    for (int& s : m.states) s = smap[static_cast<std::size_t>(s)];
-    m.trans = tmap[static_cast<std::size_t>(m.trans)];
+    for (int& s : m.states) s = smap[s];
+    m.trans = tmap[m.trans];
   }
   states = std::move(ns);
   transitions = std::move(nt);

@@ -28,7 +28,7 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
       if (enough) state_ok[s] = 1;
       if (state_owner[s].empty()) state_owner[s] = m.name + " state " + std::to_string(k + 2);
     }
-    if (enough) trans_ok[static_cast<std::size_t>(m.trans)] = 1;
+    if (enough) trans_ok[m.trans] = 1;
   }
   const std::vector<double>* vfloor = set.variance_floor();
   for (std::size_t s = 0; s < set.states.size(); ++s) {
@@ -67,13 +67,13 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
       const std::vector<double>& x = acc.trans[ti];
       for (int i = 0; i < t.n - 1; ++i) {
         double sum = 0;
-        for (int j = 0; j < t.n; ++j) sum += x[static_cast<std::size_t>(i * t.n + j)];
+        for (int j = 0; j < t.n; ++j) sum += x[i * t.n + j];
         if (!(sum > 0)) continue;  // row never used: keep
         double total = 0;
         for (int j = 0; j < t.n; ++j) {
           double& p = t.at(i, j);
           if (p == 0) continue;  // the topology stays as it is
-          p = std::max(x[static_cast<std::size_t>(i * t.n + j)] / sum, o.trans_floor);
+          p = std::max(x[i * t.n + j] / sum, o.trans_floor);
           total += p;
         }
         if (total > 0)

@@ -104,7 +104,7 @@ IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<S
                                    const UpdateOptions& update, int max_iterations, double epsilon, double relative_epsilon,
                                    const Beam& beam) {
   IsolatedReport r;
-  const Model& m = set.models[static_cast<std::size_t>(model)];
+  const Model& m = set.models[model];
   const int need = std::max(1, static_cast<int>(m.states.size()));  // HRest: a frame per emitting state
   std::vector<Segment> usable;
   for (const Segment& s : segments) {

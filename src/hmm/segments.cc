@@ -33,14 +33,14 @@ int min_duration(const Transitions& t) {
   d[0] = 0;
   for (int round = 0; round < n; ++round)
     for (int i = 0; i < n - 1; ++i) {
-      if (d[static_cast<std::size_t>(i)] >= inf) continue;
+      if (d[i] >= inf) continue;
       for (int j = 1; j < n; ++j)
         if (j != i && t.at(i, j) > 0) {
-          const int cost = d[static_cast<std::size_t>(i)] + (j < n - 1 ? 1 : 0);
-          if (cost < d[static_cast<std::size_t>(j)]) d[static_cast<std::size_t>(j)] = cost;
+          const int cost = d[i] + (j < n - 1 ? 1 : 0);
+          if (cost < d[j]) d[j] = cost;
         }
     }
-  return d[static_cast<std::size_t>(n - 1)] >= inf ? -1 : d[static_cast<std::size_t>(n - 1)];
+  return d[n - 1] >= inf ? -1 : d[n - 1];
 }
 
 }  // namespace glossa::hmm

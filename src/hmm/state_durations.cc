@@ -58,7 +58,7 @@ void add_state_durations(const io::Labels& states, long long period, DurationTab
     model = name;
     last_state = k;
     if (frames.size() < static_cast<std::size_t>(k - 1)) frames.resize(static_cast<std::size_t>(k - 1), 0.0);
-    frames[static_cast<std::size_t>(k - 2)] += static_cast<double>(n);
+    frames[k - 2] += static_cast<double>(n);
   }
   finish();
 }
@@ -67,7 +67,7 @@ std::size_t add_aligned_durations(const ModelSet& set, const Utterance& u, Durat
   std::size_t skipped = 0;
   for (std::size_t k = 0; k < u.labels.size(); ++k) {
     if (u.models[k] < 0) continue;
-    const Model& m = set.models[static_cast<std::size_t>(u.models[k])];
+    const Model& m = set.models[u.models[k]];
     auto [first, last] = u.frames_of(k);
     if (last - first < m.states.size() || last - first == 0) {
       ++skipped;

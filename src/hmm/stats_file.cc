@@ -15,14 +15,14 @@ void write_stats_file(const std::string& path, const ModelSet& set, const std::v
   char buf[64];
   int index = 0;
   for (int mi : models) {
-    const Model& m = set.models[static_cast<std::size_t>(mi)];
+    const Model& m = set.models[mi];
     std::snprintf(buf, sizeof buf, "%4d ", ++index);
     out += buf;
     out += "\"" + m.name + "\"";
-    std::snprintf(buf, sizeof buf, " %4.0f", acc.examples[static_cast<std::size_t>(mi)]);
+    std::snprintf(buf, sizeof buf, " %4.0f", acc.examples[mi]);
     out += buf;
     for (int s : m.states) {
-      std::snprintf(buf, sizeof buf, " %.6f", acc.occ[static_cast<std::size_t>(s)]);
+      std::snprintf(buf, sizeof buf, " %.6f", acc.occ[s]);
       out += buf;
     }
     out += "\n";

@@ -90,7 +90,7 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
     for (std::size_t c = 0; c < track.names.size(); ++c) track.names[c] = std::to_string(c);
     for (auto& [idx, n] : named) {
       if (idx >= channels) throw Error(name, "header", "Channel_" + std::to_string(idx) + " is beyond NumChannels");
-      track.names[static_cast<std::size_t>(idx)] = n;
+      track.names[idx] = n;
     }
     if (binary) {
       // Binary data starts right after the end-of-header line.

@@ -54,8 +54,8 @@ ContourStack parse_contours(std::string_view text, const std::string& name) {
     Vec3 p;
     double* xyz[3] = {&p.x, &p.y, &p.z};
     for (int k = 0; k < 3; ++k) {
-      auto v = coordinate(tok[static_cast<std::size_t>(k)]);
-      if (!v) lines.fail_at(k, "expected a finite number of mm (within 1e6), found '" + std::string(tok[static_cast<std::size_t>(k)]) + "'");
+      auto v = coordinate(tok[k]);
+      if (!v) lines.fail_at(k, "expected a finite number of mm (within 1e6), found '" + std::string(tok[k]) + "'");
       *xyz[k] = *v;
     }
     stack.back().points.push_back(p);

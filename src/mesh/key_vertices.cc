@@ -35,12 +35,12 @@ KeyVertices snap(const Mesh& m, const std::array<Vec3, 3>& targets, double band)
     double best = std::numeric_limits<double>::infinity();
     for (auto v : cand) {
       const auto& p = m.point(v);
-      const double d = std::pow(p.x() - targets[static_cast<std::size_t>(i)].x, 2) + std::pow(p.y() - targets[static_cast<std::size_t>(i)].y, 2) +
-                       std::pow(p.z() - targets[static_cast<std::size_t>(i)].z, 2);
+      const double d = std::pow(p.x() - targets[i].x, 2) + std::pow(p.y() - targets[i].y, 2) +
+                       std::pow(p.z() - targets[i].z, 2);
       if (d < best) {
         best = d;
-        k.index[static_cast<std::size_t>(i)] = v.idx();
-        k.position[static_cast<std::size_t>(i)] = {p.x(), p.y(), p.z()};
+        k.index[i] = v.idx();
+        k.position[i] = {p.x(), p.y(), p.z()};
       }
     }
   }
@@ -87,7 +87,7 @@ KeyVertices keys_along_midline(const Mesh& m, const std::array<double, 3>& dista
   };
   const int dir = walk(1, 5.0).y > walk(-1, 5.0).y ? 1 : -1;
   std::array<Vec3, 3> t{};
-  for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = walk(dir, distances[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < 3; ++k) t[k] = walk(dir, distances[k]);
   return snap(m, t, band);
 }
 
@@ -95,8 +95,8 @@ void write_keys(const std::string& path, const KeyVertices& k) {
   std::string out = "# glossa key vertices: name, vertex index, rest position x y z (mm)\n";
   char buf[128];
   for (int i = 0; i < 3; ++i) {
-    std::snprintf(buf, sizeof buf, "T%d %zu %.6f %.6f %.6f\n", i + 1, k.index[static_cast<std::size_t>(i)], k.position[static_cast<std::size_t>(i)].x,
-                  k.position[static_cast<std::size_t>(i)].y, k.position[static_cast<std::size_t>(i)].z);
+    std::snprintf(buf, sizeof buf, "T%d %zu %.6f %.6f %.6f\n", i + 1, k.index[i], k.position[i].x,
+                  k.position[i].y, k.position[i].z);
     out += buf;
   }
   write_file(path, out);

@@ -58,20 +58,20 @@ PolygonSoup parse_off(std::string_view text, const std::string& name) {
   PolygonSoup soup;
   soup.points.reserve(static_cast<std::size_t>(*nv));
   for (long long i = 0; i < *nv; ++i) {
-    const auto& [line, tok] = rows[static_cast<std::size_t>(1 + i)];
+    const auto& [line, tok] = rows[1 + i];
     if (tok.size() < 3) throw Error(name, at_line(line), "expected a vertex 'x y z'");
     soup.points.push_back({coordinate(tok[0], name, line), coordinate(tok[1], name, line), coordinate(tok[2], name, line)});
   }
   for (long long f = 0; f < *nf; ++f) {
-    const auto& [line, tok] = rows[static_cast<std::size_t>(1 + *nv + f)];
+    const auto& [line, tok] = rows[1 + *nv + f];
     auto n = parse_int(tok[0]);
     if (!n || *n < 1 || static_cast<std::size_t>(*n) + 1 > tok.size())
       throw Error(name, at_line(line), "expected a face 'n i1 ... in'");
     std::vector<std::size_t> face;
     for (long long k = 1; k <= *n; ++k) {
-      auto v = parse_int(tok[static_cast<std::size_t>(k)]);
+      auto v = parse_int(tok[k]);
       if (!v || *v < 0 || *v >= *nv)
-        throw Error(name, at_line(line), "face names vertex '" + std::string(tok[static_cast<std::size_t>(k)]) + "' of " + std::to_string(*nv));
+        throw Error(name, at_line(line), "face names vertex '" + std::string(tok[k]) + "' of " + std::to_string(*nv));
       face.push_back(static_cast<std::size_t>(*v));
     }
     soup.faces.push_back(std::move(face));
@@ -305,7 +305,7 @@ PolygonSoup parse_ply(std::string_view bytes, const std::string& name) {
           for (int c = 0; c < 3; ++c)
             if (vertex && xyz[c] == static_cast<int>(i)) {
               if (!std::isfinite(v)) throw Error(name, body.where(), "vertex " + std::to_string(n) + " has a coordinate that is not finite");
-              point[static_cast<std::size_t>(c)] = v;
+              point[c] = v;
             }
           continue;
         }

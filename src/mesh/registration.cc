@@ -18,15 +18,15 @@ std::array<double, 2> Registration::apply(double x, double y) const {
 Registration estimate_registration(const std::array<double, 6>& p, const std::array<std::array<double, 2>, 3>& q, std::optional<double> scale) {
   double mpx = 0, mpy = 0, mqx = 0, mqy = 0;
   for (int k = 0; k < 3; ++k) {
-    mpx += p[static_cast<std::size_t>(2 * k)] / 3;
-    mpy += p[static_cast<std::size_t>(2 * k + 1)] / 3;
-    mqx += q[static_cast<std::size_t>(k)][0] / 3;
-    mqy += q[static_cast<std::size_t>(k)][1] / 3;
+    mpx += p[2 * k] / 3;
+    mpy += p[2 * k + 1] / 3;
+    mqx += q[k][0] / 3;
+    mqy += q[k][1] / 3;
   }
   double a = 0, b = 0, var = 0;  // sum of dot and cross products of centred pairs
   for (int k = 0; k < 3; ++k) {
-    const double px = p[static_cast<std::size_t>(2 * k)] - mpx, py = p[static_cast<std::size_t>(2 * k + 1)] - mpy;
-    const double qx = q[static_cast<std::size_t>(k)][0] - mqx, qy = q[static_cast<std::size_t>(k)][1] - mqy;
+    const double px = p[2 * k] - mpx, py = p[2 * k + 1] - mpy;
+    const double qx = q[k][0] - mqx, qy = q[k][1] - mqy;
     a += px * qx + py * qy;
     b += px * qy - py * qx;
     var += px * px + py * py;

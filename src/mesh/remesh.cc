@@ -11,7 +11,7 @@ KeyVertices remesh_keeping_keys(Mesh& m, double edge, const KeyVertices& keys, i
   auto [fixed, created] = m.add_property_map<Mesh::Vertex_index, bool>("v:glossa_fixed", false);
   auto [tag, created2] = m.add_property_map<Mesh::Vertex_index, int>("v:glossa_key", -1);
   for (int i = 0; i < 3; ++i) {
-    Mesh::Vertex_index v(static_cast<Mesh::size_type>(keys.index[static_cast<std::size_t>(i)]));
+    Mesh::Vertex_index v(static_cast<Mesh::size_type>(keys.index[i]));
     fixed[v] = true;
     tag[v] = i;
   }
@@ -23,7 +23,7 @@ KeyVertices remesh_keeping_keys(Mesh& m, double edge, const KeyVertices& keys, i
   int found = 0;
   for (auto v : m.vertices())
     if (tag[v] >= 0) {
-      out.index[static_cast<std::size_t>(tag[v])] = v.idx();
+      out.index[tag[v]] = v.idx();
       ++found;
     }
   m.remove_property_map(fixed);

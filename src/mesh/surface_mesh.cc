@@ -25,7 +25,7 @@ MeshArrays to_arrays(const Mesh& m) {
     std::array<int, 3> t{};
     int i = 0;
     for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
-      if (i < 3) t[static_cast<std::size_t>(i++)] = static_cast<int>(v.idx());
+      if (i < 3) t[i++] = static_cast<int>(v.idx());
     a.faces.push_back(t);
   }
   return a;

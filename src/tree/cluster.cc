@@ -92,7 +92,7 @@ class Grower {
     std::vector<int> added;  // HTS: prepended to the node's list, so reversed at the end
     const std::vector<int>& asked = !o_.mdl ? in_order_ : parent ? parent->qlist : hts_order_;
     for (int q : asked) {
-      const std::vector<char>& ans = answer_[static_cast<std::size_t>(q)];
+      const std::vector<char>& ans = answer_[q];
       std::size_t n_yes = 0;
       for (std::size_t i : n.members) n_yes += ans[i] ? 1 : 0;
       if (n_yes == 0 || n_yes == n.members.size()) continue;  // no split: HHEd's gain is 0 here too
@@ -113,20 +113,20 @@ class Grower {
   }
 
   int split(std::vector<Node>& nodes, int id, int snum) {
-    nodes[static_cast<std::size_t>(id)].snum = snum;
+    nodes[id].snum = snum;
     Node yes, no;
-    const Node& p = nodes[static_cast<std::size_t>(id)];
-    const std::vector<char>& ans = answer_[static_cast<std::size_t>(p.quest)];
+    const Node& p = nodes[id];
+    const std::vector<char>& ans = answer_[p.quest];
     for (std::size_t i : p.members) (ans[i] ? yes : no).members.push_back(i);
     nodes.push_back(std::move(yes));
     nodes.push_back(std::move(no));
     const int y = static_cast<int>(nodes.size() - 2);
-    nodes[static_cast<std::size_t>(id)].yes = y;
-    nodes[static_cast<std::size_t>(id)].no = y + 1;
-    nodes[static_cast<std::size_t>(id)].members.clear();
-    evaluate(nodes[static_cast<std::size_t>(y)], &nodes[static_cast<std::size_t>(id)]);
-    evaluate(nodes[static_cast<std::size_t>(y + 1)], &nodes[static_cast<std::size_t>(id)]);
-    nodes[static_cast<std::size_t>(id)].qlist.clear();
+    nodes[id].yes = y;
+    nodes[id].no = y + 1;
+    nodes[id].members.clear();
+    evaluate(nodes[y], &nodes[id]);
+    evaluate(nodes[y + 1], &nodes[id]);
+    nodes[id].qlist.clear();
     return y;
   }
 
@@ -177,7 +177,7 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
       std::size_t best = chain.size();
       double imp = 0;
       for (std::size_t k = 0; k < chain.size(); ++k) {
-        const double s = nodes[static_cast<std::size_t>(chain[k])].gain();
+        const double s = nodes[chain[k]].gain();
         if (s > imp && s > threshold) {
           best = k;
           imp = s;
@@ -190,15 +190,15 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
     }
   } else {
     auto insert = [&](int id) {  // HTS's AddLeafList: sorted by gain, before the first one below threshold
-      const double imp = nodes[static_cast<std::size_t>(id)].gain();
+      const double imp = nodes[id].gain();
       std::size_t k = 0;
-      while (k < chain.size() && imp < nodes[static_cast<std::size_t>(chain[k])].gain()) {
-        if (nodes[static_cast<std::size_t>(chain[k])].gain() < threshold) break;
+      while (k < chain.size() && imp < nodes[chain[k]].gain()) {
+        if (nodes[chain[k]].gain() < threshold) break;
         ++k;
       }
       chain.insert(chain.begin() + static_cast<long>(k), id);
     };
-    while (!chain.empty() && nodes[static_cast<std::size_t>(chain.front())].gain() > threshold) {
+    while (!chain.empty() && nodes[chain.front()].gain() > threshold) {
       const int head = chain.front();
       const int y = g.split(nodes, head, snum++);
       chain.erase(chain.begin());
@@ -212,11 +212,11 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
   for (std::size_t n = 0; n < nodes.size(); ++n) rep[n] = static_cast<int>(n);
   if (!o.mdl && o.merge) {
     for (std::size_t k = 0; k < chain.size(); ++k) {
-      Node& a = nodes[static_cast<std::size_t>(chain[k])];
+      Node& a = nodes[chain[k]];
       double min_cost = threshold;
       std::size_t min = chain.size();
       for (std::size_t j = k + 1; j < chain.size(); ++j) {
-        const Node& b = nodes[static_cast<std::size_t>(chain[j])];
+        const Node& b = nodes[chain[j]];
         std::vector<std::size_t> both = a.members;
         both.insert(both.end(), b.members.begin(), b.members.end());
         const double cost = a.t_prob + b.t_prob - g.log_likelihood_of(both);
@@ -226,11 +226,11 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
         }
       }
       if (min == chain.size()) continue;
-      Node& b = nodes[static_cast<std::size_t>(chain[min])];
+      Node& b = nodes[chain[min]];
       a.members.insert(a.members.end(), b.members.begin(), b.members.end());
       a.t_prob += b.t_prob - min_cost;
       a.occ += b.occ;
-      rep[static_cast<std::size_t>(chain[min])] = chain[k];
+      rep[chain[min]] = chain[k];
       chain.erase(chain.begin() + static_cast<long>(min));
       ++r.merged;
     }
@@ -243,8 +243,8 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
   r.leaf_states.resize(n_leaves);
   for (std::size_t k = 0; k < n_leaves; ++k) {
     const std::size_t number = n_leaves - k;
-    const Node& leaf = nodes[static_cast<std::size_t>(chain[k])];
-    leaf_name[static_cast<std::size_t>(chain[k])] = leaf_prefix + std::to_string(number);
+    const Node& leaf = nodes[chain[k]];
+    leaf_name[chain[k]] = leaf_prefix + std::to_string(number);
     r.members[number - 1] = leaf.members;
     const Acc a = g.pooled(leaf.members);
     r.leaf_states[number - 1] = leaf_state(a, o.var_floor);
@@ -252,7 +252,7 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
     r.log_likelihood_leaves += log_likelihood(a, g.floor());
   }
   for (std::size_t n = 0; n < nodes.size(); ++n)
-    if (rep[n] != static_cast<int>(n)) leaf_name[n] = leaf_name[static_cast<std::size_t>(rep[n])];
+    if (rep[n] != static_cast<int>(n)) leaf_name[n] = leaf_name[rep[n]];
 
   // The written tree: node k is the k-th split.
   if (snum == 0) {
@@ -262,13 +262,13 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
   r.tree.nodes.resize(static_cast<std::size_t>(snum));
   for (const Node& n : nodes) {
     if (n.snum < 0) continue;
-    TreeNode& t = r.tree.nodes[static_cast<std::size_t>(n.snum)];
+    TreeNode& t = r.tree.nodes[n.snum];
     t.question = n.quest;
     auto child = [&](int c) {
       TreeNode::Child ch;
-      const Node& cn = nodes[static_cast<std::size_t>(c)];
+      const Node& cn = nodes[c];
       if (cn.snum >= 0) ch.node = cn.snum;
-      else ch.leaf = leaf_name[static_cast<std::size_t>(c)];
+      else ch.leaf = leaf_name[c];
       return ch;
     };
     t.yes = child(n.yes);

@@ -13,7 +13,7 @@ io::Labels expand_triphones(const io::Labels& in, const ContextOptions& o) {
   io::Labels out = in;
   auto neighbour = [&](std::size_t k, int step) -> const std::string* {
     for (long j = static_cast<long>(k) + step; j >= 0 && j < static_cast<long>(in.size()); j += step)
-      if (!o.skip.count(in[static_cast<std::size_t>(j)].name)) return &in[static_cast<std::size_t>(j)].name;
+      if (!o.skip.count(in[j].name)) return &in[j].name;
     return nullptr;
   };
   for (std::size_t k = 0; k < in.size(); ++k) {

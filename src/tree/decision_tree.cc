@@ -41,8 +41,8 @@ const std::string* TreeSet::leaf_for(std::string_view model, int state_number) c
     if (t.nodes.empty()) return &t.single_leaf;
     int n = 0;
     for (;;) {
-      const TreeNode& node = t.nodes[static_cast<std::size_t>(n)];
-      const TreeNode::Child& c = questions[static_cast<std::size_t>(node.question)].matches(model) ? node.yes : node.no;
+      const TreeNode& node = t.nodes[n];
+      const TreeNode::Child& c = questions[node.question].matches(model) ? node.yes : node.no;
       if (c.node < 0) return &c.leaf;
       n = c.node;
     }
@@ -180,7 +180,7 @@ std::string format_trees(const TreeSet& ts) {
     for (std::size_t n = 0; n < t.nodes.size(); ++n) {
       const TreeNode& node = t.nodes[n];
       std::snprintf(buf, sizeof buf, " %3ld ", -static_cast<long>(n));
-      std::string q = rewrite(ts.questions[static_cast<std::size_t>(node.question)].name, '\'');
+      std::string q = rewrite(ts.questions[node.question].name, '\'');
       if (q.size() < 24) q.insert(0, 24 - q.size(), ' ');
       out += buf + q + " " + child(node.no) + child(node.yes) + "\n";
     }
@@ -284,13 +284,13 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
     tree.nodes.resize(nodes.size());
     std::vector<char> seen(nodes.size(), 0);
     for (auto& [id, node] : nodes) {
-      if (id < 0 || static_cast<std::size_t>(id) >= nodes.size() || seen[static_cast<std::size_t>(id)])
+      if (id < 0 || static_cast<std::size_t>(id) >= nodes.size() || seen[id])
         throw fail("node ids of a tree must be 0, -1, ... -" + std::to_string(nodes.size() - 1) + " once each");
-      seen[static_cast<std::size_t>(id)] = 1;
+      seen[id] = 1;
       for (const TreeNode::Child* c : {&node.no, &node.yes})
         if (c->node >= static_cast<int>(nodes.size()) || (c->node >= 0 && c->node <= id))
           throw fail("node -" + std::to_string(id) + " points at a node that is missing or not below it");
-      tree.nodes[static_cast<std::size_t>(id)] = std::move(node);
+      tree.nodes[id] = std::move(node);
     }
     ts.trees.push_back(std::move(tree));
   }

@@ -96,16 +96,16 @@ void HhedEditor::clone(const std::string& list_path) {
     hmm::Model m;
     m.name = name;
     for (int s : src->states) {
-      hmm::State st = set_.states[static_cast<std::size_t>(s)];
+      hmm::State st = set_.states[s];
       st.macro.clear();
       set_.states.push_back(std::move(st));
       m.states.push_back(static_cast<int>(set_.states.size() - 1));
     }
     // A tied (named) matrix stays shared by the clones, as in HHEd; an untied one is copied.
-    if (!set_.transitions[static_cast<std::size_t>(src->trans)].macro.empty()) {
+    if (!set_.transitions[src->trans].macro.empty()) {
       m.trans = src->trans;
     } else {
-      set_.transitions.push_back(set_.transitions[static_cast<std::size_t>(src->trans)]);
+      set_.transitions.push_back(set_.transitions[src->trans]);
       m.trans = static_cast<int>(set_.transitions.size() - 1);
     }
     models.push_back(std::move(m));
@@ -125,27 +125,27 @@ void HhedEditor::tie(const std::string& macro, const ItemList& items) {
   if (ms.empty()) throw Error("the item list matches no model");
   if (items.target == ItemList::Target::transitions) {
     if (set_.transitions_macro(macro) >= 0) throw Error("macro ~t \"" + macro + "\" already exists");
-    const int t = set_.models[static_cast<std::size_t>(ms.front())].trans;
-    const int n = set_.transitions[static_cast<std::size_t>(t)].n;
+    const int t = set_.models[ms.front()].trans;
+    const int n = set_.transitions[t].n;
     for (int mi : ms) {
-      if (set_.models[static_cast<std::size_t>(mi)].num_states() != n)
-        throw Error("cannot tie transition matrices of different sizes (" + set_.models[static_cast<std::size_t>(mi)].name + ")");
-      set_.models[static_cast<std::size_t>(mi)].trans = t;
+      if (set_.models[mi].num_states() != n)
+        throw Error("cannot tie transition matrices of different sizes (" + set_.models[mi].name + ")");
+      set_.models[mi].trans = t;
     }
-    set_.transitions[static_cast<std::size_t>(t)].macro = macro;
+    set_.transitions[t].macro = macro;
   } else if (items.target == ItemList::Target::state) {
     if (items.states.size() != 1) throw Error("TI ties one state position at a time");
     if (set_.state_macro(macro) >= 0) throw Error("macro ~s \"" + macro + "\" already exists");
     const int s = items.states.front();
     int first = -1;
     for (int mi : ms) {
-      hmm::Model& m = set_.models[static_cast<std::size_t>(mi)];
+      hmm::Model& m = set_.models[mi];
       if (s < 2 || s > m.num_states() - 1) throw Error("model " + m.name + " has no state " + std::to_string(s));
-      int& slot = m.states[static_cast<std::size_t>(s - 2)];
+      int& slot = m.states[s - 2];
       if (first < 0) first = slot;
       slot = first;
     }
-    set_.states[static_cast<std::size_t>(first)].macro = macro;
+    set_.states[first].macro = macro;
   } else {
     throw Error("TI ties .transP or .state[N] items");
   }
@@ -163,15 +163,15 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
   std::vector<std::vector<int>> owners;  // models per item (a state may already be tied)
   std::map<int, std::size_t> by_pool;
   for (int mi : ms) {
-    const hmm::Model& m = set_.models[static_cast<std::size_t>(mi)];
+    const hmm::Model& m = set_.models[mi];
     if (s < 2 || s > m.num_states() - 1) throw Error("model " + m.name + " has no state " + std::to_string(s));
-    const int pool = m.states[static_cast<std::size_t>(s - 2)];
+    const int pool = m.states[s - 2];
     auto [it, fresh] = by_pool.emplace(pool, ci.size());
     if (fresh) {
-      const hmm::State& st = set_.states[static_cast<std::size_t>(pool)];
+      const hmm::State& st = set_.states[pool];
       double occ = 0;
       if (auto f = stats_.find(m.name); f != stats_.end() && f->second.occupancy.size() > static_cast<std::size_t>(s - 2))
-        occ = f->second.occupancy[static_cast<std::size_t>(s - 2)];
+        occ = f->second.occupancy[s - 2];
       ci.push_back({m.name, occ, st.mean, st.var});
       owners.emplace_back();
     }
@@ -189,9 +189,9 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
   ClusterResult r = cluster(ci, trees_.questions, co, prefix);
   // HTK names a tree by the base phone its models share; a tree over several (HTS's -p) by its patterns.
   r.tree.state = s;
-  r.tree.base = centre_phone(set_.models[static_cast<std::size_t>(ms.front())].name);
+  r.tree.base = centre_phone(set_.models[ms.front()].name);
   for (int mi : ms)
-    if (centre_phone(set_.models[static_cast<std::size_t>(mi)].name) != r.tree.base) {
+    if (centre_phone(set_.models[mi].name) != r.tree.base) {
       r.tree.base.clear();
       r.tree.patterns = items.patterns;
       break;
@@ -200,7 +200,7 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
     set_.states.push_back(r.leaf_states[leaf]);
     const int pool = static_cast<int>(set_.states.size() - 1);
     for (std::size_t item : r.members[leaf])
-      for (int mi : owners[item]) set_.models[static_cast<std::size_t>(mi)].states[static_cast<std::size_t>(s - 2)] = pool;
+      for (int mi : owners[item]) set_.models[mi].states[s - 2] = pool;
   }
   set_.compact();
   clustered_[s].first += ci.size();

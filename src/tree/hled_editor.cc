@@ -68,7 +68,7 @@ class Editor {
     const io::Labels t = ll;
     auto neighbour = [&](std::size_t k, int step) -> std::optional<std::string> {
       for (long j = static_cast<long>(k) + step; j >= 0 && j < static_cast<long>(t.size()); j += step)
-        if (!s_.looked_through.count(t[static_cast<std::size_t>(j)].name)) return t[static_cast<std::size_t>(j)].name;
+        if (!s_.looked_through.count(t[j].name)) return t[j].name;
       return std::nullopt;
     };
     for (std::size_t k = 0; k < t.size(); ++k) {
@@ -175,7 +175,7 @@ class Editor {
           const long long dur = l.timed() ? (l.end - l.start) / n : 0;
           for (long long p = 0; p < n; ++p) {
             io::Label x;
-            x.name = std::string(parts[static_cast<std::size_t>(p)]);
+            x.name = std::string(parts[p]);
             if (l.timed()) {
               x.start = l.start + p * dur;
               x.end = x.start + dur;
@@ -234,8 +234,8 @@ HledScript parse_hled_script(std::string_view text, const std::string& name) {
   for (const HledCommand& c : s.commands)
     if (c.name == "CH")
       for (int k : {1, 3})
-        if (c.args[static_cast<std::size_t>(k)] != "*" && !s.contexts.count(c.args[static_cast<std::size_t>(k)]))
-          throw Error(name, at_line(c.line), "context '" + c.args[static_cast<std::size_t>(k)] + "' is not defined by a DC command");
+        if (c.args[k] != "*" && !s.contexts.count(c.args[k]))
+          throw Error(name, at_line(c.line), "context '" + c.args[k] + "' is not defined by a DC command");
   return s;
 }
 

@@ -106,10 +106,10 @@ int main(int argc, char** argv) {
       };
       for (std::size_t k = 0; k < seq.size(); ++k) {
         const int q = seq[k];
-        const hmm::Model& m = set.models[static_cast<std::size_t>(q)];
+        const hmm::Model& m = set.models[q];
         const bool planted = plant_state > 0 && k + 1 < seq.size() && in_list(plant_centres, m.name) &&
-                             in_list(plant_right, set.models[static_cast<std::size_t>(seq[k + 1])].name);
-        const hmm::Transitions& t = set.transitions[static_cast<std::size_t>(m.trans)];
+                             in_list(plant_right, set.models[seq[k + 1]].name);
+        const hmm::Transitions& t = set.transitions[m.trans];
         const long long start = static_cast<long long>(f.frames()) * f.sample_period;
         int state = 0;
         for (;;) {  // next state from row `state`
@@ -121,11 +121,11 @@ int main(int argc, char** argv) {
           }
           if (next == t.n - 1) break;
           state = next;
-          const hmm::State& s = set.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(state - 1)])];
+          const hmm::State& s = set.states[m.states[state - 1]];
           const double shift = planted && state + 1 == plant_state ? plant_shift : 0.0;
           for (int d = 0; d < D; ++d)
-            f.data.push_back(static_cast<float>(s.mean[static_cast<std::size_t>(d)] +
-                                                std::sqrt(s.var[static_cast<std::size_t>(d)]) * (N(rng) + shift)));
+            f.data.push_back(static_cast<float>(s.mean[d] +
+                                                std::sqrt(s.var[d]) * (N(rng) + shift)));
         }
         labels.push_back({start, static_cast<long long>(f.frames()) * f.sample_period, m.name, std::nullopt, {}});
       }

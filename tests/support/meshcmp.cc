@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       const double src[3] = {p.x(), p.y(), p.z()};
       double t[3];
       for (int i = 0; i < 3; ++i) {
-        std::string s(f[static_cast<std::size_t>(i)]);
+        std::string s(f[i]);
         double sign = 1;
         if (s[0] == '-' || s[0] == '+') { sign = s[0] == '-' ? -1 : 1; s.erase(0, 1); }
         t[i] = scale * sign * src[s[0] - 'x'];

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     io::RawFrameReader tr(traj, 6), vr(verts, 3 * N);
     std::vector<float> t(6), v(static_cast<std::size_t>(3 * N));
     auto normal = [&](const std::vector<std::array<double, 3>>& p, const std::array<int, 3>& f) {
-      const auto &a = p[static_cast<std::size_t>(f[0])], &b = p[static_cast<std::size_t>(f[1])], &c = p[static_cast<std::size_t>(f[2])];
+      const auto &a = p[f[0]], &b = p[f[1]], &c = p[f[2]];
       const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
       return std::array<double, 3>{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
     };
@@ -50,14 +50,14 @@ int main(int argc, char** argv) {
     while (tr.next(t.data())) {
       if (!vr.next(v.data())) throw glossa::Error(verts, "", "fewer frames than the trajectory");
       for (int i = 0; i < N; ++i) {
-        p[static_cast<std::size_t>(i)] = {v[static_cast<std::size_t>(3 * i)], v[static_cast<std::size_t>(3 * i + 1)], v[static_cast<std::size_t>(3 * i + 2)]};
-        for (double x : p[static_cast<std::size_t>(i)]) finite &= std::isfinite(x);
+        p[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+        for (double x : p[i]) finite &= std::isfinite(x);
       }
       dv = std::max(dv, std::abs(mesh_volume(p, faces) - V0) / V0);
       for (int j = 0; j < 3; ++j) {
-        const auto xy = r.apply(t[static_cast<std::size_t>(2 * j)], t[static_cast<std::size_t>(2 * j + 1)]);
-        const auto& q = p[k.index[static_cast<std::size_t>(j)]];
-        miss = std::max(miss, std::hypot(q[0] - xy[0], q[1] - xy[1], q[2] - rest[k.index[static_cast<std::size_t>(j)]][2]));
+        const auto xy = r.apply(t[2 * j], t[2 * j + 1]);
+        const auto& q = p[k.index[j]];
+        miss = std::max(miss, std::hypot(q[0] - xy[0], q[1] - xy[1], q[2] - rest[k.index[j]][2]));
       }
       for (const auto& f : faces) {
         const auto a = normal(rest, f), b = normal(p, f);

@@ -38,16 +38,16 @@ int main(int argc, char** argv) {
       }
       ++compared;
       for (std::size_t k = 0; k < ma.states.size(); ++k) {
-        const hmm::State& sa = a.states[static_cast<std::size_t>(ma.states[k])];
-        const hmm::State& sb = b.states[static_cast<std::size_t>(mb->states[k])];
+        const hmm::State& sa = a.states[ma.states[k]];
+        const hmm::State& sb = b.states[mb->states[k]];
         for (std::size_t d = 0; d < sa.mean.size(); ++d) {
           const double scale = relative ? std::max(std::abs(sb.mean[d]), 1e-30) : std::sqrt(sb.var[d]);
           dm = std::max(dm, std::abs(sa.mean[d] - sb.mean[d]) / scale);
           dv = std::max(dv, std::abs(sa.var[d] - sb.var[d]) / sb.var[d]);
         }
       }
-      const auto& ta = a.transitions[static_cast<std::size_t>(ma.trans)];
-      const auto& tb = b.transitions[static_cast<std::size_t>(mb->trans)];
+      const auto& ta = a.transitions[ma.trans];
+      const auto& tb = b.transitions[mb->trans];
       for (std::size_t i = 0; i < ta.a.size() && i < tb.a.size(); ++i) dt = std::max(dt, std::abs(ta.a[i] - tb.a[i]));
     }
     std::printf("%d models: max mean diff %.3g, max rel var diff %.3g, max trans diff %.3g\n", compared, dm, dv, dt);

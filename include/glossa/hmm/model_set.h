@@ -26,8 +26,8 @@ struct Transitions {
   int n = 0;                  // states including entry and exit
   std::vector<double> a;      // n x n, row-major, probabilities
   std::string macro;          // "" unless shared by name (~t)
-  double& at(int i, int j) { return a[static_cast<std::size_t>(i * n + j)]; }
-  double at(int i, int j) const { return a[static_cast<std::size_t>(i * n + j)]; }
+  double& at(int i, int j) { return a[i * n + j]; }
+  double at(int i, int j) const { return a[i * n + j]; }
 };
 
 struct Model {

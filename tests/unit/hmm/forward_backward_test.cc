@@ -52,8 +52,8 @@ Brute brute_force(const ModelSet& set, const std::vector<int>& seq, const std::v
   std::vector<std::pair<int, int>> visits;  // (q, local state) per frame
   std::function<void(std::size_t, int, int, double)> walk = [&](std::size_t t, int q, int i, double p) {
     // At model q, local state i (0 = entry), having emitted frames < t.
-    const Model& m = set.models[static_cast<std::size_t>(seq[static_cast<std::size_t>(q)])];
-    const Transitions& tr = set.transitions[static_cast<std::size_t>(m.trans)];
+    const Model& m = set.models[seq[q]];
+    const Transitions& tr = set.transitions[m.trans];
     const int n = tr.n;
     for (int j = 1; j < n; ++j) {
       const double a = tr.at(i, j);
@@ -65,18 +65,18 @@ Brute brute_force(const ModelSet& set, const std::vector<int>& seq, const std::v
             const double w = p * a;
             b.total += w;
             for (auto [vq, vs] : visits)
-              b.occ[static_cast<std::size_t>(set.models[static_cast<std::size_t>(seq[static_cast<std::size_t>(vq)])].states[static_cast<std::size_t>(vs - 1)])] += w;
+              b.occ[set.models[seq[vq]].states[vs - 1]] += w;
             for (const Step& s : steps) {
-              const Model& mm = set.models[static_cast<std::size_t>(seq[static_cast<std::size_t>(s.q)])];
-              const int nn = set.transitions[static_cast<std::size_t>(mm.trans)].n;
-              b.trans[static_cast<std::size_t>(mm.trans)][static_cast<std::size_t>(s.i * nn + s.j)] += w;
+              const Model& mm = set.models[seq[s.q]];
+              const int nn = set.transitions[mm.trans].n;
+              b.trans[mm.trans][s.i * nn + s.j] += w;
             }
           }
         } else {
           walk(t, q + 1, 0, p * a);
         }
       } else if (t < x.size()) {
-        const State& st = set.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(j - 1)])];
+        const State& st = set.states[m.states[j - 1]];
         visits.push_back({q, j});
         walk(t + 1, q, j, p * a * std::exp(st.log_density(&x[t])));
         visits.pop_back();

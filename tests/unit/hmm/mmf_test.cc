@@ -67,12 +67,12 @@ TEST(Mmf, HandWrittenHtkAndHtsSyntaxWithTiedStatesLoads) {
   ASSERT_TRUE(a && x);
   EXPECT_EQ(a->states[0], x->states[0]);  // tied through ~s
   EXPECT_EQ(a->trans, x->trans);          // tied through ~t
-  EXPECT_EQ(set.states[static_cast<std::size_t>(a->states[0])].macro, "shared_s2");
-  EXPECT_EQ(set.states[static_cast<std::size_t>(x->states[1])].var, (std::vector<double>{0.01, 0.02}));
-  EXPECT_DOUBLE_EQ(set.transitions[static_cast<std::size_t>(a->trans)].at(1, 2), 0.4);
+  EXPECT_EQ(set.states[a->states[0]].macro, "shared_s2");
+  EXPECT_EQ(set.states[x->states[1]].var, (std::vector<double>{0.01, 0.02}));
+  EXPECT_DOUBLE_EQ(set.transitions[a->trans].at(1, 2), 0.4);
   ASSERT_NE(set.variance_floor(), nullptr);
   // GCONST is D ln 2pi + sum ln var, whatever the file said.
-  const State& s3 = set.states[static_cast<std::size_t>(a->states[1])];
+  const State& s3 = set.states[a->states[1]];
   EXPECT_NEAR(s3.gconst(), 2 * std::log(2 * std::numbers::pi), 1e-12);
 }
 

@@ -39,7 +39,7 @@ TEST(Deformation, KeysOnTargetVolumeExactRestGivesRest) {
   FrameReport r = d.deform(rest_targets, out);
   double worst = 0;
   for (std::size_t i = 0; i < out.size(); ++i)
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(out[i][static_cast<std::size_t>(c)] - a.v[i][static_cast<std::size_t>(c)]));
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(out[i][c] - a.v[i][c]));
   EXPECT_LT(worst, 1e-6);
   EXPECT_LT(r.energy, 1e-18);
   // Move the tip up 4 mm and the dorsum back 3 mm.
@@ -48,7 +48,7 @@ TEST(Deformation, KeysOnTargetVolumeExactRestGivesRest) {
   t[2][0] -= 3;
   r = d.deform(t, out);
   for (int j = 0; j < 3; ++j)
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(out[k.index[static_cast<std::size_t>(j)]][static_cast<std::size_t>(c)], t[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)], 1e-6);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(out[k.index[j]][c], t[j][c], 1e-6);
   EXPECT_LE(std::abs(r.volume - d.rest_volume()) / d.rest_volume(), 1e-9);
   EXPECT_NEAR(d.energy_of(out), r.energy, 1e-9 * std::max(1.0, r.energy));
   // Without the constraint the volume moves, and the energy is lower.
@@ -87,7 +87,7 @@ TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
   // a numerical gradient of E (E's fourth vertices eliminated by energy_of).
   const std::size_t N = a.v.size();
   std::vector<Vec> p = a.v;
-  for (int j = 0; j < 3; ++j) p[keys[static_cast<std::size_t>(j)]] = t[static_cast<std::size_t>(j)];
+  for (int j = 0; j < 3; ++j) p[keys[j]] = t[j];
   const double V0 = d.rest_volume(), mu = 1e6;
   auto objective = [&](const std::vector<Vec>& q) {
     const double dv = mesh_volume(q, a.f) - V0;
@@ -101,7 +101,7 @@ TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
     Eigen::VectorXd g(n);
     Eigen::MatrixXd H(n, n);
     const double h = 1e-4;
-    auto at = [&](int i) -> double& { return p[static_cast<std::size_t>(free[static_cast<std::size_t>(i / 3)])][static_cast<std::size_t>(i % 3)]; };
+    auto at = [&](int i) -> double& { return p[free[i / 3]][i % 3]; };
     const double f0 = objective(p);
     for (int i = 0; i < n; ++i) {
       const double x = at(i);
@@ -150,7 +150,7 @@ TEST(Deformation, FramesInSequenceAgreeWithFramesAlone) {
     TongueDeformer fresh(a.v, a.f, k.index);
     fresh.deform(t, alone);
     for (std::size_t v = 0; v < alone.size(); ++v)
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(in_seq[v][static_cast<std::size_t>(c)] - alone[v][static_cast<std::size_t>(c)]));
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(in_seq[v][c] - alone[v][c]));
   }
   EXPECT_LT(worst, 1e-5) << "mm";
   EXPECT_LT(solves, 60) << "the kept directions should spare most solves";
@@ -184,7 +184,7 @@ TEST(Deformation, JumpingKeysKeepTheVolumeAndTheSolution) {
     TongueDeformer fresh(a.v, a.f, k.index);
     fresh.deform(t, alone);
     for (std::size_t v = 0; v < alone.size(); ++v)
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(in_seq[v][static_cast<std::size_t>(c)] - alone[v][static_cast<std::size_t>(c)]));
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(in_seq[v][c] - alone[v][c]));
   }
   EXPECT_LE(worst_volume, 1e-12);
   EXPECT_LT(worst, 1e-5) << "mm";
@@ -206,15 +206,15 @@ TEST(Deformation, HandlePatchesTranslateWithTheirKeys) {
   EXPECT_LE(std::abs(r.volume - d.rest_volume()) / d.rest_volume(), 1e-9);
   int carried = 0;
   for (int j = 0; j < 3; ++j) {
-    const Vec& key = a.v[k.index[static_cast<std::size_t>(j)]];
+    const Vec& key = a.v[k.index[j]];
     for (std::size_t v = 0; v < a.v.size(); ++v) {
       double dist2 = 0;
-      for (int c = 0; c < 3; ++c) dist2 += std::pow(a.v[v][static_cast<std::size_t>(c)] - key[static_cast<std::size_t>(c)], 2);
+      for (int c = 0; c < 3; ++c) dist2 += std::pow(a.v[v][c] - key[c], 2);
       if (dist2 > 36 || std::sqrt(dist2) > 5.9) continue;  // well inside: reachable along edges within 6 mm
       bool moved_with_key = true;
       for (int c = 0; c < 3; ++c) {
-        const double shift = t[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)] - key[static_cast<std::size_t>(c)];
-        moved_with_key &= std::abs(out[v][static_cast<std::size_t>(c)] - a.v[v][static_cast<std::size_t>(c)] - shift) < 1e-9;
+        const double shift = t[j][c] - key[c];
+        moved_with_key &= std::abs(out[v][c] - a.v[v][c] - shift) < 1e-9;
       }
       carried += moved_with_key;
     }
@@ -230,7 +230,7 @@ TEST(Deformation, BadMeshesAndKeys) {
   EXPECT_GLOSSA_ERROR(TongueDeformer(a.v, a.f, {k.index[0], k.index[1], 100000}), "key T3 is vertex 100000, out of range");
   EXPECT_GLOSSA_ERROR(TongueDeformer(a.v, a.f, {k.index[0], k.index[0], k.index[2]}), "two keys are the same vertex");
   Arrays b = a;
-  b.v[static_cast<std::size_t>(b.f[5][1])] = b.v[static_cast<std::size_t>(b.f[5][0])];
+  b.v[b.f[5][1]] = b.v[b.f[5][0]];
   EXPECT_GLOSSA_ERROR(TongueDeformer(b.v, b.f, k.index), "is degenerate");
 }
 

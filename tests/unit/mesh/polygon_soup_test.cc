@@ -62,9 +62,9 @@ void expect_tetrahedron(const PolygonSoup& s) {
   ASSERT_EQ(s.points.size(), 4u);
   ASSERT_EQ(s.faces.size(), 4u);
   for (int i = 0; i < 4; ++i)
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(s.points[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)], kPoints[i][c]);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(s.points[i][c], kPoints[i][c]);
   for (int f = 0; f < 4; ++f)
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(s.faces[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)], static_cast<std::size_t>(kFaces[f][c]));
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(s.faces[f][c], static_cast<std::size_t>(kFaces[f][c]));
 }
 
 TEST(Ply, AsciiAndBothByteOrdersReadTheSame) {

@@ -85,13 +85,13 @@ TEST(VolumeSums, GradientIsTheVolumesDerivativeAtTheChosenRows) {
   std::vector<int> vertex_of;
   for (int v = static_cast<int>(m.n()) - 1; v >= 0; v -= 3) vertex_of.push_back(v);
   std::vector<int> row_of(m.n(), -1);
-  for (std::size_t r = 0; r < vertex_of.size(); ++r) row_of[static_cast<std::size_t>(vertex_of[r])] = static_cast<int>(r);
+  for (std::size_t r = 0; r < vertex_of.size(); ++r) row_of[vertex_of[r]] = static_cast<int>(r);
   std::vector<std::vector<std::array<int, 2>>> around(vertex_of.size());
   for (const auto& t : m.faces)
     for (int j = 0; j < 3; ++j)
-      if (row_of[static_cast<std::size_t>(t[static_cast<std::size_t>(j)])] >= 0)
-        around[static_cast<std::size_t>(row_of[static_cast<std::size_t>(t[static_cast<std::size_t>(j)])])].push_back(
-            {t[static_cast<std::size_t>((j + 1) % 3)], t[static_cast<std::size_t>((j + 2) % 3)]});
+      if (row_of[t[j]] >= 0)
+        around[row_of[t[j]]].push_back(
+            {t[(j + 1) % 3], t[(j + 2) % 3]});
   const CornerRings rings(around);
   ASSERT_EQ(rings.rows(), vertex_of.size());
   std::vector<double> g[3];
