@@ -10,6 +10,8 @@
 #   make bench     benchmarks against the reference tools (SPTK), as ratios, into docs/bench.tsv
 #                  and docs/bench.md (BENCH=NAME: bench/NAME.bench only)
 #   make demo      the paper's experiment on the built-in (synthetic) corpus: recipes/mandarin/run.sh
+#   make format    lay out every C++ file as .clang-format says (clang-format 14)
+#   make format-check  fail, naming the files, if any C++ file is not laid out so
 #   make install   install programs, headers and docs under PREFIX (default /usr/local)
 #   make clean     remove the build trees
 
@@ -18,7 +20,7 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build test asan fuzz-build fuzz fuzz-ci bench demo install clean
+.PHONY: all deps build test asan fuzz-build fuzz fuzz-ci bench demo format format-check install clean
 
 all: build
 
@@ -63,6 +65,17 @@ bench: build
 demo: build
 	@./recipes/mandarin/run.sh --exp exp/demo --nj $(JOBS)
 	@echo "demo: results in exp/demo/results.md, animations in exp/demo/anim/"
+
+# The C++ sources git knows (the viewer's npm packages aside).
+CXX_SOURCES = $(shell git ls-files '*.cc' '*.h' '*.c' ':!viewer' 2>/dev/null)
+CLANG_FORMAT ?= clang-format-14
+
+format:
+	@$(CLANG_FORMAT) -i $(CXX_SOURCES)
+
+format-check:
+	@$(CLANG_FORMAT) --dry-run --Werror $(CXX_SOURCES) 2>&1 | grep -o '^[^:]*:[0-9]*' | sort -u -t: -k1,1 | \
+	  awk '{ print "format-check: " $$0 " is not laid out as .clang-format says (make format)"; bad = 1 } END { exit bad }'
 
 install: build
 	@cmake --install $(BUILD) --prefix $(PREFIX)

@@ -1,8 +1,8 @@
 #include "fuzz_input.h"
 
+#include <unistd.h>
 #include <fstream>
 #include <map>
-#include <unistd.h>
 
 namespace glossa::fuzz {
 

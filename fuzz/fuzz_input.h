@@ -7,8 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 
@@ -20,9 +20,7 @@ namespace glossa::fuzz {
 // the same path every call, so nothing piles up.
 std::string as_file(const std::uint8_t* data, std::size_t size, const std::string& suffix);
 
-inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
-  return {reinterpret_cast<const char*>(data), size};
-}
+inline std::string_view as_text(const std::uint8_t* data, std::size_t size) { return {reinterpret_cast<const char*>(data), size}; }
 
 // Runs a reader; glossa::Error is the expected way to refuse. Returns true if it accepted.
 template <class Read>

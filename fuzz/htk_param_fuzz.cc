@@ -10,10 +10,8 @@ using namespace glossa;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   for (auto order : {io::ByteOrder::big, io::ByteOrder::little}) {
     io::ParamFile file;
-    if (!fuzz::accepts([&] { file = io::decode_param_file(fuzz::as_text(data, size), "input", {order}); }))
-      continue;
-    fuzz::require(file.dim > 0 && file.data.size() % static_cast<std::size_t>(file.dim) == 0,
-                  "whole frames");
+    if (!fuzz::accepts([&] { file = io::decode_param_file(fuzz::as_text(data, size), "input", {order}); })) continue;
+    fuzz::require(file.dim > 0 && file.data.size() % static_cast<std::size_t>(file.dim) == 0, "whole frames");
     // A compressed file may hold frames too wide to be written uncompressed: the writer refuses.
     std::string once;
     if (!fuzz::accepts([&] { once = io::encode_param_file(file, {order, true}); })) continue;

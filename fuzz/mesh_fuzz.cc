@@ -16,8 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!fuzz::accepts([&] { m = mesh::read_mesh(path); })) return 0;
   fuzz::require(m.is_valid(false), "valid halfedge structure");
   const auto arrays = mesh::to_arrays(m);
-  for (const auto& v : arrays.vertices)
-    fuzz::require(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]), "finite vertices");
+  for (const auto& v : arrays.vertices) fuzz::require(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]), "finite vertices");
   for (const auto& f : arrays.faces)
     for (int i : f) fuzz::require(i >= 0 && static_cast<std::size_t>(i) < arrays.vertices.size(), "face indices");
   return 0;

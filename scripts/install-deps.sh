@@ -18,6 +18,7 @@ packages=(
   gnuplot-nox ffmpeg                              # plots and the tongue video in docs and recipes
   chromium                                        # the viewer's tests, in a real browser
   clang libclang-rt-14-dev                        # libFuzzer and its sanitizers (make fuzz)
+  clang-format-14                                 # the C++ layout (make format-check)
 )
 # The viewer's npm packages need node and npm; Debian's unless a newer node is already there.
 command -v npm >/dev/null || packages+=(nodejs npm)

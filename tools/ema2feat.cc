@@ -22,9 +22,9 @@
 #include "glossa/feat/lowpass.h"
 #include "glossa/feat/normalise.h"
 #include "glossa/feat/resample.h"
+#include "glossa/io/file_batch.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
-#include "glossa/io/file_batch.h"
 #include "glossa/io/track_format.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/error.h"
@@ -71,8 +71,7 @@ class Converter {
 
   // Everything up to the statics at the output rate.
   io::Track statics(const std::string& in) const {
-    const io::TrackFormat fmt =
-        o_.format.empty() ? io::track_format_from_path(in) : io::track_format_from_name(o_.format);
+    const io::TrackFormat fmt = o_.format.empty() ? io::track_format_from_path(in) : io::track_format_from_name(o_.format);
     io::Track track = feat::map_channels(io::read_track(in, fmt, read_), map_, in);
     feat::fill_gaps(track, o_.max_gap, in);
     if (!feat::same_rate(track.rate, o_.rate)) track = feat::resample(track, o_.rate);
@@ -142,8 +141,7 @@ int convert(const Options& o, int argc, char** argv) {
   conv.set_stats(stats);
   cli::Batch writes("ema2feat");
   for (auto& [job, track] : done) writes.item([&] { conv.write(std::move(track), job->out); });
-  std::cerr << "ema2feat: Done " << writes.done() << " files, " << batch.errors() + writes.errors()
-            << " with errors\n";
+  std::cerr << "ema2feat: Done " << writes.done() << " files, " << batch.errors() + writes.errors() << " with errors\n";
   return writes.done() == 0 ? 1 : (jobs.size() == 1 && writes.errors() ? 1 : 0);
 }
 
@@ -151,21 +149,19 @@ int convert(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"EMA tongue-sensor tracks to HTK features: T1x T1y T2x T2y T3x T3y, deltas, "
-               "delta-deltas (eq. 1-3).\nUsage: ema2feat [options] IN OUT | ema2feat [options] -S list",
-               "ema2feat"};
+  CLI::App app{
+      "EMA tongue-sensor tracks to HTK features: T1x T1y T2x T2y T3x T3y, deltas, "
+      "delta-deltas (eq. 1-3).\nUsage: ema2feat [options] IN OUT | ema2feat [options] -S list",
+      "ema2feat"};
   app.add_option("IN", o.in, "input EMA track")->type_name("FILE");
   app.add_option("OUT", o.out, "output feature file ('-' = stdout)")->type_name("FILE");
   app.add_option("-S,--script", o.script, "script file of 'IN OUT' pairs")->type_name("FILE");
   app.add_flag("-A", o.echo, "echo the command line to stderr");
-  app.add_option("-f,--format", o.format, "input format: est txy csv tsv mat htk raw [from extension]")
-      ->type_name("FMT");
+  app.add_option("-f,--format", o.format, "input format: est txy csv tsv mat htk raw [from extension]")->type_name("FMT");
   app.add_option("--corpus", o.corpus, "known corpus settings: mocha xrmb haskins glossa")->type_name("NAME");
-  app.add_option("-c,--channels", o.channels,
-                 "six source channels for T1x,T1y,T2x,T2y,T3x,T3y (names or 0-based indices; a|b = a, else b)")
+  app.add_option("-c,--channels", o.channels, "six source channels for T1x,T1y,T2x,T2y,T3x,T3y (names or 0-based indices; a|b = a, else b)")
       ->type_name("LIST");
-  app.add_option("--scale", o.scale, "multiply input values by this to get mm [1, or the corpus']")
-      ->type_name("S");
+  app.add_option("--scale", o.scale, "multiply input values by this to get mm [1, or the corpus']")->type_name("S");
   app.add_flag("--flip-x", o.flip_x, "negate x (when the source's x grows towards the back)");
   app.add_flag("--flip-y", o.flip_y, "negate y (when the source's y grows downwards)");
   app.add_option("--dim", o.dim, "raw input: values per frame")->check(CLI::Range(1, 100000));
@@ -173,10 +169,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.001, 1e6));
   app.add_flag("--natural-in", o.natural_in, "HTK input is in natural byte order");
   app.add_option("--max-gap", o.max_gap, "longest run of missing samples to interpolate, seconds")
-      ->capture_default_str()->check(CLI::Range(0.0, 3600.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
   app.add_option("-r,--rate", o.rate, "output frame rate in Hz")->capture_default_str()->check(CLI::Range(1.0, 100000.0));
   app.add_option("--lowpass", o.lowpass, "zero-phase low-pass cut-off in Hz (0 = none)")
-      ->capture_default_str()->check(CLI::Range(0.0, 50000.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 50000.0));
   app.add_option("--norm-out", o.norm_out, "compute per-channel mean/stddev over all inputs, write them here, normalise")
       ->type_name("FILE");
   app.add_option("--norm-in", o.norm_in, "normalise with statistics from --norm-out")->type_name("FILE");

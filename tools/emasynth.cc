@@ -12,8 +12,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "glossa/io/label.h"
 #include "glossa/io/file_batch.h"
+#include "glossa/io/label.h"
 #include "glossa/synth/articulation.h"
 #include "glossa/synth/sensor_synthesis.h"
 #include "glossa/util/atomic_file.h"
@@ -60,8 +60,10 @@ void synthesise(const synth::Articulation& a, const std::string& in, const std::
   synth::SensorTracks t = synth::synthesise_sensors(a, labels, utt, o.seed, in);
   for (float v : t.values)
     if (!std::isfinite(v)) throw Error(in, "", "synthesis gave a non-finite value (check the configuration)");
-  if (o.raw) write_file(out, std::string_view(reinterpret_cast<const char*>(t.values.data()), t.values.size() * sizeof(float)));
-  else write_tsv(out, t, utt, o);
+  if (o.raw)
+    write_file(out, std::string_view(reinterpret_cast<const char*>(t.values.data()), t.values.size() * sizeof(float)));
+  else
+    write_tsv(out, t, utt, o);
 }
 
 int run(const Options& o, int argc, char** argv) {
@@ -78,15 +80,17 @@ int run(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Timed phone labels to synthetic tongue-sensor tracks (the virtual speaker).\n"
-               "Usage: emasynth -C CONFIG [options] LAB OUT | emasynth -C CONFIG [options] -S list",
-               "emasynth"};
+  CLI::App app{
+      "Timed phone labels to synthetic tongue-sensor tracks (the virtual speaker).\n"
+      "Usage: emasynth -C CONFIG [options] LAB OUT | emasynth -C CONFIG [options] -S list",
+      "emasynth"};
   app.add_option("FILES", o.args, "LAB OUT (OUT '-' = stdout)")->type_name("FILE");
   app.add_option("-C,--config", o.config, "articulation configuration")->required()->type_name("FILE");
   app.add_option("-S,--script", o.script, "script file of 'LAB OUT' pairs")->type_name("FILE");
   app.add_option("--seed", o.seed, "seed of the token-to-token variation")->capture_default_str();
   app.add_option("--variation-scale", o.variation_scale, "multiply every variation size (0 = none)")
-      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   app.add_flag("--raw", o.raw, "write float32 frames (native order) instead of TSV");
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });

@@ -48,8 +48,7 @@ int run(const Options& o, int argc, char** argv) {
     out = (std::filesystem::path(o.out_dir) / std::filesystem::path(o.mmfs.front()).filename()).string();
   }
   hmm::write_mmf(out, set);
-  std::cerr << "hhed-cluster: wrote " << out << ": " << set.models.size() << " models, " << set.states.size()
-            << " states\n";
+  std::cerr << "hhed-cluster: wrote " << out << ": " << set.models.size() << " models, " << set.states.size() << " states\n";
   return 0;
 }
 
@@ -57,9 +56,10 @@ int run(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"HHEd's clustering subset: CL TI LS RO QS TB AU CO ST LT SH.\n"
-               "Usage: hhed-cluster [-H MMF]... (-w OUT | -M DIR) EDIT.hed HMMLIST",
-               "hhed-cluster"};
+  CLI::App app{
+      "HHEd's clustering subset: CL TI LS RO QS TB AU CO ST LT SH.\n"
+      "Usage: hhed-cluster [-H MMF]... (-w OUT | -M DIR) EDIT.hed HMMLIST",
+      "hhed-cluster"};
   app.add_option("-C", o.configs, "HTK configuration file (TREEMERGE), repeatable")->type_name("CONFIG")->allow_extra_args(false);
   app.add_option("-H", o.mmfs, "model file, repeatable")->type_name("MMF")->required()->allow_extra_args(false);
   app.add_option("-w", o.out_file, "write the edited models to this file")->type_name("FILE");

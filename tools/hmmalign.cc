@@ -21,8 +21,8 @@
 #include "glossa/io/htk_config.h"
 #include "glossa/io/label.h"
 #include "glossa/io/lexicon.h"
-#include "glossa/io/prompts.h"
 #include "glossa/io/mlf.h"
+#include "glossa/io/prompts.h"
 #include "glossa/io/script.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/cli.h"
@@ -104,8 +104,7 @@ class Transcripts {
   io::Lexicon lexicon_;
 };
 
-io::Labels to_labels(const Alignment& a, const std::vector<AlignItem>& seq, const ModelSet& set, long long period,
-                     const Options& o) {
+io::Labels to_labels(const Alignment& a, const std::vector<AlignItem>& seq, const ModelSet& set, long long period, const Options& o) {
   io::Labels out;
   for (const AlignedItem& it : a.items) {
     const AlignItem& s = seq[it.item];
@@ -162,8 +161,10 @@ int run(const Options& o, int argc, char** argv) {
                                   std::to_string(a.log_likelihood / static_cast<double>(p.frames())));
       frames += static_cast<double>(p.frames());
       seconds += static_cast<double>(p.frames()) * p.sample_period * 1e-7;
-      if (!o.out_mlf.empty()) mlf.entries.push_back({"*/" + stem_of(f) + "." + o.out_ext, std::move(labels)});
-      else io::write_htk_labels(o.out_dir + "/" + stem_of(f) + "." + o.out_ext, labels);
+      if (!o.out_mlf.empty())
+        mlf.entries.push_back({"*/" + stem_of(f) + "." + o.out_ext, std::move(labels)});
+      else
+        io::write_htk_labels(o.out_dir + "/" + stem_of(f) + "." + o.out_ext, labels);
     });
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.out_mlf.empty() && batch.done() > 0) io::write_mlf(o.out_mlf, mlf);
@@ -177,9 +178,10 @@ int run(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Forced alignment (HVite -a): phone sequences timed by the best Viterbi path.\n"
-               "Usage: hmmalign -H MMF (-I MLF | -L DIR | --pinyin FILE --lexicon FILE) (-i MLF | -l DIR) -S list HMMLIST",
-               "hmmalign"};
+  CLI::App app{
+      "Forced alignment (HVite -a): phone sequences timed by the best Viterbi path.\n"
+      "Usage: hmmalign -H MMF (-I MLF | -L DIR | --pinyin FILE --lexicon FILE) (-i MLF | -l DIR) -S list HMMLIST",
+      "hmmalign"};
   app.add_option("HMMLIST", o.hmmlist, "HMM list")->required()->type_name("FILE");
   app.add_option("FEATS", o.feats, "feature files (or -S)")->type_name("FILE");
   app.add_option("-H", o.mmfs, "model file (MMF), repeatable")->required()->type_name("MMF")->allow_extra_args(false);

@@ -70,8 +70,8 @@ int run(const Options& o, int argc, char** argv) {
   hmm::write_mmf((d / "durations.mmf").string(), set);
   write_file((d / "durations.list").string(), list);
   hmm::write_duration_stats((d / "durations.stats").string(), table);
-  std::cerr << "hmmdur: " << phones << " phones of " << set.models.size() << " models, " << set.vecsize()
-            << " states each; wrote " << (d / "durations.mmf").string() << "\n";
+  std::cerr << "hmmdur: " << phones << " phones of " << set.models.size() << " models, " << set.vecsize() << " states each; wrote "
+            << (d / "durations.mmf").string() << "\n";
   return 0;
 }
 
@@ -79,10 +79,11 @@ int run(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"State-duration models from state-level alignments (hmmalign -f).\n"
-               "Usage: hmmdur (-I states.mlf | LABELS...) -M DIR\n"
-               "       hmmdur -H MMF [--list TIEDLIST] -S feats.scp -I phones.mlf -M DIR",
-               "hmmdur"};
+  CLI::App app{
+      "State-duration models from state-level alignments (hmmalign -f).\n"
+      "Usage: hmmdur (-I states.mlf | LABELS...) -M DIR\n"
+      "       hmmdur -H MMF [--list TIEDLIST] -S feats.scp -I phones.mlf -M DIR",
+      "hmmdur"};
   o.data.add_to(app);
   app.add_option("LABELS", o.labels, "state-level label files (or -I)")->type_name("FILE");
   app.add_option("-H", o.mmfs, "models: align each labelled phone inside its frames")->type_name("MMF")->allow_extra_args(false);

@@ -68,8 +68,10 @@ int run(Options& o, int argc, char** argv) {
 
   // The phones, and a prototype whose vector size the data decide if no file gives it.
   std::vector<std::string> phones;
-  if (!o.label.empty()) phones.push_back(o.label);
-  else for (const auto& e : read_hmm_list(o.list)) phones.push_back(e.physical);
+  if (!o.label.empty())
+    phones.push_back(o.label);
+  else
+    for (const auto& e : read_hmm_list(o.list)) phones.push_back(e.physical);
   std::sort(phones.begin(), phones.end());
   phones.erase(std::unique(phones.begin(), phones.end()), phones.end());
 
@@ -120,13 +122,13 @@ int run(Options& o, int argc, char** argv) {
       const std::string& name = set.models[i].name;
       try {
         InitReport r = segmental_kmeans(set, static_cast<int>(i),
-                                         segments_of(data, name, o.rounded_segments ? SegmentFrames::rounded : SegmentFrames::htk), io);
+                                        segments_of(data, name, o.rounded_segments ? SegmentFrames::rounded : SegmentFrames::htk), io);
         for (const auto& w : r.warnings) cli::warn("hmminit", "warning: " + w);
         if (o.trace > 0)
           for (std::size_t k = 0; k < r.history.size(); ++k)
             std::fprintf(stderr, "hmminit: %s: iteration %zu: log likelihood per frame %.6f\n", name.c_str(), k + 1, r.history[k]);
-        std::fprintf(stderr, "hmminit: %s: %d segments, %lld frames, %d iterations, log likelihood per frame %.4f\n",
-                     name.c_str(), r.segments, r.frames, r.iterations, r.log_likelihood_per_frame);
+        std::fprintf(stderr, "hmminit: %s: %d segments, %lld frames, %d iterations, log likelihood per frame %.4f\n", name.c_str(),
+                     r.segments, r.frames, r.iterations, r.log_likelihood_per_frame);
       } catch (const Error& e) {
         if (!o.label.empty()) throw;  // the one phone asked for cannot be initialised
         cli::warn("hmminit", std::string("warning: ") + e.what() + "; it keeps the flat start");
@@ -156,9 +158,10 @@ int run(Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Initial HMMs: HInit's segmental k-means per phone, or HCompV's flat start (--flat).\n"
-               "Usage: hmminit [options] -S train.scp -M DIR {-l PHONE | HMMLIST}",
-               "hmminit"};
+  CLI::App app{
+      "Initial HMMs: HInit's segmental k-means per phone, or HCompV's flat start (--flat).\n"
+      "Usage: hmminit [options] -S train.scp -M DIR {-l PHONE | HMMLIST}",
+      "hmminit"};
   o.data.add_to(app);
   app.add_option("HMMLIST", o.list, "HMM list: initialise every model in it")->type_name("FILE");
   app.add_option("-H", o.proto, "prototype HMM definition file")->type_name("FILE");
@@ -166,25 +169,27 @@ int main(int argc, char** argv) {
   app.add_option("-l", o.label, "initialise only this phone (from its segments)")->type_name("PHONE");
   app.add_option("-o", o.out_name, "name of the model written with -l")->type_name("NAME");
   app.add_option("--mmf", o.mmf_name, "file name of the MMF written for a list")->capture_default_str();
-  app.add_option("--states", o.states, "emitting states of the prototype (without -H)")
-      ->capture_default_str()->check(CLI::Range(1, 100));
+  app.add_option("--states", o.states, "emitting states of the prototype (without -H)")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--kind", o.kind, "parameter kind to write in the models [the data's, or the prototype's]");
   app.add_option("--self-loop", o.self_loop, "initial self-loop probability (without -H)")
-      ->capture_default_str()->check(CLI::Range(0.0, 0.99));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
   app.add_flag("--flat", o.flat, "HCompV flat start: the global mean and variance everywhere");
   app.add_option("-f", o.floor_fraction, "variance floor macro at this fraction of the global variance (0: none)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("-i", o.max_iterations, "maximum Viterbi iterations")->capture_default_str()->check(CLI::Range(0, 1000));
   app.add_option("-e", o.epsilon, "convergence: absolute change of the average log likelihood per segment (HInit's)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e30));
   app.add_option("--rel-e", o.relative_epsilon, "convergence instead: relative change of the log likelihood per frame")
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--rounded-segments", o.rounded_segments, "segments without the frame their label ends in (not HTK's)");
   app.add_option("-m", o.min_examples, "minimum examples of a phone")->capture_default_str()->check(CLI::Range(1, 1000000));
   app.add_option("-v", o.min_variance, "minimum variance where the models have no varFloor1 (HTK's)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
-  app.add_option("-w", o.mix_floor, "mixture weight floor (HTK's; one Gaussian per state has weight 1)")
+      ->capture_default_str()
       ->check(CLI::Range(0.0, 1e30));
+  app.add_option("-w", o.mix_floor, "mixture weight floor (HTK's; one Gaussian per state has weight 1)")->check(CLI::Range(0.0, 1e30));
   app.add_option("-T", o.trace, "trace level: 1 = each iteration of each phone")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });

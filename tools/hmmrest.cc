@@ -69,8 +69,7 @@ int run(Options& o, int argc, char** argv) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
   ModelSet set = read_mmfs(o.mmfs);
-  std::fprintf(stderr, "hmmrest: read %zu models, %zu states in %.3f s\n", set.models.size(), set.states.size(),
-               seconds_since(started));
+  std::fprintf(stderr, "hmmrest: read %zu models, %zu states in %.3f s\n", set.models.size(), set.states.size(), seconds_since(started));
   const ModelList list(set, read_hmm_list(list_path));
   const auto pass_started = std::chrono::steady_clock::now();  // the pass: data and statistics
   const UpdateOptions update = o.update.options();
@@ -85,15 +84,15 @@ int run(Options& o, int argc, char** argv) {
       const std::string name = set.models[mi].name;
       if (!o.label.empty() && name != o.label) continue;
       try {
-        IsolatedReport r = isolated_reestimate(
-            set, mi, segments_of(data, name, o.rounded_segments ? SegmentFrames::rounded : SegmentFrames::htk), update,
-            o.max_iterations, o.epsilon, o.relative_epsilon, beam);
+        IsolatedReport r =
+            isolated_reestimate(set, mi, segments_of(data, name, o.rounded_segments ? SegmentFrames::rounded : SegmentFrames::htk), update,
+                                o.max_iterations, o.epsilon, o.relative_epsilon, beam);
         for (const auto& w : r.warnings) cli::warn("hmmrest", "warning: " + w);
         if (o.trace > 0)
           for (std::size_t k = 0; k < r.history.size(); ++k)
             std::fprintf(stderr, "hmmrest: %s: iteration %zu: log likelihood per frame %.6f\n", name.c_str(), k + 1, r.history[k]);
-        std::fprintf(stderr, "hmmrest: %s: %d iterations, log likelihood per frame %.4f over %lld frames\n",
-                     name.c_str(), r.iterations, r.log_likelihood_per_frame, r.frames);
+        std::fprintf(stderr, "hmmrest: %s: %d iterations, log likelihood per frame %.4f over %lld frames\n", name.c_str(), r.iterations,
+                     r.log_likelihood_per_frame, r.frames);
       } catch (const Error& e) {
         cli::warn("hmmrest", std::string("warning: ") + e.what() + "; not re-estimated");
         ++failed;
@@ -117,8 +116,8 @@ int run(Options& o, int argc, char** argv) {
     for (const auto& w : warnings) cli::warn("hmmrest", "warning: " + w);
     for (std::size_t u = 0; u < per_utt.size(); ++u)
       if (!std::isnan(per_utt[u]))
-        std::fprintf(stderr, "hmmrest: %s: %zu frames, log likelihood per frame %.6f\n", data[u].path.c_str(),
-                     data[u].frame_count, per_utt[u] / static_cast<double>(data[u].frame_count));
+        std::fprintf(stderr, "hmmrest: %s: %zu frames, log likelihood per frame %.6f\n", data[u].path.c_str(), data[u].frame_count,
+                     per_utt[u] / static_cast<double>(data[u].frame_count));
   }
   const double secs = seconds_since(pass_started);
   if (acc.frames == 0) throw Error(o.data.script, "", "no utterance could be aligned; models not updated");
@@ -143,9 +142,10 @@ int run(Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Baum-Welch re-estimation: HERest's embedded training, or HRest's isolated (--isolated).\n"
-               "Usage: hmmrest [options] -H MMF -S train.scp -M DIR HMMLIST [ACC... with -p 0]",
-               "hmmrest"};
+  CLI::App app{
+      "Baum-Welch re-estimation: HERest's embedded training, or HRest's isolated (--isolated).\n"
+      "Usage: hmmrest [options] -H MMF -S train.scp -M DIR HMMLIST [ACC... with -p 0]",
+      "hmmrest"};
   o.data.add_to(app);
   o.update.add_to(app);
   o.beam.add_to(app);
@@ -153,14 +153,14 @@ int main(int argc, char** argv) {
   app.add_option("-H", o.mmfs, "model file (MMF), repeatable")->type_name("MMF")->required()->allow_extra_args(false);
   app.add_option("-M", o.out_dir, "output folder")->type_name("DIR")->required();
   app.add_option("-s", o.stats, "write state occupancy statistics (HERest's format)")->type_name("FILE");
-  app.add_option("-p", o.part, "parallel job: N > 0 writes DIR/HERN.acc; 0 merges ACC files")
-      ->check(CLI::Range(0, 100000));
+  app.add_option("-p", o.part, "parallel job: N > 0 writes DIR/HERN.acc; 0 merges ACC files")->check(CLI::Range(0, 100000));
   app.add_option("-j", o.threads, "threads")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--isolated", o.isolated, "HRest: each phone on its own labelled segments");
   app.add_option("-l", o.label, "with --isolated: only this phone")->type_name("PHONE");
   app.add_option("-i", o.max_iterations, "with --isolated: maximum iterations")->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("-e", o.epsilon, "with --isolated: convergence, absolute change of the average log likelihood per segment (HRest's)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e30));
   app.add_option("--rel-e", o.relative_epsilon, "with --isolated: convergence instead by the relative change per frame")
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--rounded-segments", o.rounded_segments, "with --isolated: segments without the frame their label ends in");

@@ -14,11 +14,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include "glossa/io/file_batch.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/label_bounds.h"
 #include "glossa/io/mlf.h"
 #include "glossa/io/phone_map.h"
-#include "glossa/io/file_batch.h"
 #include "glossa/io/script.h"
 #include "glossa/io/seconds_labels.h"
 #include "glossa/io/textgrid.h"
@@ -65,8 +65,10 @@ io::Labels from_textgrid(const std::string& path, const Options& o) {
 io::Labels read_any(const std::string& path, const Options& o) {
   std::string fmt = lower(o.format);
   if (fmt.empty()) {
-    if (extension_of(path) == "textgrid") fmt = "textgrid";
-    else fmt = io::looks_like_seconds(read_file(path)) ? "sec" : "htk";
+    if (extension_of(path) == "textgrid")
+      fmt = "textgrid";
+    else
+      fmt = io::looks_like_seconds(read_file(path)) ? "sec" : "htk";
   }
   if (fmt == "textgrid") return from_textgrid(path, o);
   if (fmt == "sec") return io::read_seconds_labels(path);
@@ -130,8 +132,7 @@ int run(const Options& o, int argc, char** argv) {
   Converter conv(o);
   cli::Batch batch("lab2htk");
   io::Mlf mlf;
-  for (const std::string& in : ins)
-    batch.item([&] { mlf.entries.push_back({"*/" + stem_of(in) + ".lab", conv.convert(in)}); });
+  for (const std::string& in : ins) batch.item([&] { mlf.entries.push_back({"*/" + stem_of(in) + ".lab", conv.convert(in)}); });
   if (batch.done() > 0) io::write_mlf(o.mlf, mlf);
   return ins.size() == 1 && batch.errors() ? 1 : batch.finish();
 }
@@ -140,9 +141,10 @@ int run(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Corpus labels (seconds, TextGrid, HTK) to HTK label files or an MLF.\n"
-               "Usage: lab2htk [options] IN OUT | lab2htk [options] -i MLF FILE... | lab2htk [options] -S list",
-               "lab2htk"};
+  CLI::App app{
+      "Corpus labels (seconds, TextGrid, HTK) to HTK label files or an MLF.\n"
+      "Usage: lab2htk [options] IN OUT | lab2htk [options] -i MLF FILE... | lab2htk [options] -S list",
+      "lab2htk"};
   app.add_option("FILES", o.args, "IN OUT, or with -i the label files")->type_name("FILE");
   app.add_option("-S,--script", o.script, "script file: 'IN OUT' pairs, or one IN per line with -i")->type_name("FILE");
   app.add_option("-i,--mlf", o.mlf, "write one MLF with \"*/utt.lab\" patterns instead of label files")->type_name("MLF");
@@ -158,8 +160,7 @@ int main(int argc, char** argv) {
   app.add_option("--feature-dir", o.feature_dir, "check each IN against DIR/<stem>.<ext>")->type_name("DIR");
   app.add_option("--feature-ext", o.feature_ext, "extension of feature files in --feature-dir")->capture_default_str();
   app.add_flag("--natural", o.natural, "feature files are in natural byte order");
-  app.add_option("--tolerance", o.tolerance, "seconds a label may run past the features [one frame]")
-      ->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--tolerance", o.tolerance, "seconds a label may run past the features [one frame]")->check(CLI::Range(0.0, 3600.0));
   app.add_flag("--clip", o.clip, "cut labels that run past the end of the features");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
 }

@@ -100,11 +100,13 @@ int model_mode(const Options& o) {
   // The models' kind says how many blocks a frame has when it names _D and _A (USER_D_A: 3).
   const io::ParamKind kind = io::ParamKind::parse(set.options.kind);
   if ((kind.has(io::qual::D) || kind.has(io::qual::A)) && static_cast<int>(windows.size()) != kind.blocks())
-    throw Error(o.mmfs.front(), "", "models of kind " + kind.to_string() + " have " + std::to_string(kind.blocks()) +
-                                        " blocks a frame, but " + std::to_string(windows.size()) + " windows were given");
+    throw Error(o.mmfs.front(), "",
+                "models of kind " + kind.to_string() + " have " + std::to_string(kind.blocks()) + " blocks a frame, but " +
+                    std::to_string(windows.size()) + " windows were given");
   if (set.vecsize() % static_cast<int>(windows.size()) != 0)
-    throw Error(o.mmfs.front(), "", "vector size " + std::to_string(set.vecsize()) + " is not a multiple of the " +
-                                        std::to_string(windows.size()) + " windows");
+    throw Error(
+        o.mmfs.front(), "",
+        "vector size " + std::to_string(set.vecsize()) + " is not a multiple of the " + std::to_string(windows.size()) + " windows");
 
   io::Labels labels = io::read_htk_labels(o.label);
   if (labels.empty()) throw Error(o.label, "", "no labels");
@@ -112,8 +114,10 @@ int model_mode(const Options& o) {
     tree::ContextOptions co;
     co.independent.clear();
     co.skip.clear();
-    for (auto f : split_on(o.ci, ',')) if (!f.empty()) co.independent.emplace(f);
-    for (auto f : split_on(o.skip, ',')) if (!f.empty()) co.skip.emplace(f);
+    for (auto f : split_on(o.ci, ','))
+      if (!f.empty()) co.independent.emplace(f);
+    for (auto f : split_on(o.skip, ','))
+      if (!f.empty()) co.skip.emplace(f);
     labels = tree::expand_triphones(labels, co);
   }
   const gen::ModelResolver resolver(set, o.list_file.empty() ? nullptr : &list, o.tree_file.empty() ? nullptr : &trees);
@@ -228,36 +232,37 @@ std::vector<char*> take_sptk_windows(int argc, char** argv, Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Maximum-likelihood parameter generation: from models and a label (-H), or from a pdf stream "
-               "(SPTK mlpg's interface; -d and -r as in SPTK).\n"
-               "Usage: mlpg -H MMF [--tree TREES | --list TIEDLIST] [--dur-mmf DUR] [-w WIN]... LABEL\n"
-               "       mlpg [-m M | -l L] [-d COEF... | -d FILE]... [-r N T1 [T2]] [-i 0|1|2] [PDFS]",
-               "mlpg"};
+  CLI::App app{
+      "Maximum-likelihood parameter generation: from models and a label (-H), or from a pdf stream "
+      "(SPTK mlpg's interface; -d and -r as in SPTK).\n"
+      "Usage: mlpg -H MMF [--tree TREES | --list TIEDLIST] [--dur-mmf DUR] [-w WIN]... LABEL\n"
+      "       mlpg [-m M | -l L] [-d COEF... | -d FILE]... [-r N T1 [T2]] [-i 0|1|2] [PDFS]",
+      "mlpg"};
   app.add_option("-H", o.mmfs, "model file (MMF), repeatable: model mode")->type_name("MMF")->allow_extra_args(false);
   app.add_option("--tree", o.tree_file, "decision trees (HHEd ST format) for models the MMF lacks")->type_name("FILE");
   app.add_option("--list", o.list_file, "tied HMM list (logical physical)")->type_name("FILE");
-  app.add_option("--dur-mmf", o.dur_mmf, "state-duration models (hmmdur): they share each timed phone among its states")
-      ->type_name("MMF");
+  app.add_option("--dur-mmf", o.dur_mmf, "state-duration models (hmmdur): they share each timed phone among its states")->type_name("MMF");
   app.add_option("--dur-tree", o.dur_tree, "decision trees of the duration models (for contexts they lack)")->type_name("FILE");
   app.add_option("--dur-list", o.dur_list, "tied list of the duration models")->type_name("FILE");
   app.add_option("--split", o.split, "how a timed phone's frames go to its states: durations (with --dur-mmf) or proportional")
-      ->capture_default_str()->check(CLI::IsMember({"durations", "proportional"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"durations", "proportional"}));
   app.add_option("-w,--window", o.window_files, "HTS window file, repeatable [eq. 1-2]")->type_name("FILE")->allow_extra_args(false);
   app.add_flag("--triphones", o.triphones, "expand monophone labels to triphones first (mono2tri's convention)");
   app.add_option("--ci", o.ci, "with --triphones: context-independent phones")->capture_default_str();
   app.add_option("--skip", o.skip, "with --triphones: phones context looks through")->capture_default_str();
   app.add_option("--period", o.period, "frame period in 100 ns (label times to frames; HTK output)")
-      ->capture_default_str()->check(CLI::Range(1LL, 100000000LL));
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 100000000LL));
   app.add_option("--state-labels", o.state_labels, "write the state durations used, as HSMMAlign labels")->type_name("FILE");
-  app.add_option("--gv", o.gv_file, "global variance pdf (one-state MMF or 'mean variance' lines): off unless given")
-      ->type_name("FILE");
+  app.add_option("--gv", o.gv_file, "global variance pdf (one-state MMF or 'mean variance' lines): off unless given")->type_name("FILE");
   app.add_option("--gv-iterations", o.gv_iterations, "global variance iterations")->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("-m", o.order, "pdf mode: order of vector")->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("-l", o.length, "pdf mode: length of vector [m+1]")->check(CLI::Range(1, 100000));
   app.add_option("-i", o.input_type, "pdf mode: input (0: mean, var; 1: mean, 1/var; 2: mean/var, 1/var)")
-      ->capture_default_str()->check(CLI::Range(0, 2));
-  app.add_option("-s", o.sptk_range, "pdf mode: SPTK's recursion range, accepted and ignored (exact solution)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 2));
+  app.add_option("-s", o.sptk_range, "pdf mode: SPTK's recursion range, accepted and ignored (exact solution)")->capture_default_str();
   app.add_option("INPUT", o.label, "model mode: label file; pdf mode: pdf stream [stdin]")->type_name("FILE");
   app.add_option("-o", o.out, "output file")->capture_default_str();
   app.add_flag("--htk", o.htk, "write an HTK USER parameter file");

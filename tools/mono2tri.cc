@@ -40,9 +40,10 @@ std::set<std::string> names(const std::string& csv) {
 int main(int argc, char** argv) {
   std::string in, out_mlf, list, new_list, phones, full, led, ci = "sil,sp", skip = "sp";
   bool echo = false;
-  CLI::App app{"Monophone labels to triphone labels and lists (HLEd TC).\n"
-               "Usage: mono2tri -i OUT.mlf [--led EDIT.led] [-l LIST] [-n LIST] [--phones P --full-list FULL] IN.mlf",
-               "mono2tri"};
+  CLI::App app{
+      "Monophone labels to triphone labels and lists (HLEd TC).\n"
+      "Usage: mono2tri -i OUT.mlf [--led EDIT.led] [-l LIST] [-n LIST] [--phones P --full-list FULL] IN.mlf",
+      "mono2tri"};
   app.add_option("IN", in, "monophone MLF")->required()->type_name("MLF");
   app.add_option("-i", out_mlf, "triphone MLF to write")->required()->type_name("MLF");
   app.add_option("--led", led, "HLEd edit script to apply instead of the built-in expansion")->type_name("FILE");

@@ -47,19 +47,22 @@ int main(int argc, char** argv) {
   int points = 18;
   double remesh = 0, band = 3.0;
   bool echo = false;
-  CLI::App app{"Closed tongue mesh and key vertices from MR contours (CGAL).\n"
-               "Usage: mrcontour2mesh [options] CONTOURS MESH KEYS",
-               "mrcontour2mesh"};
+  CLI::App app{
+      "Closed tongue mesh and key vertices from MR contours (CGAL).\n"
+      "Usage: mrcontour2mesh [options] CONTOURS MESH KEYS",
+      "mrcontour2mesh"};
   app.add_option("CONTOURS", in, "contour stack")->required()->type_name("FILE");
   app.add_option("MESH", out, "mesh to write (.off, .obj, .ply)")->required()->type_name("FILE");
   app.add_option("KEYS", keys_out, "key vertices to write")->required()->type_name("FILE");
   app.add_option("-n,--points", points, "points per contour")->capture_default_str()->check(CLI::Range(3, 10000));
   app.add_option("--remesh", remesh, "isotropic remeshing to this edge length in mm (0 = none)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1000.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--key-distances", distances, "T1,T2,T3 along the upper midline from the tip, mm")->capture_default_str();
   app.add_option("--landmarks", landmarks, "T1,T2,T3 positions instead: \"x y z; x y z; x y z\" in mm")->type_name("POINTS");
   app.add_option("--band", band, "half-width of the midsagittal band for key vertices, mm")
-      ->capture_default_str()->check(CLI::Range(0.01, 100.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
   app.add_flag("-A", echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] {
     if (echo) cli::echo_command_line(argc, argv);

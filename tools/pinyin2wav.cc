@@ -8,18 +8,18 @@
 // Example:
 //   pinyin2wav -l recipes/mandarin/conf/lexicon "ni3 hao3 ." hello.wav hello.lab
 //   pinyin2wav -l lexicon --prompts prompts.tsv --wav-dir wav --lab-dir lab
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "glossa/audio/sound_file.h"
 #include "glossa/io/label.h"
 #include "glossa/io/lexicon.h"
+#include "glossa/io/prompts.h"
 #include "glossa/synth/pinyin_speaker.h"
 #include "glossa/synth/random_stream.h"
-#include "glossa/io/prompts.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/error.h"
@@ -29,8 +29,7 @@ namespace {
 
 using namespace glossa;
 
-const char* kSyntheticComment =
-    "SYNTHETIC speech of the glossa virtual speaker (libespeak-ng, voice %s); not a recording";
+const char* kSyntheticComment = "SYNTHETIC speech of the glossa virtual speaker (libespeak-ng, voice %s); not a recording";
 
 struct Options {
   std::vector<std::string> args;
@@ -40,8 +39,8 @@ struct Options {
   std::uint64_t seed = 1;
 };
 
-void say(const synth::PinyinSpeaker& speaker, const Options& o, const std::string& id, const std::string& pinyin,
-         const std::string& where, const std::string& wav, const std::string& lab) {
+void say(const synth::PinyinSpeaker& speaker, const Options& o, const std::string& id, const std::string& pinyin, const std::string& where,
+         const std::string& wav, const std::string& lab) {
   synth::RandomStream r(o.seed, id, "speaking-rate");
   int wpm = static_cast<int>(std::lround(o.speaker.words_per_minute * (1.0 + o.rate_jitter * r.normal())));
   synth::SpokenUtterance u = speaker.speak(io::pinyin_tokens(pinyin), where, std::max(80, wpm));
@@ -88,7 +87,8 @@ int run(const Options& o, int argc, char** argv) {
         _exit(rc);
       }
       int status = 0;
-      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw cli::Reported();
     });
   return batch.finish();
@@ -98,18 +98,25 @@ int run(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Tone-numbered pinyin to 16 kHz speech and initial/final labels (libespeak-ng).\n"
-               "Usage: pinyin2wav -l LEXICON PINYIN WAV LAB | pinyin2wav -l LEXICON --prompts FILE --wav-dir D --lab-dir D",
-               "pinyin2wav"};
+  CLI::App app{
+      "Tone-numbered pinyin to 16 kHz speech and initial/final labels (libespeak-ng).\n"
+      "Usage: pinyin2wav -l LEXICON PINYIN WAV LAB | pinyin2wav -l LEXICON --prompts FILE --wav-dir D --lab-dir D",
+      "pinyin2wav"};
   app.add_option("ARGS", o.args, "PINYIN WAV LAB")->type_name("ARG");
   app.add_option("-l,--lexicon", o.lexicon, "syllable -> initial final (HTK dictionary format)")->required()->type_name("FILE");
   app.add_option("--prompts", o.prompts, "prompts file: id <TAB> [characters <TAB>] pinyin")->type_name("FILE");
   app.add_option("--wav-dir", o.wav_dir, "with --prompts: where <id>.wav go")->type_name("DIR");
   app.add_option("--lab-dir", o.lab_dir, "with --prompts: where <id>.lab go")->type_name("DIR");
   app.add_option("--voice", o.speaker.voice, "espeak-ng voice")->capture_default_str();
-  app.add_option("--sample-rate", o.speaker.rate, "output rate in Hz")->capture_default_str()->check(CLI::IsMember({8000, 16000, 20000, 40000}));
-  app.add_option("--wpm", o.speaker.words_per_minute, "speaking rate, espeak words per minute")->capture_default_str()->check(CLI::Range(80, 450));
-  app.add_option("--rate-jitter", o.rate_jitter, "utterance-to-utterance rate variation (relative sd)")->capture_default_str()->check(CLI::Range(0.0, 0.3));
+  app.add_option("--sample-rate", o.speaker.rate, "output rate in Hz")
+      ->capture_default_str()
+      ->check(CLI::IsMember({8000, 16000, 20000, 40000}));
+  app.add_option("--wpm", o.speaker.words_per_minute, "speaking rate, espeak words per minute")
+      ->capture_default_str()
+      ->check(CLI::Range(80, 450));
+  app.add_option("--rate-jitter", o.rate_jitter, "utterance-to-utterance rate variation (relative sd)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.3));
   app.add_option("--pitch", o.speaker.pitch, "espeak pitch 0-100")->capture_default_str()->check(CLI::Range(0, 100));
   app.add_option("--lead", o.speaker.lead, "silence before the speech, seconds")->capture_default_str()->check(CLI::Range(0.0, 5.0));
   app.add_option("--tail", o.speaker.tail, "silence after the speech, seconds")->capture_default_str()->check(CLI::Range(0.0, 5.0));

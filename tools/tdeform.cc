@@ -90,9 +90,10 @@ int main(int argc, char** argv) {
   int ref_frame = 0;
   double rate = 200, fps = 0, handle_radius = 0, band = 3.0, stationarity = DeformOptions{}.stationarity_tolerance;
   bool htk = false, no_volume = false, echo = false, report_energy = false, fit_keys = false;
-  CLI::App app{"The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
-               "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
-               "tdeform"};
+  CLI::App app{
+      "The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
+      "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
+      "tdeform"};
   app.add_option("TRAJECTORY", input, "T1x T1y T2x T2y T3x T3y per frame, float32 ('-' = stdin)")->capture_default_str();
   app.add_option("-m,--mesh", mesh_path, "rest mesh (closed; .off .obj .ply)")->required()->type_name("FILE");
   app.add_option("-k,--keys", keys_path, "key vertices (mrcontour2mesh's keys file)")->required()->type_name("FILE");
@@ -101,19 +102,27 @@ int main(int argc, char** argv) {
   app.add_flag("--htk", htk, "the trajectory is an HTK parameter file (first 6 values per frame)");
   app.add_option("--rate", rate, "input frame rate, Hz (an HTK file gives its own)")->capture_default_str()->check(CLI::Range(0.001, 1e6));
   app.add_option("--fps", fps, "output frame rate (0 = the input's); frames interpolated linearly")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   app.add_option("--ref-frame", ref_frame, "frame whose sensors map onto the keys' rest positions")
-      ->capture_default_str()->check(CLI::Range(0, 100000000));
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000000));
   app.add_option("--ref-positions", ref_positions, "reference sensor positions instead: \"T1x T1y T2x T2y T3x T3y\" (mm)");
   auto* fit = app.add_flag("--fit-keys", fit_keys, "move the keys to the upper-midline vertices nearest the registered reference sensors");
   app.add_option("--registration", reg_in, "use this registration (scale angle_degrees tx ty)")->type_name("FILE")->excludes(fit);
   app.add_option("--save-registration", reg_out, "write the registration used")->type_name("FILE");
-  app.add_option("--band", band, "--fit-keys: half-width of the midsagittal band for key vertices, mm")->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  app.add_option("--band", band, "--fit-keys: half-width of the midsagittal band for key vertices, mm")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   app.add_option("--save-keys", keys_out, "write the keys used (after --fit-keys)")->type_name("FILE");
   app.add_option("--stationarity", stationarity, "Newton stops when the volume gradient moves less than this (relative)")
-      ->capture_default_str()->check(CLI::Range(1e-14, 1e-2));
-  app.add_option("--handle-radius", handle_radius, "each key carries the surface within R mm of it, as a sensor coil would (0 = the key vertex alone)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1000.0))->type_name("R");
+      ->capture_default_str()
+      ->check(CLI::Range(1e-14, 1e-2));
+  app.add_option("--handle-radius", handle_radius,
+                 "each key carries the surface within R mm of it, as a sensor coil would (0 = the key vertex alone)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0))
+      ->type_name("R");
   app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
   app.add_flag("--energy", report_energy, "compute the deformation energy of every frame for the summary");
   app.add_flag("-A", echo, "echo the command line to stderr");
@@ -164,7 +173,9 @@ int main(int argc, char** argv) {
       Frame f;
       while (static_cast<int>(pending.size()) <= ref_frame && src.next(f)) pending.push_back(f);
       if (static_cast<int>(pending.size()) <= ref_frame)
-        throw Error(input, "", "the trajectory has " + std::to_string(pending.size()) + " frames; --ref-frame " + std::to_string(ref_frame) + " is beyond it");
+        throw Error(
+            input, "",
+            "the trajectory has " + std::to_string(pending.size()) + " frames; --ref-frame " + std::to_string(ref_frame) + " is beyond it");
       reference = pending[ref_frame];
       reg = estimate_registration(reference, key_xy);
     }
@@ -183,7 +194,8 @@ int main(int argc, char** argv) {
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
 
     std::string face_text;
-    for (const auto& t : faces) face_text += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+    for (const auto& t : faces)
+      face_text += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
     std::unique_ptr<AtomicFile> raw;
     if (!raw_out.empty()) raw = std::make_unique<AtomicFile>(raw_out);
 
@@ -257,15 +269,19 @@ int main(int argc, char** argv) {
     }
     if (raw) raw->commit();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    std::fprintf(stderr, "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %s, "
-                 "%.1f Newton steps (%.2f by the cubic) and %.2f solves a frame (%.0f%% of the time%s)%s\n",
-                 index + 1, written, secs, static_cast<double>(written) / std::max(secs, 1e-9), max_verr,
-                 report_energy && written ? std::to_string(energy_sum / static_cast<double>(written)).c_str() : "(--energy)",
-                 written ? static_cast<double>(newton) / static_cast<double>(written) : 0.0,
-                 written ? static_cast<double>(cubic) / static_cast<double>(written) : 0.0,
-                 written ? static_cast<double>(solves) / static_cast<double>(written) : 0.0, 100 * solve_seconds / std::max(secs, 1e-9),
-                 solves ? ("; alone " + std::to_string(std::lround(static_cast<double>(written) / std::max(solve_seconds, 1e-9))) + " frames/s").c_str() : "",
-                 no_volume ? " (no volume constraint)" : "");
+    std::fprintf(
+        stderr,
+        "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %s, "
+        "%.1f Newton steps (%.2f by the cubic) and %.2f solves a frame (%.0f%% of the time%s)%s\n",
+        index + 1, written, secs, static_cast<double>(written) / std::max(secs, 1e-9), max_verr,
+        report_energy && written ? std::to_string(energy_sum / static_cast<double>(written)).c_str() : "(--energy)",
+        written ? static_cast<double>(newton) / static_cast<double>(written) : 0.0,
+        written ? static_cast<double>(cubic) / static_cast<double>(written) : 0.0,
+        written ? static_cast<double>(solves) / static_cast<double>(written) : 0.0, 100 * solve_seconds / std::max(secs, 1e-9),
+        solves
+            ? ("; alone " + std::to_string(std::lround(static_cast<double>(written) / std::max(solve_seconds, 1e-9))) + " frames/s").c_str()
+            : "",
+        no_volume ? " (no volume constraint)" : "");
     return 0;
   });
 }

@@ -17,9 +17,9 @@
 
 #include "glossa/audio/mfcc.h"
 #include "glossa/audio/sound_file.h"
+#include "glossa/io/file_batch.h"
 #include "glossa/io/htk_config.h"
 #include "glossa/io/htk_param.h"
-#include "glossa/io/file_batch.h"
 #include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
@@ -49,8 +49,9 @@ void analyse(const audio::MfccConfig& m, const io::ParamWriteOptions& save, cons
     const double want = 1.0e7 / m.source_rate;
     if (std::fabs(want - rate) > 0.5) {
       if (!o.resample)
-        throw Error(in, "", "sample rate " + std::to_string(s.rate) + " Hz, but the configuration (SOURCERATE) expects " +
-                                std::to_string(std::lround(want)) + " Hz; convert it or add --resample");
+        throw Error(in, "",
+                    "sample rate " + std::to_string(s.rate) + " Hz, but the configuration (SOURCERATE) expects " +
+                        std::to_string(std::lround(want)) + " Hz; convert it or add --resample");
       mono = audio::resample_audio(mono, rate, want);
       rate = want;
     }
@@ -74,9 +75,10 @@ int run(const Options& o, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Audio to HTK MFCC/FBANK parameter files, as HCopy computes them.\n"
-               "Usage: wav2feat [-C config] [options] IN OUT | wav2feat [-C config] -S list",
-               "wav2feat"};
+  CLI::App app{
+      "Audio to HTK MFCC/FBANK parameter files, as HCopy computes them.\n"
+      "Usage: wav2feat [-C config] [options] IN OUT | wav2feat [-C config] -S list",
+      "wav2feat"};
   app.add_option("FILES", o.args, "IN OUT (IN '-' = stdin, OUT '-' = stdout)")->type_name("FILE");
   app.add_option("-C,--config", o.configs, "HTK configuration file (repeatable, later wins)")->type_name("FILE")->allow_extra_args(false);
   app.add_option("-S,--script", o.script, "script file of 'IN OUT' pairs")->type_name("FILE");

@@ -49,8 +49,7 @@ int main(int argc, char** argv) {
     while (frames.next(f)) {
       for (int k = 0; k < 3; ++k) {
         const auto xy = reg.apply(f[2 * k], f[2 * k + 1]);
-        arap.set_target_position(handle[k],
-                                 Point(xy[0], xy[1], keys.position[k].z));
+        arap.set_target_position(handle[k], Point(xy[0], xy[1], keys.position[k].z));
       }
       arap.deform(iterations, 0);
       for (int k = 0; k < 3; ++k) {

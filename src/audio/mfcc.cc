@@ -33,8 +33,8 @@ bool flag(const io::HtkConfig& c, const std::string& key, bool def) { return c.g
 // HTK's mel filterbank over FFT bins (HSigP's InitFBank), 1-based bins as HTK numbers them.
 struct FilterBank {
   int fft_n = 0, klo = 0, khi = 0, chans = 0;
-  std::vector<int> lo_chan;    // per bin k: the channel whose upper slope bin k is on (0 = none)
-  std::vector<double> lo_wt;   // weight of that lower channel
+  std::vector<int> lo_chan;   // per bin k: the channel whose upper slope bin k is on (0 = none)
+  std::vector<double> lo_wt;  // weight of that lower channel
 };
 
 double mel(int k, double fres) { return 1127.0 * std::log(1.0 + (k - 1) * fres); }
@@ -61,7 +61,10 @@ FilterBank make_filterbank(int fft_n, double sample_period_100ns, int chans, dou
   fb.lo_chan.assign(nyquist_bin + 1, 0);
   fb.lo_wt.assign(nyquist_bin + 1, 0.0);
   for (int k = 1; k <= nyquist_bin; ++k) {
-    if (k < fb.klo || k > fb.khi) { fb.lo_chan[k] = -1; continue; }
+    if (k < fb.klo || k > fb.khi) {
+      fb.lo_chan[k] = -1;
+      continue;
+    }
     const double mk = mel(k, fres);
     int c = 1;
     while (c <= chans + 1 && cf[c] < mk) ++c;
@@ -69,9 +72,12 @@ FilterBank make_filterbank(int fft_n, double sample_period_100ns, int chans, dou
   }
   for (int k = 1; k <= nyquist_bin; ++k) {
     const int c = fb.lo_chan[k];
-    if (k < fb.klo || k > fb.khi) fb.lo_wt[k] = 0;
-    else if (c > 0) fb.lo_wt[k] = (cf[c + 1] - mel(k, fres)) / (cf[c + 1] - cf[c]);
-    else fb.lo_wt[k] = (cf[1] - mel(k, fres)) / (cf[1] - mlo);
+    if (k < fb.klo || k > fb.khi)
+      fb.lo_wt[k] = 0;
+    else if (c > 0)
+      fb.lo_wt[k] = (cf[c + 1] - mel(k, fres)) / (cf[c + 1] - cf[c]);
+    else
+      fb.lo_wt[k] = (cf[1] - mel(k, fres)) / (cf[1] - mlo);
   }
   return fb;
 }
@@ -85,8 +91,7 @@ void regression(const std::vector<double>& in, std::size_t frames, int dim, int 
   for (long t = 0; t <= last; ++t)
     for (int th = 1; th <= theta; ++th) {
       const long a = std::min(last, t + th), b = std::max(0L, t - th);
-      for (int d = 0; d < dim; ++d)
-        out[t * dim + d] += th * (in[a * dim + d] - in[b * dim + d]) / denom;
+      for (int d = 0; d < dim; ++d) out[t * dim + d] += th * (in[a * dim + d] - in[b * dim + d]) / denom;
     }
 }
 
@@ -124,8 +129,7 @@ MfccConfig mfcc_config(const io::HtkConfig& c, const std::string& where) {
   return m;
 }
 
-io::ParamFile compute_mfcc(const std::vector<float>& samples, double sample_rate, const MfccConfig& m,
-                           const std::string& name) {
+io::ParamFile compute_mfcc(const std::vector<float>& samples, double sample_rate, const MfccConfig& m, const std::string& name) {
   const double period = 1.0e7 / sample_rate;  // 100 ns per sample
   const auto win = static_cast<std::size_t>(std::lround(m.window_size / period));
   const auto shift = static_cast<std::size_t>(std::lround(m.target_rate / period));
@@ -154,13 +158,16 @@ io::ParamFile compute_mfcc(const std::vector<float>& samples, double sample_rate
   std::vector<double> stat(frames * sd), fbank(m.num_chans + 1), energy(frames);
   std::uint64_t dither_state = 0x2545F4914F6CDD1DULL;  // fixed: the same file gives the same bytes
   auto dither = [&] {
-    dither_state ^= dither_state << 13; dither_state ^= dither_state >> 7; dither_state ^= dither_state << 17;
+    dither_state ^= dither_state << 13;
+    dither_state ^= dither_state >> 7;
+    dither_state ^= dither_state << 17;
     return (static_cast<double>(dither_state >> 11) * 0x1.0p-53 * 2.0 - 1.0) * m.dither;
   };
   for (std::size_t t = 0; t < frames; ++t) {
     std::fill(buf.begin(), buf.end(), 0.0);
     for (std::size_t i = 0; i < win; ++i) buf[i] = samples[t * shift + i];
-    if (m.dither > 0) for (std::size_t i = 0; i < win; ++i) buf[i] += dither();
+    if (m.dither > 0)
+      for (std::size_t i = 0; i < win; ++i) buf[i] += dither();
     if (m.zmean_source) {
       double mean = 0;
       for (std::size_t i = 0; i < win; ++i) mean += buf[i];
@@ -168,13 +175,15 @@ io::ParamFile compute_mfcc(const std::vector<float>& samples, double sample_rate
       for (std::size_t i = 0; i < win; ++i) buf[i] -= mean;
     }
     double e = 0;
-    if (m.raw_energy) for (std::size_t i = 0; i < win; ++i) e += buf[i] * buf[i];
+    if (m.raw_energy)
+      for (std::size_t i = 0; i < win; ++i) e += buf[i] * buf[i];
     if (m.preemphasis > 0) {
       for (std::size_t i = win - 1; i > 0; --i) buf[i] -= m.preemphasis * buf[i - 1];
       buf[0] *= 1.0 - m.preemphasis;
     }
     for (std::size_t i = 0; i < win; ++i) buf[i] *= hamming[i];
-    if (!m.raw_energy) for (std::size_t i = 0; i < win; ++i) e += buf[i] * buf[i];
+    if (!m.raw_energy)
+      for (std::size_t i = 0; i < win; ++i) e += buf[i] * buf[i];
     energy[t] = e < 2.45e-308 ? -1.0e10 : std::log(e);
 
     fftw_execute(plan);
@@ -218,8 +227,7 @@ io::ParamFile compute_mfcc(const std::vector<float>& samples, double sample_rate
   if (want_e && m.enormalise) {
     const double max = *std::max_element(energy.begin(), energy.end());
     const double floor = max - (m.silfloor * std::log(10.0)) / 10.0;
-    for (std::size_t t = 0; t < frames; ++t)
-      stat[t * sd + sd - 1] = 1.0 - (max - std::max(energy[t], floor)) * m.escale;
+    for (std::size_t t = 0; t < frames; ++t) stat[t * sd + sd - 1] = 1.0 - (max - std::max(energy[t], floor)) * m.escale;
   }
   if (m.kind.has(io::qual::Z)) {  // zero mean of the cepstra (and C0), not of E
     const int nz = sd - (want_e ? 1 : 0);

@@ -1,8 +1,8 @@
 #include "glossa/audio/sound_file.h"
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 
 #include <samplerate.h>
 #include <sndfile.h>

@@ -34,8 +34,7 @@ std::vector<std::string> parse_channel_list(const std::string& list) {
   std::vector<std::string> out;
   for (auto f : split_on(list, ',')) out.emplace_back(f);
   if (out.size() != 6)
-    throw Error("--channels needs six channels (T1x,T1y,T2x,T2y,T3x,T3y), got " +
-                std::to_string(out.size()) + " in '" + list + "'");
+    throw Error("--channels needs six channels (T1x,T1y,T2x,T2y,T3x,T3y), got " + std::to_string(out.size()) + " in '" + list + "'");
   for (const auto& s : out)
     if (s.empty()) throw Error("--channels has an empty entry in '" + list + "'");
   return out;
@@ -50,16 +49,14 @@ io::Track map_channels(const io::Track& in, const ChannelMap& map, const std::st
       std::string a(alt);
       found = in.find(a);
       if (!found)
-        if (auto i = parse_int(a); i && *i >= 0 && static_cast<std::size_t>(*i) < in.channels())
-          found = static_cast<std::size_t>(*i);
+        if (auto i = parse_int(a); i && *i >= 0 && static_cast<std::size_t>(*i) < in.channels()) found = static_cast<std::size_t>(*i);
       if (found) break;
     }
     if (!found) {
       std::string have;
       for (std::size_t i = 0; i < in.names.size() && i < 24; ++i) have += (i ? " " : "") + in.names[i];
       if (in.names.size() > 24) have += " ...";
-      throw Error(name, "", "no channel '" + src + "' (the file has " + std::to_string(in.channels()) +
-                                " channels: " + have + ")");
+      throw Error(name, "", "no channel '" + src + "' (the file has " + std::to_string(in.channels()) + " channels: " + have + ")");
     }
     index.push_back(*found);
   }

@@ -6,10 +6,8 @@
 
 namespace glossa::feat {
 
-std::vector<float> apply_windows(const std::vector<float>& x, int dim,
-                                 const std::vector<io::Window>& windows) {
-  if (dim <= 0 || x.size() % static_cast<std::size_t>(dim) != 0)
-    throw Error("apply_windows: data is not a whole number of frames");
+std::vector<float> apply_windows(const std::vector<float>& x, int dim, const std::vector<io::Window>& windows) {
+  if (dim <= 0 || x.size() % static_cast<std::size_t>(dim) != 0) throw Error("apply_windows: data is not a whole number of frames");
   if (windows.empty()) throw Error("apply_windows: no windows");
   const long T = static_cast<long>(x.size() / static_cast<std::size_t>(dim));
   const std::size_t D = static_cast<std::size_t>(dim), K = windows.size(), out_dim = D * K;

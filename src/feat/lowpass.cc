@@ -37,8 +37,8 @@ void run(const Biquad& f, std::vector<double>& x) {
 
 void lowpass_zero_phase(io::Track& track, double cutoff_hz) {
   if (!(cutoff_hz > 0) || cutoff_hz >= track.rate / 2)
-    throw Error("low-pass cut-off " + std::to_string(cutoff_hz) + " Hz must be between 0 and " +
-                std::to_string(track.rate / 2) + " Hz (half the rate)");
+    throw Error("low-pass cut-off " + std::to_string(cutoff_hz) + " Hz must be between 0 and " + std::to_string(track.rate / 2) +
+                " Hz (half the rate)");
   const Biquad f = butterworth(cutoff_hz, track.rate);
   const std::size_t T = track.frames();
   if (T < 2) return;

@@ -71,11 +71,9 @@ ChannelStats read_stats(const std::string& path) {
 }
 
 void normalise(io::Track& track, const ChannelStats& stats, const std::string& stats_name) {
-  if (stats.names != track.names)
-    throw Error(stats_name, "", "statistics are for other channels than the data's");
+  if (stats.names != track.names) throw Error(stats_name, "", "statistics are for other channels than the data's");
   for (std::size_t t = 0; t < track.frames(); ++t)
-    for (std::size_t c = 0; c < track.channels(); ++c)
-      track.at(t, c) = (track.at(t, c) - stats.mean[c]) / stats.stddev[c];
+    for (std::size_t c = 0; c < track.channels(); ++c) track.at(t, c) = (track.at(t, c) - stats.mean[c]) / stats.stddev[c];
 }
 
 }  // namespace glossa::feat

@@ -44,8 +44,7 @@ struct EdgeCubic {
   double operator()(double t) const {
     const double u = t / len, h = len;
     const double u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * x0 + (u3 - 2 * u2 + u) * h * s0 + (-2 * u3 + 3 * u2) * x1 +
-           (u3 - u2) * h * s1;
+    return (2 * u3 - 3 * u2 + 1) * x0 + (u3 - 2 * u2 + u) * h * s0 + (-2 * u3 + 3 * u2) * x1 + (u3 - u2) * h * s1;
   }
 };
 
@@ -76,8 +75,7 @@ io::Track resample(const io::Track& in, double out_rate) {
   const std::size_t pad = static_cast<std::size_t>(std::ceil(64.0 / std::min(ratio, 1.0))) + 8;
   std::vector<float> src((T + pad) * C, 0.0f);
   for (std::size_t t = 0; t < T; ++t)
-    for (std::size_t c = 0; c < C; ++c)
-      src[t * C + c] = static_cast<float>(in.at(t, c) - trend[c](static_cast<double>(t)));
+    for (std::size_t c = 0; c < C; ++c) src[t * C + c] = static_cast<float>(in.at(t, c) - trend[c](static_cast<double>(t)));
   const std::size_t capacity = static_cast<std::size_t>(std::ceil(static_cast<double>(T + pad) * ratio)) + 16;
   std::vector<float> dst(capacity * C);
 
@@ -91,8 +89,8 @@ io::Track resample(const io::Track& in, double out_rate) {
   int err = src_simple(&job, SRC_SINC_BEST_QUALITY, static_cast<int>(C));
   if (err != 0) throw Error(std::string("resample: libsamplerate: ") + src_strerror(err));
   if (static_cast<std::size_t>(job.output_frames_gen) < out_frames)
-    throw Error("resample: libsamplerate produced " + std::to_string(job.output_frames_gen) +
-                " frames, " + std::to_string(out_frames) + " expected");
+    throw Error("resample: libsamplerate produced " + std::to_string(job.output_frames_gen) + " frames, " + std::to_string(out_frames) +
+                " expected");
 
   io::Track out;
   out.rate = out_rate;

@@ -13,8 +13,7 @@ namespace glossa::gen {
 GlobalVariance read_global_variance(const std::string& path) {
   std::string text = read_file(path);
   GlobalVariance g;
-  if (text.find("~h") != std::string::npos || text.find("<BEGINHMM>") != std::string::npos ||
-      text.find("~o") != std::string::npos) {
+  if (text.find("~h") != std::string::npos || text.find("<BEGINHMM>") != std::string::npos || text.find("~o") != std::string::npos) {
     hmm::ModelSet set;
     hmm::parse_mmf(text, path, set);
     if (set.models.size() != 1 || set.models[0].states.size() != 1)
@@ -59,7 +58,10 @@ struct Dim {
         for (int j = 0; j < n; ++j) {
           const int s = t + j - h;
           if (coef[j] == 0) continue;
-          if (s < 0 || s >= T) { inside = false; break; }
+          if (s < 0 || s >= T) {
+            inside = false;
+            break;
+          }
           o += coef[j] * c[s];
         }
         if (!inside && k > 0) continue;  // HTS's edge rule, as in mlpg()
@@ -91,8 +93,7 @@ void moments(const std::vector<double>& c, double& mean, double& var) {
 GvReport apply_global_variance(const PdfSequence& p, const std::vector<io::Window>& windows, const GlobalVariance& gv,
                                std::vector<double>& c, int iterations) {
   if (static_cast<int>(gv.mean.size()) != p.static_dim)
-    throw Error("global variance has " + std::to_string(gv.mean.size()) + " dimensions, the trajectory " +
-                std::to_string(p.static_dim));
+    throw Error("global variance has " + std::to_string(gv.mean.size()) + " dimensions, the trajectory " + std::to_string(p.static_dim));
   GvReport r;
   const int T = p.frames, M = p.static_dim;
   if (T < 2) return r;

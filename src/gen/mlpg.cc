@@ -49,7 +49,9 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
   std::vector<double> out(static_cast<std::size_t>(T) * static_cast<std::size_t>(M));
   // band[t][b] = R(t, t+b), b = 0..B
   std::vector<double> band(static_cast<std::size_t>(T) * static_cast<std::size_t>(B + 1)), rhs(static_cast<std::size_t>(T));
-  auto R = [&](int t, int b) -> double& { return band[static_cast<std::size_t>(t) * static_cast<std::size_t>(B + 1) + static_cast<std::size_t>(b)]; };
+  auto R = [&](int t, int b) -> double& {
+    return band[static_cast<std::size_t>(t) * static_cast<std::size_t>(B + 1) + static_cast<std::size_t>(b)];
+  };
   for (int m = 0; m < M; ++m) {
     std::fill(band.begin(), band.end(), 0.0);
     std::fill(rhs.begin(), rhs.end(), 0.0);

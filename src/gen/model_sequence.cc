@@ -10,8 +10,7 @@
 
 namespace glossa::gen {
 
-ModelResolver::ModelResolver(const hmm::ModelSet& set, const std::vector<hmm::HmmListEntry>* list,
-                             const tree::TreeSet* trees)
+ModelResolver::ModelResolver(const hmm::ModelSet& set, const std::vector<hmm::HmmListEntry>* list, const tree::TreeSet* trees)
     : set_(set), list_(list), trees_(trees) {}
 
 ModelResolver::Resolved ModelResolver::resolve(const std::string& name) const {
@@ -36,7 +35,10 @@ ModelResolver::Resolved ModelResolver::resolve(const std::string& name) const {
       for (int s = 2; s < like->num_states(); ++s) {
         const std::string* leaf = trees_->leaf_for(name, s);
         const int pool = leaf ? set_.state_macro(*leaf) : -1;
-        if (pool < 0) throw Error("no model '" + name + "', and the trees " + (leaf ? "lead state " + std::to_string(s) + " to ~s \"" + *leaf + "\", which the models lack" : "do not cover its state " + std::to_string(s)));
+        if (pool < 0)
+          throw Error("no model '" + name + "', and the trees " +
+                      (leaf ? "lead state " + std::to_string(s) + " to ~s \"" + *leaf + "\", which the models lack"
+                            : "do not cover its state " + std::to_string(s)));
         r.states.push_back(pool);
       }
       return r;
@@ -104,12 +106,11 @@ int frames_of(long long start, long long end, long long period) {
 
 }  // namespace
 
-std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set,
-                                     long long period, const std::string& source, const DurationModels& durations) {
+std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set, long long period,
+                                     const std::string& source, const DurationModels& durations) {
   std::vector<StateSpan> out;
-  const bool state_level = !labels.empty() && std::all_of(labels.begin(), labels.end(), [](const io::Label& l) {
-    return io::parse_state_name(l.name) && l.timed();
-  });
+  const bool state_level = !labels.empty() && std::all_of(labels.begin(), labels.end(),
+                                                          [](const io::Label& l) { return io::parse_state_name(l.name) && l.timed(); });
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const io::Label& l = labels[k];
     const std::string place = "label " + std::to_string(k + 1);
@@ -140,8 +141,9 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
       }
       const hmm::State& ds = durations.set->states[d.states.front()];
       if (ds.mean.size() != r.states.size())
-        throw Error(source, place, "the duration model of '" + l.name + "' has " + std::to_string(ds.mean.size()) +
-                                       " state durations, the model " + std::to_string(r.states.size()) + " states");
+        throw Error(source, place,
+                    "the duration model of '" + l.name + "' has " + std::to_string(ds.mean.size()) + " state durations, the model " +
+                        std::to_string(r.states.size()) + " states");
       if (l.timed()) {
         const int frames = frames_of(l.start, l.end, period);
         if (frames < 0) throw Error(source, place, "label ends before it starts");
@@ -158,8 +160,7 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
     } else {
       for (double d : expected) split.push_back(std::max(1, static_cast<int>(std::lround(d))));
     }
-    for (std::size_t s = 0; s < r.states.size(); ++s)
-      out.push_back({k, static_cast<int>(s) + 2, r.states[s], split[s]});
+    for (std::size_t s = 0; s < r.states.size(); ++s) out.push_back({k, static_cast<int>(s) + 2, r.states[s], split[s]});
   }
   return out;
 }

@@ -69,8 +69,8 @@ class Reader {
     auto got = get<std::uint64_t>();
     if (got != want)
       throw Error(name_, at_byte(static_cast<long long>(at)),
-                  std::string("accumulators are for another model set: ") + what + " " + std::to_string(got) +
-                      ", the models have " + std::to_string(want));
+                  std::string("accumulators are for another model set: ") + what + " " + std::to_string(got) + ", the models have " +
+                      std::to_string(want));
   }
   bool done() const { return pos_ == b_.size(); }
   void skip(std::size_t n) { pos_ += n; }

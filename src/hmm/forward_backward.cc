@@ -22,16 +22,15 @@ namespace {
 // One model's place in the composite: its emitting states occupy [offset, offset + n).
 struct Segment {
   const Transitions* t;
-  int n;                     // emitting states
+  int n;  // emitting states
   std::size_t offset;
-  double tee;                // a_{1,N}: entry straight to exit
+  double tee;  // a_{1,N}: entry straight to exit
 };
 
 }  // namespace
 
 std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last,
-                                                  const std::vector<int>& models, double beam,
-                                                  Accumulators& acc) const {
+                                                  const std::vector<int>& models, double beam, Accumulators& acc) const {
   if (last <= first || models.empty()) return std::nullopt;
   const std::size_t T = last - first, Q = models.size();
   const std::size_t D = static_cast<std::size_t>(set_.vecsize());
@@ -77,8 +76,14 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     const double* e = &ent[t * (Q + 1)];
     std::size_t qlo = Q, qhi = 0;
     for (std::size_t q = 0; q < Q; ++q)
-      if (e[q] > 0) { qlo = std::min(qlo, q); qhi = q; }
-    if (t > 0 && lo[t - 1] <= hi[t - 1]) { qlo = std::min(qlo, lo[t - 1]); qhi = std::max(qhi, hi[t - 1]); }
+      if (e[q] > 0) {
+        qlo = std::min(qlo, q);
+        qhi = q;
+      }
+    if (t > 0 && lo[t - 1] <= hi[t - 1]) {
+      qlo = std::min(qlo, lo[t - 1]);
+      qhi = std::max(qhi, hi[t - 1]);
+    }
     if (qlo > qhi) return std::nullopt;
     double best = kNegInf;
     for (std::size_t q = qlo; q <= qhi; ++q) {
@@ -107,7 +112,10 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         if (a < prune) a = 0;
         A[t * S + s] = a;
         sum += a;
-        if (a > 0) { nlo = std::min(nlo, q); nhi = q; }
+        if (a > 0) {
+          nlo = std::min(nlo, q);
+          nhi = q;
+        }
       }
     lo[t] = nlo;
     hi[t] = nhi;
@@ -180,7 +188,10 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
       for (int i = 1; i <= g.n; ++i) {
         const std::size_t si = g.offset + static_cast<std::size_t>(i - 1);
         const double a = A[t * S + si];
-        if (a == 0) { B[si] = 0; continue; }
+        if (a == 0) {
+          B[si] = 0;
+          continue;
+        }
         double b = g.t->at(i, n - 1) * xB[q];
         ta[i * n + n - 1] += a * g.t->at(i, n - 1) * xB[q] * inv_final;
         if (onward)

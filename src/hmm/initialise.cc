@@ -31,12 +31,14 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
       } else {
         for (int i = 0; i < n; ++i) {
           const double v = delta[(t - 1) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)] + safe_log(tr.at(i + 1, j + 1));
-          if (v > best) { best = v; arg = i; }
+          if (v > best) {
+            best = v;
+            arg = i;
+          }
         }
       }
       if (best == kNegInf) continue;
-      delta[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] =
-          best + set.states[m.states[j]].log_density(x);
+      delta[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = best + set.states[m.states[j]].log_density(x);
       from[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = arg;
     }
   }
@@ -44,7 +46,10 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
   int arg = -1;
   for (int i = 0; i < n; ++i) {
     const double v = delta[(T - 1) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)] + safe_log(tr.at(i + 1, n + 1));
-    if (v > best) { best = v; arg = i; }
+    if (v > best) {
+      best = v;
+      arg = i;
+    }
   }
   if (arg < 0) return kNegInf;
   path.assign(T, 0);
@@ -56,13 +61,11 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
 }
 
 // HTK's SetVFloor: the set's varFloor1 where it has one, else the minimum variance.
-double floor_of(const std::vector<double>* vfloor, double min_variance, std::size_t d) {
-  return vfloor ? (*vfloor)[d] : min_variance;
-}
+double floor_of(const std::vector<double>* vfloor, double min_variance, std::size_t d) { return vfloor ? (*vfloor)[d] : min_variance; }
 
 // Means and variances (and, with `transitions`, the transitions) from hard assignments.
-void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
-              const std::vector<std::vector<int>>& paths, const InitOptions& o, bool transitions) {
+void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs, const std::vector<std::vector<int>>& paths,
+              const InitOptions& o, bool transitions) {
   const std::size_t D = static_cast<std::size_t>(set.vecsize());
   const int n = static_cast<int>(m.states.size());
   std::vector<double> occ(static_cast<std::size_t>(n), 0), sum(static_cast<std::size_t>(n) * D, 0), sq(static_cast<std::size_t>(n) * D, 0);
@@ -112,8 +115,7 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs,
 
 }  // namespace
 
-InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>& segments,
-                            const InitOptions& o) {
+InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>& segments, const InitOptions& o) {
   const Model& m = set.models[model];
   const Transitions& tr = set.transitions[m.trans];
   if (min_duration(tr) < 0) throw Error("model " + m.name + ": its exit cannot be reached");
@@ -160,10 +162,9 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
     r.log_likelihood_per_frame = total / static_cast<double>(r.frames);
     r.history.push_back(r.log_likelihood_per_frame);
     const double per_segment = total / static_cast<double>(usable.size());
-    const bool converged =
-        it > 1 && (o.relative_epsilon > 0
-                       ? std::abs(r.log_likelihood_per_frame - previous_per_frame) <= o.relative_epsilon * std::abs(previous_per_frame)
-                       : std::abs(per_segment - previous) < o.epsilon);
+    const bool converged = it > 1 && (o.relative_epsilon > 0 ? std::abs(r.log_likelihood_per_frame - previous_per_frame) <=
+                                                                   o.relative_epsilon * std::abs(previous_per_frame)
+                                                             : std::abs(per_segment - previous) < o.epsilon);
     if (converged) break;  // HInit keeps the models of the pass before
     paths = std::move(next);
     estimate(set, m, usable, paths, o, true);

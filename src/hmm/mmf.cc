@@ -1,9 +1,9 @@
 #include "glossa/hmm/mmf.h"
 
-#include <charconv>
-#include <functional>
-#include <cmath>
 #include <cctype>
+#include <charconv>
+#include <cmath>
+#include <functional>
 #include <map>
 
 #include "glossa/util/atomic_file.h"
@@ -26,8 +26,10 @@ class Lexer {
   const Token& peek() const { return next_; }
   Token take() {
     Token t = std::move(next_);
-    if (t.kind != Token::end) advance();
-    else next_ = t;
+    if (t.kind != Token::end)
+      advance();
+    else
+      next_ = t;
     return t;
   }
 
@@ -39,8 +41,15 @@ class Lexer {
     std::size_t& i = i_;
     while (i < s.size()) {
       char c = s[i];
-      if (c == '\n') { ++line; ++i; continue; }
-      if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+      if (c == '\n') {
+        ++line;
+        ++i;
+        continue;
+      }
+      if (std::isspace(static_cast<unsigned char>(c))) {
+        ++i;
+        continue;
+      }
       if (c == '<') {
         std::size_t j = s.find('>', i);
         if (j == std::string_view::npos) throw Error(name, at_line(line), "tag has no closing '>'");
@@ -104,14 +113,25 @@ class Parser {
       const Token m = take();
       if (m.kind != Token::macro) fail(m, "expected a macro (~o, ~h, ~s, ~t, ~v, ~u), found '" + m.text + "'");
       const std::string kind = m.text;
-      if (kind == "o") { parse_options(); continue; }
+      if (kind == "o") {
+        parse_options();
+        continue;
+      }
       const std::string macro = word("a macro name");
-      if (kind == "h") parse_hmm(macro);
-      else if (kind == "s") define_state(macro);
-      else if (kind == "t") define_trans(macro);
-      else if (kind == "v") { expect_tag("VARIANCE"); set_.variance_floors[macro] = vector(); }
-      else if (kind == "u") { expect_tag("MEAN"); means_[macro] = vector(); }
-      else fail(m, "macro type ~" + kind + " is not supported (mixtures, streams and full covariances are not)");
+      if (kind == "h")
+        parse_hmm(macro);
+      else if (kind == "s")
+        define_state(macro);
+      else if (kind == "t")
+        define_trans(macro);
+      else if (kind == "v") {
+        expect_tag("VARIANCE");
+        set_.variance_floors[macro] = vector();
+      } else if (kind == "u") {
+        expect_tag("MEAN");
+        means_[macro] = vector();
+      } else
+        fail(m, "macro type ~" + kind + " is not supported (mixtures, streams and full covariances are not)");
     }
   }
 
@@ -193,8 +213,8 @@ class Parser {
   }
 
   static bool is_kind(const std::string& tag) {
-    static const char* const kinds[] = {"WAVEFORM", "LPC", "LPREFC", "LPCEPSTRA", "LPDELCEP", "IREFC", "MFCC",
-                                        "FBANK", "MELSPEC", "USER", "DISCRETE", "PLP", "ANON"};
+    static const char* const kinds[] = {"WAVEFORM", "LPC",     "LPREFC", "LPCEPSTRA", "LPDELCEP", "IREFC", "MFCC",
+                                        "FBANK",    "MELSPEC", "USER",   "DISCRETE",  "PLP",      "ANON"};
     std::string base = tag.substr(0, tag.find('_'));
     for (const char* k : kinds)
       if (base == k) return true;
@@ -300,7 +320,8 @@ class Parser {
     while (peek_tag("STATE")) {
       const Token& st = take();
       int i = count("a state number");
-      if (i < 2 || i > n - 1) fail(st, "state " + std::to_string(i) + " is not an emitting state of a " + std::to_string(n) + "-state model");
+      if (i < 2 || i > n - 1)
+        fail(st, "state " + std::to_string(i) + " is not an emitting state of a " + std::to_string(n) + "-state model");
       if (m.states[i - 2] >= 0) fail(st, "state " + std::to_string(i) + " is defined twice");
       int idx;
       if (peek().kind == Token::macro && peek().text == "s") {
@@ -401,9 +422,8 @@ namespace {
 // The MMF text item by item; `flush` takes what has built up every 64 KiB and at the end, so
 // writing a large model set never holds its whole text.
 void emit_mmf(const ModelSet& set, const std::function<void(std::string&)>& flush) {
-  std::string out = "~o\n<STREAMINFO> 1 " + std::to_string(set.options.vecsize) + "\n<VECSIZE> " +
-                    std::to_string(set.options.vecsize) + "<" + set.options.durkind + "><" + set.options.kind + "><" +
-                    set.options.covkind + ">\n";
+  std::string out = "~o\n<STREAMINFO> 1 " + std::to_string(set.options.vecsize) + "\n<VECSIZE> " + std::to_string(set.options.vecsize) +
+                    "<" + set.options.durkind + "><" + set.options.kind + "><" + set.options.covkind + ">\n";
   auto item_done = [&] {
     if (out.size() >= (std::size_t{1} << 16)) {
       flush(out);
@@ -432,12 +452,16 @@ void emit_mmf(const ModelSet& set, const std::function<void(std::string&)>& flus
     for (std::size_t k = 0; k < m.states.size(); ++k) {
       out += "<STATE> " + std::to_string(k + 2) + "\n";
       const State& s = set.states[m.states[k]];
-      if (s.macro.empty()) put_state(out, s);
-      else out += "~s " + quoted(s.macro) + "\n";
+      if (s.macro.empty())
+        put_state(out, s);
+      else
+        out += "~s " + quoted(s.macro) + "\n";
     }
     const Transitions& t = set.transitions[m.trans];
-    if (t.macro.empty()) put_trans(out, t);
-    else out += "~t " + quoted(t.macro) + "\n";
+    if (t.macro.empty())
+      put_trans(out, t);
+    else
+      out += "~t " + quoted(t.macro) + "\n";
     out += "<ENDHMM>\n";
     item_done();
   }

@@ -48,16 +48,17 @@ void ModelSet::check() const {
   for (std::size_t i = 0; i < states.size(); ++i) {
     const State& s = states[i];
     if (s.mean.size() != D || s.var.size() != D)
-      throw Error("model set: state " + (s.macro.empty() ? std::to_string(i) : "~s \"" + s.macro + "\"") +
-                  " has " + std::to_string(s.mean.size()) + " means and " + std::to_string(s.var.size()) +
-                  " variances, vector size is " + std::to_string(D));
+      throw Error("model set: state " + (s.macro.empty() ? std::to_string(i) : "~s \"" + s.macro + "\"") + " has " +
+                  std::to_string(s.mean.size()) + " means and " + std::to_string(s.var.size()) + " variances, vector size is " +
+                  std::to_string(D));
     for (double v : s.var)
       if (!(v > 0) || !std::isfinite(v)) throw Error("model set: state " + std::to_string(i) + " has a non-positive variance");
     for (double m : s.mean)
       if (!std::isfinite(m)) throw Error("model set: state " + std::to_string(i) + " has a non-finite mean");
   }
   for (const auto& [name, v] : variance_floors)
-    if (v.size() != D) throw Error("model set: ~v \"" + name + "\" has " + std::to_string(v.size()) + " values, vector size is " + std::to_string(D));
+    if (v.size() != D)
+      throw Error("model set: ~v \"" + name + "\" has " + std::to_string(v.size()) + " values, vector size is " + std::to_string(D));
   for (const Model& m : models) {
     if (m.states.empty()) throw Error("model set: model " + m.name + " has no emitting states");
     for (int s : m.states)
@@ -108,8 +109,7 @@ int ModelSet::transitions_macro(const std::string& macro) const {
   return -1;
 }
 
-ModelSet make_prototype(const std::string& name, int emitting_states, int vecsize,
-                        const std::string& kind, double self_loop) {
+ModelSet make_prototype(const std::string& name, int emitting_states, int vecsize, const std::string& kind, double self_loop) {
   if (emitting_states < 1) throw Error("prototype needs at least one emitting state");
   if (vecsize < 1) throw Error("prototype needs a positive vector size");
   ModelSet set;
@@ -118,8 +118,8 @@ ModelSet make_prototype(const std::string& name, int emitting_states, int vecsiz
   Model m;
   m.name = name;
   for (int i = 0; i < emitting_states; ++i) {
-    set.states.push_back({std::vector<double>(static_cast<std::size_t>(vecsize), 0.0),
-                          std::vector<double>(static_cast<std::size_t>(vecsize), 1.0), ""});
+    set.states.push_back(
+        {std::vector<double>(static_cast<std::size_t>(vecsize), 0.0), std::vector<double>(static_cast<std::size_t>(vecsize), 1.0), ""});
     m.states.push_back(i);
   }
   Transitions t;

@@ -17,8 +17,8 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
     const bool enough = acc.examples[mi] >= o.min_examples;
     if (!enough && acc.examples[mi] > 0) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "model %s not updated: %.0f examples, fewer than %d (-m)", m.name.c_str(),
-                    acc.examples[mi], o.min_examples);
+      std::snprintf(buf, sizeof buf, "model %s not updated: %.0f examples, fewer than %d (-m)", m.name.c_str(), acc.examples[mi],
+                    o.min_examples);
       r.kept.emplace_back(buf);
     } else if (acc.examples[mi] == 0) {
       r.kept.push_back("model " + m.name + " not updated: no examples");

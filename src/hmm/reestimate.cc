@@ -27,9 +27,8 @@ std::optional<double> with_beam(const ForwardBackward& fb, const io::ParamFile& 
 
 }  // namespace
 
-Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam,
-                                 int threads, std::vector<std::string>& warnings,
-                                 std::vector<double>* per_utterance) {
+Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam, int threads,
+                                 std::vector<std::string>& warnings, std::vector<double>* per_utterance) {
   const ForwardBackward fb(set);
   // The utterances fall into a fixed number of chunks, each accumulated in order and the chunks
   // summed in order, whatever the number of threads: floating-point sums then come out the same
@@ -44,7 +43,7 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
   std::mutex lock;
   std::optional<Accumulators> total;
   std::vector<std::optional<Accumulators>> finished(chunks);  // done, waiting for the chunks before
-  std::vector<Accumulators> spare;                           // merged storage, cleared for reuse
+  std::vector<Accumulators> spare;                            // merged storage, cleared for reuse
   std::size_t merged = 0;
   auto accumulate_chunk = [&](std::size_t c, Accumulators& acc) {
     io::ParamFile scratch;
@@ -57,8 +56,7 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
       if (!ll) {
         acc.failed += 1;
         notes[c].push_back(x.path + ": no alignment of its " + std::to_string(x.models.size()) + " labels to its " +
-                           std::to_string(x.frame_count) + " frames" + (beam.width > 0 ? " within the beam" : "") +
-                           "; skipped");
+                           std::to_string(x.frame_count) + " frames" + (beam.width > 0 ? " within the beam" : "") + "; skipped");
       }
     }
   };
@@ -100,17 +98,16 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
   return std::move(*total);
 }
 
-IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments,
-                                   const UpdateOptions& update, int max_iterations, double epsilon, double relative_epsilon,
-                                   const Beam& beam) {
+IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments, const UpdateOptions& update,
+                                   int max_iterations, double epsilon, double relative_epsilon, const Beam& beam) {
   IsolatedReport r;
   const Model& m = set.models[model];
   const int need = std::max(1, static_cast<int>(m.states.size()));  // HRest: a frame per emitting state
   std::vector<Segment> usable;
   for (const Segment& s : segments) {
     if (static_cast<int>(s.length()) < need)
-      r.warnings.push_back(s.where + ": segment of " + std::to_string(s.length()) + " frames is shorter than the " +
-                           std::to_string(need) + " model " + m.name + " needs: skipped");
+      r.warnings.push_back(s.where + ": segment of " + std::to_string(s.length()) + " frames is shorter than the " + std::to_string(need) +
+                           " model " + m.name + " needs: skipped");
     else
       usable.push_back(s);
   }

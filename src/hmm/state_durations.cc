@@ -27,9 +27,7 @@ void add_example(DurationCounts& c, std::vector<double> frames) {
   }
 }
 
-long long frame_of(long long t, long long period) {
-  return std::llround(static_cast<double>(t) / static_cast<double>(period));
-}
+long long frame_of(long long t, long long period) { return std::llround(static_cast<double>(t) / static_cast<double>(period)); }
 
 }  // namespace
 
@@ -79,8 +77,7 @@ std::size_t add_aligned_durations(const ModelSet& set, const Utterance& u, Durat
     seg.kind = u.feats.kind;
     seg.data.assign(u.feats.data.begin() + static_cast<long>(first * static_cast<std::size_t>(seg.dim)),
                     u.feats.data.begin() + static_cast<long>(last * static_cast<std::size_t>(seg.dim)));
-    const Alignment a = viterbi_align(set, {{u.models[k], u.labels[k].name, false}}, seg,
-                                      std::numeric_limits<double>::infinity(), u.path);
+    const Alignment a = viterbi_align(set, {{u.models[k], u.labels[k].name, false}}, seg, std::numeric_limits<double>::infinity(), u.path);
     std::vector<double> frames(m.states.size(), 0.0);
     for (const AlignedItem& it : a.items)
       for (std::size_t s = 0; s < it.states.size() && s < frames.size(); ++s)

@@ -9,8 +9,7 @@
 
 namespace glossa::hmm {
 
-void write_stats_file(const std::string& path, const ModelSet& set, const std::vector<int>& models,
-                      const Accumulators& acc) {
+void write_stats_file(const std::string& path, const ModelSet& set, const std::vector<int>& models, const Accumulators& acc) {
   std::string out;
   char buf[64];
   int index = 0;

@@ -30,8 +30,7 @@ std::vector<std::string> DataOptions::feature_files() const {
   return out;
 }
 
-std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& list, const std::string& program,
-                                         bool keep_frames) const {
+std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& list, const std::string& program, bool keep_frames) const {
   const LabelSource labels(mlf, label_dir, label_ext);
   const io::ByteOrder order = byte_order();
   std::vector<Utterance> out;
@@ -51,17 +50,20 @@ std::vector<Utterance> DataOptions::load(const ModelSet& set, const ModelList& l
 
 void UpdateSwitches::add_to(CLI::App& app) {
   app.add_option("-v", min_variance, "minimum variance where the models have no ~v \"varFloor1\" (HTK's)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
-  app.add_option("-m", min_examples, "minimum examples for a model to be updated")
-      ->capture_default_str()->check(CLI::Range(0, 1000000));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e30));
+  app.add_option("-m", min_examples, "minimum examples for a model to be updated")->capture_default_str()->check(CLI::Range(0, 1000000));
   app.add_option("-u", update, "parameters to update: t(ransitions) m(eans) v(ariances)")
-      ->capture_default_str()->check([](const std::string& s) {
+      ->capture_default_str()
+      ->check([](const std::string& s) {
         return s.find_first_not_of("tmv") == std::string::npos && !s.empty() ? std::string() : "only t, m and v";
       });
   app.add_option("--trans-floor", trans_floor, "floor for non-zero transition probabilities")
-      ->capture_default_str()->check(CLI::Range(0.0, 0.5));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   app.add_option("--min-occ", min_occupancy, "states with less occupancy keep their parameters")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e30));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e30));
 }
 
 UpdateOptions UpdateSwitches::options() const {
@@ -78,7 +80,9 @@ UpdateOptions UpdateSwitches::options() const {
 
 void BeamSwitch::add_to(CLI::App& app) {
   app.add_option("-t", values, "pruning beam f [increment limit], log units (0: none)")
-      ->expected(1, 3)->allow_extra_args(true)->type_name("F [I L]");
+      ->expected(1, 3)
+      ->allow_extra_args(true)
+      ->type_name("F [I L]");
 }
 
 Beam BeamSwitch::beam() const {

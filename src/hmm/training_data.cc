@@ -78,8 +78,9 @@ const io::ParamFile& Utterance::frames(io::ParamFile& scratch) const {
   if (!feats.data.empty() || frame_count == 0) return feats;
   scratch = io::read_param_file(path, {order});
   if (scratch.frames() != frame_count || scratch.dim != feats.dim)
-    throw Error(path, "", "the file changed while training: " + std::to_string(scratch.frames()) + " frames, " +
-                              std::to_string(frame_count) + " when it was checked");
+    throw Error(path, "",
+                "the file changed while training: " + std::to_string(scratch.frames()) + " frames, " + std::to_string(frame_count) +
+                    " when it was checked");
   return scratch;
 }
 
@@ -92,8 +93,8 @@ void check_features(const io::ParamFile& feats, const ModelSet& set, const std::
                     models.to_string() + " with " + std::to_string(set.vecsize()));
 }
 
-Utterance load_utterance(const std::string& path, const LabelSource& labels, const ModelSet& set,
-                         const ModelList& list, io::ByteOrder order) {
+Utterance load_utterance(const std::string& path, const LabelSource& labels, const ModelSet& set, const ModelList& list,
+                         io::ByteOrder order) {
   Utterance u;
   u.path = path;
   u.feats = io::read_param_file(path, {order});
@@ -108,8 +109,7 @@ Utterance load_utterance(const std::string& path, const LabelSource& labels, con
     const io::Label& l = u.labels[k];
     const std::string place = "label " + std::to_string(k + 1) + " of " + stem_of(path);
     const int m = list.find(l.name);
-    if (m < 0 && !list.allows_unknown())
-      throw Error(u.label_source, place, "phone '" + l.name + "' is not in the HMM list");
+    if (m < 0 && !list.allows_unknown()) throw Error(u.label_source, place, "phone '" + l.name + "' is not in the HMM list");
     u.models.push_back(m);
     if (l.timed() && l.end > end + u.feats.sample_period)
       throw Error(u.label_source, place,

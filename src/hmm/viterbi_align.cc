@@ -28,14 +28,14 @@ struct Gaussian {
 };
 
 struct Edge {
-  int from;      // flat state index
-  double cost;   // log probability
+  int from;     // flat state index
+  double cost;  // log probability
 };
 
 }  // namespace
 
-Alignment viterbi_align(const ModelSet& set, const std::vector<AlignItem>& seq, const io::ParamFile& feats,
-                        double beam, const std::string& name) {
+Alignment viterbi_align(const ModelSet& set, const std::vector<AlignItem>& seq, const io::ParamFile& feats, double beam,
+                        const std::string& name) {
   if (seq.empty()) throw Error(name, "", "nothing to align");
   const std::size_t T = feats.frames();
   // Flat emitting states: instance k's state j (0-based among its emitting states).
@@ -130,7 +130,10 @@ Alignment viterbi_align(const ModelSet& set, const std::vector<AlignItem>& seq, 
         b = start[s];
       } else {
         for (const Edge& e : in[s])
-          if (score[e.from] != kNone && score[e.from] + e.cost > b) { b = score[e.from] + e.cost; arg = e.from; }
+          if (score[e.from] != kNone && score[e.from] + e.cost > b) {
+            b = score[e.from] + e.cost;
+            arg = e.from;
+          }
       }
       if (b != kNone) {
         emit[s] = gauss[s].log_density(x);
@@ -148,10 +151,14 @@ Alignment viterbi_align(const ModelSet& set, const std::vector<AlignItem>& seq, 
   double total = kNone;
   int arg = -1;
   for (int s = 0; s < S; ++s)
-    if (score[s] != kNone && final[s] != kNone && score[s] + final[s] > total) { total = score[s] + final[s]; arg = s; }
+    if (score[s] != kNone && final[s] != kNone && score[s] + final[s] > total) {
+      total = score[s] + final[s];
+      arg = s;
+    }
   if (arg < 0)
-    throw Error(name, "", std::to_string(T) + " frames cannot hold the " + std::to_string(seq.size()) +
-                              " models of the transcript (or the beam pruned the end away)");
+    throw Error(name, "",
+                std::to_string(T) + " frames cannot hold the " + std::to_string(seq.size()) +
+                    " models of the transcript (or the beam pruned the end away)");
 
   std::vector<int> path(T);
   for (std::size_t t = T; t-- > 0;) {

@@ -14,15 +14,13 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void add_frame(Track& track, std::vector<double>& times, double time, double flag,
-               const double* values) {
+void add_frame(Track& track, std::vector<double>& times, double time, double flag, const double* values) {
   times.push_back(time);
-  for (std::size_t c = 0; c < track.names.size(); ++c)
-    track.data.push_back(flag == 0.0 ? kNaN : values[c]);
+  for (std::size_t c = 0; c < track.names.size(); ++c) track.data.push_back(flag == 0.0 ? kNaN : values[c]);
 }
 
-void parse_ascii_rows(std::string_view text, long first_line, std::size_t channels, Track& track,
-                      std::vector<double>& times, const std::string& name) {
+void parse_ascii_rows(std::string_view text, long first_line, std::size_t channels, Track& track, std::vector<double>& times,
+                      const std::string& name) {
   TextLines lines(text, name, kNoComments, first_line);
   std::vector<double> values;
   while (lines.next()) {
@@ -39,9 +37,11 @@ void parse_ascii_rows(std::string_view text, long first_line, std::size_t channe
     double row[2];
     for (std::size_t k = 0; k < tok.size(); ++k) {
       auto v = parse_double_or_nan(tok[k]);
-      if (!v || (k < 2 && std::isnan(*v)))
-        lines.fail_at(k, "expected a number, found '" + std::string(tok[k]) + "'");
-      if (k < 2) row[k] = *v; else values[k - 2] = *v;
+      if (!v || (k < 2 && std::isnan(*v))) lines.fail_at(k, "expected a number, found '" + std::string(tok[k]) + "'");
+      if (k < 2)
+        row[k] = *v;
+      else
+        values[k - 2] = *v;
     }
     add_frame(track, times, row[0], row[1], values.data());
   }
@@ -65,10 +65,15 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
     while (lines.next()) {
       const auto& tok = lines.fields();
       const std::string place = at_line(lines.number());
-      if (tok[0] == "EST_Header_End") { ended = true; break; }
+      if (tok[0] == "EST_Header_End") {
+        ended = true;
+        break;
+      }
       if (tok.size() < 2) continue;
-      if (tok[0] == "DataType") binary = tok[1] != "ascii";
-      else if (tok[0] == "ByteOrder") order = tok[1] == "10" ? ByteOrder::big : ByteOrder::little;
+      if (tok[0] == "DataType")
+        binary = tok[1] != "ascii";
+      else if (tok[0] == "ByteOrder")
+        order = tok[1] == "10" ? ByteOrder::big : ByteOrder::little;
       else if (tok[0] == "NumFrames" || tok[0] == "NumChannels") {
         auto v = parse_int(tok[1]);
         if (!v || *v < 0) throw Error(name, place, "expected a count after " + std::string(tok[0]));
@@ -80,12 +85,11 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
       }
     }
     if (!ended) throw Error(name, at_line(lines.number()), "header has no EST_Header_End");
-    if (channels < 0 || frames < 0)
-      throw Error(name, "header", "NumFrames and NumChannels are required");
+    if (channels < 0 || frames < 0) throw Error(name, "header", "NumFrames and NumChannels are required");
     if (frames > static_cast<long long>(bytes.size()) || channels > static_cast<long long>(bytes.size()))
-      throw Error(name, "header", "NumFrames " + std::to_string(frames) + " and NumChannels " +
-                                      std::to_string(channels) + " cannot fit a file of " +
-                                      std::to_string(bytes.size()) + " bytes");
+      throw Error(name, "header",
+                  "NumFrames " + std::to_string(frames) + " and NumChannels " + std::to_string(channels) + " cannot fit a file of " +
+                      std::to_string(bytes.size()) + " bytes");
     track.names.resize(static_cast<std::size_t>(channels));
     for (std::size_t c = 0; c < track.names.size(); ++c) track.names[c] = std::to_string(c);
     for (auto& [idx, n] : named) {
@@ -99,9 +103,8 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
       const std::size_t want = static_cast<std::size_t>(frames) * width * 4;
       if (bytes.size() - start != want)
         throw Error(name, at_byte(static_cast<long long>(std::min(bytes.size(), start + want))),
-                    "binary data has " + std::to_string(bytes.size() - start) + " bytes, header promises " +
-                        std::to_string(frames) + " frames of " + std::to_string(width) + " floats (" +
-                        std::to_string(want) + " bytes)");
+                    "binary data has " + std::to_string(bytes.size() - start) + " bytes, header promises " + std::to_string(frames) +
+                        " frames of " + std::to_string(width) + " floats (" + std::to_string(want) + " bytes)");
       const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start);
       std::vector<double> values(static_cast<std::size_t>(channels));
       for (long long t = 0; t < frames; ++t) {
@@ -113,8 +116,7 @@ Track parse_est_track(std::string_view bytes, const std::string& name) {
     } else {
       parse_ascii_rows(bytes.substr(lines.line_end()), lines.number() + 1, static_cast<std::size_t>(channels), track, times, name);
       if (static_cast<long long>(times.size()) != frames)
-        throw Error(name, "", "header promises " + std::to_string(frames) + " frames, file has " +
-                                  std::to_string(times.size()));
+        throw Error(name, "", "header promises " + std::to_string(frames) + " frames, file has " + std::to_string(times.size()));
     }
   }
   if (times.empty()) throw Error(name, "", "no frames");

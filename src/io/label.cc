@@ -43,8 +43,7 @@ Labels parse_htk_labels(std::string_view text, const std::string& name, long fir
   while (lines.next()) {
     const std::string place = at_line(lines.number());
     const auto& tok = lines.fields();
-    if (tok[0] == "///")
-      throw Error(name, place, "alternative transcriptions (///) are not supported");
+    if (tok[0] == "///") throw Error(name, place, "alternative transcriptions (///) are not supported");
     Label lab;
     std::size_t i = 0;
     long long t = 0;
@@ -56,14 +55,11 @@ Labels parse_htk_labels(std::string_view text, const std::string& name, long fir
         ++i;
       }
     }
-    if (lab.start >= 0 && lab.end < 0)
-      throw Error(name, place, "expected 'start end name', found a start time without an end time");
+    if (lab.start >= 0 && lab.end < 0) throw Error(name, place, "expected 'start end name', found a start time without an end time");
     if (lab.timed() && lab.end < lab.start)
-      throw Error(name, place, "label ends (" + std::to_string(lab.end) + ") before it starts (" +
-                                   std::to_string(lab.start) + ")");
+      throw Error(name, place, "label ends (" + std::to_string(lab.end) + ") before it starts (" + std::to_string(lab.start) + ")");
     lab.name = std::string(tok[i++]);
-    if (parse_double(lab.name))
-      throw Error(name, place, "expected a label name, found the number '" + lab.name + "'");
+    if (parse_double(lab.name)) throw Error(name, place, "expected a label name, found the number '" + lab.name + "'");
     if (i < tok.size()) {
       if (auto s = parse_double(tok[i])) {
         lab.score = *s;
@@ -72,8 +68,7 @@ Labels parse_htk_labels(std::string_view text, const std::string& name, long fir
     }
     while (i < tok.size()) {
       AuxLabel aux{std::string(tok[i++]), std::nullopt};
-      if (parse_double(aux.name))
-        throw Error(name, place, "unexpected number '" + aux.name + "' after the label's score");
+      if (parse_double(aux.name)) throw Error(name, place, "unexpected number '" + aux.name + "' after the label's score");
       if (i < tok.size())
         if (auto s = parse_double(tok[i])) {
           aux.score = *s;
@@ -103,8 +98,6 @@ std::string format_htk_labels(const Labels& labels) {
   return out;
 }
 
-void write_htk_labels(const std::string& path, const Labels& labels) {
-  write_file(path, format_htk_labels(labels));
-}
+void write_htk_labels(const std::string& path, const Labels& labels) { write_file(path, format_htk_labels(labels)); }
 
 }  // namespace glossa::io

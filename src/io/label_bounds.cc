@@ -15,8 +15,7 @@ std::string secs(long long t) {
 
 }  // namespace
 
-Labels fit_labels(const Labels& labels, const LabelBounds& bounds, const std::string& source,
-                  const std::string& features) {
+Labels fit_labels(const Labels& labels, const LabelBounds& bounds, const std::string& source, const std::string& features) {
   Labels out;
   for (std::size_t i = 0; i < labels.size(); ++i) {
     Label lab = labels[i];
@@ -27,8 +26,8 @@ Labels fit_labels(const Labels& labels, const LabelBounds& bounds, const std::st
     if (lab.end > bounds.end + bounds.tolerance) {
       if (!bounds.clip)
         throw Error(source, place,
-                    "label '" + lab.name + "' ends at " + secs(lab.end) + ", past the end of the features (" +
-                        features + ": " + secs(bounds.end) + "); use --clip to cut it");
+                    "label '" + lab.name + "' ends at " + secs(lab.end) + ", past the end of the features (" + features + ": " +
+                        secs(bounds.end) + "); use --clip to cut it");
       if (lab.start >= bounds.end) continue;
       lab.end = bounds.end;
     }

@@ -40,8 +40,7 @@ Mlf parse_mlf(std::string_view text, const std::string& name) {
     if (t.size() < 2 || t.front() != '"')
       throw Error(name, at_line(header_line), "expected a quoted file pattern, found '" + std::string(t) + "'");
     auto close = t.find('"', 1);
-    if (close == std::string_view::npos)
-      throw Error(name, at_line(header_line), "file pattern has no closing quote");
+    if (close == std::string_view::npos) throw Error(name, at_line(header_line), "file pattern has no closing quote");
     MlfEntry entry;
     entry.pattern = std::string(t.substr(1, close - 1));
     std::string_view rest = trim(t.substr(close + 1));
@@ -58,9 +57,7 @@ Mlf parse_mlf(std::string_view text, const std::string& name) {
         break;
       }
     const std::string_view body = text.substr(body_start, lines.line_start() - body_start);
-    if (!ended)
-      throw Error(name, at_line(lines.number()),
-                  "transcription for \"" + entry.pattern + "\" is not ended by a '.' line");
+    if (!ended) throw Error(name, at_line(lines.number()), "transcription for \"" + entry.pattern + "\" is not ended by a '.' line");
     entry.labels = parse_htk_labels(body, name, header_line + 1);
     mlf.entries.push_back(std::move(entry));
   }
@@ -79,8 +76,6 @@ std::string format_mlf(const Mlf& mlf) {
   return out;
 }
 
-void write_mlf(const std::string& path, const Mlf& mlf) {
-  write_file(path, format_mlf(mlf));
-}
+void write_mlf(const std::string& path, const Mlf& mlf) { write_file(path, format_mlf(mlf)); }
 
 }  // namespace glossa::io

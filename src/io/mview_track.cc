@@ -44,9 +44,13 @@ std::size_t stored(const matvar_t* v) {
 std::size_t class_size(matio_classes c) {
   switch (c) {
     case MAT_C_DOUBLE: return 8;
-    case MAT_C_SINGLE: case MAT_C_INT32: case MAT_C_UINT32: return 4;
-    case MAT_C_INT16: case MAT_C_UINT16: return 2;
-    case MAT_C_INT8: case MAT_C_UINT8: return 1;
+    case MAT_C_SINGLE:
+    case MAT_C_INT32:
+    case MAT_C_UINT32: return 4;
+    case MAT_C_INT16:
+    case MAT_C_UINT16: return 2;
+    case MAT_C_INT8:
+    case MAT_C_UINT8: return 1;
     default: return 0;
   }
 }
@@ -114,8 +118,7 @@ std::optional<std::string> inflate_variable(const unsigned char* data, std::size
   inflateEnd(&z);
   if (status != Z_STREAM_END || out.size() < 8) return std::nullopt;
   const auto* b = reinterpret_cast<const unsigned char*>(out.data());
-  if (load<std::uint32_t>(b, order) != 14 || load<std::uint32_t>(b + 4, order) + std::size_t{8} != out.size())
-    return std::nullopt;
+  if (load<std::uint32_t>(b, order) != 14 || load<std::uint32_t>(b + 4, order) + std::size_t{8} != out.size()) return std::nullopt;
   return out.substr(8);
 }
 

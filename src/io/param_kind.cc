@@ -7,25 +7,22 @@
 namespace glossa::io {
 namespace {
 
-constexpr std::array<const char*, 13> kBaseNames = {
-    "WAVEFORM", "LPC", "LPREFC", "LPCEPSTRA", "LPDELCEP", "IREFC", "MFCC",
-    "FBANK",    "MELSPEC", "USER", "DISCRETE", "PLP", "ANON"};
+constexpr std::array<const char*, 13> kBaseNames = {"WAVEFORM", "LPC",     "LPREFC", "LPCEPSTRA", "LPDELCEP", "IREFC", "MFCC",
+                                                    "FBANK",    "MELSPEC", "USER",   "DISCRETE",  "PLP",      "ANON"};
 
 struct QualName {
   char letter;
   std::uint16_t bit;
 };
 // HTK's own order when it prints a kind.
-constexpr std::array<QualName, 8> kQuals = {{{'E', qual::E}, {'D', qual::D}, {'N', qual::N},
-                                             {'A', qual::A}, {'C', qual::C}, {'K', qual::K},
-                                             {'Z', qual::Z}, {'0', qual::Zero}}};
+constexpr std::array<QualName, 8> kQuals = {
+    {{'E', qual::E}, {'D', qual::D}, {'N', qual::N}, {'A', qual::A}, {'C', qual::C}, {'K', qual::K}, {'Z', qual::Z}, {'0', qual::Zero}}};
 
 }  // namespace
 
 bool ParamKind::stored_as_shorts() const {
   BaseKind b = base();
-  return has(qual::C) || b == BaseKind::waveform || b == BaseKind::discrete ||
-         b == BaseKind::irefc;
+  return has(qual::C) || b == BaseKind::waveform || b == BaseKind::discrete || b == BaseKind::irefc;
 }
 
 std::string ParamKind::to_string() const {
@@ -50,14 +47,12 @@ ParamKind ParamKind::parse(std::string_view text) {
         code |= q.bit;
         found = true;
       }
-    if (!found)
-      throw Error("parameter kind '" + std::string(text) + "': unknown qualifier _" + letter);
+    if (!found) throw Error("parameter kind '" + std::string(text) + "': unknown qualifier _" + letter);
     base.remove_suffix(2);
   }
   for (std::size_t i = 0; i < kBaseNames.size(); ++i)
     if (base == kBaseNames[i]) return {static_cast<std::uint16_t>(code | i)};
-  throw Error("parameter kind '" + std::string(text) + "': unknown base kind " +
-              std::string(base));
+  throw Error("parameter kind '" + std::string(text) + "': unknown base kind " + std::string(base));
 }
 
 }  // namespace glossa::io

@@ -36,8 +36,7 @@ Labels apply_phone_map(const Labels& labels, const PhoneMap& map, const std::str
 Labels merge_repeats(const Labels& labels) {
   Labels out;
   for (const Label& lab : labels) {
-    if (!out.empty() && out.back().name == lab.name && out.back().timed() && lab.timed() &&
-        out.back().end == lab.start) {
+    if (!out.empty() && out.back().name == lab.name && out.back().timed() && lab.timed() && out.back().end == lab.start) {
       out.back().end = lab.end;
       continue;
     }

@@ -15,14 +15,12 @@ std::vector<float> read_raw_floats(const std::string& path, int dim) {
   const std::size_t frame_bytes = 4 * static_cast<std::size_t>(dim);
   if (bytes.size() % frame_bytes != 0)
     throw Error(path, at_byte(static_cast<long long>(bytes.size() - bytes.size() % frame_bytes)),
-                "stream of " + std::to_string(bytes.size()) + " bytes is not a whole number of " +
-                    std::to_string(dim) + "-float frames");
+                "stream of " + std::to_string(bytes.size()) + " bytes is not a whole number of " + std::to_string(dim) + "-float frames");
   std::vector<float> data(bytes.size() / 4);
   std::memcpy(data.data(), bytes.data(), bytes.size());
   for (std::size_t i = 0; i < data.size(); ++i)
     if (!std::isfinite(data[i]))
-      throw Error(path, at_byte(static_cast<long long>(4 * i)),
-                  "value is not a finite number (frame " + std::to_string(i / dim) + ")");
+      throw Error(path, at_byte(static_cast<long long>(4 * i)), "value is not a finite number (frame " + std::to_string(i / dim) + ")");
   return data;
 }
 
@@ -48,9 +46,9 @@ bool RawFrameReader::next(float* frame) {
   if (got == 0 && std::feof(file_)) return false;
   if (got != want) {
     if (std::ferror(file_)) throw Error(path_, "", "read error");
-    throw Error(path_, at_byte(frames_ * 4 * dim_),
-                "stream ends inside frame " + std::to_string(frames_) + " (" +
-                    std::to_string(got) + " of " + std::to_string(dim_) + " floats)");
+    throw Error(
+        path_, at_byte(frames_ * 4 * dim_),
+        "stream ends inside frame " + std::to_string(frames_) + " (" + std::to_string(got) + " of " + std::to_string(dim_) + " floats)");
   }
   for (std::size_t j = 0; j < want; ++j)
     if (!std::isfinite(frame[j]))

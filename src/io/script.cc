@@ -5,8 +5,7 @@
 
 namespace glossa::io {
 
-std::vector<ScriptEntry> parse_script(std::string_view text, const std::string& name,
-                                      ScriptColumns columns) {
+std::vector<ScriptEntry> parse_script(std::string_view text, const std::string& name, ScriptColumns columns) {
   std::vector<ScriptEntry> out;
   TextLines lines(text, name);
   while (lines.next()) {

@@ -13,12 +13,10 @@ Labels parse_seconds_labels(std::string_view text, const std::string& name) {
   while (lines.next()) {
     const auto& tok = lines.fields();
     const std::string place = at_line(lines.number());
-    if (tok.size() < 3)
-      throw Error(name, place, "expected 'start end name' in seconds, found " + std::to_string(tok.size()) + " fields");
+    if (tok.size() < 3) throw Error(name, place, "expected 'start end name' in seconds, found " + std::to_string(tok.size()) + " fields");
     auto s = parse_double(tok[0]), e = parse_double(tok[1]);
     if (!s || !e || *s < 0)
-      throw Error(name, place, "expected start and end times in seconds, found '" + std::string(tok[0]) + " " +
-                                   std::string(tok[1]) + "'");
+      throw Error(name, place, "expected start and end times in seconds, found '" + std::string(tok[0]) + " " + std::string(tok[1]) + "'");
     if (*e < *s) throw Error(name, place, "label ends before it starts");
     if (*e > kMaxHtkSeconds) throw Error(name, place, "time " + std::string(tok[1]) + " s is beyond what HTK labels can hold");
     Label lab;

@@ -21,8 +21,7 @@ Track parse_table_track(std::string_view text, const std::string& name, char sep
   std::optional<std::size_t> time_col;
   for (std::size_t c = 0; c < header.size(); ++c) {
     std::string l = lower(header[c]);
-    if (header[c].empty())
-      lines.fail_at(c, "empty column name");
+    if (header[c].empty()) lines.fail_at(c, "empty column name");
     if (!time_col && (l == "time" || l == "time_s" || l == "t" || l == "sec" || l == "seconds"))
       time_col = c;
     else
@@ -37,8 +36,10 @@ Track parse_table_track(std::string_view text, const std::string& name, char sep
       auto v = parse_double_or_nan(cells[c]);
       if (!v || (time_col == c && std::isnan(*v)))
         lines.fail_at(c, "expected a number in column '" + std::string(header[c]) + "', found '" + std::string(cells[c]) + "'");
-      if (time_col == c) times.push_back(*v);
-      else track.data.push_back(*v);
+      if (time_col == c)
+        times.push_back(*v);
+      else
+        track.data.push_back(*v);
     }
   }
   if (track.frames() == 0) throw Error(name, "", "no data rows");
@@ -53,8 +54,6 @@ Track parse_table_track(std::string_view text, const std::string& name, char sep
   return track;
 }
 
-Track read_table_track(const std::string& path, char sep, double rate) {
-  return parse_table_track(read_file(path), path, sep, rate);
-}
+Track read_table_track(const std::string& path, char sep, double rate) { return parse_table_track(read_file(path), path, sep, rate); }
 
 }  // namespace glossa::io

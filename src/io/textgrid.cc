@@ -32,10 +32,8 @@ void append_utf8(std::string& out, std::uint32_t cp) {
 // Praat writes UTF-16 with a byte-order mark when a text is not plain ASCII.
 std::string to_utf8(std::string_view bytes, const std::string& name) {
   auto b = [&](std::size_t i) { return static_cast<unsigned char>(bytes[i]); };
-  if (bytes.size() >= 3 && b(0) == 0xEF && b(1) == 0xBB && b(2) == 0xBF)
-    return std::string(bytes.substr(3));
-  if (bytes.size() < 2 || !((b(0) == 0xFF && b(1) == 0xFE) || (b(0) == 0xFE && b(1) == 0xFF)))
-    return std::string(bytes);
+  if (bytes.size() >= 3 && b(0) == 0xEF && b(1) == 0xBB && b(2) == 0xBF) return std::string(bytes.substr(3));
+  if (bytes.size() < 2 || !((b(0) == 0xFF && b(1) == 0xFE) || (b(0) == 0xFE && b(1) == 0xFF))) return std::string(bytes);
   const bool le = b(0) == 0xFF;
   std::string out;
   for (std::size_t i = 2; i + 1 < bytes.size(); i += 2) {
@@ -67,9 +65,19 @@ std::vector<Token> tokenize(const std::string& text, const std::string& name) {
   const std::size_t n = text.size();
   while (i < n) {
     char c = text[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (c == ' ' || c == '\t' || c == '\r' || c == '=' || c == ':') { ++i; continue; }
-    if (c == '!') { while (i < n && text[i] != '\n') ++i; continue; }
+    if (c == '\n') {
+      ++line;
+      ++i;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r' || c == '=' || c == ':') {
+      ++i;
+      continue;
+    }
+    if (c == '!') {
+      while (i < n && text[i] != '\n') ++i;
+      continue;
+    }
     if (c == '[') {  // "item [1]" index
       while (i < n && text[i] != ']' && text[i] != '\n') ++i;
       if (i < n && text[i] == ']') ++i;
@@ -81,7 +89,11 @@ std::vector<Token> tokenize(const std::string& text, const std::string& name) {
       for (;;) {
         if (i >= n) throw Error(name, at_line(t.line), "string has no closing quote");
         if (text[i] == '"') {
-          if (i + 1 < n && text[i + 1] == '"') { t.text += '"'; i += 2; continue; }
+          if (i + 1 < n && text[i + 1] == '"') {
+            t.text += '"';
+            i += 2;
+            continue;
+          }
           ++i;
           break;
         }
@@ -109,8 +121,7 @@ class Cursor {
   Cursor(std::vector<Token> t, const std::string& name) : t_(std::move(t)), name_(name) {}
   double number(const char* what) {
     const Token& t = take(what);
-    if (t.kind != Token::number)
-      throw Error(name_, at_line(t.line), std::string("expected ") + what + ", found '" + t.text + "'");
+    if (t.kind != Token::number) throw Error(name_, at_line(t.line), std::string("expected ") + what + ", found '" + t.text + "'");
     if (!(std::fabs(t.value) <= kMaxHtkSeconds))
       throw Error(name_, at_line(t.line), std::string(what) + " " + t.text + " is beyond what HTK labels can hold");
     return t.value;
@@ -148,8 +159,7 @@ TextGrid parse_textgrid(std::string_view bytes, const std::string& name) {
   Cursor c(tokenize(to_utf8(bytes, name), name), name);
   if (c.string("\"ooTextFile\"") != "ooTextFile")
     throw Error(name, at_line(1), "not a Praat text file (expected File type = \"ooTextFile\")");
-  if (c.string("\"TextGrid\"") != "TextGrid")
-    throw Error(name, at_line(2), "not a TextGrid (expected Object class = \"TextGrid\")");
+  if (c.string("\"TextGrid\"") != "TextGrid") throw Error(name, at_line(2), "not a TextGrid (expected Object class = \"TextGrid\")");
   TextGrid g;
   g.xmin = c.number("xmin");
   g.xmax = c.number("xmax");
@@ -165,15 +175,13 @@ TextGrid parse_textgrid(std::string_view bytes, const std::string& name) {
     const double count = c.number("the number of intervals");
     if (count < 0 || count != static_cast<long>(count)) throw Error(name, at_line(c.line()), "bad interval count");
     const bool points = tier.tier_class == "TextTier";
-    if (!points && tier.tier_class != "IntervalTier")
-      throw Error(name, at_line(c.line()), "unknown tier class '" + tier.tier_class + "'");
+    if (!points && tier.tier_class != "IntervalTier") throw Error(name, at_line(c.line()), "unknown tier class '" + tier.tier_class + "'");
     for (long i = 0; i < static_cast<long>(count); ++i) {
       TextGridInterval it;
       it.xmin = c.number(points ? "a point time" : "interval xmin");
       it.xmax = points ? it.xmin : c.number("interval xmax");
       it.text = c.string(points ? "a point mark" : "interval text");
-      if (it.xmax < it.xmin)
-        throw Error(name, at_line(c.line()), "interval ends before it starts in tier '" + tier.name + "'");
+      if (it.xmax < it.xmin) throw Error(name, at_line(c.line()), "interval ends before it starts in tier '" + tier.name + "'");
       tier.items.push_back(std::move(it));
     }
     g.tiers.push_back(std::move(tier));

@@ -25,8 +25,7 @@ double rate_from_times(const std::vector<double>& times, const std::string& name
     const double d = times[i] - times[i - 1];
     if (std::abs(d - step) > 0.01 * step)
       throw Error(name, "frame " + std::to_string(i),
-                  "frame times are not evenly spaced (step " + std::to_string(d) + " s, expected " +
-                      std::to_string(step) + " s)");
+                  "frame times are not evenly spaced (step " + std::to_string(d) + " s, expected " + std::to_string(step) + " s)");
   }
   return 1.0 / step;
 }

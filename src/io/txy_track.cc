@@ -23,8 +23,10 @@ Track parse_txy_track(std::string_view text, const std::string& name) {
     for (std::size_t k = 0; k < lines.size(); ++k) {
       auto v = parse_double(lines[k]);
       if (!v) lines.fail_at(k, "expected a number, found '" + std::string(lines[k]) + "'");
-      if (k == 0) times.push_back(*v * 1e-6);
-      else track.data.push_back(*v == 1000000.0 ? std::numeric_limits<double>::quiet_NaN() : *v);
+      if (k == 0)
+        times.push_back(*v * 1e-6);
+      else
+        track.data.push_back(*v == 1000000.0 ? std::numeric_limits<double>::quiet_NaN() : *v);
     }
   }
   if (times.empty()) throw Error(name, at_line(1), "empty file, expected XRMB .txy rows");

@@ -21,14 +21,11 @@ Window parse_window(std::string_view text, const std::string& name) {
                 "expected an odd number of coefficients first, found '" + std::string(tokens[0].first) + "'");
   if (tokens.size() != static_cast<std::size_t>(*n) + 1)
     throw Error(name, at_line(tokens.back().second),
-                "window declares " + std::to_string(*n) + " coefficients but has " +
-                    std::to_string(tokens.size() - 1));
+                "window declares " + std::to_string(*n) + " coefficients but has " + std::to_string(tokens.size() - 1));
   Window w;
   for (std::size_t i = 1; i < tokens.size(); ++i) {
     auto v = parse_double(tokens[i].first);
-    if (!v)
-      throw Error(name, at_line(tokens[i].second),
-                  "expected a number, found '" + std::string(tokens[i].first) + "'");
+    if (!v) throw Error(name, at_line(tokens[i].second), "expected a number, found '" + std::string(tokens[i].first) + "'");
     w.coef.push_back(*v);
   }
   return w;
@@ -46,12 +43,8 @@ std::string format_window(const Window& w) {
   return out + "\n";
 }
 
-void write_window(const std::string& path, const Window& w) {
-  write_file(path, format_window(w));
-}
+void write_window(const std::string& path, const Window& w) { write_file(path, format_window(w)); }
 
-std::vector<Window> default_windows() {
-  return {Window{{1.0}}, Window{{-0.5, 0.0, 0.5}}, Window{{1.0, -2.0, 1.0}}};
-}
+std::vector<Window> default_windows() { return {Window{{1.0}}, Window{{-0.5, 0.0, 0.5}}, Window{{1.0, -2.0, 1.0}}}; }
 
 }  // namespace glossa::io

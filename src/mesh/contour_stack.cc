@@ -63,8 +63,8 @@ ContourStack parse_contours(std::string_view text, const std::string& name) {
   if (stack.empty()) throw Error(name, at_line(1), "empty contour stack: no 'contour' blocks");
   for (std::size_t i = 0; i < stack.size(); ++i)
     if (stack[i].points.size() < 3)
-      throw Error(name, at_line(starts[i]), "contour " + std::to_string(i + 1) + " has " +
-                                                std::to_string(stack[i].points.size()) + " points, fewer than 3");
+      throw Error(name, at_line(starts[i]),
+                  "contour " + std::to_string(i + 1) + " has " + std::to_string(stack[i].points.size()) + " points, fewer than 3");
   return out;
 }
 

@@ -85,7 +85,7 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
     m.linear.unconstrained(X, m.ustar);  // eq. 15
     m.linear.place_keys(X, m.star_rows);
     put_free(m.ustar, m.star_rows);
-    if (m.opt.preserve_volume) {  // eq. 16
+    if (m.opt.preserve_volume) {             // eq. 16
       m.linear.place_keys(X, m.shape_rows);  // its free rows are written by every step
       m.newton.correct(m.star_rows, m.ustar, m.shape_rows, rep);
       shape = &m.shape_rows;
@@ -100,7 +100,8 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
   for (std::size_t v = 0; v < row_of.size(); ++v)
     for (int r = 0; r < 3; ++r) out[v][r] = (*shape)(row_of[v], r);
   if (m.opt.preserve_volume && !(std::abs(rep.volume - m.V0) <= m.opt.volume_tolerance * std::abs(m.V0)))
-    throw Error("the volume constraint did not converge (relative error " + std::to_string(std::abs(rep.volume - m.V0) / std::abs(m.V0)) + ")");
+    throw Error("the volume constraint did not converge (relative error " + std::to_string(std::abs(rep.volume - m.V0) / std::abs(m.V0)) +
+                ")");
   for (const Vec& q : out)
     for (double x : q)
       if (!std::isfinite(x)) throw Error("the deformation produced a non-finite vertex");

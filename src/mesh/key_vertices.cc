@@ -35,8 +35,7 @@ KeyVertices snap(const Mesh& m, const std::array<Vec3, 3>& targets, double band)
     double best = std::numeric_limits<double>::infinity();
     for (auto v : cand) {
       const auto& p = m.point(v);
-      const double d = std::pow(p.x() - targets[i].x, 2) + std::pow(p.y() - targets[i].y, 2) +
-                       std::pow(p.z() - targets[i].z, 2);
+      const double d = std::pow(p.x() - targets[i].x, 2) + std::pow(p.y() - targets[i].y, 2) + std::pow(p.z() - targets[i].z, 2);
       if (d < best) {
         best = d;
         k.index[i] = v.idx();
@@ -51,9 +50,7 @@ KeyVertices snap(const Mesh& m, const std::array<Vec3, 3>& targets, double band)
 
 }  // namespace
 
-KeyVertices keys_from_landmarks(const Mesh& m, const std::array<Vec3, 3>& landmarks, double band) {
-  return snap(m, landmarks, band);
-}
+KeyVertices keys_from_landmarks(const Mesh& m, const std::array<Vec3, 3>& landmarks, double band) { return snap(m, landmarks, band); }
 
 KeyVertices keys_along_midline(const Mesh& m, const std::array<double, 3>& distances, double band) {
   CGAL::Polygon_mesh_slicer<Mesh, Kernel> slicer(m);
@@ -95,8 +92,7 @@ void write_keys(const std::string& path, const KeyVertices& k) {
   std::string out = "# glossa key vertices: name, vertex index, rest position x y z (mm)\n";
   char buf[128];
   for (int i = 0; i < 3; ++i) {
-    std::snprintf(buf, sizeof buf, "T%d %zu %.6f %.6f %.6f\n", i + 1, k.index[i], k.position[i].x,
-                  k.position[i].y, k.position[i].z);
+    std::snprintf(buf, sizeof buf, "T%d %zu %.6f %.6f %.6f\n", i + 1, k.index[i], k.position[i].x, k.position[i].y, k.position[i].z);
     out += buf;
   }
   write_file(path, out);

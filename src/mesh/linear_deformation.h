@@ -66,13 +66,13 @@ class LinearDeformation {
   std::vector<std::array<int, 3>> faces_;
   std::vector<Eigen::Matrix3d> pinv_;  // P^-1 per face (eq. 9)
   std::vector<Handle> handles_;
-  std::vector<int> unknown_of_;        // unknown -> vertex
-  std::vector<int> row_of_;            // vertex -> row: the unknowns first, then the held vertices
+  std::vector<int> unknown_of_;          // unknown -> vertex
+  std::vector<int> row_of_;              // vertex -> row: the unknowns first, then the held vertices
   Eigen::SparseMatrix<double> Af_, Ak_;  // A's columns: the free vertices, the three keys
-  Eigen::MatrixXd B_;                  // 3M x 3, with the handles' rest offsets moved in
+  Eigen::MatrixXd B_;                    // 3M x 3, with the handles' rest offsets moved in
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-  LdltSweep sweep_;                    // the factor, laid out for three right-hand sides
-  Eigen::MatrixXd Z0_, Zk_;            // n_f x 3 each
+  LdltSweep sweep_;          // the factor, laid out for three right-hand sides
+  Eigen::MatrixXd Z0_, Zk_;  // n_f x 3 each
 };
 
 }  // namespace glossa::mesh

@@ -17,7 +17,10 @@ Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z
 double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-double dist2(const Vec3& a, const Vec3& b) { Vec3 d = sub(a, b); return dot(d, d); }
+double dist2(const Vec3& a, const Vec3& b) {
+  Vec3 d = sub(a, b);
+  return dot(d, d);
+}
 
 // Squared distance from q to the segment a-b.
 double seg_d2(const Vec3& q, const Vec3& a, const Vec3& b) {
@@ -95,8 +98,14 @@ double band_path(const std::vector<Vec3>& A, const std::vector<Vec3>& B, std::ve
       if (i == 0 && j == 0) continue;
       double best = std::numeric_limits<double>::infinity();
       char how = 0;
-      if (i > 0 && cost[(i - 1) * W + j] + diag(i, j) < best) { best = cost[(i - 1) * W + j] + diag(i, j); how = 1; }
-      if (j > 0 && cost[i * W + j - 1] + diag(i, j) < best) { best = cost[i * W + j - 1] + diag(i, j); how = 2; }
+      if (i > 0 && cost[(i - 1) * W + j] + diag(i, j) < best) {
+        best = cost[(i - 1) * W + j] + diag(i, j);
+        how = 1;
+      }
+      if (j > 0 && cost[i * W + j - 1] + diag(i, j) < best) {
+        best = cost[i * W + j - 1] + diag(i, j);
+        how = 2;
+      }
       cost[i * W + j] = best;
       came[i * W + j] = how;
     }
@@ -104,7 +113,10 @@ double band_path(const std::vector<Vec3>& A, const std::vector<Vec3>& B, std::ve
   for (std::size_t i = na, j = nb; i > 0 || j > 0;) {
     const char how = came[i * W + j];
     steps.push_back(how);
-    if (how == 1) --i; else --j;
+    if (how == 1)
+      --i;
+    else
+      --j;
   }
   std::reverse(steps.begin(), steps.end());
   return cost[na * W + nb];
@@ -214,7 +226,10 @@ std::vector<Vec3> simplify_closed(const std::vector<Vec3>& p, int n) {
     std::size_t lo = 0, hi = limits.size() - 1;  // the largest admits every chord still allowed, if any n-gon is left
     while (lo < hi) {
       const std::size_t mid = (lo + hi) / 2;
-      if (fit(limits[mid])) hi = mid; else lo = mid + 1;
+      if (fit(limits[mid]))
+        hi = mid;
+      else
+        lo = mid + 1;
     }
     if (!fit(limits[lo])) throw Error("no simple polygon of " + std::to_string(n) + " of the outline's points (does it cross itself?)");
     std::vector<std::size_t> idx(K + 1, N);
@@ -298,7 +313,10 @@ Mesh loft_contours(const ContourStack& all, int points, const std::string& name)
       for (std::size_t s = 0; s < n; ++s) {
         for (std::size_t i = 0; i < n; ++i) turned[i] = r[(i + s) % n];
         const double d = band_path(prev, turned, steps);
-        if (d < best) { best = d; shift = s; }
+        if (d < best) {
+          best = d;
+          shift = s;
+        }
       }
       for (std::size_t i = 0; i < n; ++i) turned[i] = r[(i + shift) % n];
       r = std::move(turned);
@@ -327,8 +345,10 @@ Mesh loft_contours(const ContourStack& all, int points, const std::string& name)
     for (const Vec3& p : walk) walk_ids.push_back(m.add_vertex(Point(p.x, p.y, p.z)));
     if (walk.size() == 1) {
       for (std::size_t i = 0; i < n; ++i) {
-        if (first) m.add_face(walk_ids[0], ids[ring][(i + 1) % n], ids[ring][i]);
-        else m.add_face(walk_ids[0], ids[ring][i], ids[ring][(i + 1) % n]);
+        if (first)
+          m.add_face(walk_ids[0], ids[ring][(i + 1) % n], ids[ring][i]);
+        else
+          m.add_face(walk_ids[0], ids[ring][i], ids[ring][(i + 1) % n]);
       }
       return;
     }
@@ -342,8 +362,10 @@ Mesh loft_contours(const ContourStack& all, int points, const std::string& name)
       if (dist2(walk[j], r[0]) < dist2(walk[start], r[0])) start = j;
     std::rotate(walk.begin(), walk.begin() + static_cast<long>(start), walk.end());
     std::rotate(walk_ids.begin(), walk_ids.begin() + static_cast<long>(start), walk_ids.end());
-    if (first) add_band(m, walk, walk_ids, r, ids[ring]);
-    else add_band(m, r, ids[ring], walk, walk_ids);
+    if (first)
+      add_band(m, walk, walk_ids, r, ids[ring]);
+    else
+      add_band(m, r, ids[ring], walk, walk_ids);
   };
   cap(all.first_apex, 0, true);
   cap(all.last_apex, rings.size() - 1, false);

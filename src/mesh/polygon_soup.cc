@@ -20,8 +20,7 @@ constexpr io::LineSyntax kMeshText{'#', true};
 
 double coordinate(std::string_view token, const std::string& name, long line) {
   const auto v = parse_double(token);
-  if (!v || !std::isfinite(*v))
-    throw Error(name, at_line(line), "expected a finite coordinate, found '" + std::string(token) + "'");
+  if (!v || !std::isfinite(*v)) throw Error(name, at_line(line), "expected a finite coordinate, found '" + std::string(token) + "'");
   return *v;
 }
 
@@ -65,8 +64,7 @@ PolygonSoup parse_off(std::string_view text, const std::string& name) {
   for (long long f = 0; f < *nf; ++f) {
     const auto& [line, tok] = rows[1 + *nv + f];
     auto n = parse_int(tok[0]);
-    if (!n || *n < 1 || static_cast<std::size_t>(*n) + 1 > tok.size())
-      throw Error(name, at_line(line), "expected a face 'n i1 ... in'");
+    if (!n || *n < 1 || static_cast<std::size_t>(*n) + 1 > tok.size()) throw Error(name, at_line(line), "expected a face 'n i1 ... in'");
     std::vector<std::size_t> face;
     for (long long k = 1; k <= *n; ++k) {
       auto v = parse_int(tok[k]);
@@ -169,7 +167,9 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::string& name) {
       if (format || tok.size() != 3 || tok[2] != "1.0" ||
           (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
         throw bad("expected one 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-      h.format = tok[1] == "ascii" ? PlyHeader::Format::ascii : tok[1] == "binary_little_endian" ? PlyHeader::Format::little : PlyHeader::Format::big;
+      h.format = tok[1] == "ascii"                  ? PlyHeader::Format::ascii
+                 : tok[1] == "binary_little_endian" ? PlyHeader::Format::little
+                                                    : PlyHeader::Format::big;
       format = true;
     } else if (key == "element") {
       const auto count = tok.size() == 3 ? parse_int(tok[2]) : std::nullopt;
@@ -228,15 +228,14 @@ class PlyBody {
       std::memcpy(&d, &u, 8);
       return d;
     }
-    if (t.is_signed && (u >> (8 * t.size - 1)) & 1) return static_cast<double>(static_cast<std::int64_t>(u | (~std::uint64_t{0} << (8 * t.size))));
+    if (t.is_signed && (u >> (8 * t.size - 1)) & 1)
+      return static_cast<double>(static_cast<std::int64_t>(u | (~std::uint64_t{0} << (8 * t.size))));
     return static_cast<double>(u);
   }
 
   // Bytes (binary) or tokens (ASCII) left, to bound what a count may claim.
   std::size_t left() const { return bytes_.size() - pos_; }
-  std::string where() const {
-    return format_ == PlyHeader::Format::ascii ? at_line(line_) : "byte " + std::to_string(pos_);
-  }
+  std::string where() const { return format_ == PlyHeader::Format::ascii ? at_line(line_) : "byte " + std::to_string(pos_); }
 
  private:
   double next_text(const PlyType& t, const std::string& what) {
@@ -304,22 +303,27 @@ PolygonSoup parse_ply(std::string_view bytes, const std::string& name) {
           const double v = body.next(p.value, "property " + p.name + " of " + what_entry);
           for (int c = 0; c < 3; ++c)
             if (vertex && xyz[c] == static_cast<int>(i)) {
-              if (!std::isfinite(v)) throw Error(name, body.where(), "vertex " + std::to_string(n) + " has a coordinate that is not finite");
+              if (!std::isfinite(v))
+                throw Error(name, body.where(), "vertex " + std::to_string(n) + " has a coordinate that is not finite");
               point[c] = v;
             }
           continue;
         }
         const double count = body.next(p.count, "the length of list " + p.name + " of " + what_entry);
         if (count < 0)
-          throw Error(name, body.where(), "list " + p.name + " of " + what_entry + " has length " + std::to_string(static_cast<long long>(count)));
+          throw Error(name, body.where(),
+                      "list " + p.name + " of " + what_entry + " has length " + std::to_string(static_cast<long long>(count)));
         if (count > static_cast<double>(body.left()))
-          throw Error(name, body.where(), "list " + p.name + " of " + what_entry + " announces " + std::to_string(static_cast<long long>(count)) +
-                                             " items, more than the file holds");
+          throw Error(name, body.where(),
+                      "list " + p.name + " of " + what_entry + " announces " + std::to_string(static_cast<long long>(count)) +
+                          " items, more than the file holds");
         for (long long k = 0; k < static_cast<long long>(count); ++k) {
           const double v = body.next(p.value, "an item of list " + p.name + " of " + what_entry);
           if (face && indices == static_cast<int>(i)) {
             if (v < 0 || v >= static_cast<double>(soup.points.size()))
-              throw Error(name, body.where(), what_entry + " names vertex " + std::to_string(static_cast<long long>(v)) + " of " + std::to_string(soup.points.size()));
+              throw Error(
+                  name, body.where(),
+                  what_entry + " names vertex " + std::to_string(static_cast<long long>(v)) + " of " + std::to_string(soup.points.size()));
             f.push_back(static_cast<std::size_t>(v));
           }
         }

@@ -15,7 +15,8 @@ std::array<double, 2> Registration::apply(double x, double y) const {
   return {scale * (c * x - s * y) + tx, scale * (s * x + c * y) + ty};
 }
 
-Registration estimate_registration(const std::array<double, 6>& p, const std::array<std::array<double, 2>, 3>& q, std::optional<double> scale) {
+Registration estimate_registration(const std::array<double, 6>& p, const std::array<std::array<double, 2>, 3>& q,
+                                   std::optional<double> scale) {
   double mpx = 0, mpy = 0, mqx = 0, mqy = 0;
   for (int k = 0; k < 3; ++k) {
     mpx += p[2 * k] / 3;
@@ -55,8 +56,8 @@ Registration read_registration(const std::string& path) {
 
 void write_registration(const std::string& path, const Registration& r) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "# glossa registration, EMA (x, y) mm -> mesh: scale angle_degrees tx ty\n%.17g %.17g %.17g %.17g\n", r.scale,
-                r.angle * 180.0 / std::numbers::pi, r.tx, r.ty);
+  std::snprintf(buf, sizeof buf, "# glossa registration, EMA (x, y) mm -> mesh: scale angle_degrees tx ty\n%.17g %.17g %.17g %.17g\n",
+                r.scale, r.angle * 180.0 / std::numbers::pi, r.tx, r.ty);
   write_file(path, buf);
 }
 

@@ -16,8 +16,7 @@ KeyVertices remesh_keeping_keys(Mesh& m, double edge, const KeyVertices& keys, i
     tag[v] = i;
   }
   CGAL::Polygon_mesh_processing::isotropic_remeshing(
-      faces(m), edge, m,
-      CGAL::parameters::number_of_iterations(static_cast<unsigned>(iterations)).vertex_is_constrained_map(fixed));
+      faces(m), edge, m, CGAL::parameters::number_of_iterations(static_cast<unsigned>(iterations)).vertex_is_constrained_map(fixed));
   m.collect_garbage();
   KeyVertices out = keys;
   int found = 0;

@@ -22,7 +22,6 @@ Vec3 unit(Vec3 a) {
 double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
-
 // Where the mesh runs out beyond an end plane (n . x = d, `side` -1 below it, +1 above): the
 // parts of the mesh beyond it, as connected groups of vertices. One part (a tip): its centroid.
 // Several (a root ending in lobes): a ridge from lobe to lobe through the notch between them —
@@ -63,7 +62,8 @@ std::vector<Vec3> run_out(const Mesh& mesh, const Vec3& axis, double d, std::opt
     Vec3 c;
     for (auto v : vs) {
       const auto& p = mesh.point(v);
-      c = {c.x + p.x() / static_cast<double>(vs.size()), c.y + p.y() / static_cast<double>(vs.size()), c.z + p.z() / static_cast<double>(vs.size())};
+      c = {c.x + p.x() / static_cast<double>(vs.size()), c.y + p.y() / static_cast<double>(vs.size()),
+           c.z + p.z() / static_cast<double>(vs.size())};
     }
     return c;
   };
@@ -82,7 +82,10 @@ std::vector<Vec3> run_out(const Mesh& mesh, const Vec3& axis, double d, std::opt
     for (auto v : vs) {
       const auto& p = mesh.point(v);
       const double o = side * (axis.x * p.x() + axis.y * p.y() + axis.z * p.z());
-      if (o > out) { out = o; best = {p.x(), p.y(), p.z()}; }
+      if (o > out) {
+        out = o;
+        best = {p.x(), p.y(), p.z()};
+      }
     }
     return best;
   };
@@ -204,7 +207,10 @@ ContourStack slice_mesh(const Mesh& mesh, const SliceOptions& o, std::vector<Sec
       if (pl.size() < 4 || pl.front() != pl.back()) continue;  // closed polylines only
       double len = 0;
       for (std::size_t i = 1; i < pl.size(); ++i) len += std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
-      if (len > best_len) { best_len = len; best = &pl; }
+      if (len > best_len) {
+        best_len = len;
+        best = &pl;
+      }
     }
     if (!best) throw Error("slice " + std::to_string(k + 1) + " misses the mesh (no closed section)");
     std::vector<Vec3> poly;

@@ -95,8 +95,10 @@ void VolumeNewton::add_change(Pair& pair, const Eigen::MatrixXd& c, double size,
   const double missed = rest_of_c.norm();
   d += R_.leftCols(nq_) * beta;
   int slot = nq_;  // when full, the new direction replaces the one this change needs least
-  if (nq_ < kKept) ++nq_;
-  else beta.cwiseAbs().minCoeff(&slot);
+  if (nq_ < kKept)
+    ++nq_;
+  else
+    beta.cwiseAbs().minCoeff(&slot);
   Q_.col(slot) = rest_of_c / missed;
   const Eigen::MatrixXd q = Eigen::Map<const Eigen::MatrixXd>(Q_.col(slot).data(), c.rows(), 3);
   const Eigen::MatrixXd r = timed_solve(q, rep);

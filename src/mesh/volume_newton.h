@@ -57,14 +57,14 @@ class VolumeNewton {
   LinearDeformation& linear_;
   DeformOptions opt_;
   double V0_;
-  FaceLists lists_;         // the faces in rows, for the volume's sums
-  FaceLists held_corners_;  // a face once for each corner the keys hold
-  CornerRings rings_;       // per free row, the (next, previous) rows of the faces around it
+  FaceLists lists_;             // the faces in rows, for the volume's sums
+  FaceLists held_corners_;      // a face once for each corner the keys hold
+  CornerRings rings_;           // per free row, the (next, previous) rows of the faces around it
   Pair last_, before_, spare_;  // the last two frames' pairs, and storage for the next
   Eigen::MatrixXd Q_, R_;       // kept directions (orthonormal, flattened n_f x 3) and H^-1 of them
   int nq_ = 0;
-  Rows dir_;                    // a step's direction D in rows (the key rows stay zero)
-  Eigen::MatrixXd change_;      // a step's change of the gradient
+  Rows dir_;                // a step's direction D in rows (the key rows stay zero)
+  Eigen::MatrixXd change_;  // a step's change of the gradient
 
   Eigen::MatrixXd timed_solve(const Eigen::MatrixXd& rhs, FrameReport& rep);
   void solve_again(Pair& pair, FrameReport& rep);

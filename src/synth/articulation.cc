@@ -72,11 +72,16 @@ Articulation parse_articulation(std::string_view text, const std::string& name) 
       if (f.size() % 2 != 1) p.fail("expected 'variation KIND VALUE ...' (target, timing, drift, noise)");
       for (std::size_t i = 1; i < f.size(); i += 2) {
         double v = p.number(f[i + 1], "a non-negative size", 0, 100);
-        if (f[i] == "target") a.variation.target = v;
-        else if (f[i] == "timing") a.variation.timing = v;
-        else if (f[i] == "drift") a.variation.drift = v;
-        else if (f[i] == "noise") a.variation.noise = v;
-        else p.fail("unknown variation '" + std::string(f[i]) + "' (target, timing, drift, noise)");
+        if (f[i] == "target")
+          a.variation.target = v;
+        else if (f[i] == "timing")
+          a.variation.timing = v;
+        else if (f[i] == "drift")
+          a.variation.drift = v;
+        else if (f[i] == "noise")
+          a.variation.noise = v;
+        else
+          p.fail("unknown variation '" + std::string(f[i]) + "' (target, timing, drift, noise)");
       }
     } else if (key == "target") {
       if (a.sensors.empty()) p.fail("a target before any sensor line");

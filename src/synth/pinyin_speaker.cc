@@ -32,8 +32,8 @@ int on_synth(short* wav, int n, espeak_EVENT* ev) {
   if (wav && n > 0) g_collector->audio.insert(g_collector->audio.end(), wav, wav + n);
   for (; ev && ev->type != espeakEVENT_LIST_TERMINATED; ++ev) {
     if (ev->type == espeakEVENT_PHONEME)
-      g_collector->phonemes.push_back({std::string(ev->id.string, strnlen(ev->id.string, sizeof ev->id.string)),
-                                       ev->sample, ev->text_position});
+      g_collector->phonemes.push_back(
+          {std::string(ev->id.string, strnlen(ev->id.string, sizeof ev->id.string)), ev->sample, ev->text_position});
     else if (ev->type == espeakEVENT_WORD) {
       g_collector->word_positions.push_back(ev->text_position);
       g_collector->word_samples.push_back(ev->sample);
@@ -51,8 +51,7 @@ namespace {
 int start_espeak(const SpeakerOptions& o) {
   static bool running = false;
   if (running) throw Error("libespeak-ng: one speaker per process (it cannot be restarted)");
-  int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 200, nullptr,
-                               espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_DONT_EXIT);
+  int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 200, nullptr, espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_DONT_EXIT);
   if (rate <= 0) throw Error("libespeak-ng: cannot initialise (is espeak-ng-data installed?)");
   running = true;
   espeak_SetSynthCallback(on_synth);
@@ -63,21 +62,28 @@ int start_espeak(const SpeakerOptions& o) {
 }
 }  // namespace
 
-PinyinSpeaker::PinyinSpeaker(const io::Lexicon& lexicon, SpeakerOptions options)
-    : lexicon_(lexicon), o_(std::move(options)) {
+PinyinSpeaker::PinyinSpeaker(const io::Lexicon& lexicon, SpeakerOptions options) : lexicon_(lexicon), o_(std::move(options)) {
   espeak_rate_ = start_espeak(o_);
 }
 
-SpokenUtterance PinyinSpeaker::speak(const std::vector<std::string>& tokens, const std::string& name,
-                                     int words_per_minute) const {
+SpokenUtterance PinyinSpeaker::speak(const std::vector<std::string>& tokens, const std::string& name, int words_per_minute) const {
   // The text espeak reads, and where each syllable starts in it (1-based, as espeak counts).
   std::string text;
-  struct Syllable { std::string token; const std::vector<std::string>* phones; int position; bool pause_before; };
+  struct Syllable {
+    std::string token;
+    const std::vector<std::string>* phones;
+    int position;
+    bool pause_before;
+  };
   std::vector<Syllable> syllables;
   bool pause = false;
   for (const std::string& t : tokens) {
     if (!text.empty()) text += ' ';
-    if (io::is_pinyin_pause(t)) { text += t; pause = true; continue; }
+    if (io::is_pinyin_pause(t)) {
+      text += t;
+      pause = true;
+      continue;
+    }
     io::PinyinSyllable s = io::split_tone(t);
     if (s.tone < 1 || s.tone > 5) throw Error(name, "syllable '" + t + "'", "expected pinyin with a tone digit 1-5");
     const auto* phones = lexicon_.find(s.base);
@@ -98,7 +104,9 @@ SpokenUtterance PinyinSpeaker::speak(const std::vector<std::string>& tokens, con
 
   // Phonemes of each syllable: those whose text position falls inside the syllable's token.
   const long long total = static_cast<long long>(c.audio.size());
-  struct Span { long long start, end; };
+  struct Span {
+    long long start, end;
+  };
   std::vector<std::vector<Span>> spans(syllables.size());
   for (std::size_t i = 0; i < c.phonemes.size(); ++i) {
     const PhonemeEvent& p = c.phonemes[i];
@@ -107,7 +115,10 @@ SpokenUtterance PinyinSpeaker::speak(const std::vector<std::string>& tokens, con
     if (end <= p.sample) continue;
     for (std::size_t k = 0; k < syllables.size(); ++k) {
       int from = syllables[k].position, to = from + static_cast<int>(syllables[k].token.size());
-      if (p.text_position >= from && p.text_position < to) { spans[k].push_back({p.sample, end}); break; }
+      if (p.text_position >= from && p.text_position < to) {
+        spans[k].push_back({p.sample, end});
+        break;
+      }
     }
   }
 
@@ -128,7 +139,10 @@ SpokenUtterance PinyinSpeaker::speak(const std::vector<std::string>& tokens, con
   const long long n_out = static_cast<long long>(out.samples.size());
 
   // Labels in output samples, then in 100 ns.
-  struct Seg { long long start, end; std::string name; };
+  struct Seg {
+    long long start, end;
+    std::string name;
+  };
   std::vector<Seg> segs;
   const long long min_pause = std::llround(o_.min_pause * o_.rate);
   for (std::size_t k = 0; k < syllables.size(); ++k) {
@@ -138,8 +152,10 @@ SpokenUtterance PinyinSpeaker::speak(const std::vector<std::string>& tokens, con
     long long start = a;
     if (!segs.empty()) {
       // A pause at punctuation is sp; any other gap is the closure of the coming initial.
-      if (syllables[k].pause_before && a - segs.back().end >= min_pause) segs.push_back({segs.back().end, a, o_.sp});
-      else start = segs.back().end;
+      if (syllables[k].pause_before && a - segs.back().end >= min_pause)
+        segs.push_back({segs.back().end, a, o_.sp});
+      else
+        start = segs.back().end;
     }
     const auto& phones = *syllables[k].phones;
     // The first len-1 lexicon phones take one espeak phoneme each; the last takes the rest.

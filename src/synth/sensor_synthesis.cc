@@ -18,8 +18,8 @@ struct Point {
 };
 
 // The timed, scattered targets of an utterance.
-std::vector<Point> target_points(const Articulation& a, const io::Labels& labels, const std::string& utt,
-                                 std::uint64_t seed, const std::string& where) {
+std::vector<Point> target_points(const Articulation& a, const io::Labels& labels, const std::string& utt, std::uint64_t seed,
+                                 const std::string& where) {
   RandomStream scatter(seed, utt, "target");
   RandomStream timing(seed, utt, "timing");
   std::vector<Point> points;
@@ -74,8 +74,8 @@ void goal_at(const Articulation& a, const std::vector<Point>& pts, std::size_t s
 
 }  // namespace
 
-SensorTracks synthesise_sensors(const Articulation& a, const io::Labels& labels, const std::string& utt,
-                                std::uint64_t seed, const std::string& where) {
+SensorTracks synthesise_sensors(const Articulation& a, const io::Labels& labels, const std::string& utt, std::uint64_t seed,
+                                const std::string& where) {
   const std::vector<Point> pts = target_points(a, labels, utt, seed, where);
   SensorTracks out;
   out.rate = a.rate;

@@ -155,17 +155,16 @@ hmm::State leaf_state(const Acc& a, const std::vector<double>& var_floor) {
 
 }  // namespace
 
-ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Question>& questions,
-                      const ClusterOptions& o, const std::string& leaf_prefix) {
+ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Question>& questions, const ClusterOptions& o,
+                      const std::string& leaf_prefix) {
   if (items.empty()) throw Error("clustering " + leaf_prefix + ": no states to cluster");
   Grower g(items, questions, o);
   std::vector<Node> nodes(1);
   for (std::size_t i = 0; i < items.size(); ++i) nodes[0].members.push_back(i);
   g.evaluate(nodes[0], nullptr);
   if (!(nodes[0].occ > 0)) throw Error("clustering " + leaf_prefix + ": the states have no occupancy (load statistics with LS)");
-  const double threshold = o.mdl ? std::max(0.0, o.mdl_factor * 0.5 * static_cast<double>(2 * items.front().mean.size()) *
-                                                     std::log(nodes[0].occ))
-                                 : o.threshold;
+  const double threshold =
+      o.mdl ? std::max(0.0, o.mdl_factor * 0.5 * static_cast<double>(2 * items.front().mean.size()) * std::log(nodes[0].occ)) : o.threshold;
   ClusterResult r;
   r.log_likelihood_root = nodes[0].t_prob;
 
@@ -267,8 +266,10 @@ ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Q
     auto child = [&](int c) {
       TreeNode::Child ch;
       const Node& cn = nodes[c];
-      if (cn.snum >= 0) ch.node = cn.snum;
-      else ch.leaf = leaf_name[c];
+      if (cn.snum >= 0)
+        ch.node = cn.snum;
+      else
+        ch.leaf = leaf_name[c];
       return ch;
     };
     t.yes = child(n.yes);

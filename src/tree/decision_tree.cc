@@ -113,16 +113,25 @@ std::vector<Tok> tokenize(std::string_view s, const std::string& name) {
   };
   for (std::size_t i = 0; i < s.size();) {
     const char c = s[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') { ++i; continue; }
+    if (c == '\n') {
+      ++line;
+      ++i;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
+      ++i;
+      continue;
+    }
     if (c == '"' || c == '\'') {
       Tok t{"", true, line};
       std::size_t j = i + 1;
       for (;;) {
         if (j >= s.size() || s[j] == '\n') throw Error(name, at_line(line), "string has no closing quote on its line");
         if (s[j] == c) break;
-        if (s[j] == '\\') escaped(j, t.text);
-        else t.text += s[j++];
+        if (s[j] == '\\')
+          escaped(j, t.text);
+        else
+          t.text += s[j++];
       }
       out.push_back(std::move(t));
       i = j + 1;
@@ -134,10 +143,11 @@ std::vector<Tok> tokenize(std::string_view s, const std::string& name) {
       continue;
     }
     Tok t{"", false, line};
-    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])) && s[i] != '{' && s[i] != '}' && s[i] != '"' &&
-           s[i] != ',') {
-      if (s[i] == '\\') escaped(i, t.text);
-      else t.text += s[i++];
+    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])) && s[i] != '{' && s[i] != '}' && s[i] != '"' && s[i] != ',') {
+      if (s[i] == '\\')
+        escaped(i, t.text);
+      else
+        t.text += s[i++];
     }
     out.push_back(std::move(t));
   }
@@ -240,10 +250,12 @@ TreeSet parse_trees(std::string_view text, const std::string& name) {
       header = t[i++].text;
       const std::size_t open = header.rfind('[');
       if (open == std::string::npos || open == 0)
-        throw fail("expected a tree header 'phone[state]' or '{patterns}[state]', found '" + header + "' (trees over whole models are not supported)");
+        throw fail("expected a tree header 'phone[state]' or '{patterns}[state]', found '" + header +
+                   "' (trees over whole models are not supported)");
       tree.base = header.substr(0, open);
     }
-    if (header.find(".stream[") != std::string::npos) throw fail("tree '" + header + "' is for one stream; glossa's models have one stream");
+    if (header.find(".stream[") != std::string::npos)
+      throw fail("tree '" + header + "' is for one stream; glossa's models have one stream");
     const auto n = state_of(header);
     if (!n || *n < 2 || *n > kMaxNodes) throw fail("expected the state number as [N] with N >= 2, found '" + header + "'");
     tree.state = static_cast<int>(*n);

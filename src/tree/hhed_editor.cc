@@ -62,9 +62,12 @@ void HhedEditor::apply(const Command& c) {
     if (!v) throw Error("expected a number, found '" + s + "'");
     return *v;
   };
-  if (c.name == "CL") clone(c.args[0]);
-  else if (c.name == "TI") tie(c.args[0], c.items);
-  else if (c.name == "LS") stats_ = hmm::read_stats_file(c.args[0]);
+  if (c.name == "CL")
+    clone(c.args[0]);
+  else if (c.name == "TI")
+    tie(c.args[0], c.items);
+  else if (c.name == "LS")
+    stats_ = hmm::read_stats_file(c.args[0]);
   else if (c.name == "RO") {
     min_occupancy_ = number(c.args[0]);
     if (c.args.size() > 1) stats_ = hmm::read_stats_file(c.args[1]);
@@ -72,13 +75,20 @@ void HhedEditor::apply(const Command& c) {
     if (trees_.find_question(c.args[0]) >= 0) throw Error("question '" + c.args[0] + "' is defined twice");
     if (c.items.target != ItemList::Target::model) throw Error("a question's patterns name models, not states");
     trees_.questions.push_back({c.args[0], c.items.patterns});
-  } else if (c.name == "TB") tree_cluster(number(c.args[0]), c.args[1], c.items);
-  else if (c.name == "AU") add_unseen(c.args[0]);
-  else if (c.name == "CO") compact_list(c.args[0]);
-  else if (c.name == "ST") write_trees(c.args[0], trees_);
-  else if (c.name == "LT") trees_ = read_trees(c.args[0]);
-  else if (c.name == "SH") show();
-  else if (c.name == "TR") options_.trace = static_cast<int>(number(c.args[0]));
+  } else if (c.name == "TB")
+    tree_cluster(number(c.args[0]), c.args[1], c.items);
+  else if (c.name == "AU")
+    add_unseen(c.args[0]);
+  else if (c.name == "CO")
+    compact_list(c.args[0]);
+  else if (c.name == "ST")
+    write_trees(c.args[0], trees_);
+  else if (c.name == "LT")
+    trees_ = read_trees(c.args[0]);
+  else if (c.name == "SH")
+    show();
+  else if (c.name == "TR")
+    options_.trace = static_cast<int>(number(c.args[0]));
 }
 
 void HhedEditor::clone(const std::string& list_path) {
@@ -284,17 +294,17 @@ void HhedEditor::compact_list(const std::string& list_path) {
 std::string HhedEditor::leaves_per_state() const {
   std::string out;
   for (const auto& [state, n] : clustered_)
-    out += (out.empty() ? "" : ", ") + std::string("state ") + std::to_string(state) + ": " + std::to_string(n.second) +
-           " leaves from " + std::to_string(n.first) + " states";
+    out += (out.empty() ? "" : ", ") + std::string("state ") + std::to_string(state) + ": " + std::to_string(n.second) + " leaves from " +
+           std::to_string(n.first) + " states";
   return out;
 }
 
 void HhedEditor::show() const {
   std::size_t named = 0;
   for (const auto& s : set_.states) named += !s.macro.empty();
-  log_ << "hhed-cluster: SH: " << set_.models.size() << " models, " << set_.states.size() << " states (" << named
-       << " tied macros), " << set_.transitions.size() << " transition matrices, " << trees_.questions.size()
-       << " questions, " << trees_.trees.size() << " trees\n";
+  log_ << "hhed-cluster: SH: " << set_.models.size() << " models, " << set_.states.size() << " states (" << named << " tied macros), "
+       << set_.transitions.size() << " transition matrices, " << trees_.questions.size() << " questions, " << trees_.trees.size()
+       << " trees\n";
   if (!clustered_.empty()) log_ << "hhed-cluster: SH: " << leaves_per_state() << "\n";
 }
 

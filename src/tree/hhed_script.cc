@@ -114,8 +114,15 @@ std::vector<Command> parse_hhed_script(std::string_view text, const std::string&
   long line = 1;
   for (std::size_t i = 0; i < text.size();) {
     const char c = text[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    if (c == '\n') {
+      ++line;
+      ++i;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
     if (c == '#' || (c == '/' && i + 1 < text.size() && text[i + 1] == '/')) {
       while (i < text.size() && text[i] != '\n') ++i;
       continue;
@@ -154,10 +161,10 @@ std::vector<Command> parse_hhed_script(std::string_view text, const std::string&
     bool items;
     int optional;
   };
-  static const std::map<std::string, Shape> shapes = {
-      {"CL", {1, false, 0}}, {"TI", {1, true, 0}}, {"LS", {1, false, 0}}, {"RO", {1, false, 1}},
-      {"QS", {1, true, 0}},  {"TB", {2, true, 0}}, {"AU", {1, false, 0}}, {"CO", {1, false, 0}},
-      {"ST", {1, false, 0}}, {"LT", {1, false, 0}}, {"SH", {0, false, 0}}, {"TR", {1, false, 0}}};
+  static const std::map<std::string, Shape> shapes = {{"CL", {1, false, 0}}, {"TI", {1, true, 0}},  {"LS", {1, false, 0}},
+                                                      {"RO", {1, false, 1}}, {"QS", {1, true, 0}},  {"TB", {2, true, 0}},
+                                                      {"AU", {1, false, 0}}, {"CO", {1, false, 0}}, {"ST", {1, false, 0}},
+                                                      {"LT", {1, false, 0}}, {"SH", {0, false, 0}}, {"TR", {1, false, 0}}};
   std::vector<Command> out;
   for (std::size_t i = 0; i < toks.size();) {
     const Tok& t = toks[i++];
@@ -166,18 +173,16 @@ std::vector<Command> parse_hhed_script(std::string_view text, const std::string&
     cmd.name = t.text;
     for (char& ch : cmd.name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     auto it = shapes.find(cmd.name);
-    if (t.braced || it == shapes.end())
-      throw Error(name, at_line(t.line), "unknown or unsupported command '" + t.text + "'");
+    if (t.braced || it == shapes.end()) throw Error(name, at_line(t.line), "unknown or unsupported command '" + t.text + "'");
     const Shape& sh = it->second;
     for (int k = 0; k < sh.args; ++k) {
       if (i >= toks.size() || toks[i].braced || toks[i].line != t.line)
-        throw Error(name, at_line(t.line), cmd.name + " expects " + std::to_string(sh.args) + " argument(s)" +
-                                               (sh.items ? " and an item list" : ""));
+        throw Error(name, at_line(t.line),
+                    cmd.name + " expects " + std::to_string(sh.args) + " argument(s)" + (sh.items ? " and an item list" : ""));
       cmd.args.push_back(toks[i++].text);
     }
     if (sh.items) {
-      if (i >= toks.size() || !toks[i].braced)
-        throw Error(name, at_line(t.line), cmd.name + " expects an item list {...}");
+      if (i >= toks.size() || !toks[i].braced) throw Error(name, at_line(t.line), cmd.name + " expects an item list {...}");
       cmd.items = parse_item_list(toks[i].text, name + ": " + at_line(toks[i].line));
       ++i;
     }

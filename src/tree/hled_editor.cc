@@ -16,7 +16,10 @@ std::vector<std::string> words(std::string_view line, const std::string& name, l
   std::vector<std::string> out;
   for (std::size_t i = 0; i < line.size();) {
     const char c = line[i];
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
     if (c == '#') break;
     std::string w;
     const char q = (c == '"' || c == '\'') ? c : 0;
@@ -46,9 +49,9 @@ struct Arity {
   const char* name;
   int min, max;
 };
-constexpr Arity kCommands[] = {{"TC", 0, 2}, {"LC", 0, 1}, {"RC", 0, 1}, {"DE", 1, 1000}, {"RE", 2, 1000},
-                               {"ME", 3, 1000}, {"IS", 2, 2}, {"CH", 4, 4}, {"EX", 0, 0}, {"IT", 0, 0},
-                               {"SO", 0, 0}, {"WB", 1, 1}, {"NB", 1, 1}, {"SB", 1, 1}, {"DC", 2, 1000}};
+constexpr Arity kCommands[] = {{"TC", 0, 2},    {"LC", 0, 1}, {"RC", 0, 1}, {"DE", 1, 1000}, {"RE", 2, 1000},
+                               {"ME", 3, 1000}, {"IS", 2, 2}, {"CH", 4, 4}, {"EX", 0, 0},    {"IT", 0, 0},
+                               {"SO", 0, 0},    {"WB", 1, 1}, {"NB", 1, 1}, {"SB", 1, 1},    {"DC", 2, 1000}};
 
 constexpr std::size_t kMaxName = 1024;
 
@@ -91,8 +94,8 @@ class Editor {
       // Context applied to context grows the names threefold each time; HLEd stops at its
       // string limit too.
       if (ll[k].name.size() > kMaxName)
-        throw Error("label " + std::to_string(k + 1) + ": a name of " + std::to_string(ll[k].name.size()) +
-                    " characters, over " + std::to_string(kMaxName) + " (context expanded again and again?)");
+        throw Error("label " + std::to_string(k + 1) + ": a name of " + std::to_string(ll[k].name.size()) + " characters, over " +
+                    std::to_string(kMaxName) + " (context expanded again and again?)");
     }
   }
 
@@ -109,11 +112,15 @@ class Editor {
     for (const HledCommand& c : s_.commands) {
       if (c.name != "CH") before_changes.reset();
       const auto& a = c.args;
-      if (c.name == "IT") tri_strip_ = !tri_strip_;
-      else if (c.name == "TC") context(ll, true, true, a.empty() ? std::nullopt : std::optional(a[0]),
-                                       a.empty() ? std::nullopt : std::optional(a.size() > 1 ? a[1] : a[0]));
-      else if (c.name == "LC") context(ll, true, false, a.empty() ? std::nullopt : std::optional(a[0]), a.empty() ? std::nullopt : std::optional(a[0]));
-      else if (c.name == "RC") context(ll, false, true, a.empty() ? std::nullopt : std::optional(a[0]), a.empty() ? std::nullopt : std::optional(a[0]));
+      if (c.name == "IT")
+        tri_strip_ = !tri_strip_;
+      else if (c.name == "TC")
+        context(ll, true, true, a.empty() ? std::nullopt : std::optional(a[0]),
+                a.empty() ? std::nullopt : std::optional(a.size() > 1 ? a[1] : a[0]));
+      else if (c.name == "LC")
+        context(ll, true, false, a.empty() ? std::nullopt : std::optional(a[0]), a.empty() ? std::nullopt : std::optional(a[0]));
+      else if (c.name == "RC")
+        context(ll, false, true, a.empty() ? std::nullopt : std::optional(a[0]), a.empty() ? std::nullopt : std::optional(a[0]));
       else if (c.name == "DE") {
         io::Labels kept;
         for (auto& l : ll)
@@ -218,18 +225,26 @@ HledScript parse_hled_script(std::string_view text, const std::string& name) {
     for (const Arity& k : kCommands)
       if (w[0] == k.name) cmd = &k;
     if (!cmd)
-      throw Error(name, at_line(n), "unknown or unsupported HLEd command '" + w[0] +
-                                        "' (known: TC LC RC WB NB DE RE ME IS DC CH SB EX IT SO)");
+      throw Error(name, at_line(n),
+                  "unknown or unsupported HLEd command '" + w[0] + "' (known: TC LC RC WB NB DE RE ME IS DC CH SB EX IT SO)");
     const int args = static_cast<int>(w.size()) - 1;
     if (args < cmd->min || args > cmd->max)
-      throw Error(name, at_line(n), w[0] + " takes " + (cmd->min == cmd->max ? std::to_string(cmd->min) : std::to_string(cmd->min) + "-" + std::to_string(cmd->max)) +
-                                        " labels, found " + std::to_string(args));
-    if (w[0] == "WB") s.word_bounds.insert(w[1]);
-    else if (w[0] == "NB") s.looked_through.insert(w[1]);
-    else if (w[0] == "SB") s.sentence_marker = w[1];
-    else if (w[0] == "DC") s.contexts[w[1]] = std::vector<std::string>(w.begin() + 2, w.end());
-    else if (w[0] == "SO" && s.commands.empty()) s.sort_first = true;
-    else if (w[0] != "SO") s.commands.push_back({w[0], std::vector<std::string>(w.begin() + 1, w.end()), n});
+      throw Error(name, at_line(n),
+                  w[0] + " takes " +
+                      (cmd->min == cmd->max ? std::to_string(cmd->min) : std::to_string(cmd->min) + "-" + std::to_string(cmd->max)) +
+                      " labels, found " + std::to_string(args));
+    if (w[0] == "WB")
+      s.word_bounds.insert(w[1]);
+    else if (w[0] == "NB")
+      s.looked_through.insert(w[1]);
+    else if (w[0] == "SB")
+      s.sentence_marker = w[1];
+    else if (w[0] == "DC")
+      s.contexts[w[1]] = std::vector<std::string>(w.begin() + 2, w.end());
+    else if (w[0] == "SO" && s.commands.empty())
+      s.sort_first = true;
+    else if (w[0] != "SO")
+      s.commands.push_back({w[0], std::vector<std::string>(w.begin() + 1, w.end()), n});
   }
   for (const HledCommand& c : s.commands)
     if (c.name == "CH")

@@ -1,13 +1,13 @@
 #include "glossa/util/atomic_file.h"
 
+#include <pthread.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <mutex>
-#include <pthread.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "glossa/util/error.h"
 

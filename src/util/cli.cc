@@ -28,8 +28,7 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << program << ": " << e.what() << "\n"
-              << program << ": run '" << program << " --help' for usage\n";
+    std::cerr << program << ": " << e.what() << "\n" << program << ": run '" << program << " --help' for usage\n";
     return 2;
   }
   try {
@@ -52,9 +51,7 @@ void echo_command_line(int argc, char** argv) {
   std::cerr << line << "\n";
 }
 
-void warn(const std::string& program, const std::string& message) {
-  std::cerr << program << ": " << message << "\n";
-}
+void warn(const std::string& program, const std::string& message) { std::cerr << program << ": " << message << "\n"; }
 
 void Batch::item(const std::function<void()>& work) {
   try {
@@ -69,8 +66,7 @@ void Batch::item(const std::function<void()>& work) {
 }
 
 int Batch::finish() const {
-  std::cerr << program_ << ": Done " << done_ << " files, " << errors_
-            << " with errors\n";
+  std::cerr << program_ << ": Done " << done_ << " files, " << errors_ << " with errors\n";
   return (done_ == 0 && errors_ > 0) ? 1 : 0;
 }
 

@@ -12,8 +12,7 @@ std::optional<double> parse_double(std::string_view token) {
   if (token.front() == '+') token.remove_prefix(1);
   double v = 0;
   auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
-  if (ec != std::errc() || p != token.data() + token.size() || !std::isfinite(v))
-    return std::nullopt;
+  if (ec != std::errc() || p != token.data() + token.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 
@@ -28,8 +27,7 @@ std::optional<long long> parse_int(std::string_view token) {
 
 std::optional<double> parse_double_or_nan(std::string_view token) {
   std::string l = lower(token);
-  if (l.empty() || l == "nan" || l == "na" || l == "-nan")
-    return std::numeric_limits<double>::quiet_NaN();
+  if (l.empty() || l == "nan" || l == "na" || l == "-nan") return std::numeric_limits<double>::quiet_NaN();
   return parse_double(token);
 }
 
@@ -47,10 +45,8 @@ std::vector<std::string_view> split_blanks(std::string_view line) {
 }
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return s;
 }
 
@@ -68,7 +64,6 @@ std::vector<std::string_view> split_on(std::string_view line, char sep) {
   }
   return out;
 }
-
 
 std::string lower(std::string_view s) {
   std::string out(s);

@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < seq.size(); ++k) {
         const int q = seq[k];
         const hmm::Model& m = set.models[q];
-        const bool planted = plant_state > 0 && k + 1 < seq.size() && in_list(plant_centres, m.name) &&
-                             in_list(plant_right, set.models[seq[k + 1]].name);
+        const bool planted =
+            plant_state > 0 && k + 1 < seq.size() && in_list(plant_centres, m.name) && in_list(plant_right, set.models[seq[k + 1]].name);
         const hmm::Transitions& t = set.transitions[m.trans];
         const long long start = static_cast<long long>(f.frames()) * f.sample_period;
         int state = 0;
@@ -117,15 +117,16 @@ int main(int argc, char** argv) {
           int next = t.n - 1;
           for (int j = 1; j < t.n; ++j) {
             acc += t.at(state, j);
-            if (r < acc) { next = j; break; }
+            if (r < acc) {
+              next = j;
+              break;
+            }
           }
           if (next == t.n - 1) break;
           state = next;
           const hmm::State& s = set.states[m.states[state - 1]];
           const double shift = planted && state + 1 == plant_state ? plant_shift : 0.0;
-          for (int d = 0; d < D; ++d)
-            f.data.push_back(static_cast<float>(s.mean[d] +
-                                                std::sqrt(s.var[d]) * (N(rng) + shift)));
+          for (int d = 0; d < D; ++d) f.data.push_back(static_cast<float>(s.mean[d] + std::sqrt(s.var[d]) * (N(rng) + shift)));
         }
         labels.push_back({start, static_cast<long long>(f.frames()) * f.sample_period, m.name, std::nullopt, {}});
       }

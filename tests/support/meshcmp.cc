@@ -48,7 +48,10 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 3; ++i) {
         std::string s(f[i]);
         double sign = 1;
-        if (s[0] == '-' || s[0] == '+') { sign = s[0] == '-' ? -1 : 1; s.erase(0, 1); }
+        if (s[0] == '-' || s[0] == '+') {
+          sign = s[0] == '-' ? -1 : 1;
+          s.erase(0, 1);
+        }
         t[i] = scale * sign * src[s[0] - 'x'];
       }
       b.point(v) = Point(t[0], t[1], t[2]);
@@ -63,7 +66,8 @@ int main(int argc, char** argv) {
       for (auto face : from.faces()) {
         auto h = from.halfedge(face);
         const Point p = from.point(from.source(h)), q = from.point(from.target(h)), r = from.point(from.target(from.next(h)));
-        const double longest = std::sqrt(std::max({CGAL::squared_distance(p, q), CGAL::squared_distance(q, r), CGAL::squared_distance(r, p)}));
+        const double longest =
+            std::sqrt(std::max({CGAL::squared_distance(p, q), CGAL::squared_distance(q, r), CGAL::squared_distance(r, p)}));
         const int k = std::max(1, static_cast<int>(std::ceil(longest / 0.25)));
         for (int i = 0; i <= k; ++i)
           for (int j = 0; i + j <= k; ++j) {
@@ -78,7 +82,10 @@ int main(int argc, char** argv) {
       for (const Point& p : samples) {
         const double d = std::sqrt(tree.squared_distance(p));
         sum += d;
-        if (d > hmax) { hmax = d; at = p; }
+        if (d > hmax) {
+          hmax = d;
+          at = p;
+        }
       }
       mean = sum / static_cast<double>(samples.size());
     };
@@ -90,8 +97,8 @@ int main(int argc, char** argv) {
     const double va = PMP::volume(a), vb = PMP::volume(b), dv = std::abs(va - vb) / vb;
     std::printf("hausdorff %.4f mm, mean %.4f mm, volume %.1f vs %.1f mm^3 (%.2f%%)\n", h, mean, va, vb, 100 * dv);
     if (where)
-      std::printf("largest A to B %.4f mm at A's (%.2f, %.2f, %.2f); B to A %.4f mm at B's (%.2f, %.2f, %.2f)\n", h1, at1.x(), at1.y(), at1.z(), h2, at2.x(),
-                  at2.y(), at2.z());
+      std::printf("largest A to B %.4f mm at A's (%.2f, %.2f, %.2f); B to A %.4f mm at B's (%.2f, %.2f, %.2f)\n", h1, at1.x(), at1.y(),
+                  at1.z(), h2, at2.x(), at2.y(), at2.z());
     const bool ok = (h_tol < 0 || h <= h_tol) && (m_tol < 0 || mean <= m_tol) && (v_tol < 0 || dv <= v_tol);
     return ok ? 0 : 1;
   });

@@ -24,7 +24,10 @@ static int is_slow(FILE* stream) {
 
 size_t fwrite(const void* data, size_t size, size_t count, FILE* stream) {
   static size_t (*real)(const void*, size_t, size_t, FILE*);
-  if (!real) real = (size_t (*)(const void*, size_t, size_t, FILE*))dlsym(RTLD_NEXT, "fwrite");
+  if (!real) {
+    void* sym = dlsym(RTLD_NEXT, "fwrite");
+    memcpy(&real, &sym, sizeof real);  // ISO C has no cast from an object to a function pointer
+  }
   if (size != 1 || !is_slow(stream)) return real(data, size, count, stream);
   const char* p = data;
   size_t done = 0;

@@ -90,12 +90,14 @@ int main(int argc, char** argv) {
       double acc = 0, band = 0;
       for (std::size_t k = 0; k < spectrum[c].size(); ++k) {
         acc += spectrum[c][k];
-        if (acc >= 0.9 * power_total[c]) { band = (static_cast<double>(k) + 1) * df; break; }
+        if (acc >= 0.9 * power_total[c]) {
+          band = (static_cast<double>(k) + 1) * df;
+          break;
+        }
       }
       const int s = c / 2;
-      std::printf("%s\t%s\t%.1f\t%.2f\t%.1f\t%.1f\t%.2f\t%.0f\t%.0f\n", label.c_str(), names[c], m, sd,
-                  percentile(values[c], 0.05), percentile(values[c], 0.95), band,
-                  c % 2 ? NAN : percentile(speeds[s], 0.5), c % 2 ? NAN : percentile(speeds[s], 0.95));
+      std::printf("%s\t%s\t%.1f\t%.2f\t%.1f\t%.1f\t%.2f\t%.0f\t%.0f\n", label.c_str(), names[c], m, sd, percentile(values[c], 0.05),
+                  percentile(values[c], 0.95), band, c % 2 ? NAN : percentile(speeds[s], 0.5), c % 2 ? NAN : percentile(speeds[s], 0.95));
     }
     return 0;
   });

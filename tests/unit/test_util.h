@@ -31,18 +31,18 @@ inline std::string shared_data() {
   return std::filesystem::exists(GLOSSA_SHARED_DATA) ? GLOSSA_SHARED_DATA : "";
 }
 
-#define GLOSSA_REQUIRE_SHARED_DATA()                                             \
+#define GLOSSA_REQUIRE_SHARED_DATA() \
   if (::glossa::test::shared_data().empty()) GTEST_SKIP() << "no ../shared/data here"
 
 // Expects `stmt` to throw glossa::Error whose message contains `fragment`.
-#define EXPECT_GLOSSA_ERROR(stmt, fragment)                                          \
-  do {                                                                               \
-    try {                                                                            \
-      stmt;                                                                          \
-      ADD_FAILURE() << "expected glossa::Error containing '" << (fragment) << "'";  \
-    } catch (const ::glossa::Error& e) {                                             \
+#define EXPECT_GLOSSA_ERROR(stmt, fragment)                                           \
+  do {                                                                                \
+    try {                                                                             \
+      stmt;                                                                           \
+      ADD_FAILURE() << "expected glossa::Error containing '" << (fragment) << "'";    \
+    } catch (const ::glossa::Error& e) {                                              \
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what(); \
-    }                                                                                \
+    }                                                                                 \
   } while (0)
 
 }  // namespace glossa::test

@@ -22,8 +22,8 @@ namespace glossa::audio {
 
 struct MfccConfig {
   io::ParamKind kind = io::ParamKind::parse("MFCC");
-  double target_rate = 100000;   // 100 ns (10 ms)
-  double window_size = 256000;   // 100 ns
+  double target_rate = 100000;  // 100 ns (10 ms)
+  double window_size = 256000;  // 100 ns
   double preemphasis = 0.97;
   bool hamming = true;
   int num_chans = 20;
@@ -31,16 +31,16 @@ struct MfccConfig {
   double lifter = 22;
   bool enormalise = true;
   double escale = 0.1;
-  double silfloor = 50;          // dB
+  double silfloor = 50;  // dB
   bool raw_energy = true;
   bool zmean_source = false;
   double lofreq = -1, hifreq = -1;
   bool use_power = false;
   int delta_window = 2, acc_window = 2;
-  double dither = 0;             // ADDDITHER: uniform noise of this amplitude (16-bit units)
-  double source_rate = 0;        // SOURCERATE, 100 ns; 0 = accept the file's rate
+  double dither = 0;       // ADDDITHER: uniform noise of this amplitude (16-bit units)
+  double source_rate = 0;  // SOURCERATE, 100 ns; 0 = accept the file's rate
 
-  int static_dim() const;        // cepstra (or channels) + C0 + E
+  int static_dim() const;  // cepstra (or channels) + C0 + E
   int dim() const { return static_dim() * kind.blocks(); }
 };
 
@@ -50,7 +50,6 @@ MfccConfig mfcc_config(const io::HtkConfig& config, const std::string& where);
 
 // samples at 16-bit scale (as HTK reads a 16-bit file: integers -32768..32767), mono.
 // Throws glossa::Error naming `name` when the audio is shorter than one window.
-io::ParamFile compute_mfcc(const std::vector<float>& samples, double sample_rate, const MfccConfig& config,
-                           const std::string& name);
+io::ParamFile compute_mfcc(const std::vector<float>& samples, double sample_rate, const MfccConfig& config, const std::string& name);
 
 }  // namespace glossa::audio

@@ -13,7 +13,6 @@
 namespace glossa::feat {
 
 // x: frames x dim, row-major. Returns frames x (dim * windows.size()).
-std::vector<float> apply_windows(const std::vector<float>& x, int dim,
-                                 const std::vector<io::Window>& windows);
+std::vector<float> apply_windows(const std::vector<float>& x, int dim, const std::vector<io::Window>& windows);
 
 }  // namespace glossa::feat

@@ -21,8 +21,12 @@ struct PdfSequence {
   std::vector<double> mean, precision;  // frames x (windows * static_dim)
 
   std::size_t width() const { return static_cast<std::size_t>(windows) * static_cast<std::size_t>(static_dim); }
-  double& mean_at(int t, int k, int m) { return mean[static_cast<std::size_t>(t) * width() + static_cast<std::size_t>(k * static_dim + m)]; }
-  double& prec_at(int t, int k, int m) { return precision[static_cast<std::size_t>(t) * width() + static_cast<std::size_t>(k * static_dim + m)]; }
+  double& mean_at(int t, int k, int m) {
+    return mean[static_cast<std::size_t>(t) * width() + static_cast<std::size_t>(k * static_dim + m)];
+  }
+  double& prec_at(int t, int k, int m) {
+    return precision[static_cast<std::size_t>(t) * width() + static_cast<std::size_t>(k * static_dim + m)];
+  }
 };
 
 // Returns frames x static_dim. Throws glossa::Error if the windows do not match the pdfs or

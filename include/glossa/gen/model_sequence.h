@@ -62,9 +62,8 @@ struct StateSpan {
 };
 
 // period: frame period in 100 ns. Throws glossa::Error naming `source` and the label.
-std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set,
-                                     long long period, const std::string& source,
-                                     const DurationModels& durations = {});
+std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set, long long period,
+                                     const std::string& source, const DurationModels& durations = {});
 
 // The pdf sequence of the spans: windows x static_dim must be the set's vector size.
 PdfSequence pdfs_of(const std::vector<StateSpan>& spans, const hmm::ModelSet& set, int windows);

@@ -14,11 +14,11 @@ namespace glossa::hmm {
 // Kept flat (a few large arrays rather than two small vectors per state): an accumulator of
 // a triphone system is then a handful of allocations that go back to the system when freed.
 struct Accumulators {
-  std::size_t dim = 0;                       // vector size
-  std::vector<double> occ;                   // per pooled state (parallel to ModelSet::states)
-  std::vector<double> sum, sq;               // state s, dimension d at s * dim + d
-  std::vector<std::vector<double>> trans;    // parallel to ModelSet::transitions, n x n
-  std::vector<double> examples;              // parallel to ModelSet::models
+  std::size_t dim = 0;                     // vector size
+  std::vector<double> occ;                 // per pooled state (parallel to ModelSet::states)
+  std::vector<double> sum, sq;             // state s, dimension d at s * dim + d
+  std::vector<std::vector<double>> trans;  // parallel to ModelSet::transitions, n x n
+  std::vector<double> examples;            // parallel to ModelSet::models
   double log_likelihood = 0;
   long long frames = 0;
   long long utterances = 0;

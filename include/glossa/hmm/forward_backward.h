@@ -24,8 +24,8 @@ class ForwardBackward {
   // Adds the statistics of frames [first, last) aligned to `models` (indices into the set)
   // to acc and returns the log likelihood; nullopt (acc untouched) if no path survives.
   // beam <= 0: no pruning.
-  std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last,
-                                   const std::vector<int>& models, double beam, Accumulators& acc) const;
+  std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last, const std::vector<int>& models,
+                                   double beam, Accumulators& acc) const;
 
  private:
   const ModelSet& set_;

@@ -21,11 +21,11 @@
 namespace glossa::hmm {
 
 struct InitOptions {
-  int max_iterations = 20;     // HInit -i
-  double epsilon = 1e-4;       // HInit -e: absolute change of the average log likelihood per segment
-  double relative_epsilon = 0; // > 0: stop instead when the log likelihood per frame changes by less than this, relative
-  int min_examples = 3;        // HInit -m
-  double min_variance = 0;     // -v, when the set has no varFloor1
+  int max_iterations = 20;      // HInit -i
+  double epsilon = 1e-4;        // HInit -e: absolute change of the average log likelihood per segment
+  double relative_epsilon = 0;  // > 0: stop instead when the log likelihood per frame changes by less than this, relative
+  int min_examples = 3;         // HInit -m
+  double min_variance = 0;      // -v, when the set has no varFloor1
 };
 
 struct InitReport {
@@ -39,8 +39,7 @@ struct InitReport {
 
 // Re-estimates model `model` (its states and transitions must be its own). Segments too short
 // for the model are skipped with a warning; fewer than min_examples usable ones is an error.
-InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>& segments,
-                            const InitOptions& options);
+InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>& segments, const InitOptions& options);
 
 struct GlobalStats {
   std::vector<double> mean, var;

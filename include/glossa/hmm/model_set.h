@@ -23,9 +23,9 @@ struct State {
 };
 
 struct Transitions {
-  int n = 0;                  // states including entry and exit
-  std::vector<double> a;      // n x n, row-major, probabilities
-  std::string macro;          // "" unless shared by name (~t)
+  int n = 0;              // states including entry and exit
+  std::vector<double> a;  // n x n, row-major, probabilities
+  std::string macro;      // "" unless shared by name (~t)
   double& at(int i, int j) { return a[i * n + j]; }
   double at(int i, int j) const { return a[i * n + j]; }
 };
@@ -39,7 +39,7 @@ struct Model {
 
 struct GlobalOptions {
   int vecsize = 0;
-  std::string kind = "USER";      // parameter kind as written in <...>
+  std::string kind = "USER";  // parameter kind as written in <...>
   std::string covkind = "DIAGC";
   std::string durkind = "NULLD";
 };
@@ -67,8 +67,7 @@ struct ModelSet {
 
 // A left-to-right prototype without skips: emitting states 2..N-1 with the given mean and
 // variance, a_{1,2} = 1, a_{i,i} = self_loop, a_{i,i+1} = 1 - self_loop.
-ModelSet make_prototype(const std::string& name, int emitting_states, int vecsize,
-                        const std::string& kind, double self_loop = 0.6);
+ModelSet make_prototype(const std::string& name, int emitting_states, int vecsize, const std::string& kind, double self_loop = 0.6);
 
 // HTK HMM lists: one model name per line (a second field, HHEd's "physical" name, is allowed).
 struct HmmListEntry {

@@ -14,16 +14,16 @@ namespace glossa::hmm {
 
 struct UpdateOptions {
   bool means = true, variances = true, transitions = true;  // HERest's -u m v t
-  double min_variance = 0;     // -v: the floor where the set has no varFloor1 macro (HTK)
-  double trans_floor = 0;      // non-zero transition probabilities are kept at least this
-  int min_examples = 3;        // -m: models with fewer examples are not updated
-  double min_occupancy = 0;    // states with less occupancy keep their parameters
+  double min_variance = 0;                                  // -v: the floor where the set has no varFloor1 macro (HTK)
+  double trans_floor = 0;                                   // non-zero transition probabilities are kept at least this
+  int min_examples = 3;                                     // -m: models with fewer examples are not updated
+  double min_occupancy = 0;                                 // states with less occupancy keep their parameters
 };
 
 struct UpdateReport {
   int states_updated = 0;
-  int floored = 0;                  // variance components raised to a floor
-  std::vector<std::string> kept;    // one line per model or state left as it was
+  int floored = 0;                // variance components raised to a floor
+  std::vector<std::string> kept;  // one line per model or state left as it was
 };
 
 UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateOptions& options);

@@ -2,8 +2,8 @@
 //
 // accumulate_embedded — HERest: statistics over whole utterances from their label sequences,
 // in eight contiguous chunks accumulated by the threads and merged in order (so the result
-// depends neither on scheduling nor on the number of threads; more than eight threads idle). An utterance with no path within the beam is retried with a wider beam
-// (HERest's -t f i l) and skipped with a warning if none works.
+// depends neither on scheduling nor on the number of threads; more than eight threads idle). An utterance with no path within the beam is
+// retried with a wider beam (HERest's -t f i l) and skipped with a warning if none works.
 //
 // isolated_reestimate — HRest: one model re-estimated on its own segments (those with at least
 // a frame per emitting state) until the average log likelihood per segment changes by less
@@ -28,9 +28,8 @@ struct Beam {
 };
 
 // per_utterance, if given, receives each utterance's log likelihood (NaN if skipped).
-Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam,
-                                 int threads, std::vector<std::string>& warnings,
-                                 std::vector<double>* per_utterance = nullptr);
+Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam, int threads,
+                                 std::vector<std::string>& warnings, std::vector<double>* per_utterance = nullptr);
 
 struct IsolatedReport {
   int iterations = 0;
@@ -40,8 +39,7 @@ struct IsolatedReport {
   std::vector<std::string> warnings;
 };
 
-IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments,
-                                   const UpdateOptions& update, int max_iterations, double epsilon, double relative_epsilon,
-                                   const Beam& beam);
+IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments, const UpdateOptions& update,
+                                   int max_iterations, double epsilon, double relative_epsilon, const Beam& beam);
 
 }  // namespace glossa::hmm

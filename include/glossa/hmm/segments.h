@@ -22,8 +22,7 @@ struct Segment {
 enum class SegmentFrames { htk, rounded };
 
 // Every segment labelled `phone` in the utterances.
-std::vector<Segment> segments_of(const std::vector<Utterance>& data, const std::string& phone,
-                                 SegmentFrames frames = SegmentFrames::htk);
+std::vector<Segment> segments_of(const std::vector<Utterance>& data, const std::string& phone, SegmentFrames frames = SegmentFrames::htk);
 
 // The fewest frames a path through the model can take (entry to exit), or -1 if the exit
 // cannot be reached.

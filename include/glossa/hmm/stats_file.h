@@ -19,8 +19,7 @@ struct ModelStats {
 using StatsTable = std::map<std::string, ModelStats>;
 
 // models: indices of the models to list, in order.
-void write_stats_file(const std::string& path, const ModelSet& set, const std::vector<int>& models,
-                      const Accumulators& acc);
+void write_stats_file(const std::string& path, const ModelSet& set, const std::vector<int>& models, const Accumulators& acc);
 StatsTable read_stats_file(const std::string& path);
 
 }  // namespace glossa::hmm

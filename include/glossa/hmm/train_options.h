@@ -26,8 +26,7 @@ struct DataOptions {
   // by accident.
   // keep_frames = false: each file is checked and its frames dropped at once (embedded
   // training reads them again in turn; Utterance::frames).
-  std::vector<Utterance> load(const ModelSet& set, const ModelList& list, const std::string& program,
-                              bool keep_frames = true) const;
+  std::vector<Utterance> load(const ModelSet& set, const ModelList& list, const std::string& program, bool keep_frames = true) const;
 };
 
 // -v -m -u and floors.

@@ -32,7 +32,7 @@ struct Utterance {
   std::string label_source;  // the MLF or label file, for messages
   io::ParamFile feats;
   io::Labels labels;
-  std::vector<int> models;   // model index of each label, in order
+  std::vector<int> models;  // model index of each label, in order
   io::ByteOrder order = io::ByteOrder::big;
   std::size_t frame_count = 0;  // the file's frames, also after release_frames()
 
@@ -52,7 +52,10 @@ class ModelList {
   ModelList(const ModelSet& set, const std::vector<HmmListEntry>& list);  // throws if a model is missing
   explicit ModelList(const ModelSet& set);
   // Labels naming other models are let through (index -1): HInit's -l looks at one phone.
-  ModelList& allow_unknown() { allow_unknown_ = true; return *this; }
+  ModelList& allow_unknown() {
+    allow_unknown_ = true;
+    return *this;
+  }
   bool allows_unknown() const { return allow_unknown_; }
   // Model index for a label name, or -1.
   int find(const std::string& logical) const;
@@ -71,7 +74,7 @@ void check_features(const io::ParamFile& feats, const ModelSet& set, const std::
 
 // Loads and checks one utterance: kind and vector size against the set's (check_features), every label a model of the
 // list, no label past the end of the features (one frame of slack). Throws glossa::Error.
-Utterance load_utterance(const std::string& path, const LabelSource& labels, const ModelSet& set,
-                         const ModelList& list, io::ByteOrder order);
+Utterance load_utterance(const std::string& path, const LabelSource& labels, const ModelSet& set, const ModelList& list,
+                         io::ByteOrder order);
 
 }  // namespace glossa::hmm

@@ -30,17 +30,17 @@ struct AlignedItem {
   std::size_t item = 0;             // index into the input sequence
   std::size_t first = 0, last = 0;  // frames
   double log_likelihood = 0;
-  std::vector<AlignedState> states; // one per emitting state, in order
+  std::vector<AlignedState> states;  // one per emitting state, in order
 };
 
 struct Alignment {
-  std::vector<AlignedItem> items;   // the instances the best path goes through, in order
+  std::vector<AlignedItem> items;  // the instances the best path goes through, in order
   double log_likelihood = 0;
 };
 
 // Throws glossa::Error naming `name` when no path fits (too few frames for the sequence, or
 // everything pruned away: try a wider beam).
-Alignment viterbi_align(const ModelSet& set, const std::vector<AlignItem>& sequence, const io::ParamFile& feats,
-                        double beam, const std::string& name);
+Alignment viterbi_align(const ModelSet& set, const std::vector<AlignItem>& sequence, const io::ParamFile& feats, double beam,
+                        const std::string& name);
 
 }  // namespace glossa::hmm

@@ -9,14 +9,10 @@ namespace glossa::io {
 
 enum class ByteOrder { big, little };
 
-constexpr ByteOrder native_order() {
-  return std::endian::native == std::endian::little ? ByteOrder::little : ByteOrder::big;
-}
+constexpr ByteOrder native_order() { return std::endian::native == std::endian::little ? ByteOrder::little : ByteOrder::big; }
 
 inline std::uint16_t swap16(std::uint16_t v) { return static_cast<std::uint16_t>((v >> 8) | (v << 8)); }
-inline std::uint32_t swap32(std::uint32_t v) {
-  return (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24);
-}
+inline std::uint32_t swap32(std::uint32_t v) { return (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24); }
 
 // Loads a value stored in the given byte order at p.
 template <class T>

@@ -43,12 +43,10 @@ struct ParamWriteOptions {
 // Throws glossa::Error naming the file and the byte offset on any inconsistency: truncated or
 // oversized file, header fields out of range, a kind that does not fit sampSize, a bad CRC.
 ParamFile read_param_file(const std::string& path, const ParamReadOptions& options = {});
-ParamFile decode_param_file(std::string_view bytes, const std::string& name,
-                            const ParamReadOptions& options = {});
+ParamFile decode_param_file(std::string_view bytes, const std::string& name, const ParamReadOptions& options = {});
 
 // Writes atomically (temporary name, then rename); "-" is stdout.
-void write_param_file(const std::string& path, const ParamFile& file,
-                      const ParamWriteOptions& options = {});
+void write_param_file(const std::string& path, const ParamFile& file, const ParamWriteOptions& options = {});
 std::string encode_param_file(const ParamFile& file, const ParamWriteOptions& options = {});
 
 // HTK's CRCC over bytes holding 16-bit units in the given order.

@@ -15,7 +15,6 @@ struct LabelBounds {
 
 // Labels must be timed, in order and not overlapping, and end by bounds.end + tolerance
 // (or be clipped). Throws glossa::Error naming `source` and the label ("label 3": the third).
-Labels fit_labels(const Labels& labels, const LabelBounds& bounds, const std::string& source,
-                  const std::string& features);
+Labels fit_labels(const Labels& labels, const LabelBounds& bounds, const std::string& source, const std::string& features);
 
 }  // namespace glossa::io

@@ -12,13 +12,23 @@
 namespace glossa::io {
 
 enum class BaseKind : std::uint16_t {
-  waveform = 0, lpc = 1, lprefc = 2, lpcepstra = 3, lpdelcep = 4, irefc = 5, mfcc = 6,
-  fbank = 7, melspec = 8, user = 9, discrete = 10, plp = 11, anon = 12
+  waveform = 0,
+  lpc = 1,
+  lprefc = 2,
+  lpcepstra = 3,
+  lpdelcep = 4,
+  irefc = 5,
+  mfcc = 6,
+  fbank = 7,
+  melspec = 8,
+  user = 9,
+  discrete = 10,
+  plp = 11,
+  anon = 12
 };
 
 namespace qual {
-constexpr std::uint16_t E = 0100, N = 0200, D = 0400, A = 01000, C = 02000, Z = 04000,
-                        K = 010000, Zero = 020000;
+constexpr std::uint16_t E = 0100, N = 0200, D = 0400, A = 01000, C = 02000, Z = 04000, K = 010000, Zero = 020000;
 constexpr std::uint16_t base_mask = 077;
 }  // namespace qual
 

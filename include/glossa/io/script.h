@@ -16,9 +16,7 @@ struct ScriptEntry {
 enum class ScriptColumns { one, two, either };
 
 // Blank lines are skipped; anything else must have the number of columns asked for.
-std::vector<ScriptEntry> parse_script(std::string_view text, const std::string& name,
-                                      ScriptColumns columns = ScriptColumns::either);
-std::vector<ScriptEntry> read_script(const std::string& path,
-                                     ScriptColumns columns = ScriptColumns::either);
+std::vector<ScriptEntry> parse_script(std::string_view text, const std::string& name, ScriptColumns columns = ScriptColumns::either);
+std::vector<ScriptEntry> read_script(const std::string& path, ScriptColumns columns = ScriptColumns::either);
 
 }  // namespace glossa::io

@@ -18,8 +18,8 @@ namespace glossa::io {
 
 // What a format's lines look like beyond blank-separated fields.
 struct LineSyntax {
-  char comment = 0;                // a line whose first non-blank character is this is skipped (0: none)
-  bool comment_anywhere = false;   // the comment character also ends a line where it appears (HTK configs)
+  char comment = 0;               // a line whose first non-blank character is this is skipped (0: none)
+  bool comment_anywhere = false;  // the comment character also ends a line where it appears (HTK configs)
 };
 inline constexpr LineSyntax kNoComments{};
 inline constexpr LineSyntax kHashComments{'#', false};

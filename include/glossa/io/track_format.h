@@ -19,8 +19,8 @@ namespace glossa::io {
 enum class TrackFormat { est, txy, csv, tsv, mat, htk, raw };
 
 struct TrackReadOptions {
-  int raw_channels = 0;      // raw: values per frame
-  double source_rate = 0;    // raw, tables without time: frames per second; > 0 overrides the file
+  int raw_channels = 0;    // raw: values per frame
+  double source_rate = 0;  // raw, tables without time: frames per second; > 0 overrides the file
   ByteOrder htk_order = ByteOrder::big;
 };
 

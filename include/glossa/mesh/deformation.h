@@ -35,7 +35,7 @@ struct DeformOptions {
   // Each key carries the vertices within this distance (mm, at rest, connected on the surface)
   // with it as a rigidly translated patch; 0: the key vertex alone (the paper's eq. 12).
   double handle_radius = 0;
-  bool report_energy = true;           // compute E every frame (costs about a solve)
+  bool report_energy = true;  // compute E every frame (costs about a solve)
   // The plain path: every frame from scratch and every Newton step solved exactly (slow; the
   // reference the fast path is tested against).
   bool plain = false;
@@ -55,8 +55,8 @@ class TongueDeformer {
  public:
   // Throws glossa::Error on a degenerate rest triangle, a key out of range, or keys that
   // repeat.
-  TongueDeformer(std::vector<std::array<double, 3>> rest, std::vector<std::array<int, 3>> faces,
-                 std::array<std::size_t, 3> keys, DeformOptions options = {});
+  TongueDeformer(std::vector<std::array<double, 3>> rest, std::vector<std::array<int, 3>> faces, std::array<std::size_t, 3> keys,
+                 DeformOptions options = {});
   ~TongueDeformer();
   TongueDeformer(TongueDeformer&&) noexcept;
 

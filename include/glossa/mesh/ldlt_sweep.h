@@ -26,11 +26,11 @@ class LdltSweep {
  private:
   std::size_t n_ = 0;
   std::vector<int> perm_;
-  std::vector<int> start_;   // column j's entries: start_[j] .. start_[j + 1] - 1
-  std::vector<int> row4_;    // 4 x the row of each entry below the diagonal
+  std::vector<int> start_;  // column j's entries: start_[j] .. start_[j + 1] - 1
+  std::vector<int> row4_;   // 4 x the row of each entry below the diagonal
   std::vector<double> value_;
   std::vector<double> d_;
-  std::vector<double> y_;    // 4 n: the interleaved work rows
+  std::vector<double> y_;  // 4 n: the interleaved work rows
 };
 
 }  // namespace glossa::mesh

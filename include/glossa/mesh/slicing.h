@@ -4,9 +4,9 @@
 // margin of `margin` mm inside each end). Fan: planes through a line (the axis, through
 // `centre`) at angles spread over [fan_from, fan_to] degrees, as oblique MR stacks are taken.
 // Each slice keeps its longest closed polyline, sampled at `points` of its own points chosen
-// to keep the sampled outline closest to it (simplify_closed; --even: even spacing), turned to run counter-clockwise about the slice's normal, starting at its topmost
-// point. The parallel end planes move inwards until they cut one closed section; the points
-// beyond them give each end an apex.
+// to keep the sampled outline closest to it (simplify_closed; --even: even spacing), turned to run counter-clockwise about the slice's
+// normal, starting at its topmost point. The parallel end planes move inwards until they cut one closed section; the points beyond them
+// give each end an apex.
 #pragma once
 
 #include "glossa/mesh/contour_stack.h"
@@ -18,11 +18,11 @@ struct SliceOptions {
   enum class Mode { parallel, fan } mode = Mode::parallel;
   int slices = 40;
   int points = 18;
-  Vec3 axis{1, 0, 0};    // parallel: plane normal; fan: the line the planes turn about
-  Vec3 centre{0, 0, 0};  // fan: a point on that line
+  Vec3 axis{1, 0, 0};                  // parallel: plane normal; fan: the line the planes turn about
+  Vec3 centre{0, 0, 0};                // fan: a point on that line
   double fan_from = -80, fan_to = 80;  // degrees, fan only
-  double margin = 0.5;   // mm, parallel only
-  bool even = false;     // evenly spaced points instead of the closest-fitting ones
+  double margin = 0.5;                 // mm, parallel only
+  bool even = false;                   // evenly spaced points instead of the closest-fitting ones
 };
 
 // How closely a contour follows the section it was sampled from: the Hausdorff distance between

@@ -37,10 +37,10 @@ struct Variation {
 };
 
 struct Articulation {
-  double rate = 200;                 // output frames per second
+  double rate = 200;  // output frames per second
   std::vector<Sensor> sensors;
-  double anticipation = 25;          // 1/s: dominance decay before a target (look-ahead reach)
-  double carryover = 35;             // 1/s: dominance decay after a target
+  double anticipation = 25;  // 1/s: dominance decay before a target (look-ahead reach)
+  double carryover = 35;     // 1/s: dominance decay after a target
   Variation variation;
   std::map<std::string, Target> targets;
   std::map<std::string, std::vector<SubTarget>> phones;

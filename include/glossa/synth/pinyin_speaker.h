@@ -22,12 +22,12 @@ namespace glossa::synth {
 
 struct SpeakerOptions {
   std::string voice = "cmn-latn-pinyin";
-  int rate = 16000;        // output sample rate, Hz
+  int rate = 16000;  // output sample rate, Hz
   int words_per_minute = 150;
-  int pitch = 50;          // espeak 0-100
-  double lead = 0.3;       // silence before and after the speech, seconds
+  int pitch = 50;     // espeak 0-100
+  double lead = 0.3;  // silence before and after the speech, seconds
   double tail = 0.3;
-  double min_pause = 0.03; // a shorter gap at punctuation is no pause
+  double min_pause = 0.03;  // a shorter gap at punctuation is no pause
   std::string sil = "sil", sp = "sp";
 };
 
@@ -42,14 +42,12 @@ class PinyinSpeaker {
   PinyinSpeaker(const io::Lexicon& lexicon, SpeakerOptions options);
   // tokens: syllables with tone digits ("zhong1"), or punctuation (, . ? ! ;) for pauses.
   // words_per_minute overrides the option for this utterance when > 0. `name` locates errors.
-  SpokenUtterance speak(const std::vector<std::string>& tokens, const std::string& name,
-                        int words_per_minute = 0) const;
+  SpokenUtterance speak(const std::vector<std::string>& tokens, const std::string& name, int words_per_minute = 0) const;
 
  private:
   const io::Lexicon& lexicon_;
   SpeakerOptions o_;
   int espeak_rate_ = 0;
 };
-
 
 }  // namespace glossa::synth

@@ -31,7 +31,7 @@ struct SensorTracks {
 
 // Frames: round(end of the last label * rate); frame i is at time i / rate. `utterance` names
 // the random streams; `where` locates errors (unknown phones, untimed or overlapping labels).
-SensorTracks synthesise_sensors(const Articulation& a, const io::Labels& labels, const std::string& utterance,
-                                std::uint64_t seed, const std::string& where);
+SensorTracks synthesise_sensors(const Articulation& a, const io::Labels& labels, const std::string& utterance, std::uint64_t seed,
+                                const std::string& where);
 
 }  // namespace glossa::synth

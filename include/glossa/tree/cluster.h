@@ -26,18 +26,18 @@
 namespace glossa::tree {
 
 struct ClusterItem {
-  std::string model;              // the name the questions are asked of
+  std::string model;  // the name the questions are asked of
   double occ = 0;
   std::vector<double> mean, var;
 };
 
 struct ClusterOptions {
-  double threshold = 0;            // minimum log likelihood gain of a split
-  bool mdl = false;                // use HTS's MDL rule instead of the threshold
-  double mdl_factor = 1.0;         // alpha
-  double min_occupancy = -1;       // every leaf keeps at least this (< 0: no limit)
-  bool merge = true;               // HHEd's TREEMERGE (threshold rule only)
-  std::vector<double> var_floor;   // per dimension (the MMF's ~v varFloor1), may be empty
+  double threshold = 0;           // minimum log likelihood gain of a split
+  bool mdl = false;               // use HTS's MDL rule instead of the threshold
+  double mdl_factor = 1.0;        // alpha
+  double min_occupancy = -1;      // every leaf keeps at least this (< 0: no limit)
+  bool merge = true;              // HHEd's TREEMERGE (threshold rule only)
+  std::vector<double> var_floor;  // per dimension (the MMF's ~v varFloor1), may be empty
 };
 
 struct ClusterResult {
@@ -45,12 +45,12 @@ struct ClusterResult {
   std::vector<std::vector<std::size_t>> members;  // item indices per leaf; leaf k is named prefix + (k+1)
   std::vector<hmm::State> leaf_states;            // pooled Gaussian per leaf
   double log_likelihood_root = 0, log_likelihood_leaves = 0;
-  std::size_t merged = 0;                         // leaves merged after growing
+  std::size_t merged = 0;  // leaves merged after growing
 };
 
 // leaf_prefix names the leaves ("p2_s4_" -> "p2_s4_1", ...); the caller names the tree
 // (base or patterns) and its state. Throws glossa::Error if no item has occupancy.
-ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Question>& questions,
-                      const ClusterOptions& options, const std::string& leaf_prefix);
+ClusterResult cluster(const std::vector<ClusterItem>& items, const std::vector<Question>& questions, const ClusterOptions& options,
+                      const std::string& leaf_prefix);
 
 }  // namespace glossa::tree

@@ -51,8 +51,8 @@ class HhedEditor {
   std::ostream& log_;
   TreeSet trees_;
   hmm::StatsTable stats_;
-  double min_occupancy_ = -1;  // RO's threshold; none until RO
-  HtkNameTable names_;          // HHEd's order of model names, for CO
+  double min_occupancy_ = -1;                                     // RO's threshold; none until RO
+  HtkNameTable names_;                                            // HHEd's order of model names, for CO
   std::map<int, std::pair<std::size_t, std::size_t>> clustered_;  // state -> (states in, leaves out)
 };
 

@@ -29,16 +29,16 @@
 namespace glossa::tree {
 
 struct HledCommand {
-  std::string name;               // TC, DE, ...
+  std::string name;  // TC, DE, ...
   std::vector<std::string> args;
   long line = 0;
 };
 
 struct HledScript {
   std::vector<HledCommand> commands;
-  std::set<std::string> word_bounds, looked_through;  // WB, NB
+  std::set<std::string> word_bounds, looked_through;         // WB, NB
   std::map<std::string, std::vector<std::string>> contexts;  // DC
-  std::string sentence_marker;                                // SB
+  std::string sentence_marker;                               // SB
   bool sort_first = false;
 };
 

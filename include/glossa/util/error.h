@@ -15,8 +15,7 @@ class Error : public std::runtime_error {
   Error(const std::string& file, const std::string& place, const std::string& message)
       : std::runtime_error(compose(file, place, message)) {}
 
-  static std::string compose(const std::string& file, const std::string& place,
-                             const std::string& message);
+  static std::string compose(const std::string& file, const std::string& place, const std::string& message);
 };
 
 // Places, spelled the same way everywhere.

@@ -13,13 +13,13 @@ namespace {
 MfccConfig config(const std::string& kind) {
   io::HtkConfig c;
   c.values = {{"TARGETKIND", kind}, {"WINDOWSIZE", "250000.0"}, {"TARGETRATE", "100000.0"},
-              {"NUMCHANS", "26"}, {"NUMCEPS", "12"}, {"ENORMALISE", "F"}};
+              {"NUMCHANS", "26"},   {"NUMCEPS", "12"},          {"ENORMALISE", "F"}};
   return mfcc_config(c, "test");
 }
 
 std::vector<float> sine(double hz, double amp, std::size_t n, double rate = 16000) {
   std::vector<float> s(n);
-  for (std::size_t i = 0; i < n; ++i) s[i] = static_cast<float>(amp * std::sin(2 * std::numbers::pi * hz * i / rate));
+  for (std::size_t i = 0; i < n; ++i) s[i] = static_cast<float>(amp * std::sin(2 * std::numbers::pi * hz * static_cast<double>(i) / rate));
   return s;
 }
 
@@ -46,7 +46,10 @@ TEST(Mfcc, EnergyNormalisationPutsTheLoudestFrameAtOne) {
   for (std::size_t i = 0; i < 8000; ++i) s[i] *= 0.001f;  // a quiet first half, 60 dB down
   auto p = compute_mfcc(s, 16000, m, "t");
   double max = -1e9, min = 1e9;
-  for (std::size_t t = 0; t < p.frames(); ++t) { max = std::max<double>(max, p.frame(t)[12]); min = std::min<double>(min, p.frame(t)[12]); }
+  for (std::size_t t = 0; t < p.frames(); ++t) {
+    max = std::max<double>(max, p.frame(t)[12]);
+    min = std::min<double>(min, p.frame(t)[12]);
+  }
   EXPECT_NEAR(max, 1.0, 1e-6);
   // floored 50 dB below the maximum: 1 - 0.1 * 50 ln(10) / 10
   EXPECT_NEAR(min, 1.0 - 0.1 * 50 * std::log(10.0) / 10, 1e-5);
@@ -65,12 +68,11 @@ TEST(Mfcc, LifterScalesCepstraByHtksSine) {
   plain.lifter = 0;
   auto p0 = compute_mfcc(sine(700, 2000, 4000), 16000, plain, "t");
   auto p22 = compute_mfcc(sine(700, 2000, 4000), 16000, config("MFCC"), "t");
-  for (int j = 1; j <= 12; ++j)
-    EXPECT_NEAR(p22.frame(4)[j - 1], p0.frame(4)[j - 1] * (1 + 11 * std::sin(std::numbers::pi * j / 22)), 1e-3);
+  for (int j = 1; j <= 12; ++j) EXPECT_NEAR(p22.frame(4)[j - 1], p0.frame(4)[j - 1] * (1 + 11 * std::sin(std::numbers::pi * j / 22)), 1e-3);
 }
 
 TEST(Mfcc, DeltasAreHtksRegressionWithEdgesRepeated) {
-  auto p = compute_mfcc(sine(500, 1000, 8000) , 16000, config("MFCC_D_A"), "t");
+  auto p = compute_mfcc(sine(500, 1000, 8000), 16000, config("MFCC_D_A"), "t");
   ASSERT_EQ(p.dim, 36);
   const auto n = static_cast<long>(p.frames());
   auto c = [&](long t, int d) { return static_cast<double>(p.frame(static_cast<std::size_t>(std::clamp(t, 0L, n - 1)))[d]); };

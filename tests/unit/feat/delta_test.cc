@@ -26,11 +26,11 @@ TEST(ApplyWindows, BlocksAreStaticThenDeltaThenAcceleration) {
   std::vector<float> x = {1, 10, 2, 20, 3, 30};  // 3 frames, 2 channels
   std::vector<float> y = apply_windows(x, 2, io::default_windows());
   ASSERT_EQ(y.size(), 18u);
-  EXPECT_FLOAT_EQ(y[6 + 0], 2);    // frame 1 static c0
-  EXPECT_FLOAT_EQ(y[6 + 1], 20);   // frame 1 static c1
-  EXPECT_FLOAT_EQ(y[6 + 2], 1);    // frame 1 delta c0
-  EXPECT_FLOAT_EQ(y[6 + 3], 10);   // frame 1 delta c1
-  EXPECT_FLOAT_EQ(y[6 + 4], 0);    // frame 1 accel c0
+  EXPECT_FLOAT_EQ(y[6 + 0], 2);   // frame 1 static c0
+  EXPECT_FLOAT_EQ(y[6 + 1], 20);  // frame 1 static c1
+  EXPECT_FLOAT_EQ(y[6 + 2], 1);   // frame 1 delta c0
+  EXPECT_FLOAT_EQ(y[6 + 3], 10);  // frame 1 delta c1
+  EXPECT_FLOAT_EQ(y[6 + 4], 0);   // frame 1 accel c0
 }
 
 TEST(ApplyWindows, WideWindowsAndOneFrame) {

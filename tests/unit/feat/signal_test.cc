@@ -24,8 +24,7 @@ io::Track one_channel(std::vector<double> v, double rate) {
 
 io::Track sine(double freq, double rate, std::size_t n, double phase = 0.3) {
   std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i)
-    v[i] = 3.0 + 2.0 * std::sin(2 * std::numbers::pi * freq * static_cast<double>(i) / rate + phase);
+  for (std::size_t i = 0; i < n; ++i) v[i] = 3.0 + 2.0 * std::sin(2 * std::numbers::pi * freq * static_cast<double>(i) / rate + phase);
   return one_channel(v, rate);
 }
 
@@ -119,8 +118,7 @@ TEST(ChannelMap, NamesIndicesAlternativesScaleAndFlips) {
   io::Track out = map_channels(in, m, "in.ema");
   EXPECT_EQ(out.names, kGlossaChannels);
   EXPECT_EQ(out.data, (std::vector<double>{-14, 2, -4, 6, -10, 12}));
-  EXPECT_GLOSSA_ERROR(map_channels(in, {parse_channel_list("a,b,c,d,e,nope"), 1, false, false}, "in.ema"),
-                      "in.ema: no channel 'nope'");
+  EXPECT_GLOSSA_ERROR(map_channels(in, {parse_channel_list("a,b,c,d,e,nope"), 1, false, false}, "in.ema"), "in.ema: no channel 'nope'");
   EXPECT_GLOSSA_ERROR(parse_channel_list("a,b"), "six channels");
   EXPECT_GLOSSA_ERROR(find_corpus_preset("timit"), "known: mocha, xrmb, haskins");
 }

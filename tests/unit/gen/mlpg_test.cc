@@ -40,7 +40,10 @@ std::vector<double> dense(const PdfSequence& p, const std::vector<io::Window>& w
         for (int j = 0; j < static_cast<int>(c.size()); ++j) {
           const int s = t + j - h;
           if (c[j] == 0) continue;
-          if (s < 0 || s >= T) { ok = false; continue; }
+          if (s < 0 || s >= T) {
+            ok = false;
+            continue;
+          }
           row[s] += c[j];
         }
         if (!ok && k > 0) continue;
@@ -104,10 +107,13 @@ TEST(Durations, DurationModelSplitIsHtsRule) {
 
 TEST(Durations, SplitKeepsTheFrameCountInProportion) {
   EXPECT_EQ(split_frames(10, {1, 1, 1, 1, 1}), (std::vector<int>{2, 2, 2, 2, 2}));
-  EXPECT_EQ(split_frames(13, {1, 2, 1}), (std::vector<int>{3, 7, 3}) );
+  EXPECT_EQ(split_frames(13, {1, 2, 1}), (std::vector<int>{3, 7, 3}));
   auto s = split_frames(23, {2.5, 5, 1.25, 3.3, 2});
   int sum = 0;
-  for (int v : s) { sum += v; EXPECT_GE(v, 1); }
+  for (int v : s) {
+    sum += v;
+    EXPECT_GE(v, 1);
+  }
   EXPECT_EQ(sum, 23);
   EXPECT_EQ(split_frames(2, {1, 1, 1}), (std::vector<int>{1, 1, 0}));
 }

@@ -29,16 +29,16 @@ ModelSet small_set() {
     m.trans = static_cast<int>(s.transitions.size() - 1);
     s.models.push_back(m);
   };
-  add("a", {{0.0, 1.0}, {2.0, 0.5}}, {0, 0.8, 0.2, 0,  0, 0.6, 0.3, 0.1,  0, 0, 0.7, 0.3,  0, 0, 0, 0});
-  add("sp", {{1.0, 2.0}}, {0, 0.4, 0.6,  0, 0.5, 0.5,  0, 0, 0});
-  add("b", {{-1.0, 1.5}, {3.0, 1.0}}, {0, 1, 0, 0,  0, 0.5, 0.5, 0,  0, 0, 0.4, 0.6,  0, 0, 0, 0});
+  add("a", {{0.0, 1.0}, {2.0, 0.5}}, {0, 0.8, 0.2, 0, 0, 0.6, 0.3, 0.1, 0, 0, 0.7, 0.3, 0, 0, 0, 0});
+  add("sp", {{1.0, 2.0}}, {0, 0.4, 0.6, 0, 0.5, 0.5, 0, 0, 0});
+  add("b", {{-1.0, 1.5}, {3.0, 1.0}}, {0, 1, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 0.4, 0.6, 0, 0, 0, 0});
   return s;
 }
 
 struct Brute {
   double total = 0;
-  std::vector<double> occ;                // per pool state
-  std::vector<std::vector<double>> trans; // per matrix, unnormalised by total
+  std::vector<double> occ;                 // per pool state
+  std::vector<std::vector<double>> trans;  // per matrix, unnormalised by total
 };
 
 // Enumerates every path through the composite: at each frame one emitting state; between
@@ -47,7 +47,9 @@ Brute brute_force(const ModelSet& set, const std::vector<int>& seq, const std::v
   Brute b;
   b.occ.assign(set.states.size(), 0);
   for (const auto& t : set.transitions) b.trans.emplace_back(t.a.size(), 0.0);
-  struct Step { int q, i, j; };  // transition i->j (model-local, 0 = entry, n-1 = exit) in model q
+  struct Step {
+    int q, i, j;
+  };  // transition i->j (model-local, 0 = entry, n-1 = exit) in model q
   std::vector<Step> steps;
   std::vector<std::pair<int, int>> visits;  // (q, local state) per frame
   std::function<void(std::size_t, int, int, double)> walk = [&](std::size_t t, int q, int i, double p) {
@@ -64,8 +66,7 @@ Brute brute_force(const ModelSet& set, const std::vector<int>& seq, const std::v
           if (t == x.size()) {
             const double w = p * a;
             b.total += w;
-            for (auto [vq, vs] : visits)
-              b.occ[set.models[seq[vq]].states[vs - 1]] += w;
+            for (auto [vq, vs] : visits) b.occ[set.models[seq[vq]].states[vs - 1]] += w;
             for (const Step& s : steps) {
               const Model& mm = set.models[seq[s.q]];
               const int nn = set.transitions[mm.trans].n;

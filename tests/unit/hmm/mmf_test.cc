@@ -101,10 +101,11 @@ TEST(Mmf, PrototypeWithoutModelMacroAndOldExponents) {
   // A shell-made HTS prototype: options in any order, <BeginHMM> without ~h (named after the
   // file), numbers with three-digit exponents as old Windows HTK builds print them.
   ModelSet set;
-  parse_mmf("~o\n<VecSize> 2 <USER>\n<MSDINFO> 1 0\n<StreamInfo> 1 2\n<BeginHMM>\n<NumStates> 3\n"
-            "<State> 2\n<Mean> 2\n -1.000000e+001 2.5e-001\n<Variance> 2\n 1.0e+000 1.0e+000\n"
-            "<TransP> 3\n 0 1 0\n 0 0.9 0.1\n 0 0 0\n<EndHMM>\n",
-            "dir/proto", set);
+  parse_mmf(
+      "~o\n<VecSize> 2 <USER>\n<MSDINFO> 1 0\n<StreamInfo> 1 2\n<BeginHMM>\n<NumStates> 3\n"
+      "<State> 2\n<Mean> 2\n -1.000000e+001 2.5e-001\n<Variance> 2\n 1.0e+000 1.0e+000\n"
+      "<TransP> 3\n 0 1 0\n 0 0.9 0.1\n 0 0 0\n<EndHMM>\n",
+      "dir/proto", set);
   ASSERT_EQ(set.models.size(), 1u);
   EXPECT_EQ(set.models[0].name, "proto");
   EXPECT_DOUBLE_EQ(set.states[0].mean[0], -10.0);
@@ -138,12 +139,15 @@ TEST(Mmf, ErrorsNameTheLine) {
   EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<NUMMIXES> 2\n", "m", s4),
                       "m: line 6: only one Gaussian per state");
   ModelSet s5;
-  EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<MEAN> 1 0\n<VARIANCE> 1 -1\n", "m", s5),
-                      "variance must be positive");
+  EXPECT_GLOSSA_ERROR(
+      parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<MEAN> 1 0\n<VARIANCE> 1 -1\n", "m", s5),
+      "variance must be positive");
   ModelSet s6;
-  EXPECT_GLOSSA_ERROR(parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<MEAN> 1 0\n<VARIANCE> 1 1\n<TRANSP> 4\n"
-                                "0 1 0 0 0 .5 .5 0 0 0 .5 .5 0 0 0 0\n<ENDHMM>\n", "m", s6),
-                      "has 3 states but its transition matrix 4");
+  EXPECT_GLOSSA_ERROR(
+      parse_mmf("~o <VECSIZE> 1 <USER>\n~h \"a\"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<MEAN> 1 0\n<VARIANCE> 1 1\n<TRANSP> 4\n"
+                "0 1 0 0 0 .5 .5 0 0 0 .5 .5 0 0 0 0\n<ENDHMM>\n",
+                "m", s6),
+      "has 3 states but its transition matrix 4");
 }
 
 TEST(HmmList, LogicalAndPhysicalNames) {

@@ -30,9 +30,9 @@ TEST(HtkParam, HeaderIsBigEndianByDefault) {
   std::string b = encode_param_file(sample(ParamKind::parse("USER_D_A"), 18, 2));
   ASSERT_EQ(b.size(), 12u + 2 * 72);
   const unsigned char* p = reinterpret_cast<const unsigned char*>(b.data());
-  EXPECT_EQ(p[3], 2);                           // nSamples = 2, big-endian
+  EXPECT_EQ(p[3], 2);  // nSamples = 2, big-endian
   EXPECT_EQ((p[4] << 24) | (p[5] << 16) | (p[6] << 8) | p[7], 50000);
-  EXPECT_EQ((p[8] << 8) | p[9], 72);            // sampSize
+  EXPECT_EQ((p[8] << 8) | p[9], 72);  // sampSize
   EXPECT_EQ((p[10] << 8) | p[11], 9 | 0400 | 01000);
 }
 
@@ -59,21 +59,17 @@ TEST_P(RoundTrip, ReadsBackWhatItWrote) {
 
 INSTANTIATE_TEST_SUITE_P(
     EveryQualifierBothOrders, RoundTrip,
-    ::testing::Values(RoundTripCase{"USER", 6, ByteOrder::big, false},
-                      RoundTripCase{"USER", 6, ByteOrder::little, false},
-                      RoundTripCase{"USER_D_A", 18, ByteOrder::big, false},
-                      RoundTripCase{"USER_D_A", 18, ByteOrder::little, true},
-                      RoundTripCase{"USER_E", 7, ByteOrder::big, false},
-                      RoundTripCase{"USER_E_D_N", 13, ByteOrder::little, false},
-                      RoundTripCase{"USER_D_Z", 12, ByteOrder::big, false},
-                      RoundTripCase{"USER_0_D_A", 21, ByteOrder::big, true},
-                      RoundTripCase{"MFCC_E_D_A_Z", 39, ByteOrder::little, true},
-                      RoundTripCase{"USER_D_A", 18, ByteOrder::big, true},
+    ::testing::Values(RoundTripCase{"USER", 6, ByteOrder::big, false}, RoundTripCase{"USER", 6, ByteOrder::little, false},
+                      RoundTripCase{"USER_D_A", 18, ByteOrder::big, false}, RoundTripCase{"USER_D_A", 18, ByteOrder::little, true},
+                      RoundTripCase{"USER_E", 7, ByteOrder::big, false}, RoundTripCase{"USER_E_D_N", 13, ByteOrder::little, false},
+                      RoundTripCase{"USER_D_Z", 12, ByteOrder::big, false}, RoundTripCase{"USER_0_D_A", 21, ByteOrder::big, true},
+                      RoundTripCase{"MFCC_E_D_A_Z", 39, ByteOrder::little, true}, RoundTripCase{"USER_D_A", 18, ByteOrder::big, true},
                       RoundTripCase{"WAVEFORM", 1, ByteOrder::big, true}),
-    [](const ::testing::TestParamInfo<RoundTripCase>& info) {
-      std::string n = std::string(info.param.kind) + (info.param.order == ByteOrder::big ? "_big" : "_little") +
-                      (info.param.crc ? "_crc" : "");
-      for (char& ch : n) if (ch == '0') ch = 'z';
+    [](const ::testing::TestParamInfo<RoundTripCase>& test) {
+      std::string n =
+          std::string(test.param.kind) + (test.param.order == ByteOrder::big ? "_big" : "_little") + (test.param.crc ? "_crc" : "");
+      for (char& ch : n)
+        if (ch == '0') ch = 'z';
       return n;
     });
 
@@ -118,14 +114,22 @@ TEST(HtkParam, SampSizeMustFitTheKind) {
 TEST(HtkParam, ReadsCompressedFiles) {
   // Hand-built USER_C file: dim 2, A = (2, 4), B = (1, 0), 3 frames.
   std::string b;
-  auto put32 = [&](std::uint32_t v) { for (int s = 24; s >= 0; s -= 8) b += static_cast<char>(v >> s); };
-  auto put16 = [&](std::uint16_t v) { b += static_cast<char>(v >> 8); b += static_cast<char>(v); };
+  auto put32 = [&](std::uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8) b += static_cast<char>(v >> s);
+  };
+  auto put16 = [&](std::uint16_t v) {
+    b += static_cast<char>(v >> 8);
+    b += static_cast<char>(v);
+  };
   auto putf = [&](float f) { put32(std::bit_cast<std::uint32_t>(f)); };
-  put32(3 + 4);                 // nSamples counts A and B as 4 samples
+  put32(3 + 4);  // nSamples counts A and B as 4 samples
   put32(100000);
-  put16(4);                     // sampSize: 2 shorts
-  put16(9 | 02000);             // USER_C
-  putf(2); putf(4); putf(1); putf(0);
+  put16(4);          // sampSize: 2 shorts
+  put16(9 | 02000);  // USER_C
+  putf(2);
+  putf(4);
+  putf(1);
+  putf(0);
   const std::int16_t x[] = {1, 8, -3, 4, 0, -2};
   for (auto v : x) put16(static_cast<std::uint16_t>(v));
   ParamFile p = decode_param_file(b, "c.htk");
@@ -138,7 +142,10 @@ TEST(HtkParam, ReadsCompressedFiles) {
 TEST(HtkParam, NonFiniteValuesAreRejected) {
   ParamFile p = sample(ParamKind::parse("USER"), 2, 2);
   std::string b = encode_param_file(p);
-  b[12] = 0x7f; b[13] = static_cast<char>(0xc0); b[14] = 0; b[15] = 0;  // NaN
+  b[12] = 0x7f;
+  b[13] = static_cast<char>(0xc0);
+  b[14] = 0;
+  b[15] = 0;  // NaN
   EXPECT_GLOSSA_ERROR(decode_param_file(b, "nan.htk"), "byte 12: value is not a finite number");
 }
 

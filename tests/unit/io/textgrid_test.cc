@@ -40,7 +40,10 @@ TEST(TextGrid, ShortForm) {
 
 TEST(TextGrid, Utf16WithBom) {
   std::string s = "\xFF\xFE";
-  for (char c : std::string(kShort)) { s += c; s += '\0'; }
+  for (char c : std::string(kShort)) {
+    s += c;
+    s += '\0';
+  }
   TextGrid g = parse_textgrid(s, "c.TextGrid");
   EXPECT_EQ(g.tiers[0].items[0].text, "ni");
 }

@@ -76,7 +76,8 @@ TEST(TableTrack, NamedColumnsCommentsAndNaN) {
   EXPECT_EQ(t.names, (std::vector<std::string>{"TT_x", "TT_z"}));
   EXPECT_NEAR(t.rate, 100.0, 1e-9);
   EXPECT_TRUE(std::isnan(t.at(1, 0)));
-  EXPECT_GLOSSA_ERROR(parse_table_track("t,a\n0,1\n0.1,abc\n", "c.csv"), "c.csv: line 3, column 2: expected a number in column 'a', found 'abc'");
+  EXPECT_GLOSSA_ERROR(parse_table_track("t,a\n0,1\n0.1,abc\n", "c.csv"),
+                      "c.csv: line 3, column 2: expected a number in column 'a', found 'abc'");
   EXPECT_GLOSSA_ERROR(parse_table_track("a,b\n1,2\n", "c.csv"), "no time column");
   EXPECT_EQ(parse_table_track("a,b\n1,2\n3,4\n", "c.csv", 0, 250.0).rate, 250.0);
   EXPECT_GLOSSA_ERROR(parse_table_track("t,a\n0,1\n0.1,2,3\n", "c.csv"), "line 3: expected 2 cells");

@@ -114,11 +114,17 @@ TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
       H(i, i) = (fp - 2 * f0 + fm) / (h * h);
       for (int j = 0; j < i; ++j) {
         const double y = at(j);
-        at(i) = x + h; at(j) = y + h; const double fpp = objective(p);
-        at(j) = y - h; const double fpm = objective(p);
-        at(i) = x - h; const double fmm = objective(p);
-        at(j) = y + h; const double fmp = objective(p);
-        at(i) = x; at(j) = y;
+        at(i) = x + h;
+        at(j) = y + h;
+        const double fpp = objective(p);
+        at(j) = y - h;
+        const double fpm = objective(p);
+        at(i) = x - h;
+        const double fmm = objective(p);
+        at(j) = y + h;
+        const double fmp = objective(p);
+        at(i) = x;
+        at(j) = y;
         H(i, j) = H(j, i) = (fpp - fpm - fmp + fmm) / (4 * h * h);
       }
     }

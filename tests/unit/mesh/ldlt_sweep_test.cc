@@ -2,10 +2,10 @@
 
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
-#include <gtest/gtest.h>
 
 namespace glossa::mesh {
 namespace {

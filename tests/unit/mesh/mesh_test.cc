@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 
@@ -146,7 +146,8 @@ TEST(Loft, SimplifyKeepsTheWorstSmallAndThePolygonSimple) {
       EXPECT_FALSE(crosses_itself(s)) << "shape " << shape << ", " << n << " points";
       std::vector<std::size_t> idx, even;
       for (const Vec3& q : s)
-        idx.push_back(static_cast<std::size_t>(std::find_if(outline.begin(), outline.end(), [&](const Vec3& o) { return o.y == q.y && o.z == q.z; }) - outline.begin()));
+        idx.push_back(static_cast<std::size_t>(
+            std::find_if(outline.begin(), outline.end(), [&](const Vec3& o) { return o.y == q.y && o.z == q.z; }) - outline.begin()));
       ASSERT_EQ(idx[0], 0u);  // the first point is kept
       for (int k = 0; k < n; ++k) even.push_back(static_cast<std::size_t>(k * 40 / n));
       std::vector<Vec3> even_points;
@@ -169,7 +170,8 @@ TEST(Contours, FormatRoundTripsAndErrors) {
   EXPECT_NEAR(back.contours[1].points[2].y, s.contours[1].points[2].y, 1e-6);
   EXPECT_GLOSSA_ERROR(parse_contours("0 0 0\n", "c"), "c: line 1: points before the first 'contour' line");
   EXPECT_GLOSSA_ERROR(parse_contours("contour\n0 0 0\n0 1\n", "c"), "c: line 3: expected 'x y z'");
-  EXPECT_GLOSSA_ERROR(parse_contours("contour\n1 2 3\n1 2 4\n1 3 3\napex 0 0 0\ncontour\n", "c"), "line 6: an apex line after the last contour");
+  EXPECT_GLOSSA_ERROR(parse_contours("contour\n1 2 3\n1 2 4\n1 3 3\napex 0 0 0\ncontour\n", "c"),
+                      "line 6: an apex line after the last contour");
 }
 
 TEST(Keys, RoundTripAndRange) {

@@ -108,7 +108,8 @@ TEST(Ply, BadFilesGiveTheirPlace) {
   EXPECT_GLOSSA_ERROR(parse_ply("ply\nproperty float x\n", "p.ply"), "p.ply: line 2: a property before any element");
   EXPECT_GLOSSA_ERROR(parse_ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n", "x.ply"),
                       "needs the properties x, y and z");
-  EXPECT_GLOSSA_ERROR(parse_ply(ascii().substr(0, ascii().size() - 3), "short.ply"), "short.ply: line 23: the file ends where property vertex2 of edge 0");
+  EXPECT_GLOSSA_ERROR(parse_ply(ascii().substr(0, ascii().size() - 3), "short.ply"),
+                      "short.ply: line 23: the file ends where property vertex2 of edge 0");
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ struct Rows5 {
   std::size_t n() const { return x.size() / kS; }
 };
 Rows5 tongue(double past_the_end) {
-  const MeshArrays a = to_arrays(loft_contours(read_contours(std::string(GLOSSA_SOURCE_DIR) + "/data/tongue/badin_tongue.contours"), 18, "tongue"));
+  const MeshArrays a =
+      to_arrays(loft_contours(read_contours(std::string(GLOSSA_SOURCE_DIR) + "/data/tongue/badin_tongue.contours"), 18, "tongue"));
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jiggle(-0.3, 0.3);
   Rows5 r{a.faces, {}};
@@ -43,7 +44,8 @@ double get(const std::vector<double>& rows, std::size_t v, int c) { return rows[
 long double direct_volume(const Rows5& m, const std::vector<double>& x) {
   long double s = 0;
   for (const auto& t : m.faces) {
-    const double *a = &x[kS * static_cast<std::size_t>(t[0])], *b = &x[kS * static_cast<std::size_t>(t[1])], *c = &x[kS * static_cast<std::size_t>(t[2])];
+    const double *a = &x[kS * static_cast<std::size_t>(t[0])], *b = &x[kS * static_cast<std::size_t>(t[1])],
+                 *c = &x[kS * static_cast<std::size_t>(t[2])];
     s += static_cast<long double>(a[0]) * (static_cast<long double>(b[1]) * c[2] - static_cast<long double>(b[2]) * c[1]) +
          static_cast<long double>(a[1]) * (static_cast<long double>(b[2]) * c[0] - static_cast<long double>(b[0]) * c[2]) +
          static_cast<long double>(a[2]) * (static_cast<long double>(b[0]) * c[1] - static_cast<long double>(b[1]) * c[0]);
@@ -89,9 +91,7 @@ TEST(VolumeSums, GradientIsTheVolumesDerivativeAtTheChosenRows) {
   std::vector<std::vector<std::array<int, 2>>> around(vertex_of.size());
   for (const auto& t : m.faces)
     for (int j = 0; j < 3; ++j)
-      if (row_of[t[j]] >= 0)
-        around[row_of[t[j]]].push_back(
-            {t[(j + 1) % 3], t[(j + 2) % 3]});
+      if (row_of[t[j]] >= 0) around[row_of[t[j]]].push_back({t[(j + 1) % 3], t[(j + 2) % 3]});
   const CornerRings rings(around);
   ASSERT_EQ(rings.rows(), vertex_of.size());
   std::vector<double> g[3];

@@ -107,7 +107,10 @@ TEST(Trees, ReadsHtsPatternHeadersAndWritesThemBack) {
 }
 
 TEST(Trees, ReadsHtsStyleTreesAndRejectsBrokenOnes) {
-  TreeSet ts = parse_trees("QS C-a { \"*-a+*\" }\nQS R-b { \"*+b\" }\n\n{*}[2]\n{\n   0 C-a  -1  \"s2_1\"\n  -1 R-b  \"s2_2\"  \"s2_3\"\n}\n\n{*}[3]\n   \"s3_1\"\n", "t");
+  TreeSet ts = parse_trees(
+      "QS C-a { \"*-a+*\" }\nQS R-b { \"*+b\" }\n\n{*}[2]\n{\n   0 C-a  -1  \"s2_1\"\n  -1 R-b  \"s2_2\"  \"s2_3\"\n}\n\n{*}[3]\n   "
+      "\"s3_1\"\n",
+      "t");
   ASSERT_EQ(ts.trees.size(), 2u);
   EXPECT_EQ(*ts.leaf_for("x-a+b", 2), "s2_1");
   EXPECT_EQ(*ts.leaf_for("x-c+b", 2), "s2_3");
@@ -119,8 +122,8 @@ TEST(Trees, ReadsHtsStyleTreesAndRejectsBrokenOnes) {
 
 TEST(Cluster, SplitsOnTheQuestionThatSeparatesTheMeans) {
   // Four triphones of b: right context m or n raises the mean by 10.
-  std::vector<ClusterItem> items = {{"a-b+m", 100, {10}, {1}}, {"c-b+n", 100, {10}, {1}},
-                                    {"a-b+x", 100, {0}, {1}}, {"c-b+y", 100, {0}, {1}}};
+  std::vector<ClusterItem> items = {
+      {"a-b+m", 100, {10}, {1}}, {"c-b+n", 100, {10}, {1}}, {"a-b+x", 100, {0}, {1}}, {"c-b+y", 100, {0}, {1}}};
   std::vector<Question> qs = {{"L-a", {"a-*"}}, {"R-Nasal", {"*+m", "*+n"}}};
   ClusterOptions o;
   o.threshold = 1;
