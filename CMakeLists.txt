@@ -139,9 +139,14 @@ add_library(glossa_mesh
   src/mesh/plain_deformation.cc
   src/mesh/volume_sums.cc
   src/mesh/ldlt_sweep.cc
-  src/mesh/registration.cc)
+  src/mesh/registration.cc
+  src/mesh/frame_mesh.cc)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
-target_link_libraries(glossa_mesh PUBLIC glossa_io CGAL::CGAL Eigen3::Eigen)
+# OpenMesh: the subdivision and normals of the frames written (frame_mesh.h).
+find_package(OpenMesh CONFIG REQUIRED)
+target_link_libraries(glossa_mesh PUBLIC glossa_io CGAL::CGAL Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools)
+# OpenMesh's headers are not written for this project's warning flags.
+set_source_files_properties(src/mesh/frame_mesh.cc PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
 # The volume sums and the factor's sweep give the same bits on every instruction set: no fused
 # multiply-adds (GCC contracts them in C++ even under -std=c++20). See src/mesh/lanes.h.
 set_source_files_properties(src/mesh/volume_sums.cc src/mesh/ldlt_sweep.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")

@@ -91,6 +91,33 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   awk '{ for (i = 1; i <= NF; ++i) if ($i == "plain|") d = $(i + 1) } END { exit !(d + 0 <= 7.6e-6) }' <<< "$output"
 }
 
+@test "--subdivide 1: closed, manifold frames that hold every deformed vertex exactly, volume within 1 %, normals" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/t.f32" 2>/dev/null
+  tdeform -m "$MESH" -k "$KEYS" --fps 25 --save-registration "$T/reg" -o "$T/coarse" "$T/t.f32" 2>/dev/null
+  run tdeform -m "$MESH" -k "$KEYS" --fps 25 --registration "$T/reg" --subdivide 1 -o "$T/fine" "$T/t.f32"
+  assert_success
+  read -r nv nf < <(awk 'NR == 2 { print $1, $2 }' "$MESH")
+  printf '1 0 0 0\n' > "$T/identity.reg"
+  rest_trajectory 1 > "$T/rest.f32"
+  worst=0
+  for f in "$T"/coarse/frame_*.obj; do
+    g="$T/fine/$(basename "$f")"
+    [ "$(grep -c '^v ' "$g")" -eq $((nv + nf * 3 / 2)) ] && [ "$(grep -c '^vn ' "$g")" -eq $((nv + nf * 3 / 2)) ] && [ "$(grep -c '^f ' "$g")" -eq $((4 * nf)) ]
+    # the coarse vertices, the keys among them, first and to the last printed digit
+    cmp <(grep '^v ' "$f") <(grep '^v ' "$g" | head -n "$nv") || fail "$(basename "$f"): a deformed vertex moved"
+    v=$(meshcmp "$f" "$g" | sed -n 's/.*(\([0-9.]*\)%)$/\1/p')
+    worst=$(echo "if ($v > $worst) $v else $worst" | bc -l)
+  done
+  echo "largest volume change of a subdivided frame: $worst %" >&3
+  [ "$(echo "$worst <= 1" | bc -l)" -eq 1 ]
+  # closed, manifold, no self-intersection: CGAL's checks of a rest mesh (tdeform -m)
+  for f in "$T"/fine/frame_00000.obj "$T"/fine/frame_00030.obj; do
+    tdeform -m "$f" -k "$KEYS" --registration "$T/identity.reg" --raw /dev/null "$T/rest.f32" 2>/dev/null || fail "$f is not a closed manifold"
+  done
+}
+
 @test "--fit-keys: keys move to this speaker's sensor spacing; the saved keys and registration repeat the run" {
   need_data
   echo "1 1.0" > "$T/w1"

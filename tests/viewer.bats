@@ -1,6 +1,7 @@
 #!/usr/bin/env bats
 # The browser viewer in headless Chromium (tests/viewer/check.mjs via playwright-core): a small
-# bundle (a virtual-speaker sentence moving the default tongue) loads without console errors,
+# bundle (a virtual-speaker sentence moving the default tongue, subdivided once: an OBJ rest
+# mesh with normals and the frames of tdeform --subdivide 1) loads without console errors,
 # seeking shows the frame for the time, playing keeps the frame on the audio clock. The
 # screenshot is kept in build/test-artifacts/viewer.png.
 
@@ -12,7 +13,7 @@ setup_file() {
   pinyin2wav -l "$GLOSSA_SOURCE/recipes/mandarin/conf/lexicon" "chun1 feng1 you4 lv4 jiang1 nan2 an4 ." "$W/s.wav" "$W/s.lab"
   emasynth -C "$GLOSSA_SOURCE/recipes/mandarin/conf/articulation.conf" --raw "$W/s.lab" "$W/s.f32"
   "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$GLOSSA_TONGUE/tongue.off" --keys "$GLOSSA_TONGUE/tongue.keys" \
-    --trajectory "$W/s.f32" --reference "$W/s.f32" --wav "$W/s.wav" --title "test sentence" --synthetic "$W/bundle" 2>/dev/null
+    --trajectory "$W/s.f32" --reference "$W/s.f32" --wav "$W/s.wav" --title "test sentence" --synthetic --subdivide 1 "$W/bundle" 2>/dev/null
   port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
   python3 -m http.server -b 127.0.0.1 -d "$W/bundle" "$port" >/dev/null 2>&1 &
   echo $! > "$W/server.pid"
@@ -30,7 +31,9 @@ teardown_file() {
   done
   read -r frames vertices < <(perl -MJSON::PP -e 'local $/; my $m = decode_json(<STDIN>); print "$m->{frames} $m->{vertices}\n"' < "$W/bundle/manifest.json")
   [ "$(stat -c %s "$W/bundle/positions.f32")" -eq $((frames * vertices * 12)) ]
-  [ "$vertices" -eq "$(awk 'NR == 2 { print $1 }' "$GLOSSA_TONGUE/tongue.off")" ]  # the default tongue's
+  # the default tongue subdivided once: a vertex more on every edge
+  read -r nv nf < <(awk 'NR == 2 { print $1, $2 }' "$GLOSSA_TONGUE/tongue.off")
+  [ "$vertices" -eq $((nv + nf * 3 / 2)) ]
 }
 
 @test "headless Chromium: loads cleanly, seeks to the right frame, plays in step with the audio, screenshot kept" {
@@ -53,9 +56,11 @@ teardown_file() {
   assert_failure 2
 }
 
-@test "any tdeform output: a vertex stream written by tdeform itself makes the same bundle" {
-  tdeform -m "$GLOSSA_TONGUE/tongue.off" -k "$GLOSSA_TONGUE/tongue.keys" --fps 25 --raw "$W/own.f32" "$W/s.f32" 2>/dev/null
-  "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$GLOSSA_TONGUE/tongue.off" --keys "$GLOSSA_TONGUE/tongue.keys" \
+@test "any tdeform output: a vertex stream written by tdeform itself, with its OBJ rest mesh (normals), makes the same bundle" {
+  tdeform -m "$GLOSSA_TONGUE/tongue.off" -k "$GLOSSA_TONGUE/tongue.keys" --fps 25 --subdivide 1 --save-mesh "$W/rest.obj" \
+    --raw "$W/own.f32" "$W/s.f32" 2>/dev/null
+  grep -q '^vn ' "$W/rest.obj"
+  "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$W/rest.obj" --keys "$GLOSSA_TONGUE/tongue.keys" \
     --trajectory "$W/s.f32" --positions "$W/own.f32" --no-app "$W/own" 2>/dev/null
   cmp "$W/own/positions.f32" "$W/bundle/positions.f32"
   [ ! -e "$W/own/index.html" ]

@@ -25,10 +25,12 @@
 #include <deque>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
 #include "glossa/mesh/deformation.h"
+#include "glossa/mesh/frame_mesh.h"
 #include "glossa/mesh/key_fitting.h"
 #include "glossa/mesh/key_vertices.h"
 #include "glossa/mesh/mesh_check.h"
@@ -87,7 +89,9 @@ class FrameSource {
 
 int main(int argc, char** argv) {
   std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out, keys_out;
-  int ref_frame = 0;
+  std::string mesh_out;
+  int ref_frame = 0, subdivide = 0;
+  double tension = FrameMesh::kDefaultTension;
   double rate = 200, fps = 0, handle_radius = 0, band = 3.0, stationarity = DeformOptions{}.stationarity_tolerance;
   bool htk = false, no_volume = false, echo = false, report_energy = false, fit_keys = false;
   CLI::App app{
@@ -124,6 +128,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1000.0))
       ->type_name("R");
   app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
+  app.add_option("--subdivide", subdivide, "write each frame subdivided N times (modified butterfly: the deformed vertices stay)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 3))
+      ->type_name("N");
+  app.add_option("--tension", tension, "--subdivide: each new vertex's move from its edge's midpoint, scaled (1 = the published scheme)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0))
+      ->type_name("T");
+  app.add_option("--save-mesh", mesh_out, "write the rest mesh as the frames are written (OBJ with normals, after --subdivide)")
+      ->type_name("FILE");
   app.add_flag("--energy", report_energy, "compute the deformation energy of every frame for the summary");
   app.add_flag("-A", echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&]() -> int {
@@ -193,9 +207,14 @@ int main(int argc, char** argv) {
     if (!reg_out.empty()) write_registration(reg_out, *reg);
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
 
-    std::string face_text;
-    for (const auto& t : faces)
-      face_text += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+    // What is written: the deformed mesh, or it subdivided; OBJ frames carry normals.
+    std::optional<FrameMesh> shown;
+    if (subdivide > 0 || !out_dir.empty() || !mesh_out.empty()) shown.emplace(rest.size(), faces, subdivide, tension);
+    std::vector<std::array<double, 3>> shown_vertices, shown_normals;
+    if (!mesh_out.empty()) {
+      shown->shape(rest, shown_vertices, shown_normals);
+      write_file(mesh_out, format_obj(shown_vertices, shown_normals, shown->faces()));
+    }
     std::unique_ptr<AtomicFile> raw;
     if (!raw_out.empty()) raw = std::make_unique<AtomicFile>(raw_out);
 
@@ -218,23 +237,20 @@ int main(int argc, char** argv) {
       cubic += r.cubic_steps;
       solves += r.solves;
       solve_seconds += r.solve_seconds;
+      const std::vector<std::array<double, 3>>* frame = &out;
+      if (shown && (subdivide > 0 || !raw)) {
+        shown->shape(out, shown_vertices, shown_normals);
+        frame = &shown_vertices;
+      }
       if (raw) {
-        raw_frame.resize(3 * out.size());
-        for (std::size_t v = 0; v < out.size(); ++v)
-          for (std::size_t c = 0; c < 3; ++c) raw_frame[3 * v + c] = static_cast<float>(out[v][c]);
+        raw_frame.resize(3 * frame->size());
+        for (std::size_t v = 0; v < frame->size(); ++v)
+          for (std::size_t c = 0; c < 3; ++c) raw_frame[3 * v + c] = static_cast<float>((*frame)[v][c]);
         raw->write(raw_frame.data(), raw_frame.size() * sizeof(float));
       } else {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05lld.obj", written);
-        std::string text;
-        text.reserve(out.size() * 40 + face_text.size());
-        char buf[96];
-        for (const auto& p : out) {
-          std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", p[0], p[1], p[2]);
-          text += buf;
-        }
-        text += face_text;
-        write_file((std::filesystem::path(out_dir) / name).string(), text);
+        write_file((std::filesystem::path(out_dir) / name).string(), format_obj(shown_vertices, shown_normals, shown->faces()));
       }
       ++written;
     };

@@ -27,6 +27,7 @@
 #   --limit N        only the first N prompts of the virtual speaker (quick runs)     [all 380]
 #   --iters N        re-estimation passes per training step     [4]
 #   --anim N         test sentences to animate                  [2]
+#   --subdivide N    the animations' frames subdivided N times (smooth; tdeform --subdivide) [1]
 #   --context DIR    a folder with badin_palate.obj and badin_jaw.obj (the Badin model, metres):
 #                    shown around the tongue in the viewer           [none]
 #   --nj N           parallel jobs (GLOSSA_CMD=local|slurm, recipes/utils/run_jobs.sh)  [2]
@@ -37,10 +38,10 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 conf=$root/recipes/mandarin/conf
 steps=$root/recipes/steps
 jobs=$root/recipes/utils/run_jobs.sh
-exp=$root/recipes/mandarin/exp corpus="" context="" limit=0 iters=4 anim=2 nj=2 stage=0 stop_stage=7
+exp=$root/recipes/mandarin/exp corpus="" context="" limit=0 iters=4 anim=2 subdivide=1 nj=2 stage=0 stop_stage=7
 . "$root/recipes/utils/parse_options.sh"
 [ $# -eq 0 ] || { echo "$0: unexpected argument $1 (see --help)" >&2; exit 2; }
-for v in limit iters anim nj stage stop_stage; do
+for v in limit iters anim subdivide nj stage stop_stage; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "$0: --${v//_/-} must be a non-negative integer" >&2; exit 2; }
 done
 [ "$nj" -ge 1 ] && [ "$iters" -ge 1 ] || { echo "$0: --nj and --iters must be at least 1" >&2; exit 2; }
@@ -211,7 +212,7 @@ if in_stage 7; then
   for id in $(cat "$exp/anim.list"); do
     step "anim.$id" "$root/recipes/mandarin/local/animate.sh" --tongue "$tongue" --ref "${mean[*]:0:6}" \
       --wav "$corpus/wav/$id.wav" --reference "$exp/feats/ref/$id.f32" \
-      --prediction "$exp/gen/tri.aligned/$id.f32" --out "$exp/anim/$id"
+      --prediction "$exp/gen/tri.aligned/$id.f32" --subdivide "$subdivide" --out "$exp/anim/$id"
   done
   echo "$0: animations in $exp/anim/ ($(cat "$exp/anim.list" | tr '\n' ' '))" >&2
   # the browser viewer's bundle of the first animated sentence, with the Badin palate and jaw
@@ -229,7 +230,7 @@ if in_stage 7; then
   step "viewer.$id" "$steps/make_viewer_bundle.sh" --mesh "$tongue/tongue.off" --keys "$tongue/tongue.keys" \
     --trajectory "$exp/gen/tri.aligned/$id.f32" --registration "$exp/anim/$id/registration" \
     --reference "$exp/feats/ref/$id.f32" --wav "$corpus/wav/$id.wav" --title "$id (triphones, aligned durations)" \
-    "${synthetic[@]}" "${context_opts[@]}" "$exp/viewer/$id"
+    --subdivide "$subdivide" "${synthetic[@]}" "${context_opts[@]}" "$exp/viewer/$id"
   echo "$0: to watch $id with its sound: python3 -m http.server -d $exp/viewer/$id 8000, then open http://localhost:8000/" >&2
 fi
 echo "$0: done; results in $exp/results.md" >&2

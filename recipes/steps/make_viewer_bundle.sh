@@ -14,6 +14,8 @@
 #   --context OBJ         a context mesh (repeatable), e.g. the Badin model's badin_palate.obj
 #   --context-axes AXES --context-scale S   its frame -> the tongue's (Badin: -x,z,y and 1000)
 #   --positions RAW.f32   an existing tdeform --raw vertex stream at --fps (tdeform is not run)
+#   --subdivide N         show the tongue subdivided N times (tdeform --subdivide: smooth, the
+#                         deformed vertices kept)                                       [0]
 #   --title TEXT          shown by the viewer               --synthetic   mark the data synthetic
 #   --no-app              data only (by default the viewer's files are copied in too, so the
 #                         folder is a complete page: python3 -m http.server -d OUT 8000)
@@ -21,7 +23,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 app=${GLOSSA_VIEWER:-${GLOSSA_BUILD:-$root/build}/share/glossa/viewer}
 mesh="" keys="" trajectory="" positions="" registration="" ref_positions="" reference="" wav="" context=() context_axes="x,y,z" context_scale=1
-fps=25 rate=200 title="" synthetic=false no_app=false
+fps=25 rate=200 title="" synthetic=false no_app=false subdivide=0
 . "$root/recipes/utils/parse_options.sh"
 reg=()
 [ -n "$registration" ] && reg=(--registration "$registration")
@@ -33,9 +35,16 @@ mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ -n "$positions" ]; then
+  [ "$subdivide" = 0 ] || { echo "$0: --positions are the mesh's own vertices: no --subdivide with them" >&2; exit 2; }
   cp "$positions" "$tmp/positions.f32"
 else
-  tdeform -m "$mesh" -k "$keys" "${reg[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$trajectory"
+  shown=()
+  if [ "$subdivide" != 0 ]; then
+    # the rest mesh as the frames are shown: its faces and rest positions go into the manifest
+    shown=(--subdivide "$subdivide" --save-mesh "$tmp/rest.obj")
+  fi
+  tdeform -m "$mesh" -k "$keys" "${reg[@]}" "${shown[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$trajectory"
+  [ "$subdivide" = 0 ] || mesh=$tmp/rest.obj
 fi
 cp "$trajectory" "$tmp/predicted.f32"
 [ -z "$reference" ] || cp "$reference" "$tmp/reference.f32"

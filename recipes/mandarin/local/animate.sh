@@ -4,19 +4,21 @@
 # (Fig. 4), predicted against reference tracks, and a video with the sentence's sound.
 #
 #   recipes/mandarin/local/animate.sh --tongue DIR --ref "T1x T1y T2x T2y T3x T3y" --wav WAV \
-#       --prediction PRED.f32 [--reference REF.f32] --out DIR
+#       --prediction PRED.f32 [--reference REF.f32] [--subdivide N] --out DIR
 #
+# --subdivide N: the frames subdivided N times (tdeform --subdivide: smooth, with normals, the
+# deformed vertices kept) [0].
 # PRED/REF: float32 frames of T1x..T3y in mm at 200 Hz. --ref: the sensor positions the rest
 # tongue stands for (the training corpus' means), so tdeform can register EMA to the mesh.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
-tongue="" ref="" wav="" prediction="" reference="" out="" fps=25
+tongue="" ref="" wav="" prediction="" reference="" out="" fps=25 subdivide=0
 . "$root/recipes/utils/parse_options.sh"
 [ -n "$tongue" ] && [ -n "$ref" ] && [ -n "$prediction" ] && [ -n "$out" ] || { sed -n '5,6p' "$0" >&2; exit 2; }
 mkdir -p "$out"
 mesh=$tongue/tongue.off keys=$tongue/tongue.keys
-tdeform -m "$mesh" -k "$keys" --ref-positions "$ref" --save-registration "$out/registration" --fps "$fps" -o "$out/frames" "$prediction"
-tdeform -m "$mesh" -k "$keys" --registration "$out/registration" --no-volume --fps "$fps" -o "$out/frames-novol" "$prediction"
+tdeform -m "$mesh" -k "$keys" --ref-positions "$ref" --save-registration "$out/registration" --fps "$fps" --subdivide "$subdivide" -o "$out/frames" "$prediction"
+tdeform -m "$mesh" -k "$keys" --registration "$out/registration" --no-volume --fps "$fps" --subdivide "$subdivide" -o "$out/frames-novol" "$prediction"
 
 # OBJ -> gnuplot line segments of the profile view (x anterior, y up; z, lateral, dropped)
 profile() {
