@@ -39,17 +39,10 @@ class Lexer {
     const std::string& name = name_;
     long& line = line_;
     std::size_t& i = i_;
-    while (i < s.size()) {
-      char c = s[i];
-      if (c == '\n') {
-        ++line;
-        ++i;
-        continue;
-      }
-      if (std::isspace(static_cast<unsigned char>(c))) {
-        ++i;
-        continue;
-      }
+    for (;;) {
+      skip_space(s, i, line);
+      if (i >= s.size()) break;
+      const char c = s[i];
       if (c == '<') {
         std::size_t j = s.find('>', i);
         if (j == std::string_view::npos) throw Error(name, at_line(line), "tag has no closing '>'");

@@ -111,17 +111,10 @@ std::vector<Tok> tokenize(std::string_view s, const std::string& name) {
       i += 2;
     }
   };
-  for (std::size_t i = 0; i < s.size();) {
+  for (std::size_t i = 0;;) {
+    skip_space(s, i, line, ",");
+    if (i >= s.size()) break;
     const char c = s[i];
-    if (c == '\n') {
-      ++line;
-      ++i;
-      continue;
-    }
-    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
-      ++i;
-      continue;
-    }
     if (c == '"' || c == '\'') {
       Tok t{"", true, line};
       std::size_t j = i + 1;

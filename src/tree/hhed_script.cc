@@ -112,17 +112,10 @@ std::vector<Command> parse_hhed_script(std::string_view text, const std::string&
   // Tokens: braced item lists (may span lines), quoted strings, words.
   std::vector<Tok> toks;
   long line = 1;
-  for (std::size_t i = 0; i < text.size();) {
+  for (std::size_t i = 0;;) {
+    skip_space(text, i, line);
+    if (i >= text.size()) break;
     const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      ++i;
-      continue;
-    }
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      ++i;
-      continue;
-    }
     if (c == '#' || (c == '/' && i + 1 < text.size() && text[i + 1] == '/')) {
       while (i < text.size() && text[i] != '\n') ++i;
       continue;

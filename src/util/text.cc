@@ -50,6 +50,16 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+void skip_space(std::string_view text, std::size_t& i, long& line, std::string_view also) {
+  for (; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n')
+      ++line;
+    else if (!std::isspace(static_cast<unsigned char>(c)) && also.find(c) == std::string_view::npos)
+      return;
+  }
+}
+
 std::vector<std::string_view> split_on(std::string_view line, char sep) {
   std::vector<std::string_view> out;
   std::size_t start = 0;

@@ -23,6 +23,10 @@ std::vector<std::string_view> split_blanks(std::string_view line);
 // Splits on one separator character, keeping empty fields; strips CR and surrounding blanks.
 std::vector<std::string_view> split_on(std::string_view line, char sep);
 std::string_view trim(std::string_view s);
+// Moves i past white space in text (and past any of the characters in `also`), counting the
+// line ends it passes into `line`: where the token readers (MMF, HHEd scripts, trees) start
+// each token.
+void skip_space(std::string_view text, std::size_t& i, long& line, std::string_view also = {});
 
 bool ends_with_ci(std::string_view s, std::string_view suffix);
 std::string lower(std::string_view s);
