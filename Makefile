@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # glossa — the front door. The real build is CMake; this file names the jobs.
 #
 #   make deps      install missing Debian packages (idempotent, quiet when all is there)

@@ -43,3 +43,4 @@ record() {
 
 # ratio A B -> A / B to 3 significant digits
 ratio() { printf '%.3g' "$(echo "$1 / $2" | bc -l)"; }
+# SPDX-License-Identifier: GPL-3.0-or-later

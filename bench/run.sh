@@ -49,3 +49,4 @@ mv "$work/bench.tsv" "$table"
 "$root/scripts/bench-doc.sh" > "$work/bench.md"
 mv "$work/bench.md" "$root/docs/bench.md"
 echo "bench: rows in docs/bench.tsv, table in docs/bench.md"
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz targets: one per reader (or per small family of readers, picked by the first byte).
 #
 # With GLOSSA_FUZZ=ON (clang; make fuzz) each target is a libFuzzer binary, built with ASan and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The text configuration files, by selector: HTK configs (0; -C of wav2feat), pronunciation
 // lexicons and the pinyin prompts spelled with them (1; hmmalign, pinyin2wav), articulation
 // configurations (2; emasynth).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Contour stacks (mrcontour2mesh's input, mesh2contours' output). Accepted stacks write back in
 // a form that reads the same.
 #include "fuzz_input.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What every fuzz target shares: the fuzzer's bytes as a file (for readers that take a path),
 // and the one rule of the targets — a reader may refuse its input only with glossa::Error.
 //

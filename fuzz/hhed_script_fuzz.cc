@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HHEd edit scripts and question files (hhed-cluster's -s and the QS files of a recipe).
 #include "fuzz_input.h"
 #include "glossa/tree/hhed_script.h"

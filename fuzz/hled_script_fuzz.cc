@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HLEd edit scripts (mono2tri --led): a script that parses is applied to a small timed
 // transcription, as mono2tri applies it.
 #include "fuzz_input.h"

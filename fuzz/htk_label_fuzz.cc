@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK label files (lab2htk's output; hmminit/hmmrest/hmmalign's input). Accepted labels must
 // be written back in a form that reads the same.
 #include "fuzz_input.h"

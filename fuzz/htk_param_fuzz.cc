@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK parameter files (ema2feat's output, hmminit/hmmrest/mlpg/hmmalign's input), both byte
 // orders. Accepted files must survive encode -> decode with the same frames.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The label files lab2htk converts from: Praat TextGrids (selector 0) and "start end label"
 // files in seconds (MOCHA, XRMB; selector 1). Accepted intervals never end before they start.
 #include "fuzz_input.h"

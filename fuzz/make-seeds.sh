@@ -148,3 +148,4 @@ fi
 # Every target gets at least an empty seed.
 for t in $(cat "$(dirname "$0")/targets.txt"); do mkdir -p "$out/$t"; [ -n "$(ls -A "$out/$t")" ] || : > "$out/$t/empty"; done
 echo "seeds: $(find "$out" -type f | wc -l) files in $out" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mesh files as tdeform, mesh2contours and the test tools read them (read_mesh: the project's
 // OFF, OBJ and PLY readers, then CGAL's soup orientation and mesh building), by selector:
 // OFF (0), OBJ (1), PLY (2). An accepted mesh is a valid triangle mesh with finite coordinates.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK master label files (-I). Accepted MLFs must be written back in a form that reads the same,
 // and looking a path up must not fail.
 #include "fuzz_input.h"

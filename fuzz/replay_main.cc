@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs a fuzz target's LLVMFuzzerTestOneInput on files, without libFuzzer: the regression
 // inputs (fuzz/regressions/<target>/) become ordinary tests of every build, sanitizers or not.
 #include <cstdint>

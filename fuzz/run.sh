@@ -92,3 +92,4 @@ export state seeds seconds cpu_budget fuzz_build src ci
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' | tee -a "$ledger" |
   awk -F'\t' '{ printf "%-16s %6.0f s CPU %12s runs  corpus %5s  findings %s\n", $2, $4, $5, $6, $7; f += $7 }
               END { exit f > 0 }'
+# SPDX-License-Identifier: GPL-3.0-or-later

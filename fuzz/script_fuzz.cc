@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK script files (-S), in the three column modes the programs ask for.
 #include "fuzz_input.h"
 #include "glossa/io/script.h"

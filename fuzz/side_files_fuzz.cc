@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The small files around the main formats, by selector: HMM lists (0), phone maps (1), keys
 // files (2), registrations (3), ema2feat's normalisation statistics (4), HERest statistics
 // files (5), global-variance files (6), hmmrest's accumulator dumps (7; for a 3-state,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Audio files as wav2feat and hmmalign see them (libsndfile behind read_sound). An accepted
 // sound has a positive rate, whole frames and finite samples.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // EMA tracks as ema2feat reads them, one target per format (GLOSSA_FUZZ_TRACK names it:
 // est, txy, csv, mat). An accepted track has whole frames, named channels and a positive rate.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HHEd tree files (ST/LT; hhed-cluster writes them, mlpg reads them). Accepted trees write back
 // in a form that reads the same.
 #include "fuzz_input.h"

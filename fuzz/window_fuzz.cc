@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTS/SPTK delta window files (mlpg -d, ema2feat). Accepted windows write back the same.
 #include "fuzz_input.h"
 #include "glossa/io/window.h"

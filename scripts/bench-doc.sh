@@ -23,3 +23,4 @@ echo
 echo '| benchmark | work | reference | ratio | measured | rerun |'
 echo '|---|---|---|---|---|---|'
 grep -v '^#' "$tsv" | awk -F'\t' '{ printf "| `%s` | %s | %s | %s | %s | `%s` |\n", $1, $2, $3, $4, $5, $6 }'
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -74,3 +74,4 @@ plot "$tmp/real.dat" u 1:2 w l lw 1.5 t "TT tip", "" u 1:3 w l lw 1.5 t "TB body
 unset multiplot
 GP
 echo "$0: wrote $out and docs/img/emasynth-vs-real.svg" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

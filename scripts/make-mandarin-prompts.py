@@ -116,3 +116,4 @@ def main():
 
 if __name__ == "__main__":
     main()
+# SPDX-License-Identifier: GPL-3.0-or-later

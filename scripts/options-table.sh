@@ -30,3 +30,4 @@ set -euo pipefail
       s/\|/\\|/g for $head, $text;
       print "| `$head` | $text |\n" }
   }'
+# SPDX-License-Identifier: GPL-3.0-or-later

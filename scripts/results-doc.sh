@@ -43,3 +43,4 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
   echo "The video with the sentence's sound is \`$exp/anim/$id/tongue.mp4\` after a run."
 } > "$root/docs/results.md"
 echo "$0: wrote docs/results.md" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -34,3 +34,4 @@ plot "$tmp/even" with lines lc rgb "#bbbbbb" title "18 evenly spaced points", \
      1.5 with lines dt 2 lc rgb "black" title "aim: 1.5 mm"
 PLOT
 echo "$0: wrote docs/img/section-fit.svg" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -35,3 +35,4 @@ setup_file() {
   [ ${#differ[@]} -eq 0 ] || fail "${#differ[@]} of $n files differ: ${differ[*]:0:10}"
   echo "# $n files identical" >&3
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

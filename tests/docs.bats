@@ -71,3 +71,13 @@ switches_of_page() {
   done
   awk -F'\t' '!/^#/ && (NF != 6 || $4 == "") { print "bad row: " $0; bad = 1 } END { exit bad }' docs/bench.tsv
 }
+# SPDX-License-Identifier: GPL-3.0-or-later
+
+@test "every source file names its licence (SPDX), and the licences are in the repository" {
+  cd "$GLOSSA_SOURCE"
+  [ -s LICENSE ] && grep -q "GNU GENERAL PUBLIC LICENSE" LICENSE && grep -q "Version 3" LICENSE
+  [ -s LICENSES.md ] && [ -s data/tongue/ARTISYNTH_MODELS_LICENSE ]
+  missing=$(git ls-files '*.cc' '*.h' '*.c' '*.sh' '*.bats' '*.bash' '*.bench' '*.py' '*.js' '*.mjs' '*.html' '*.css' \
+              CMakeLists.txt '*/CMakeLists.txt' Makefile .ci/run | xargs grep -L "SPDX-License-Identifier: GPL-3.0-or-later" || true)
+  [ -z "$missing" ] || fail "no SPDX line in: $missing"
+}

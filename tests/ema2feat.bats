@@ -190,3 +190,4 @@ check_real() {
   assert_success
   assert_output --partial "--max-gap"
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -106,3 +106,4 @@ C
   run emasynth "$T/s.lab" "$T/o.tsv"
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

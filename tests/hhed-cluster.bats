@@ -227,3 +227,4 @@ follows_trees_grammar() {
   assert_failure 1
   [[ "$stderr" == *"broken: line "*"node ids of a tree must be"* ]] || fail "$stderr"
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

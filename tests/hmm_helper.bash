@@ -26,3 +26,4 @@ bench_corpus() {
   /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
   [ -s "$1/train.scp" ] || /usr/bin/python3 "$maker" "$1" --seed 360 --utts 40 > /dev/null
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

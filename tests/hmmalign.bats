@@ -75,3 +75,4 @@ setup_file() {
   ! grep -q ' sp$' "$T/al.mlf"
   [ "$(grep -c '^[0-9]' "$T/al.mlf")" -eq "$(awk '/utt00[123]/ { on = 1; next } /^\.$/ { on = 0 } on && $3 != "sp"' mono.mlf | wc -l)" ]
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -63,3 +63,4 @@ durations_match_truth() {
   run hmmdur -M "$T/o"
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

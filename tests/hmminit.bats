@@ -150,3 +150,4 @@ P
   run hmminit --kind NOPE -S train.scp -I mono.mlf -M "$T/d" monolist
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -202,3 +202,4 @@ htk_corpus() {
   perl -0777 -ne '/~h "sp"\n<BEGINHMM>\n<NUMSTATES> 3\n.*?<TRANSP> 3\n\s*(\S+) (\S+) (\S+)\n\s*(\S+) (\S+) (\S+)\n/s or die "no tee sp";
     abs($1 + $2 + $3 - 1) < 1e-9 && abs($4 + $5 + $6 - 1) < 1e-9 && abs($3 - 0.3) > 1e-3 or die "tee row: $1 $2 $3 / $4 $5 $6"' "$T/h1/tee.mmf"
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

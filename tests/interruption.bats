@@ -95,3 +95,4 @@ frames() {
     if [ "$sig" = TERM ]; then [ -z "$(ls -A "$T/f" | grep '\.tmp')" ] || fail "SIGTERM left a temporary"; fi
   done
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

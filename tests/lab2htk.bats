@@ -127,3 +127,4 @@ TG
   run lab2htk --format nonsense a b
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

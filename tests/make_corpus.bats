@@ -56,3 +56,4 @@ MAKE="$GLOSSA_SOURCE/recipes/mandarin/local/make_corpus.sh"
       if ($9 != "nan") { s = $9 / $18; if (s < 0.5 || s > 1.5) { print $2 " speed ratio " s; bad = 1 } } }
       END { exit bad }'
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

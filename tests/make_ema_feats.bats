@@ -53,3 +53,4 @@ haskins_data() {
   assert_failure 1
   assert_output --partial "a/ema.scp: missing or empty"
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

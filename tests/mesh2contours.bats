@@ -46,3 +46,4 @@ load test_helper
   assert_failure 1
   [[ "$stderr" == *"bad.off: the file ends before its 3 vertices and 1 faces"* ]]
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

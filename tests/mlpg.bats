@@ -200,3 +200,4 @@ random_pdfs() {
   run mlpg -H "$D/truth.mmf" --dur-tree x -o "$T/x.f32" "$T/b.lab"
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

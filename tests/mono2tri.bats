@@ -111,3 +111,4 @@ hled() {
   run --separate-stderr mono2tri --led "$T/many.led" -i "$T/o.mlf" "$T/in.mlf"
   assert_bad_input "$T/o.mlf" "in.mlf: */u.lab: label 2: a name of"
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -103,3 +103,4 @@ keys_on_upper_midline() {
   run mrcontour2mesh --key-distances 1,2 "$GLOSSA_SOURCE/data/tongue/badin_tongue.contours" "$T/x.off" "$T/x.keys"
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -52,3 +52,4 @@ wav_rate() { perl -e 'open F, $ARGV[0]; binmode F; read F, $h, 28; print unpack(
   run pinyin2wav "ni3 hao3" "$T/o/a.wav" "$T/o/a.lab"
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -88,3 +88,4 @@ setup_file() {
   assert_failure 1
   [[ "$stderr" == *"sample rate 22050 Hz, but the configuration (SOURCERATE) expects 16000 Hz"* ]]
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -199,3 +199,4 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   run tdeform -m "$MESH" -k "$KEYS" x
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -44,3 +44,4 @@ assert_bad_input() {  # usage: assert_bad_input OUTFILE FRAGMENT  (after run --s
 # wav_samples FILE -> the sample count of a 16-bit mono WAV; wav_data FILE -> its PCM bytes
 wav_samples() { perl -e 'open F, $ARGV[0]; binmode F; local $/; $_ = <F>; /data(....)/s or die; print unpack("V", $1) / 2, "\n"' "$1"; }
 wav_data() { perl -e 'open F, $ARGV[0]; binmode F; local $/; $_ = <F>; /data(....)/s or die; print substr($_, $+[0], unpack("V", $1))' "$1"; }
+# SPDX-License-Identifier: GPL-3.0-or-later

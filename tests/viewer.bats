@@ -65,3 +65,4 @@ teardown_file() {
   cmp "$W/own/positions.f32" "$W/bundle/positions.f32"
   [ ! -e "$W/own/index.html" ]
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

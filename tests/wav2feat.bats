@@ -95,3 +95,4 @@ setup_file() {
   [ "$(htk_header "$T/nocrc.mfc" | cut -d' ' -f4)" -eq $((06 | 020000 | 0100)) ]
   [ "$(stat -c %s "$T/nocrc.mfc")" -eq $(($(stat -c %s "$T/MFCC_0_E.mfc") - 2)) ]
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ema2feat — EMA tongue-sensor recordings to HTK feature files with velocity and acceleration.
 //
 // In:  an EMA track (EST/MOCHA .ema, XRMB .txy, Haskins .tsv/.csv, MVIEW .mat, HTK, raw float32).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // emasynth — the virtual speaker's tongue: timed phone labels to T1/T2/T3 sensor tracks.
 //
 // In:  HTK label files (100 ns units) and an articulation configuration

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hhed-cluster — HHEd for triphones: clone, tie, cluster states by decision trees, synthesise
 // unseen models, compact, save and load trees.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hmmalign — forced alignment (HVite -a): each utterance's known phone sequence, timed by the
 // best Viterbi path through its HMMs.
 //

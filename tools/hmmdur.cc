@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hmmdur — state-duration models from state-level alignments (HTS's duration models).
 //
 // In:  state-level alignments of training data: an MLF (-I) or label files, as hmmalign -f

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hmminit — initial HMMs from data: HInit's segmental k-means, or HCompV's flat start.
 //
 // In:  HTK feature files (-S), their labels (-I MLF or -L folder), a prototype (-H, an HTK

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hmmrest — Baum-Welch re-estimation: HERest's embedded training, or HRest's isolated one.
 //
 // In:  models (-H, repeatable: an MMF and, e.g., vFloors), HTK feature files (-S) with their

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // lab2htk — corpus label files to HTK label files or an MLF.
 //
 // In:  "start end phone" in seconds (MOCHA-TIMIT, XRMB), Praat TextGrids (one tier, by name),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mesh2contours — slice a closed mesh into MR-like contours (CGAL's Polygon_mesh_slicer).
 //
 // In:  a closed triangle mesh (OFF, OBJ, PLY), optionally converted on the way: --scale

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mlpg — maximum-likelihood trajectory generation (eq. 4 of the paper), from models and a
 // label, or as a drop-in for SPTK 3.9's mlpg on a pdf stream.
 //

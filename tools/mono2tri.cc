@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mono2tri — monophone labels to triphone labels, and the triphone lists (HLEd's TC).
 //
 // In:  an MLF of monophone labels; optionally an HLEd edit script (--led) to apply instead of

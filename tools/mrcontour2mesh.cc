@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mrcontour2mesh — the closed tongue mesh from MR contours (section 4.1 of the paper), with
 // CGAL, and its three key vertices.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // pinyin2wav — the virtual speaker's voice: tone-numbered pinyin to 16 kHz speech and phone labels.
 //
 // In:  pinyin ("lan2 ye4 chun1 wei1 rui2 , gui4 hua2 ."), or a prompts file of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tdeform — the volume-preserving deformable tongue driven by three key vertices (section 4.2
 // of the paper, eq. 5-16), as an OBJ sequence.
 //

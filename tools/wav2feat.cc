@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // wav2feat — HCopy's speech analysis: audio to HTK MFCC (or FBANK) parameter files.
 //
 // In:  any file libsndfile reads (WAV, FLAC, AIFF, ...), 16-bit scale as HTK reads it; HTK

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The glossa tongue viewer: one sentence's tongue (a bundle from recipes/steps/make_viewer_bundle.sh)
 // played with its sound. The audio element is the clock: the frame shown is always the frame of
 // the audio's current time, so picture and sound cannot drift apart.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // arap_frames — the reference side of bench/tdeform.bench: the same motion through CGAL's
 // Surface_mesh_deformation (as-rigid-as-possible, Sorkine & Alexa 2007) with the same mesh and
 // the same three handles, one thread (bench helper, not installed).

@@ -234,3 +234,4 @@ if in_stage 7; then
   echo "$0: to watch $id with its sound: python3 -m http.server -d $exp/viewer/$id 8000, then open http://localhost:8000/" >&2
 fi
 echo "$0: done; results in $exp/results.md" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -42,3 +42,4 @@ grep -v utterances "$tmp" | sort -g | awk -v tol="$tolerance" -v utts="$utts" '
   END { p = int(0.95 * NR); if (p < 1) p = 1
         printf "boundaries within %g ms: %.1f %% (%d of %d, %d utterances); mean |error| %.1f ms, 95th percentile %.1f ms\n",
                tol, 100 * ok / NR, ok, NR, utts, s / NR, a[p] }'
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -71,3 +71,4 @@ if grep -q "[1-9][0-9]* with errors" "$feat/log/lab2htk.log"; then
   exit 1
 fi
 echo "$0: $n utterances: $feat/feats.scp, $feat/labels.mlf" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

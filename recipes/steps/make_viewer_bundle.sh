@@ -96,3 +96,4 @@ fi
 # complete files only: the bundle appears when everything is written
 for f in "$tmp"/*; do rm -rf "$out/$(basename "$f")"; mv "$f" "$out/"; done
 echo "$0: $(basename "$out"): $(perl -MJSON::PP -e 'local $/; my $m = decode_json(<STDIN>); print "$m->{frames} frames of $m->{vertices} vertices at $m->{fps} fps"' < "$out/manifest.json")" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -42,3 +42,4 @@ while [ $# -gt 0 ]; do
   fi
 done
 unset _po_name _po_var _po_decl
+# SPDX-License-Identifier: GPL-3.0-or-later

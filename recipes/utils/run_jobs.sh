@@ -48,3 +48,4 @@ if [ ${#failed[@]} -gt 0 ]; then
   echo "$0: ${#failed[@]} of $n jobs failed; see ${failed[*]}" >&2
   exit 1
 fi
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -14,3 +14,4 @@ lines=$(wc -l < "$list")
 awk -v n="$n" -v total="$lines" -v prefix="$prefix" '
   BEGIN { for (j = 1; j <= n; j++) printf "" > (prefix "." j) }
   { j = int((NR - 1) * n / total) + 1; print > (prefix "." j) }' "$list"
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/feat/channel_map.h"
 
 #include "glossa/util/error.h"

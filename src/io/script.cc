@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/io/script.h"
 
 #include "glossa/io/text_lines.h"

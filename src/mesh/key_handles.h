@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The vertices each key carries (eq. 12, widened): the key vertex itself, and with a handle
 // radius r > 0 the vertices within r of it (mm, at rest) reachable from it along edges within
 // r — a patch of the surface the size of a sensor coil, moving with the key without rotating.

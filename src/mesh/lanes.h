@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GLOSSA_LANES marks a function whose loops GCC is to vectorize for the processor it runs on: a
 // clone for AVX2 (x86-64-v3), chosen at load time where the processor has it, and the baseline
 // (SSE2) otherwise. The results must not depend on the clone, so a file that uses it is built

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The deformation energy with the keys fixed and no volume constraint (eq. 5-12, 15), as one
 // factored least-squares problem.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The same deformation computed the plain way, to check the fast path against: every frame
 // from scratch, u* by Eigen's solve of the normal equations, and each Newton step's
 // D = H^-1 G(u) by a solve at the current shape, with the lambda that puts the volume on V0

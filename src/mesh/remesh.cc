@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/mesh/remesh.h"
 
 #include <CGAL/Polygon_mesh_processing/remesh.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The deformer's shape arrays: one row per vertex in the volume sums' layout (x y z x y, see
 // volume_sums.h) and a spare row at the end (the sums read one double past the last vertex).
 // The free vertices come first, in unknown order, then the ones the keys hold: a Newton step's

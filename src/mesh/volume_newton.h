@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The volume constraint (eq. 13-14, 16): from the unconstrained optimum u* to the nearest
 // stationary point of the Lagrangian E(u) + lambda (V(u) - V0).
 //

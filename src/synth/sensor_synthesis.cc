@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/synth/sensor_synthesis.h"
 
 #include <algorithm>

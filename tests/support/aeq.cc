@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // aeq — are two float32 streams equal within tolerances? (test helper, not installed)
 //
 // Passes when both have the same number of values and every pair satisfies

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // deformpaths — the deformer's fast path against its plain path on a trajectory (test helper,
 // not installed).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hmmsample — data sampled from a known HMM set, for testing training (not installed).
 //
 //   hmmsample --truth K --dim D --states N --seed S -M DIR     writes DIR/truth.mmf, DIR/list:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // meshcmp — how far apart are two closed meshes? (test helper, not installed)
 //
 // Prints the symmetric Hausdorff distance, the symmetric mean surface distance (both from

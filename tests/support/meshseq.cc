@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // meshseq — checks a tdeform vertex stream frame by frame (test helper, not installed).
 //
 //   meshseq [--check] MESH KEYS REGISTRATION TRAJECTORY VERTICES

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mmfcmp — how far apart are two model sets? (test helper, not installed)
 //
 // For every model of A also in B: the largest |mean difference| in units of B's standard

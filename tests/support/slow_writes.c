@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /* slow_writes.so — an LD_PRELOAD shim for tests/interruption.bats (test helper, not installed).
  *
  * fwrite to a file whose path contains $GLOSSA_SLOW_WRITES is cut into 64 KiB pieces with 5 ms

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // trackstats — statistics of tongue-sensor tracks, to set synthetic tracks beside real ones.
 //
 // Reads float32 frames (ema2feat --raw output; the first 6 values of each frame are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers shared by the unit tests: temporary directories and the shared real-data folder.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The viewer in headless Chromium (Debian's, driven by playwright-core): loads a bundle without
 // console errors, shows the right frame after a seek (the key vertices drawn where the bundle
 // puts them, in the markers' colours), keeps the frame on the audio clock while playing, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK's speech analysis as HCopy does it: MFCC (and FBANK) with energy, C0, deltas, accelerations.
 //
 // The configuration keys and their defaults are HTK's (HTK Book, ch. 5): TARGETKIND, TARGETRATE,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Audio files through libsndfile (WAV, FLAC, AIFF, ... whatever it reads), and sample-rate
 // conversion through libsamplerate.
 #pragma once

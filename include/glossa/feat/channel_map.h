@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // From a recording's channels to the paper's six: T1x T1y T2x T2y T3x T3y in the glossa frame
 // (millimetres, x anterior +, y up +).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Dynamic features by regression windows (eq. 1-3 of the paper: X = W x).
 //
 // For T frames of D static values and windows w_0..w_{K-1} (w_0 usually "1 1.0"), output

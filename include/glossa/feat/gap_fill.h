@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Missing samples (NaN): short gaps are bridged by linear interpolation, gaps at either end
 // by holding the nearest real sample; a gap longer than max_gap seconds is an error naming
 // the channel and its time span.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Per-channel normalisation: statistics from the training set, applied to any data.
 //
 // The statistics file is text, one channel per line: "name mean stddev", after a '#'

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Sample-rate conversion of tracks with libsamplerate's best sinc converter (anti-aliased).
 //
 // T input frames at rate r_in become round(T * r_out / r_in) frames at r_out; output frame k

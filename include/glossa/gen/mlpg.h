@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Maximum-likelihood parameter generation (eq. 4 of the paper; Tokuda et al. 2000).
 //
 // Given per frame t a Gaussian over the observation o_t = [w_0 * c, w_1 * c, ...]_t (static

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // From a label sequence to the per-frame Gaussians that mlpg solves for.
 //
 // Each label names a model: directly in the MMF, through a tied HMM list (logical ->

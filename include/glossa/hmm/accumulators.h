@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Sufficient statistics for re-estimating a model set: per pooled state the occupancy and the
 // occupancy-weighted sums of x and x^2, per transition matrix the expected transition counts,
 // per model the number of examples. Accumulators add up across utterances, threads and jobs

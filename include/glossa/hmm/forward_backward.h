@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Baum-Welch statistics for an utterance aligned to a sequence of models (HERest's embedded
 // re-estimation; with a one-model sequence, HRest's isolated re-estimation).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Initial estimates for HMMs.
 //
 // segmental_kmeans — HInit: a phone's segments are cut uniformly among the emitting states

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK text master macro files (MMFs) and single-model HMM definition files.
 //
 // Reads ~o (<STREAMINFO> <MSDINFO> <VECSIZE> <NULLD> <USER>... <DIAGC>), ~v, ~u, ~s, ~t and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HMM sets as HTK holds them: models with non-emitting entry and exit states, one diagonal
 // Gaussian per emitting state, transition matrices, and sharing by macro.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Maximum-likelihood update of a model set from accumulated statistics, with HTK's safeguards:
 // variance floors (the ~v "varFloor1" macro and/or an absolute floor, -v), a transition floor,
 // a minimum number of examples per model (-m) and a minimum state occupancy. Whatever has too

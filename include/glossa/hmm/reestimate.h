@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Baum-Welch re-estimation drivers.
 //
 // accumulate_embedded — HERest: statistics over whole utterances from their label sequences,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Labelled stretches of feature frames: the training examples of one phone (HInit, HRest).
 #pragma once
 

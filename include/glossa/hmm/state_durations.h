@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // State-duration models, as HTS keeps them: per model one Gaussian of each emitting state's
 // duration in frames, estimated from state-level alignments of the training data (hmmalign -f,
 // HSMMAlign). They are written as an MMF whose models have one emitting state with a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HERest's statistics files (-s): one line per model, "index "name" examples occ_2 ... occ_{N-1}".
 // hmmrest writes them; HHEd's LS (hhed-cluster) reads them for clustering.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Option groups that hmminit and hmmrest share, each registering its own switches (HTK's
 // names) so the two programs cannot drift apart.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Training data for HMMs: feature files from a script file, labels from an MLF (-I) or a
 // label folder (-L, -X), checked against the model set before any statistics are gathered.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Viterbi forced alignment (HVite -a): the best state path through a fixed sequence of models.
 //
 // The sequence is a chain of model instances; an instance marked optional (an sp the aligner

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Byte order of binary files: HTK writes big-endian unless natural order is asked for.
 #pragma once
 

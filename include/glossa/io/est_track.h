@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Edinburgh Speech Tools track files (mngu0, MOCHA-TIMIT .ema), ASCII or binary.
 //
 // Header: "EST_File Track", then "Key value" lines (DataType ascii|binary, ByteOrder 01|10,

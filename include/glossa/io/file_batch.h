@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The files a batch program works on, as HTK's tools take them: IN OUT on the command line,
 // or an HTK script file (-S) of "IN OUT" pairs, one a line (HCopy's convention).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK configuration files (-C): "KEY = value" lines, optionally "MODULE: KEY = value";
 // '#' starts a comment. Keys are case-insensitive; values keep their case (quotes removed).
 #pragma once

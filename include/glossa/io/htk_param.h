@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK parameter files (the format of HCopy's output and of HTS's training data).
 //
 // Layout: a 12-byte header — nSamples int32, sampPeriod int32 (100 ns units), sampSize int16

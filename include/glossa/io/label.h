@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK label files: one label per line, "[start [end]] name [score] {auxname [auxscore]}".
 //
 // Times are in 100 ns units. HSMMAlign's state-level alignments put the state name first and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pronunciation lexicons in HTK dictionary format: "WORD [[OUTSYM]] phone phone ...".
 //
 // Used to spell pinyin syllables as initial + final (recipes/mandarin/conf/lexicon) and, by the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK master label files: "#!MLF!#", then per utterance a quoted pattern, its label lines, ".".
 //
 // Patterns are HTK's: '*' matches any run of characters (slashes too), '?' and '%' one

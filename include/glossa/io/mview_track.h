@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Haskins/MVIEW MATLAB files (.mat, v5/v7.3 through matio).
 //
 // The file holds one struct array; each element is a signal with NAME, SRATE and SIGNAL

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK parameter kinds: a base kind in the low 6 bits and qualifier bits above it.
 //
 // Codes as in the HTK book (octal): WAVEFORM 0 ... USER 9, DISCRETE 10, PLP 11, ANON 12;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Phone mapping tables: "from to" per line ('#' comments). "to" may be "-" to delete the label.
 // Consecutive labels that map to the same name can be merged (e.g. sil + breath -> sil).
 #pragma once

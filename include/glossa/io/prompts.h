@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Prompt lists: one utterance a line, "id <TAB> [characters <TAB>] pinyin" (the pinyin is the
 // last field, tone digits on the syllables; data/mandarin/prompts.tsv). Blank lines and lines
 // starting with '#' are skipped.

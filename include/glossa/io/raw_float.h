@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Raw float32 streams: native byte order, frame after frame, no header (SPTK, hts_engine).
 //
 // This is what travels on pipes: `mlpg ... | tdeform ...`. The dimension is given by the

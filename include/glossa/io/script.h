@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK script files (-S): one file per line, or an "in out" pair per line (HCopy style).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Label files in seconds, as MOCHA-TIMIT and XRMB ship them: "start end name" per line.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CSV/TSV tracks with a header row of channel names (Haskins exports, spreadsheets).
 //
 // Lines starting with '#' are comments. The first non-comment line names the columns; a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The reader every line-oriented text format goes through: a file (or a buffer and the name to
 // give it in messages) line by line, blank lines and comments skipped, each line split into
 // blank-separated fields, numbers parsed strictly, and every error one line that names the file

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Praat TextGrid files, long ("xmin = 0") or short text form, UTF-8 or UTF-16 with a BOM.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An EMA recording as read from disk: named channels sampled at one rate.
 //
 // Values are in the file's own units and axes; ema2feat's channel map turns them into the

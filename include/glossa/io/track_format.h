@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading an EMA track in any supported format, chosen by name or by the file's extension.
 //
 //   est   EST track, ASCII or binary (.ema, .est; MOCHA-TIMIT, mngu0)

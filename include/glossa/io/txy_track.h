@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // University of Wisconsin X-ray Microbeam (XRMB) ".txy" text tracks.
 //
 // One row per frame: time in microseconds, then x and y of 8 pellets in micrometres, in the

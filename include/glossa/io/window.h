@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTS window files: the number of coefficients, then the coefficients ("3 -0.5 0.0 0.5").
 //
 // A window of odd length 2L+1 is centred: coefficient k (0-based) weights frame t + k - L.

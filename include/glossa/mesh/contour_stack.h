@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stacks of tongue contours, as traced on MR slices: one closed polygon per slice.
 //
 // Text format (docs/formats/contours.md): '#' comments; "contour" starts a block (anything

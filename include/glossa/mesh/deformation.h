@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The volume-preserving deformable tongue: eq. 5-16 of the paper.
 //
 // Each rest triangle (p1, p2, p3) gets a fourth vertex p4 = p1 + unit normal (eq. 6); its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The mesh a deformed frame is shown as: the deformed tongue itself, or that mesh subdivided
 // by OpenMesh's modified butterfly scheme (interpolating: every vertex of the deformed mesh,
 // the keys too, stays exactly where the deformation put it, and each level puts a new vertex

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Keys where this speaker's sensors were (tdeform --fit-keys): the paper's key vertices are in
 // one-to-one correspondence with the EMA sensors, but a mesh's keys come from default arc
 // distances (or another speaker's landmarks), and sensor spacing differs between speakers.

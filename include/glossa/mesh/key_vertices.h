@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The three key vertices (T1 tip, T2 body, T3 dorsum), where the EMA sensors sit: vertices on
 // the upper midsagittal surface (|z| <= band, facing up).
 //

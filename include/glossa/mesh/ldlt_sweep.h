@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // H^-1 of three right-hand sides at once through a sparse factor H = P' L D L' P (L unit lower
 // triangular, as Eigen's SimplicialLDLT makes it), in one sweep over L's nonzeros for all three:
 // the rows are interleaved (x y z and a pad per row), so each nonzero meets its three values

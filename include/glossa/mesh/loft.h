@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // From a contour stack to a closed triangle mesh (section 4.1 of the paper).
 //
 // Each contour is resampled to the same number of points by arc length (a contour that already

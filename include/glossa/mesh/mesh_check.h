@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The checks every closed tongue mesh must pass, through CGAL's Polygon Mesh Processing:
 // triangles only, valid and manifold, closed, no degenerate faces, no self intersection,
 // outward orientation, positive volume.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Triangle soups from OFF, OBJ and PLY files, read by the project rather than CGAL: CGAL 5.5's
 // readers trust the file's numbers (a negative OFF face size is undefined behaviour, a PLY list
 // length of -1 asks for 2^64 items, a property before any element dereferences null), and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // From EMA coordinates to mesh coordinates: a similarity transform in the midsagittal plane,
 // p' = s R(theta) p + t, estimated (least squares, Umeyama) so that three reference sensor
 // positions land on the key vertices' rest positions, or given explicitly.

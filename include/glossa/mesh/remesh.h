@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Isotropic remeshing (CGAL's Polygon Mesh Processing) to a target edge length, keeping the
 // key vertices exactly where they are.
 #pragma once

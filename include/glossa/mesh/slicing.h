@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Slicing a closed mesh into MR-like contours (mesh2contours), with CGAL's Polygon_mesh_slicer.
 //
 // Parallel: `slices` planes perpendicular to an axis, spread between the mesh's extremes (a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The mesh type of the mesh library (CGAL's Surface_mesh over an exact-predicates kernel) and
 // its files: OFF, OBJ and PLY by extension. CGAL stays inside glossa_mesh.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sums over a closed triangle mesh that the volume constraint needs every frame: the volume,
 // its cubic along a direction, and its gradient at the vertices. They are the inner loops of
 // tdeform, so they are laid out for vector lanes. Each vertex is a row of five doubles,

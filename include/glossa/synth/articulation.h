@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The virtual speaker's articulation: what emasynth needs to know to move tongue sensors.
 //
 // A readable configuration (docs/formats/articulation.md): sensors with their time constants,

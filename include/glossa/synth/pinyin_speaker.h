@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A Mandarin voice for the virtual speaker: tone-numbered pinyin through libespeak-ng's C API
 // (voice cmn-latn-pinyin), with phone labels from espeak-ng's own phoneme events.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Deterministic random streams for the virtual speaker.
 //
 // A stream is named by (seed, utterance, purpose): each kind of variation (target scatter,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tongue-sensor tracks from timed phone labels: the virtual speaker's articulation.
 //
 //   1. Every phone aims at one or more targets (articulation.h); each token's target and its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Decision-tree state clustering (HHEd's TB), for single diagonal Gaussians.
 //
 // The states to cluster are pooled as one Gaussian whose log likelihood over its occupancy is

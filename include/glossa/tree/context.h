@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Triphone names: a-b+c is phone b with a on its left and c on its right.
 //
 // Expansion follows HTS's convention by default: context-independent phones (sil, sp) keep

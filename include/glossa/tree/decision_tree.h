@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Decision trees over model names, as HHEd builds them and hts_engine reads them.
 //
 // A question is a named set of HTK patterns ("R-Nasal" = { *+m, *+n }): a model name answers

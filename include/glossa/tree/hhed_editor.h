@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Applies HHEd edit commands (hhed_script.h) to a model set and its HMM list.
 #pragma once
 

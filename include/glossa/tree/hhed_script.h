@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HHEd edit scripts, the subset that builds triphones and clusters them:
 //
 //   CL list              clone monophones into the triphones of the list

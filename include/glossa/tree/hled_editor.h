@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HLEd edit scripts: the label edits HTK and HTS setups use to make context-dependent labels.
 //
 //   TC [X [Y]]   triphones l-c+r. Without X the first label keeps its name and the last no

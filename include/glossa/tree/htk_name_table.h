@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The order in which HTK's HHEd lists its models: its macro hash table (HModel.c), where a
 // name's bucket is (c + 31 * h over its bytes) mod 250007 and a bucket lists its newest entry
 // first. HHEd's CO keeps the first of each group of identical models in this order as the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Output files that are either complete or absent.
 //
 // AtomicFile writes to a temporary name beside the target and renames it over the target on

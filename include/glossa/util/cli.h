@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What every glossa program's main shares: option parsing, exit codes, batch accounting.
 //
 // Exit codes: 0 success, 1 runtime error (bad input, I/O), 2 usage error. Diagnostics go to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Errors that name the file and the place in it.
 //
 // Library code throws glossa::Error; only a program's main decides the exit code.

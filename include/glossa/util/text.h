@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Strict number parsing and field splitting for text formats (their lines: io/text_lines.h).
 //
 // Every text reader in glossa goes through these, so "12abc", "", "1e999" and "nan" are rejected

@@ -88,3 +88,4 @@ if command -v ffmpeg >/dev/null && [ -n "$wav" ]; then
 fi
 rm -f "$out"/*.dat
 echo "$0: $count frames at $fps fps in $out (profile.png, volume.png, tracks.png${wav:+, tongue.mp4})" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

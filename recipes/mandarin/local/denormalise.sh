@@ -10,3 +10,4 @@ perl -e 'open S, $ARGV[0] or die "$ARGV[0]: $!\n"; my (@m, @s);
   die "$ARGV[0]: no statistics\n" unless @m; my $d = @m; binmode STDIN; binmode STDOUT; local $/;
   my @v = unpack("f*", <STDIN>); die "input is not a whole number of $d-value frames\n" if @v % $d;
   print pack("f*", map { $v[$_] * $s[$_ % $d] + $m[$_ % $d] } 0 .. $#v)' "$1"
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -73,3 +73,4 @@ rm -f "$out"/log/prompts.[0-9]* "$out"/log/prompts.*.scp
 end=$(date +%s.%N)
 printf '%s: %d utterances (%d train, %d test) in %.1f s with %d jobs -> %s\n' "$(basename "$0")" "$n" \
   "$(wc -l < "$out/train.list")" "$(wc -l < "$out/test.list")" "$(echo "$end - $start" | bc)" "$nj" "$out" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -32,3 +32,4 @@ read -r -a mean < <(awk '!/^#/ && NF == 3 { printf "%s ", $2 } END { print "" }'
 "$root/recipes/mandarin/local/animate.sh" --tongue "$build/share/glossa" --ref "${mean[*]:0:6}" \
   --wav "$wav" --prediction "$out/$id.f32" --out "$out/anim"
 echo "$0: $out/$id.lab (alignment), $out/$id.f32 (T1x..T3y, mm, 200 Hz), $out/anim/ (frames, pictures, video)" >&2
+# SPDX-License-Identifier: GPL-3.0-or-later

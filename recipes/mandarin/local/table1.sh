@@ -77,3 +77,4 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
       printf "| %s | proportional | %s | %s |\n", dur, prop["mono", dur, "Average"], prop["tri", dur, "Average"]
     }
   }' "$exp/results.tsv" > "$exp/results.md"
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HTK's analysis formulas on known signals (HTK Book ch. 5): frame count, raw log energy,
 // energy normalisation, C0, lifter, regression deltas and _Z.
 #include "glossa/audio/mfcc.h"

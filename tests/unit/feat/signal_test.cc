@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Gap filling, resampling, smoothing and normalisation of tracks.
 #include <cmath>
 #include <numbers>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Forward-backward against brute force: every state path of a small composite model summed
 // one by one must give the same likelihood, occupancies and transition counts.
 #include "glossa/hmm/forward_backward.h"

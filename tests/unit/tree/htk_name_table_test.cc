@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HHEd's macro-table order, which decides CO's physical names and the order of its tied list.
 #include "glossa/tree/htk_name_table.h"
 
