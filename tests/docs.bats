@@ -75,8 +75,10 @@ switches_of_page() {
 
 @test "every source file names its licence (SPDX), and the licences are in the repository" {
   cd "$GLOSSA_SOURCE"
-  [ -s LICENSE ] && grep -q "GNU GENERAL PUBLIC LICENSE" LICENSE && grep -q "Version 3" LICENSE
-  [ -s LICENSES.md ] && [ -s data/tongue/ARTISYNTH_MODELS_LICENSE ]
+  grep -q "GNU GENERAL PUBLIC LICENSE" LICENSE
+  grep -q "Version 3, 29 June 2007" LICENSE
+  grep -q "GPL-3.0-or-later" LICENSES.md
+  [ -s data/tongue/ARTISYNTH_MODELS_LICENSE ]
   missing=$(git ls-files '*.cc' '*.h' '*.c' '*.sh' '*.bats' '*.bash' '*.bench' '*.py' '*.js' '*.mjs' '*.html' '*.css' \
               CMakeLists.txt '*/CMakeLists.txt' Makefile .ci/run | xargs grep -L "SPDX-License-Identifier: GPL-3.0-or-later" || true)
   [ -z "$missing" ] || fail "no SPDX line in: $missing"
