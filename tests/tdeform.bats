@@ -104,7 +104,9 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   worst=0
   for f in "$T"/coarse/frame_*.obj; do
     g="$T/fine/$(basename "$f")"
-    [ "$(grep -c '^v ' "$g")" -eq $((nv + nf * 3 / 2)) ] && [ "$(grep -c '^vn ' "$g")" -eq $((nv + nf * 3 / 2)) ] && [ "$(grep -c '^f ' "$g")" -eq $((4 * nf)) ]
+    [ "$(grep -c '^v ' "$g")" -eq $((nv + nf * 3 / 2)) ]
+    [ "$(grep -c '^vn ' "$g")" -eq $((nv + nf * 3 / 2)) ]
+    [ "$(grep -c '^f ' "$g")" -eq $((4 * nf)) ]
     # the coarse vertices, the keys among them, first and to the last printed digit
     cmp <(grep '^v ' "$f") <(grep '^v ' "$g" | head -n "$nv") || fail "$(basename "$f"): a deformed vertex moved"
     v=$(meshcmp "$f" "$g" | sed -n 's/.*(\([0-9.]*\)%)$/\1/p')
