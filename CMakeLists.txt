@@ -38,12 +38,22 @@ pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 
 # --- libraries, split by dependency -------------------------------------------------------
 # util: errors, atomic output files, byte order, command-line plumbing (no dependencies)
+# The git revision the programs were built from, rewritten at every build when it changes.
+set(GLOSSA_REVISION_CC ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cc)
+add_custom_target(glossa_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${GLOSSA_REVISION_CC} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${GLOSSA_REVISION_CC}
+  COMMENT "" VERBATIM)
 add_library(glossa_util
   src/util/error.cc
   src/util/atomic_file.cc
   src/util/text.cc
   src/util/glob.cc
-  src/util/cli.cc)
+  src/util/cli.cc
+  src/util/version.cc
+  ${GLOSSA_REVISION_CC})
+add_dependencies(glossa_util glossa_revision)
+set_source_files_properties(src/util/version.cc PROPERTIES COMPILE_DEFINITIONS GLOSSA_VERSION="${PROJECT_VERSION}")
 target_include_directories(glossa_util PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(glossa_util PUBLIC CLI11::CLI11)

@@ -27,7 +27,7 @@ examples_of() {  # FILE -> the example command lines
 # switches_of_help PROGRAM / switches_of_page PAGE -> the switches, one a line, sorted
 switches_of_help() {
   "$1" --help | perl -ne '$on = 1, next if /^Options:/; $on = 0 if /^[A-Z][a-z]*:/;
-    next unless $on && /^  (-\S+)/; print "$_\n" for grep { $_ ne "-h" && $_ ne "--help" } split /,/, $1' | sort -u
+    next unless $on && /^  (-\S+)/; print "$_\n" for grep { $_ ne "-h" && $_ ne "--help" && $_ ne "--version" } split /,/, $1' | sort -u
 }
 switches_of_page() {
   perl -ne '$on = 1, next if /^\| option \| meaning \|/; $on = 0 unless /^\|/;
@@ -82,4 +82,18 @@ switches_of_page() {
   missing=$(git ls-files '*.cc' '*.h' '*.c' '*.sh' '*.bats' '*.bash' '*.bench' '*.py' '*.js' '*.mjs' '*.html' '*.css' \
               CMakeLists.txt '*/CMakeLists.txt' Makefile .ci/run | xargs grep -L "SPDX-License-Identifier: GPL-3.0-or-later" || true)
   [ -z "$missing" ] || fail "no SPDX line in: $missing"
+}
+
+@test "every program answers --version with the project's version and the revision it was built from" {
+  want=$(sed -n 's/^project(glossa VERSION \([0-9.]*\).*/\1/p' "$GLOSSA_SOURCE/CMakeLists.txt")
+  for src in "$GLOSSA_SOURCE"/tools/*.cc; do
+    p=$(basename "$src" .cc)
+    run "$p" --version
+    [ "$status" -eq 0 ] || fail "$p --version exits $status"
+    [[ "$output" =~ ^$p\ \(glossa\)\ $want,\ revision\ ([0-9a-f]{7,}(-dirty)?|unknown)$ ]] || fail "$p --version says '$output'"
+    # in a git checkout, the revision is git's
+    if git -C "$GLOSSA_SOURCE" rev-parse --short=12 HEAD >/dev/null 2>&1; then
+      [[ "$output" == *"revision $(git -C "$GLOSSA_SOURCE" rev-parse --short=12 HEAD)"* ]] || fail "$p: not the checkout's revision: $output"
+    fi
+  done
 }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "glossa/util/error.h"
+#include "glossa/util/version.h"
 
 namespace glossa::cli {
 namespace {
@@ -22,11 +23,14 @@ class DescribedUsage : public CLI::Formatter {
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   const std::string program = app.get_name();
   app.formatter(std::make_shared<DescribedUsage>());
+  app.set_version_flag("--version", version_line(program), "print the version and the revision built from, and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << program << ": " << e.what() << "\n" << program << ": run '" << program << " --help' for usage\n";
