@@ -2,7 +2,7 @@
 # Writes OUT (a C++ file defining glossa's build revision) from `git describe` of SOURCE_DIR,
 # at every build, and touches it only when the revision changed (so nothing rebuilds for
 # nothing). Outside a git checkout the revision is "unknown".
-execute_process(COMMAND git -C "${SOURCE_DIR}" describe --always --dirty --abbrev=12
+execute_process(COMMAND git -C "${SOURCE_DIR}" describe --always --dirty --abbrev=12 --exclude=*
                 OUTPUT_VARIABLE revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE failed)
 if(failed OR revision STREQUAL "")
   set(revision "unknown")

@@ -7,7 +7,7 @@
 namespace glossa {
 
 const char* version();   // "0.1.0"
-const char* revision();  // `git describe --always --dirty` at build time, or "unknown"
+const char* revision();  // the commit built from (`-dirty` with uncommitted changes), or "unknown"
 // What `PROGRAM --version` prints: "tdeform (glossa) 0.1.0, revision 1a2b3c4d5e6f".
 std::string version_line(const std::string& program);
 
