@@ -4,10 +4,14 @@
 // puts them, in the markers' colours), keeps the frame on the audio clock while playing, and
 // leaves a screenshot. Prints one line per check; exits 1 on the first failure.
 //
-//   node check.mjs URL SCREENSHOT.png
+//   node check.mjs URL SCREENSHOT.png [--no-play]
+//
+// --no-play: loading, seeking and the screenshot only (a bundle whose drawing speed in software
+// WebGL says nothing about the viewer, e.g. a finer mesh).
 import { chromium } from 'playwright-core';
 
-const [url, screenshot] = process.argv.slice(2);
+const [url, screenshot, mode] = process.argv.slice(2);
+const play = mode !== '--no-play';
 const fail = (msg) => { console.log(`FAIL ${msg}`); process.exitCode = 1; throw new Error(msg); };
 const base = ['--no-sandbox', '--autoplay-policy=no-user-gesture-required', '--enable-unsafe-swiftshader', '--use-angle=swiftshader'];
 // Without these three, headless Chromium runs no animation frames at all; with them, it takes
@@ -80,7 +84,7 @@ try {
   };
   // A run that stopped early (the page stalled past the end of the 2.9 s of audio) is a stall
   // like a long lag: tried again, up to five times in all.
-  let r, good = false;
+  let r, good = !play;
   for (let attempt = 1; attempt <= 5 && !good; attempt++) {
     r = await playOnce();
     if (r.stopped !== undefined) {
@@ -90,6 +94,7 @@ try {
     good = r.median <= 1;
     console.log(`${good ? 'ok' : '--'} playing (attempt ${attempt}): audio ${r.from.toFixed(3)} -> ${r.to.toFixed(3)} s; every frame drawn for its audio time; median lag ${r.median} frame, within one in ${r.within} of ${r.n} samples (worst ${r.worst})`);
   }
+  if (!play) console.log('-- playing not checked (--no-play)');
   if (!good) fail(r.stopped !== undefined ? `playing stopped after ${r.stopped} samples in five attempts`
                                           : `median lag of the frame behind the audio clock ${r.median} frames in five attempts`);
   await page.evaluate(async () => (await window.glossa).pause());
