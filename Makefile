@@ -75,7 +75,7 @@ format:
 	@$(CLANG_FORMAT) -i $(CXX_SOURCES)
 
 format-check:
-	@$(CLANG_FORMAT) --dry-run --Werror $(CXX_SOURCES) 2>&1 | grep -o '^[^:]*:[0-9]*' | sort -u -t: -k1,1 | \
+	@$(CLANG_FORMAT) --dry-run --Werror $(CXX_SOURCES) 2>&1 | grep -oE '^[^ :]+:[0-9]+:[0-9]+: (warning|error)' | cut -d: -f1,2 | sort -u -t: -k1,1 | \
 	  awk '{ print "format-check: " $$0 " is not laid out as .clang-format says (make format)"; bad = 1 } END { exit bad }'
 
 install: build

@@ -5,8 +5,6 @@ namespace glossa {
 
 const char* version() { return GLOSSA_VERSION; }
 
-std::string version_line(const std::string& program) {
-  return program + " (glossa) " + version() + ", revision " + revision();
-}
+std::string version_line(const std::string& program) { return program + " (glossa) " + version() + ", revision " + revision(); }
 
 }  // namespace glossa
