@@ -13,7 +13,8 @@
 #   make demo      the paper's experiment on the built-in (synthetic) corpus: recipes/mandarin/run.sh
 #   make format    lay out every C++ file as .clang-format says (clang-format 14)
 #   make format-check  fail, naming the files, if any C++ file is not laid out so
-#   make install   install programs, headers and docs under PREFIX (default /usr/local)
+#   make install   install programs, libraries (static, shared), headers, the CMake and pkg-config
+#                  packages and docs under PREFIX (default /usr/local)
 #   make clean     remove the build trees
 
 PREFIX ?= /usr/local

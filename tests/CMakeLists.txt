@@ -6,6 +6,8 @@ include(GoogleTest)
 file(GLOB_RECURSE GLOSSA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
 add_executable(glossa_unit_tests ${GLOSSA_UNIT_TESTS})
 target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_gen glossa_mesh glossa_audio GTest::gtest_main)
+# the unit tests of private parts (the factor's sweep, the volume sums) include them from src/
+target_include_directories(glossa_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(glossa_unit_tests PRIVATE
   GLOSSA_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -13,16 +15,16 @@ gtest_discover_tests(glossa_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Test-only helpers (not installed): numeric comparison of float streams.
 add_executable(aeq support/aeq.cc)
-target_link_libraries(aeq PRIVATE glossa_util)
+target_link_libraries(aeq PRIVATE glossa_util glossa_cli)
 foreach(helper meshcmp meshseq deformpaths)
   add_executable(${helper} support/${helper}.cc)
-  target_link_libraries(${helper} PRIVATE glossa_mesh glossa_io)
+  target_link_libraries(${helper} PRIVATE glossa_mesh glossa_io glossa_cli)
 endforeach()
 add_executable(trackstats support/trackstats.cc)
-target_link_libraries(trackstats PRIVATE glossa_util PkgConfig::FFTW3)
+target_link_libraries(trackstats PRIVATE glossa_util glossa_cli PkgConfig::FFTW3)
 foreach(helper hmmsample mmfcmp)
   add_executable(${helper} support/${helper}.cc)
-  target_link_libraries(${helper} PRIVATE glossa_hmm)
+  target_link_libraries(${helper} PRIVATE glossa_hmm glossa_cli)
 endforeach()
 
 # An LD_PRELOAD shim that slows chosen writes, so interruption.bats can kill a program mid-write;

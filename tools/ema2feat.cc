@@ -17,17 +17,17 @@
 #include <cmath>
 #include <optional>
 
+#include "cli/cli.h"
+#include "cli/file_batch.h"
 #include "glossa/feat/channel_map.h"
 #include "glossa/feat/delta.h"
 #include "glossa/feat/gap_fill.h"
 #include "glossa/feat/lowpass.h"
 #include "glossa/feat/normalise.h"
 #include "glossa/feat/resample.h"
-#include "glossa/io/file_batch.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
 #include "glossa/io/track_format.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
 namespace {

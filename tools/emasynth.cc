@@ -13,12 +13,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "glossa/io/file_batch.h"
+#include "cli/cli.h"
+#include "cli/file_batch.h"
 #include "glossa/io/label.h"
 #include "glossa/synth/articulation.h"
 #include "glossa/synth/sensor_synthesis.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

@@ -15,10 +15,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/cli.h"
 #include "glossa/hmm/mmf.h"
 #include "glossa/io/htk_config.h"
 #include "glossa/tree/hhed_editor.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
 namespace {

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <map>
 
+#include "cli/cli.h"
 #include "glossa/hmm/mmf.h"
 #include "glossa/hmm/training_data.h"
 #include "glossa/hmm/viterbi_align.h"
@@ -26,7 +27,6 @@
 #include "glossa/io/prompts.h"
 #include "glossa/io/script.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

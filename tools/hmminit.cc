@@ -22,11 +22,11 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/cli.h"
+#include "cli/train_options.h"
 #include "glossa/hmm/initialise.h"
 #include "glossa/hmm/mmf.h"
-#include "glossa/hmm/train_options.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
 namespace {

@@ -26,12 +26,12 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli/cli.h"
+#include "cli/train_options.h"
 #include "glossa/hmm/mmf.h"
 #include "glossa/hmm/reestimate.h"
 #include "glossa/hmm/stats_file.h"
-#include "glossa/hmm/train_options.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
 namespace {

@@ -15,7 +15,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "glossa/io/file_batch.h"
+#include "cli/cli.h"
+#include "cli/file_batch.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/label_bounds.h"
 #include "glossa/io/mlf.h"
@@ -24,7 +25,6 @@
 #include "glossa/io/seconds_labels.h"
 #include "glossa/io/textgrid.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

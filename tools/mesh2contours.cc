@@ -11,9 +11,9 @@
 //   mesh2contours --scale 1000 --axes=-x,z,y --slices 40 badin_tongue.obj tongue.contours
 #include <cmath>
 
+#include "cli/cli.h"
 #include "glossa/mesh/slicing.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

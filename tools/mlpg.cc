@@ -30,6 +30,7 @@
 #include <cstring>
 #include <optional>
 
+#include "cli/cli.h"
 #include "glossa/gen/global_variance.h"
 #include "glossa/gen/mlpg.h"
 #include "glossa/gen/model_sequence.h"
@@ -38,7 +39,6 @@
 #include "glossa/io/raw_float.h"
 #include "glossa/tree/context.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

@@ -16,12 +16,12 @@
 #include <optional>
 #include <set>
 
+#include "cli/cli.h"
 #include "glossa/hmm/model_set.h"
 #include "glossa/io/mlf.h"
 #include "glossa/tree/context.h"
 #include "glossa/tree/hled_editor.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

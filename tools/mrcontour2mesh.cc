@@ -16,11 +16,11 @@
 //   mrcontour2mesh -n 18 tongue.contours tongue.off tongue.keys
 #include <iostream>
 
+#include "cli/cli.h"
 #include "glossa/mesh/key_vertices.h"
 #include "glossa/mesh/loft.h"
 #include "glossa/mesh/mesh_check.h"
 #include "glossa/mesh/remesh.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

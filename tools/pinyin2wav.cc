@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli/cli.h"
 #include "glossa/audio/sound_file.h"
 #include "glossa/io/label.h"
 #include "glossa/io/lexicon.h"
@@ -22,7 +23,6 @@
 #include "glossa/synth/pinyin_speaker.h"
 #include "glossa/synth/random_stream.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

@@ -28,6 +28,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli/cli.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
 #include "glossa/mesh/deformation.h"
@@ -38,7 +39,6 @@
 #include "glossa/mesh/registration.h"
 #include "glossa/mesh/surface_mesh.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 

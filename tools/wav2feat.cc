@@ -16,12 +16,12 @@
 //   wav2feat -C mfcc.conf -S wav2mfc.scp
 #include <cmath>
 
+#include "cli/cli.h"
+#include "cli/file_batch.h"
 #include "glossa/audio/mfcc.h"
 #include "glossa/audio/sound_file.h"
-#include "glossa/io/file_batch.h"
 #include "glossa/io/htk_config.h"
 #include "glossa/io/htk_param.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
 namespace {

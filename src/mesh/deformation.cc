@@ -4,11 +4,11 @@
 #include <cmath>
 #include <string>
 
-#include "glossa/mesh/volume_sums.h"
 #include "glossa/util/error.h"
 #include "linear_deformation.h"
 #include "plain_deformation.h"
 #include "volume_newton.h"
+#include "volume_sums.h"
 
 namespace glossa::mesh {
 

@@ -18,8 +18,8 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
-#include "glossa/mesh/ldlt_sweep.h"
 #include "key_handles.h"
+#include "ldlt_sweep.h"
 #include "vertex_rows.h"
 
 namespace glossa::mesh {

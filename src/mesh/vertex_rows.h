@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "glossa/mesh/volume_sums.h"
+#include "volume_sums.h"
 
 namespace glossa::mesh {
 

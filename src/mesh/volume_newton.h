@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "glossa/mesh/deformation.h"
-#include "glossa/mesh/volume_sums.h"
 #include "linear_deformation.h"
 #include "vertex_rows.h"
+#include "volume_sums.h"
 
 namespace glossa::mesh {
 

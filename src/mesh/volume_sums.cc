@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "glossa/mesh/volume_sums.h"
+#include "volume_sums.h"
 
 #include <cstring>
 

@@ -11,8 +11,8 @@
 #include <iostream>
 #include <vector>
 
+#include "cli/cli.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 
 int main(int argc, char** argv) {
   double abs_tol = 1e-6, rel_tol = 0;

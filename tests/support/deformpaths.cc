@@ -9,12 +9,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cli/cli.h"
 #include "glossa/io/raw_float.h"
 #include "glossa/mesh/deformation.h"
 #include "glossa/mesh/key_vertices.h"
 #include "glossa/mesh/registration.h"
 #include "glossa/mesh/surface_mesh.h"
-#include "glossa/util/cli.h"
 
 using namespace glossa;
 using namespace glossa::mesh;

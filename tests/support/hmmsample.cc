@@ -14,11 +14,11 @@
 #include <filesystem>
 #include <random>
 
+#include "cli/cli.h"
 #include "glossa/hmm/mmf.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/mlf.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
 using namespace glossa;

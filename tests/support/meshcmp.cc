@@ -18,8 +18,8 @@
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include "cli/cli.h"
 #include "glossa/mesh/surface_mesh.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/text.h"
 
 using namespace glossa;

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cli/cli.h"
 #include "glossa/hmm/mmf.h"
-#include "glossa/util/cli.h"
 
 using namespace glossa;
 

@@ -16,8 +16,8 @@
 
 #include <fftw3.h>
 
+#include "cli/cli.h"
 #include "glossa/util/atomic_file.h"
-#include "glossa/util/cli.h"
 #include "glossa/util/error.h"
 
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "glossa/mesh/ldlt_sweep.h"
+#include "mesh/ldlt_sweep.h"
 
 #include <random>
 

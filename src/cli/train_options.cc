@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "glossa/hmm/train_options.h"
+#include "train_options.h"
 
 #include <iostream>
 

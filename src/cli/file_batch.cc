@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "glossa/io/file_batch.h"
+#include "file_batch.h"
 
 #include <CLI/CLI.hpp>
 
+#include "cli.h"
 #include "glossa/io/script.h"
-#include "glossa/util/cli.h"
 
 namespace glossa::io {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "glossa/util/cli.h"
+#include "cli.h"
 
 #include <cstdio>
 #include <iostream>

@@ -1,0 +1,55 @@
+#!/usr/bin/env bats
+# glossa as an installed C++ package: make install into a temporary prefix, then a project of
+# its own (tests/downstream) finds it with find_package(glossa ... COMPONENTS ...), links
+# glossa::gen and glossa::mesh and runs MLPG and the deformable tongue; the HMM side also
+# builds through pkg-config; the shared libraries carry their version in the soname.
+
+load test_helper
+
+setup_file() {
+  export P="$BATS_FILE_TMPDIR/prefix"
+  cmake --install "$GLOSSA_BUILD" --prefix "$P" > /dev/null
+}
+
+@test "the install: static and shared libraries with a versioned soname, headers, CMake and pkg-config files" {
+  want=$(sed -n 's/^project(glossa VERSION \([0-9]*\)\.\([0-9]*\)\..*/\1.\2/p' "$GLOSSA_SOURCE/CMakeLists.txt")
+  for l in util io feat hmm tree gen audio synth mesh; do
+    [ -f "$P/lib/libglossa_$l.a" ] || fail "no libglossa_$l.a"
+    soname=$(objdump -p "$P/lib/libglossa_$l.so" | awk '$1 == "SONAME" { print $2 }')
+    [ "$soname" = "libglossa_$l.so.$want" ] || fail "libglossa_$l.so: soname '$soname'"
+    [ -e "$P/lib/$soname" ]
+  done
+  [ -f "$P/include/glossa/gen/mlpg.h" ]
+  [ -f "$P/lib/cmake/glossa/glossaConfig.cmake" ]
+  [ -f "$P/lib/pkgconfig/glossa.pc" ]
+  # the programs' plumbing and the mesh's internals stay private
+  [ ! -e "$P/include/glossa/util/cli.h" ]
+  [ ! -e "$P/include/glossa/mesh/ldlt_sweep.h" ]
+  ! grep -rq "CLI/CLI.hpp" "$P/include/glossa"
+}
+
+@test "a CMake project: find_package(glossa COMPONENTS io hmm gen mesh), MLPG then the tongue" {
+  cmake -S "$GLOSSA_SOURCE/tests/downstream" -B "$T/b" -G Ninja -DCMAKE_PREFIX_PATH="$P" > "$T/configure.log" 2>&1 ||
+    fail "configure: $(tail -20 "$T/configure.log")"
+  cmake --build "$T/b" > "$T/build.log" 2>&1 || fail "build: $(tail -20 "$T/build.log")"
+  run "$T/b/downstream" "$GLOSSA_TONGUE/tongue.off" "$GLOSSA_TONGUE/tongue.keys"
+  echo "$output" >&3
+  assert_success
+  [[ "$output" =~ "50 frames, largest key miss "[0-9.]+e-(0[6-9]|1[0-9])" mm, volume error "[0-9.]+e-(09|1[0-9]) ]] || [[ "$output" == *"key miss 0.00e+00"* ]]
+  # linked to the shared libraries of the prefix
+  ldd "$T/b/downstream" | grep -q "$P/lib/libglossa_mesh.so"
+}
+
+@test "pkg-config: the HMM side builds and reads an MMF" {
+  PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --modversion glossa
+  assert_success
+  c++ -std=c++20 "$GLOSSA_SOURCE/tests/downstream/hmm_side.cc" $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs glossa) \
+    -Wl,-rpath,"$P/lib" -o "$T/hmm_side"
+  hmmsample --truth 3 --dim 4 --states 3 --seed 1 -M "$T/m" 2>/dev/null
+  run "$T/hmm_side" "$T/m/truth.mmf"
+  assert_success
+  assert_output "3 models, 9 states, 4 dimensions"
+  PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --exists glossa-mesh
+  assert_success
+}
+# SPDX-License-Identifier: GPL-3.0-or-later
