@@ -9,6 +9,9 @@ load test_helper
 setup_file() {
   export P="$BATS_FILE_TMPDIR/prefix"
   cmake --install "$GLOSSA_BUILD" --prefix "$P" > /dev/null
+  # A sanitized build's libraries need their runtime in the program that loads them.
+  export SAN_FLAGS=""
+  if grep -q '^GLOSSA_SANITIZE:BOOL=ON' "$GLOSSA_BUILD/CMakeCache.txt"; then SAN_FLAGS="-fsanitize=address,undefined"; fi
 }
 
 @test "the install: static and shared libraries with a versioned soname, headers, CMake and pkg-config files" {
@@ -29,7 +32,8 @@ setup_file() {
 }
 
 @test "a CMake project: find_package(glossa COMPONENTS io hmm gen mesh), MLPG then the tongue" {
-  cmake -S "$GLOSSA_SOURCE/tests/downstream" -B "$T/b" -G Ninja -DCMAKE_PREFIX_PATH="$P" > "$T/configure.log" 2>&1 ||
+  cmake -S "$GLOSSA_SOURCE/tests/downstream" -B "$T/b" -G Ninja -DCMAKE_PREFIX_PATH="$P" -DCMAKE_CXX_FLAGS="$SAN_FLAGS" \
+    -DCMAKE_EXE_LINKER_FLAGS="$SAN_FLAGS" > "$T/configure.log" 2>&1 ||
     fail "configure: $(tail -20 "$T/configure.log")"
   cmake --build "$T/b" > "$T/build.log" 2>&1 || fail "build: $(tail -20 "$T/build.log")"
   run "$T/b/downstream" "$GLOSSA_TONGUE/tongue.off" "$GLOSSA_TONGUE/tongue.keys"
@@ -43,7 +47,7 @@ setup_file() {
 @test "pkg-config: the HMM side builds and reads an MMF" {
   PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --modversion glossa
   assert_success
-  c++ -std=c++20 "$GLOSSA_SOURCE/tests/downstream/hmm_side.cc" $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs glossa) \
+  c++ -std=c++20 $SAN_FLAGS "$GLOSSA_SOURCE/tests/downstream/hmm_side.cc" $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs glossa) \
     -Wl,-rpath,"$P/lib" -o "$T/hmm_side"
   hmmsample --truth 3 --dim 4 --states 3 --seed 1 -M "$T/m" 2>/dev/null
   run "$T/hmm_side" "$T/m/truth.mmf"
