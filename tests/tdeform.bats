@@ -14,6 +14,15 @@ rest_trajectory() {
   printf '1 0 0 0\n' > "$T/identity.reg"
 }
 
+# obj_volume OBJ -> the volume it encloses (eq. 14: a sixth of the faces' triple products)
+obj_volume() {
+  awk '$1 == "v" { n++; x[n] = $2; y[n] = $3; z[n] = $4 }
+       $1 == "f" { for (i = 2; i <= 4; i++) { split($i, a, "/"); c[i] = a[1] }
+                   a1 = x[c[2]]; a2 = y[c[2]]; a3 = z[c[2]]; b1 = x[c[3]]; b2 = y[c[3]]; b3 = z[c[3]]; d1 = x[c[4]]; d2 = y[c[4]]; d3 = z[c[4]]
+                   v += a1 * (b2 * d3 - b3 * d2) - a2 * (b1 * d3 - b3 * d1) + a3 * (b1 * d2 - b2 * d1) }
+       END { printf "%.6f\n", v / 6 }' "$1"
+}
+
 # mesh_vertices OBJ -> "x y z" lines
 verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
 
@@ -109,8 +118,7 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
     [ "$(grep -c '^f ' "$g")" -eq $((4 * nf)) ]
     # the coarse vertices, the keys among them, first and to the last printed digit
     cmp <(grep '^v ' "$f") <(grep '^v ' "$g" | head -n "$nv") || fail "$(basename "$f"): a deformed vertex moved"
-    v=$(meshcmp "$f" "$g" | sed -n 's/.*(\([0-9.]*\)%)$/\1/p')
-    worst=$(echo "if ($v > $worst) $v else $worst" | bc -l)
+    worst=$(paste <(obj_volume "$f") <(obj_volume "$g") | awk -v w="$worst" '{ d = 100 * ($2 / $1 - 1); if (d < 0) d = -d; print (d > w ? d : w) }')
   done
   echo "largest volume change of a subdivided frame: $worst %" >&3
   [ "$(echo "$worst <= 1" | bc -l)" -eq 1 ]
