@@ -128,6 +128,28 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   done
 }
 
+@test "--tension: the subdivided rest mesh's volume against the deformed mesh's, as docs/tools/tdeform.md quotes it" {
+  rest_trajectory 1 > "$T/rest.f32"
+  change() {  # MESH KEYS LEVELS TENSION -> the subdivided rest mesh's volume change, %
+    tdeform -m "$1" -k "$2" --registration "$T/identity.reg" --subdivide "$3" --tension "$4" --save-mesh "$T/s.obj" --raw /dev/null \
+      "$T/rest.f32" 2>/dev/null
+    paste <(obj_volume "$T/coarse.obj") <(obj_volume "$T/s.obj") |
+      awk '{ printf "%.2f\n", 100 * ($2 / $1 - 1) }'
+  }
+  tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" --save-mesh "$T/coarse.obj" --raw /dev/null "$T/rest.f32" 2>/dev/null
+  published=$(change "$MESH" "$KEYS" 1 1)
+  l1=$(change "$MESH" "$KEYS" 1 0.3) l2=$(change "$MESH" "$KEYS" 2 0.3) l3=$(change "$MESH" "$KEYS" 3 0.3)
+  mrcontour2mesh --remesh 1.6 "$GLOSSA_SOURCE/data/tongue/badin_tongue.contours" "$T/f.off" "$T/f.keys" 2>/dev/null
+  awk '!/^#/ { printf "%s %s ", $3, $4 } END { print "" }' "$T/f.keys" |
+    perl -e 'my @v = split " ", <STDIN>; print pack("f*", @v)' > "$T/frest.f32"
+  tdeform -m "$T/f.off" -k "$T/f.keys" --registration "$T/identity.reg" --save-mesh "$T/coarse.obj" --raw /dev/null "$T/frest.f32" 2>/dev/null
+  fine=$(tdeform -m "$T/f.off" -k "$T/f.keys" --registration "$T/identity.reg" --subdivide 1 --tension 1 --save-mesh "$T/s.obj" \
+           --raw /dev/null "$T/frest.f32" 2>/dev/null; paste <(obj_volume "$T/coarse.obj") <(obj_volume "$T/s.obj") | awk '{ printf "%.2f", 100 * ($2 / $1 - 1) }')
+  echo "default tongue: tension 1 $published %; tension 0.3, 1-3 levels: $l1 $l2 $l3 %; 4x finer remesh, tension 1: $fine %" >&3
+  for v in $l1 $l2 $l3; do [ "$(echo "$v <= 1" | bc -l)" -eq 1 ]; done
+  [ "$(echo "$published > 1" | bc -l)" -eq 1 ]  # why the tension is not 1 by default
+}
+
 @test "--fit-keys: keys move to this speaker's sensor spacing; the saved keys and registration repeat the run" {
   need_data
   echo "1 1.0" > "$T/w1"

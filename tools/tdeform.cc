@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
     if (subdivide > 0 || !out_dir.empty() || !mesh_out.empty()) shown.emplace(rest.size(), faces, subdivide, tension);
     std::vector<std::array<double, 3>> shown_vertices, shown_normals;
     if (!mesh_out.empty()) {
-      shown->shape(rest, shown_vertices, shown_normals);
+      shown->shape(rest, shown_vertices, &shown_normals);
       write_file(mesh_out, format_obj(shown_vertices, shown_normals, shown->faces()));
     }
     std::unique_ptr<AtomicFile> raw;
@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
       solve_seconds += r.solve_seconds;
       const std::vector<std::array<double, 3>>* frame = &out;
       if (shown && (subdivide > 0 || !raw)) {
-        shown->shape(out, shown_vertices, shown_normals);
+        shown->shape(out, shown_vertices, raw ? nullptr : &shown_normals);  // --raw has no normals
         frame = &shown_vertices;
       }
       if (raw) {

@@ -105,23 +105,26 @@ std::size_t FrameMesh::vertices() const { return impl_->fine_vertices; }
 const std::vector<std::array<int, 3>>& FrameMesh::faces() const { return impl_->faces; }
 
 void FrameMesh::shape(const std::vector<std::array<double, 3>>& coarse, std::vector<std::array<double, 3>>& vertices,
-                      std::vector<std::array<double, 3>>& normals) {
+                      std::vector<std::array<double, 3>>* normals) {
   Impl& m = *impl_;
   if (coarse.size() != m.coarse_vertices)
     throw Error("a frame of " + std::to_string(coarse.size()) + " vertices for a mesh of " + std::to_string(m.coarse_vertices));
   for (std::size_t v = 0; v < coarse.size(); ++v)
     m.coarse.set_point(OpenTriMesh::VertexHandle(static_cast<int>(v)), OpenTriMesh::Point(coarse[v][0], coarse[v][1], coarse[v][2]));
   OpenTriMesh out = m.build();
+  vertices.resize(out.n_vertices());
+  for (const auto v : out.vertices()) {
+    const auto& p = out.point(v);
+    vertices[v.idx()] = {p[0], p[1], p[2]};
+  }
+  if (!normals) return;
   out.request_face_normals();
   out.request_vertex_normals();
   out.update_normals();
-  vertices.resize(out.n_vertices());
-  normals.resize(out.n_vertices());
+  normals->resize(out.n_vertices());
   for (const auto v : out.vertices()) {
-    const auto& p = out.point(v);
     const auto& n = out.normal(v);
-    vertices[v.idx()] = {p[0], p[1], p[2]};
-    normals[v.idx()] = {n[0], n[1], n[2]};
+    (*normals)[v.idx()] = {n[0], n[1], n[2]};
   }
 }
 

@@ -33,10 +33,11 @@ class FrameMesh {
   std::size_t vertices() const;  // of the output mesh
   const std::vector<std::array<int, 3>>& faces() const;
 
-  // The output mesh of one frame from the coarse vertex positions: its vertices and unit
-  // per-vertex normals (OpenMesh's: the normalised sum of the faces' unit normals around each).
+  // The output mesh of one frame from the coarse vertex positions: its vertices and, unless
+  // `normals` is null, unit per-vertex normals (OpenMesh's: the normalised sum of the faces'
+  // unit normals around each).
   void shape(const std::vector<std::array<double, 3>>& coarse, std::vector<std::array<double, 3>>& vertices,
-             std::vector<std::array<double, 3>>& normals);
+             std::vector<std::array<double, 3>>* normals);
 
  private:
   struct Impl;
