@@ -125,7 +125,8 @@ glossa_library(feat SOURCES
   src/feat/resample.cc
   src/feat/lowpass.cc
   src/feat/normalise.cc
-  src/feat/channel_map.cc USES io PRIVATE PkgConfig::SAMPLERATE)
+  src/feat/channel_map.cc
+  src/feat/ema_features.cc USES io PRIVATE PkgConfig::SAMPLERATE)
 
 find_package(Threads REQUIRED)
 # hmm: model sets, MMFs, Baum-Welch training (no Eigen, CGAL or audio libraries)
@@ -157,7 +158,8 @@ glossa_library(tree SOURCES
 glossa_library(gen SOURCES
   src/gen/mlpg.cc
   src/gen/global_variance.cc
-  src/gen/model_sequence.cc USES tree)
+  src/gen/model_sequence.cc
+  src/gen/model_system.cc USES tree)
 
 # mesh: contours, meshes, key vertices (CGAL, which only this library and the mesh programs see)
 find_package(CGAL CONFIG REQUIRED)
@@ -182,7 +184,8 @@ glossa_library(mesh SOURCES
   src/mesh/volume_sums.cc
   src/mesh/ldlt_sweep.cc
   src/mesh/registration.cc
-  src/mesh/frame_mesh.cc USES io PUBLIC CGAL::CGAL Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools)
+  src/mesh/frame_mesh.cc
+  src/mesh/animation.cc USES io PUBLIC CGAL::CGAL Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools)
 # OpenMesh's headers are not written for this project's warning flags.
 set_source_files_properties(src/mesh/frame_mesh.cc PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
 # The volume sums and the factor's sweep give the same bits on every instruction set: no fused

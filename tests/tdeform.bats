@@ -179,6 +179,28 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   [ "$(stat -c %s "$T/h.f32")" -eq $((524 * $(awk 'NR == 2 { print $1 }' "$MESH") * 12)) ]
 }
 
+@test "--format ply: binary frames holding the --raw frames' float32 vertices, unit normals, closed meshes" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/t.f32" 2>/dev/null
+  tdeform -m "$MESH" -k "$KEYS" --fps 10 --raw "$T/r.f32" "$T/t.f32" 2>/dev/null
+  run tdeform -m "$MESH" -k "$KEYS" --fps 10 --format ply -o "$T/p" "$T/t.f32"
+  assert_success
+  nv=$(awk 'NR == 2 { print $1 }' "$MESH")
+  [ "$(ls "$T/p" | wc -l)" -eq $(($(stat -c %s "$T/r.f32") / (12 * nv))) ]
+  f=$(ls "$T/p" | sed -n 10p)
+  k=$((10#$(tr -dc 0-9 <<< "$f")))
+  head -c 200 "$T/p/$f" | grep -a -q "^format binary_little_endian 1.0"
+  # the PLY's x y z of every vertex are the raw frame's bytes; its normals have length 1
+  perl -e 'local $/; my $b = <STDIN>; $b =~ s/\A.*?end_header\n//s; my ($n, $k) = @ARGV;
+           for my $i (0 .. $n - 1) { my @v = unpack("f6", substr($b, 24 * $i, 24)); print pack("f3", @v[0..2]);
+             my $l = sqrt($v[3]**2 + $v[4]**2 + $v[5]**2); die "normal $i has length $l\n" if abs($l - 1) > 1e-6 }' "$nv" < "$T/p/$f" > "$T/ply.xyz"
+  cmp "$T/ply.xyz" <(tail -c +$((k * 12 * nv + 1)) "$T/r.f32" | head -c $((12 * nv)))
+  printf '1 0 0 0\n' > "$T/identity.reg"
+  rest_trajectory 1 > "$T/rest.f32"
+  tdeform -m "$T/p/$f" -k "$KEYS" --registration "$T/identity.reg" --raw /dev/null "$T/rest.f32" 2>/dev/null || fail "$f is not a closed manifold"
+}
+
 @test "--handle-radius: the keys carry their surroundings; handles that would overlap are refused" {
   rest_trajectory 1 > "$T/rest.f32"
   # the rest frame with T1 lifted 2 mm

@@ -19,15 +19,9 @@
 
 #include "cli/cli.h"
 #include "cli/file_batch.h"
-#include "glossa/feat/channel_map.h"
-#include "glossa/feat/delta.h"
-#include "glossa/feat/gap_fill.h"
-#include "glossa/feat/lowpass.h"
+#include "glossa/feat/ema_features.h"
 #include "glossa/feat/normalise.h"
-#include "glossa/feat/resample.h"
-#include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
-#include "glossa/io/track_format.h"
 #include "glossa/util/error.h"
 
 namespace {
@@ -46,72 +40,46 @@ struct Options {
 
 class Converter {
  public:
-  explicit Converter(const Options& o) : o_(o) {
-    if (!o.corpus.empty()) {
-      const auto& p = feat::find_corpus_preset(o.corpus);
-      map_.sources = feat::parse_channel_list(p.channels);
-      map_.scale = p.scale;
-      map_.flip_x = p.flip_x;
-      map_.flip_y = p.flip_y;
-    }
-    if (!o.channels.empty()) map_.sources = feat::parse_channel_list(o.channels);
-    if (map_.sources.empty()) throw CLI::ValidationError("--channels", "give --channels or --corpus");
-    if (o.scale) map_.scale = *o.scale;
-    map_.flip_x = map_.flip_x != o.flip_x;  // an explicit flip toggles the preset's
-    map_.flip_y = map_.flip_y != o.flip_y;
-    if (o.windows.empty()) {
-      windows_ = io::default_windows();
-    } else {
-      for (const auto& w : o.windows) windows_.push_back(io::read_window(w));
-    }
-    read_.raw_channels = o.dim;
-    read_.source_rate = o.source_rate;
-    read_.htk_order = o.natural_in ? io::native_order() : io::ByteOrder::big;
+  explicit Converter(const Options& o) : o_(o), conv_(feature_options(o)) {
     if (!o.norm_in.empty()) stats_ = feat::read_stats(o.norm_in);
   }
 
-  // Everything up to the statics at the output rate.
-  io::Track statics(const std::string& in) const {
-    const io::TrackFormat fmt = o_.format.empty() ? io::track_format_from_path(in) : io::track_format_from_name(o_.format);
-    io::Track track = feat::map_channels(io::read_track(in, fmt, read_), map_, in);
-    feat::fill_gaps(track, o_.max_gap, in);
-    if (!feat::same_rate(track.rate, o_.rate)) track = feat::resample(track, o_.rate);
-    if (o_.lowpass > 0) {
-      try {
-        feat::lowpass_zero_phase(track, o_.lowpass);
-      } catch (const Error& e) {
-        throw Error(in, "", e.what());
-      }
-    }
-    return track;
-  }
+  io::Track statics(const std::string& in) const { return conv_.statics(in); }
 
   void set_stats(feat::ChannelStats s) { stats_ = std::move(s); }
 
   void write(io::Track track, const std::string& out) const {
     if (stats_) feat::normalise(track, *stats_, o_.norm_in.empty() ? o_.norm_out : o_.norm_in);
-    std::vector<float> x(track.data.begin(), track.data.end());
-    std::vector<float> feats = feat::apply_windows(x, 6, windows_);
+    io::ParamFile p = conv_.features(track);
     if (o_.raw) {
-      io::write_raw_floats(out, feats);
+      io::write_raw_floats(out, p.data);
       return;
     }
-    io::ParamFile p;
-    p.sample_period = static_cast<std::int32_t>(std::lround(1e7 / o_.rate));
-    // HTK has names for up to two dynamic blocks; more windows are plain USER.
-    p.kind = io::ParamKind{static_cast<std::uint16_t>(io::BaseKind::user)};
-    if (windows_.size() == 2) p.kind = p.kind.with(io::qual::D);
-    if (windows_.size() == 3) p.kind = p.kind.with(io::qual::D).with(io::qual::A);
-    p.dim = static_cast<int>(6 * windows_.size());
-    p.data = std::move(feats);
     io::write_param_file(out, p, {o_.natural ? io::native_order() : io::ByteOrder::big, o_.crc});
   }
 
  private:
+  static feat::EmaFeatureOptions feature_options(const Options& o) {
+    if (o.corpus.empty() && o.channels.empty()) throw CLI::ValidationError("--channels", "give --channels or --corpus");
+    feat::EmaFeatureOptions f;
+    f.format = o.format;
+    f.corpus = o.corpus;
+    f.channels = o.channels;
+    f.scale = o.scale;
+    f.flip_x = o.flip_x;
+    f.flip_y = o.flip_y;
+    f.read.raw_channels = o.dim;
+    f.read.source_rate = o.source_rate;
+    f.read.htk_order = o.natural_in ? io::native_order() : io::ByteOrder::big;
+    f.rate = o.rate;
+    f.max_gap = o.max_gap;
+    f.lowpass = o.lowpass;
+    for (const auto& w : o.windows) f.windows.push_back(io::read_window(w));
+    return f;
+  }
+
   const Options& o_;
-  feat::ChannelMap map_;
-  std::vector<io::Window> windows_;
-  io::TrackReadOptions read_;
+  feat::EmaFeatures conv_;
   std::optional<feat::ChannelStats> stats_;
 };
 

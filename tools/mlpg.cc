@@ -31,10 +31,8 @@
 #include <optional>
 
 #include "cli/cli.h"
-#include "glossa/gen/global_variance.h"
 #include "glossa/gen/mlpg.h"
-#include "glossa/gen/model_sequence.h"
-#include "glossa/hmm/mmf.h"
+#include "glossa/gen/model_system.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
 #include "glossa/tree/context.h"
@@ -90,27 +88,16 @@ void write_output(const Options& o, const std::vector<double>& c, int dim,
 
 int model_mode(const Options& o) {
   if (o.label.empty()) throw CLI::ValidationError("LABEL", "model mode needs a label file");
-  hmm::ModelSet set = hmm::read_mmfs(o.mmfs);
-  std::vector<hmm::HmmListEntry> list;
-  if (!o.list_file.empty()) list = hmm::read_hmm_list(o.list_file);
-  tree::TreeSet trees;
-  if (!o.tree_file.empty()) trees = tree::read_trees(o.tree_file);
-  std::vector<io::Window> windows;
-  for (const auto& w : o.window_files) windows.push_back(io::read_window(w));
-  if (windows.empty()) windows = io::default_windows();
-  // The models' kind says how many blocks a frame has when it names _D and _A (USER_D_A: 3).
-  const io::ParamKind kind = io::ParamKind::parse(set.options.kind);
-  if ((kind.has(io::qual::D) || kind.has(io::qual::A)) && static_cast<int>(windows.size()) != kind.blocks())
-    throw Error(o.mmfs.front(), "",
-                "models of kind " + kind.to_string() + " have " + std::to_string(kind.blocks()) + " blocks a frame, but " +
-                    std::to_string(windows.size()) + " windows were given");
-  if (set.vecsize() % static_cast<int>(windows.size()) != 0)
-    throw Error(
-        o.mmfs.front(), "",
-        "vector size " + std::to_string(set.vecsize()) + " is not a multiple of the " + std::to_string(windows.size()) + " windows");
-
+  if ((!o.dur_tree.empty() || !o.dur_list.empty()) && o.dur_mmf.empty())
+    throw CLI::ValidationError("--dur-tree/--dur-list", "go with --dur-mmf");
+  gen::SystemFiles files{o.mmfs, o.list_file, o.tree_file, o.window_files, "", "", "", o.gv_file};
+  if (o.split == "durations") {
+    files.dur_mmf = o.dur_mmf;
+    files.dur_list = o.dur_list;
+    files.dur_tree = o.dur_tree;
+  }
+  const gen::ModelSystem system(files);
   io::Labels labels = io::read_htk_labels(o.label);
-  if (labels.empty()) throw Error(o.label, "", "no labels");
   if (o.triphones) {
     tree::ContextOptions co;
     co.independent.clear();
@@ -121,40 +108,12 @@ int model_mode(const Options& o) {
       if (!f.empty()) co.skip.emplace(f);
     labels = tree::expand_triphones(labels, co);
   }
-  const gen::ModelResolver resolver(set, o.list_file.empty() ? nullptr : &list, o.tree_file.empty() ? nullptr : &trees);
-  // State-duration models, found as the models are: by name, a tied list, or their trees.
-  if ((!o.dur_tree.empty() || !o.dur_list.empty()) && o.dur_mmf.empty())
-    throw CLI::ValidationError("--dur-tree/--dur-list", "go with --dur-mmf");
-  hmm::ModelSet dur_set;
-  std::vector<hmm::HmmListEntry> dur_list;
-  tree::TreeSet dur_trees;
-  std::optional<gen::ModelResolver> dur_resolver;
-  gen::DurationModels durations;
-  if (!o.dur_mmf.empty() && o.split == "durations") {
-    dur_set = hmm::read_mmfs({o.dur_mmf});
-    if (!o.dur_list.empty()) dur_list = hmm::read_hmm_list(o.dur_list);
-    if (!o.dur_tree.empty()) dur_trees = tree::read_trees(o.dur_tree);
-    dur_resolver.emplace(dur_set, o.dur_list.empty() ? nullptr : &dur_list, o.dur_tree.empty() ? nullptr : &dur_trees);
-    durations = {&dur_set, &*dur_resolver};
-  }
-  const auto spans = gen::assign_states(labels, resolver, set, o.period, o.label, durations);
-  const gen::PdfSequence pdfs = gen::pdfs_of(spans, set, static_cast<int>(windows.size()));
-  if (pdfs.frames == 0) throw Error(o.label, "", "the labels last no frames");
-  std::vector<double> c = gen::mlpg(pdfs, windows);
-  if (!o.gv_file.empty()) gen::apply_global_variance(pdfs, windows, gen::read_global_variance(o.gv_file), c, o.gv_iterations);
-  if (!o.state_labels.empty()) {
-    io::Labels st;
-    long long t = 0;
-    for (const auto& s : spans) {
-      const std::string name = labels[s.label].name + "[" + std::to_string(s.state) + "]";
-      io::Label l{t * o.period, (t + s.frames) * o.period, name, std::nullopt, {}};
-      if (s.state == 2) l.aux.push_back({labels[s.label].name, std::nullopt});
-      st.push_back(std::move(l));
-      t += s.frames;
-    }
-    io::write_htk_labels(o.state_labels, st);
-  }
-  write_output(o, c, pdfs.static_dim, kind.without(io::qual::D).without(io::qual::A));
+  gen::GenerateOptions go;
+  go.period = o.period;
+  go.gv_iterations = o.gv_iterations;
+  const gen::Trajectory tr = system.generate(labels, o.label, go);
+  if (!o.state_labels.empty()) io::write_htk_labels(o.state_labels, gen::state_labels(labels, tr.spans, o.period));
+  write_output(o, tr.values, tr.static_dim, tr.kind);
   return 0;
 }
 
@@ -164,31 +123,8 @@ int pdf_mode(const Options& o) {
   windows.insert(windows.begin(), io::Window{{1.0}});
   const int W = static_cast<int>(windows.size());
   const std::string in = o.pdf_file.empty() ? "-" : o.pdf_file;
-  const int frame = 2 * L * W;
-  std::vector<float> raw = io::read_raw_floats(in, frame);
-  gen::PdfSequence p;
-  p.frames = static_cast<int>(raw.size() / static_cast<std::size_t>(frame));
-  p.static_dim = L;
-  p.windows = W;
-  p.mean.resize(static_cast<std::size_t>(p.frames) * p.width());
-  p.precision.resize(p.mean.size());
-  for (int t = 0; t < p.frames; ++t)
-    for (std::size_t j = 0; j < p.width(); ++j) {
-      const double a = raw[static_cast<std::size_t>(t) * static_cast<std::size_t>(frame) + j];
-      const double b = raw[static_cast<std::size_t>(t) * static_cast<std::size_t>(frame) + p.width() + j];
-      const std::size_t e = static_cast<std::size_t>(t) * p.width() + j;
-      auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
-      if (o.input_type == 0) {
-        if (!(b > 0)) throw Error(in, where(), "variance must be positive, found " + std::to_string(b));
-        p.mean[e] = a;
-        p.precision[e] = 1.0 / b;
-      } else {
-        if (b < 0) throw Error(in, where(), "inverse variance must not be negative, found " + std::to_string(b));
-        p.precision[e] = b;
-        p.mean[e] = o.input_type == 1 ? a : (b > 0 ? a / b : 0.0);
-      }
-    }
-  write_output(o, gen::mlpg(p, windows), L);
+  const std::vector<float> raw = io::read_raw_floats(in, 2 * L * W);
+  write_output(o, gen::mlpg(gen::pdfs_from_stream(raw, L, W, o.input_type, in), windows), L);
   return 0;
 }
 

@@ -6,7 +6,7 @@
 //      T2y T3x T3y (mm, EMA frame) per frame: float32 native order from a file or stdin (so
 //      `mlpg ... | tdeform ...` works and frames come out as they go in), or an HTK parameter
 //      file (--htk, first 6 values of each frame).
-// Out: -o DIR: DIR/frame_00000.obj, ... (the rest mesh's faces), each written whole; or
+// Out: -o DIR: DIR/frame_00000.obj, ... (or --format ply), each written whole; or
 //      --raw FILE: N x 3 float32 vertex positions per frame. Memory does not grow with frames.
 //
 // Registration EMA -> mesh (midsagittal similarity, p' = s R p + t): the reference sensor
@@ -24,20 +24,15 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
-#include <filesystem>
-#include <iostream>
 #include <optional>
 
 #include "cli/cli.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
-#include "glossa/mesh/deformation.h"
-#include "glossa/mesh/frame_mesh.h"
+#include "glossa/mesh/animation.h"
 #include "glossa/mesh/key_fitting.h"
 #include "glossa/mesh/key_vertices.h"
 #include "glossa/mesh/mesh_check.h"
-#include "glossa/mesh/registration.h"
-#include "glossa/mesh/surface_mesh.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -90,7 +85,7 @@ class FrameSource {
 
 int main(int argc, char** argv) {
   std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out, keys_out;
-  std::string mesh_out;
+  std::string mesh_out, format = "obj";
   int ref_frame = 0, subdivide = 0;
   double tension = FrameMesh::kDefaultTension;
   double rate = 200, fps = 0, handle_radius = 0, band = 3.0, stationarity = DeformOptions{}.stationarity_tolerance;
@@ -102,7 +97,10 @@ int main(int argc, char** argv) {
   app.add_option("TRAJECTORY", input, "T1x T1y T2x T2y T3x T3y per frame, float32 ('-' = stdin)")->capture_default_str();
   app.add_option("-m,--mesh", mesh_path, "rest mesh (closed; .off .obj .ply)")->required()->type_name("FILE");
   app.add_option("-k,--keys", keys_path, "key vertices (mrcontour2mesh's keys file)")->required()->type_name("FILE");
-  app.add_option("-o,--out", out_dir, "write DIR/frame_%05d.obj")->type_name("DIR");
+  app.add_option("-o,--out", out_dir, "write DIR/frame_%05d.obj (or .ply)")->type_name("DIR");
+  app.add_option("--format", format, "-o's mesh format: obj (text, with normals) or ply (binary, float32, with normals)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"obj", "ply"}));
   app.add_option("--raw", raw_out, "write vertex positions as float32 (N x 3 per frame; '-' = stdout)")->type_name("FILE");
   app.add_flag("--htk", htk, "the trajectory is an HTK parameter file (first 6 values per frame)");
   app.add_option("--rate", rate, "input frame rate, Hz (an HTK file gives its own)")->capture_default_str()->check(CLI::Range(0.001, 1e6));
@@ -147,25 +145,23 @@ int main(int argc, char** argv) {
     const auto started = std::chrono::steady_clock::now();
     Mesh m = read_mesh(mesh_path);
     check_closed_mesh(m, mesh_path);
-    auto [rest, faces] = to_arrays(m);
-    KeyVertices keys = read_keys(keys_path, rest.size());
+    const MeshArrays rest = to_arrays(m);
+    KeyVertices keys = read_keys(keys_path, rest.vertices.size());
     DeformOptions opt;
     opt.preserve_volume = !no_volume;
     opt.report_energy = report_energy;
     opt.handle_radius = handle_radius;
     opt.stationarity_tolerance = stationarity;
-    std::unique_ptr<TongueDeformer> deformer;
-    auto make_deformer = [&] {
+    std::optional<TongueAnimator> animator;
+    auto make_animator = [&] {
       try {
-        deformer = std::make_unique<TongueDeformer>(rest, faces, keys.index, opt);
+        animator.emplace(rest, keys, Registration{}, opt);
       } catch (const Error& e) {
         throw Error(mesh_path, "", e.what());
       }
     };
-    if (!fit_keys) make_deformer();  // a bad mesh is reported before any input is waited for
-    std::array<std::array<double, 2>, 3> key_xy{};
-    for (int k = 0; k < 3; ++k) key_xy[k] = {rest[keys.index[k]][0], rest[keys.index[k]][1]};
-    std::array<double, 6> reference{};
+    if (!fit_keys) make_animator();  // a bad mesh is reported before any input is waited for
+    SensorFrame reference{};
 
     FrameSource src(input, htk);
     if (htk) rate = src.rate();
@@ -174,15 +170,13 @@ int main(int argc, char** argv) {
     if (!reg_in.empty()) reg = read_registration(reg_in);
     if (!reg && !ref_positions.empty()) {
       auto tok = split_blanks(ref_positions);
-      std::array<double, 6> p{};
       if (tok.size() != 6) throw CLI::ValidationError("--ref-positions", "expected six numbers");
       for (int j = 0; j < 6; ++j) {
         auto v = parse_double(tok[j]);
         if (!v) throw CLI::ValidationError("--ref-positions", "expected numbers");
-        p[j] = *v;
+        reference[j] = *v;
       }
-      reference = p;
-      reg = estimate_registration(p, key_xy);
+      reg = registration_to_keys(reference, rest, keys);
     }
     if (!reg) {
       Frame f;
@@ -192,7 +186,7 @@ int main(int argc, char** argv) {
             input, "",
             "the trajectory has " + std::to_string(pending.size()) + " frames; --ref-frame " + std::to_string(ref_frame) + " is beyond it");
       reference = pending[ref_frame];
-      reg = estimate_registration(reference, key_xy);
+      reg = registration_to_keys(reference, rest, keys);
     }
     if (fit_keys) {
       try {
@@ -202,63 +196,27 @@ int main(int argc, char** argv) {
       } catch (const Error& e) {
         throw Error(mesh_path, "", std::string("--fit-keys: ") + e.what());
       }
-      make_deformer();
+      make_animator();
     }
+    animator->set_registration(*reg);
     if (!keys_out.empty()) write_keys(keys_out, keys);
     if (!reg_out.empty()) write_registration(reg_out, *reg);
-    if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
-
-    // What is written: the deformed mesh, or it subdivided; OBJ frames carry normals.
-    std::optional<FrameMesh> shown;
-    if (subdivide > 0 || !out_dir.empty() || !mesh_out.empty()) shown.emplace(rest.size(), faces, subdivide, tension);
-    std::vector<std::array<double, 3>> shown_vertices, shown_normals;
+    const ShownMesh shown{subdivide, tension};
     if (!mesh_out.empty()) {
-      shown->shape(rest, shown_vertices, &shown_normals);
-      write_file(mesh_out, format_obj(shown_vertices, shown_normals, shown->faces()));
+      FrameMesh rest_shown(rest.vertices.size(), rest.faces, subdivide, tension);
+      std::vector<Point3> vertices, normals;
+      rest_shown.shape(rest.vertices, vertices, &normals);
+      write_file(mesh_out, format_obj(vertices, normals, rest_shown.faces()));
     }
-    std::unique_ptr<AtomicFile> raw;
-    if (!raw_out.empty()) raw = std::make_unique<AtomicFile>(raw_out);
+    std::unique_ptr<FrameWriter> writer;
+    if (raw_out.empty())
+      writer = std::make_unique<MeshSequenceWriter>(out_dir, rest.vertices.size(), rest.faces, shown,
+                                                    format == "ply" ? MeshSequenceWriter::Format::ply : MeshSequenceWriter::Format::obj);
+    else
+      writer = std::make_unique<RawSequenceWriter>(raw_out, rest.vertices.size(), rest.faces, shown);
 
-    std::vector<std::array<double, 3>> out;
-    std::vector<float> raw_frame;  // one frame of --raw output, reused
-    long long written = 0;
-    double max_verr = 0, energy_sum = 0;
-    long long newton = 0, cubic = 0, solves = 0;
-    double solve_seconds = 0;
-    auto emit = [&](const Frame& f) {
-      std::array<std::array<double, 3>, 3> targets{};
-      for (int k = 0; k < 3; ++k) {
-        const auto xy = reg->apply(f[2 * k], f[2 * k + 1]);
-        targets[k] = {xy[0], xy[1], rest[keys.index[k]][2]};
-      }
-      FrameReport r = deformer->deform(targets, out);
-      max_verr = std::max(max_verr, std::abs(r.volume - deformer->rest_volume()) / deformer->rest_volume());
-      energy_sum += r.energy;
-      newton += r.newton_steps;
-      cubic += r.cubic_steps;
-      solves += r.solves;
-      solve_seconds += r.solve_seconds;
-      const std::vector<std::array<double, 3>>* frame = &out;
-      if (shown && (subdivide > 0 || !raw)) {
-        shown->shape(out, shown_vertices, raw ? nullptr : &shown_normals);  // --raw has no normals
-        frame = &shown_vertices;
-      }
-      if (raw) {
-        raw_frame.resize(3 * frame->size());
-        for (std::size_t v = 0; v < frame->size(); ++v)
-          for (std::size_t c = 0; c < 3; ++c) raw_frame[3 * v + c] = static_cast<float>((*frame)[v][c]);
-        raw->write(raw_frame.data(), raw_frame.size() * sizeof(float));
-      } else {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%05lld.obj", written);
-        write_file((std::filesystem::path(out_dir) / name).string(), format_obj(shown_vertices, shown_normals, shown->faces()));
-      }
-      ++written;
-    };
-    // Output times k / fps from input frames at i / rate, interpolated between neighbours.
-    const double out_rate = fps > 0 ? fps : rate;
-    Frame prev{}, cur{};
-    long long index = -1;  // index of `cur`
+    FrameResampler resampler(rate, fps);
+    std::vector<SensorFrame> due;
     auto pull = [&](Frame& f) {
       if (!pending.empty()) {
         f = pending.front();
@@ -267,36 +225,32 @@ int main(int argc, char** argv) {
       }
       return src.next(f);
     };
-    while (pull(cur)) {
-      ++index;
-      if (index == 0) prev = cur;
-      const double t_cur = static_cast<double>(index) / rate;
-      for (;;) {
-        const double t_out = static_cast<double>(written) / out_rate;
-        if (t_out > t_cur + 1e-12) break;
-        const double t_prev = static_cast<double>(index - 1) / rate;
-        Frame f = cur;
-        if (index > 0 && t_out < t_cur) {
-          const double a = (t_out - t_prev) * rate;
-          for (int j = 0; j < 6; ++j) f[j] = prev[j] + a * (cur[j] - prev[j]);
+    for (Frame f; pull(f);) {
+      resampler.push(f, due);
+      for (const SensorFrame& s : due) {
+        try {
+          writer->write(animator->deform(s));
+        } catch (const Error& e) {
+          throw Error(input, "", e.what());
         }
-        emit(f);
       }
-      prev = cur;
     }
-    if (raw) raw->commit();
+    writer->finish();
+    const AnimationStats& st = animator->stats();
+    const long long written = writer->frames();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::fprintf(
         stderr,
         "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %s, "
         "%.1f Newton steps (%.2f by the cubic) and %.2f solves a frame (%.0f%% of the time%s)%s\n",
-        index + 1, written, secs, static_cast<double>(written) / std::max(secs, 1e-9), max_verr,
-        report_energy && written ? std::to_string(energy_sum / static_cast<double>(written)).c_str() : "(--energy)",
-        written ? static_cast<double>(newton) / static_cast<double>(written) : 0.0,
-        written ? static_cast<double>(cubic) / static_cast<double>(written) : 0.0,
-        written ? static_cast<double>(solves) / static_cast<double>(written) : 0.0, 100 * solve_seconds / std::max(secs, 1e-9),
-        solves
-            ? ("; alone " + std::to_string(std::lround(static_cast<double>(written) / std::max(solve_seconds, 1e-9))) + " frames/s").c_str()
+        resampler.frames_in(), written, secs, static_cast<double>(written) / std::max(secs, 1e-9), st.max_volume_error,
+        report_energy && written ? std::to_string(st.energy_sum / static_cast<double>(written)).c_str() : "(--energy)",
+        written ? static_cast<double>(st.newton_steps) / static_cast<double>(written) : 0.0,
+        written ? static_cast<double>(st.cubic_steps) / static_cast<double>(written) : 0.0,
+        written ? static_cast<double>(st.solves) / static_cast<double>(written) : 0.0, 100 * st.solve_seconds / std::max(secs, 1e-9),
+        st.solves
+            ? ("; alone " + std::to_string(std::lround(static_cast<double>(written) / std::max(st.solve_seconds, 1e-9))) + " frames/s")
+                  .c_str()
             : "",
         no_volume ? " (no volume constraint)" : "");
     return 0;

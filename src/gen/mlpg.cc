@@ -102,4 +102,33 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
   return out;
 }
 
+PdfSequence pdfs_from_stream(const std::vector<float>& raw, int static_dim, int windows, int input_type, const std::string& source) {
+  if (static_dim < 1 || windows < 1) throw Error(source, "", "a pdf stream needs at least one static dimension and one window");
+  if (input_type < 0 || input_type > 2) throw Error(source, "", "input type " + std::to_string(input_type) + " (expected 0, 1 or 2)");
+  PdfSequence p;
+  p.static_dim = static_dim;
+  p.windows = windows;
+  const std::size_t frame = 2 * p.width();
+  p.frames = static_cast<int>(raw.size() / frame);
+  p.mean.resize(static_cast<std::size_t>(p.frames) * p.width());
+  p.precision.resize(p.mean.size());
+  for (int t = 0; t < p.frames; ++t)
+    for (std::size_t j = 0; j < p.width(); ++j) {
+      const double a = raw[static_cast<std::size_t>(t) * frame + j];
+      const double b = raw[static_cast<std::size_t>(t) * frame + p.width() + j];
+      const std::size_t e = static_cast<std::size_t>(t) * p.width() + j;
+      auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
+      if (input_type == 0) {
+        if (!(b > 0)) throw Error(source, where(), "variance must be positive, found " + std::to_string(b));
+        p.mean[e] = a;
+        p.precision[e] = 1.0 / b;
+      } else {
+        if (b < 0) throw Error(source, where(), "inverse variance must not be negative, found " + std::to_string(b));
+        p.precision[e] = b;
+        p.mean[e] = input_type == 1 ? a : (b > 0 ? a / b : 0.0);
+      }
+    }
+  return p;
+}
+
 }  // namespace glossa::gen

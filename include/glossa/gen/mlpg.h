@@ -9,6 +9,7 @@
 // coefficient past either end of the sequence gets zero precision.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "glossa/io/window.h"
@@ -33,6 +34,13 @@ struct PdfSequence {
 // Returns frames x static_dim. Throws glossa::Error if the windows do not match the pdfs or
 // the normal equations are singular (a static dimension with no information at some frame).
 std::vector<double> mlpg(const PdfSequence& pdfs, const std::vector<io::Window>& windows);
+
+// The pdfs of SPTK mlpg's input stream: per frame static_dim * windows means, then as many
+// variances (input_type 0), inverse variances (1), or (2) means times inverse variances and
+// the inverse variances. Whole frames only (a trailing part is ignored). Throws glossa::Error
+// naming `source`, the frame and the element for a variance that is not positive (or an
+// inverse variance that is negative).
+PdfSequence pdfs_from_stream(const std::vector<float>& values, int static_dim, int windows, int input_type, const std::string& source);
 
 // SPTK's regression windows (-r): delta of half-width l1, delta-delta of half-width l2.
 std::vector<io::Window> regression_windows(int count, int l1, int l2);

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "glossa/gen/model_system.h"
+
+#include "glossa/gen/mlpg.h"
+#include "glossa/hmm/mmf.h"
+#include "glossa/util/error.h"
+
+namespace glossa::gen {
+
+ModelSystem::ModelSystem(const SystemFiles& f) {
+  if (f.mmfs.empty()) throw Error("a model system needs at least one MMF");
+  source_ = f.mmfs.front();
+  set_ = hmm::read_mmfs(f.mmfs);
+  if (!f.list.empty()) list_ = hmm::read_hmm_list(f.list);
+  if (!f.trees.empty()) trees_ = tree::read_trees(f.trees);
+  for (const auto& w : f.windows) windows_.push_back(io::read_window(w));
+  if (windows_.empty()) windows_ = io::default_windows();
+  // The models' kind says how many blocks a frame has when it names _D and _A (USER_D_A: 3).
+  const io::ParamKind kind = io::ParamKind::parse(set_.options.kind);
+  const int w = static_cast<int>(windows_.size());
+  if ((kind.has(io::qual::D) || kind.has(io::qual::A)) && w != kind.blocks())
+    throw Error(source_, "",
+                "models of kind " + kind.to_string() + " have " + std::to_string(kind.blocks()) + " blocks a frame, but " +
+                    std::to_string(w) + " windows were given");
+  if (set_.vecsize() % w != 0)
+    throw Error(source_, "", "vector size " + std::to_string(set_.vecsize()) + " is not a multiple of the " + std::to_string(w) + " windows");
+  resolver_ = std::make_unique<ModelResolver>(set_, f.list.empty() ? nullptr : &list_, f.trees.empty() ? nullptr : &trees_);
+  if ((!f.dur_tree.empty() || !f.dur_list.empty()) && f.dur_mmf.empty())
+    throw Error("duration trees or a duration list go with duration models (an MMF)");
+  if (!f.dur_mmf.empty()) {
+    dur_set_ = hmm::read_mmfs({f.dur_mmf});
+    if (!f.dur_list.empty()) dur_list_ = hmm::read_hmm_list(f.dur_list);
+    if (!f.dur_tree.empty()) dur_trees_ = tree::read_trees(f.dur_tree);
+    dur_resolver_ =
+        std::make_unique<ModelResolver>(dur_set_, f.dur_list.empty() ? nullptr : &dur_list_, f.dur_tree.empty() ? nullptr : &dur_trees_);
+  }
+  if (!f.gv.empty()) {
+    gv_ = read_global_variance(f.gv);
+    has_gv_ = true;
+  }
+}
+
+Trajectory ModelSystem::generate(const io::Labels& labels, const std::string& source, const GenerateOptions& o) const {
+  if (labels.empty()) throw Error(source, "", "no labels");
+  DurationModels durations;
+  if (dur_resolver_ && !o.proportional) durations = {&dur_set_, dur_resolver_.get()};
+  Trajectory tr;
+  tr.spans = assign_states(labels, *resolver_, set_, o.period, source, durations);
+  const PdfSequence pdfs = pdfs_of(tr.spans, set_, static_cast<int>(windows_.size()));
+  if (pdfs.frames == 0) throw Error(source, "", "the labels last no frames");
+  tr.values = mlpg(pdfs, windows_);
+  if (has_gv_ && o.global_variance) apply_global_variance(pdfs, windows_, gv_, tr.values, o.gv_iterations);
+  tr.static_dim = pdfs.static_dim;
+  tr.kind = io::ParamKind::parse(set_.options.kind).without(io::qual::D).without(io::qual::A);
+  return tr;
+}
+
+io::Labels state_labels(const io::Labels& labels, const std::vector<StateSpan>& spans, long long period) {
+  io::Labels st;
+  long long t = 0;
+  for (const auto& s : spans) {
+    const std::string name = labels.at(s.label).name + "[" + std::to_string(s.state) + "]";
+    io::Label l{t * period, (t + s.frames) * period, name, std::nullopt, {}};
+    if (s.state == 2) l.aux.push_back({labels[s.label].name, std::nullopt});
+    st.push_back(std::move(l));
+    t += s.frames;
+  }
+  return st;
+}
+
+}  // namespace glossa::gen
