@@ -142,7 +142,8 @@ glossa_library(hmm SOURCES
   src/hmm/reestimate.cc
   src/hmm/stats_file.cc
   src/hmm/state_durations.cc
-  src/hmm/viterbi_align.cc USES io PUBLIC Threads::Threads)
+  src/hmm/viterbi_align.cc
+  src/hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 
 # tree: decision trees, state clustering and the HHEd edit commands
 glossa_library(tree SOURCES
@@ -197,7 +198,8 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 glossa_library(audio SOURCES
   src/audio/sound_file.cc
-  src/audio/mfcc.cc USES io PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::FFTW3)
+  src/audio/mfcc.cc
+  src/audio/speech_analysis.cc USES io PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::FFTW3)
 
 # synth: the virtual speaker — its articulation (emasynth) and its voice (libespeak-ng)
 pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)

@@ -17,9 +17,8 @@
 #include <map>
 
 #include "cli/cli.h"
+#include "glossa/hmm/forced_alignment.h"
 #include "glossa/hmm/mmf.h"
-#include "glossa/hmm/training_data.h"
-#include "glossa/hmm/viterbi_align.h"
 #include "glossa/io/htk_config.h"
 #include "glossa/io/label.h"
 #include "glossa/io/lexicon.h"
@@ -47,12 +46,7 @@ struct Options {
 // Pinyin transcripts by utterance id (the feature file's stem).
 std::map<std::string, std::vector<std::string>> read_pinyin(const std::string& path) {
   std::map<std::string, std::vector<std::string>> out;
-  for (const io::Prompt& p : io::read_prompts(path)) {
-    std::vector<std::string> toks;
-    for (std::string& t : io::pinyin_tokens(p.pinyin))
-      if (!io::is_pinyin_pause(t)) toks.push_back(std::move(t));
-    out[p.id] = toks;
-  }
+  for (const io::Prompt& p : io::read_prompts(path)) out[p.id] = io::pinyin_tokens(p.pinyin);
   return out;
 }
 
@@ -70,32 +64,14 @@ class Transcripts {
   }
 
   std::vector<AlignItem> sequence(const std::string& feat, const ModelList& list) const {
-    std::vector<std::pair<std::string, bool>> names;  // name, optional
     if (labels_) {
       std::string source;
-      for (const io::Label& l : labels_->labels_for(feat, source)) names.push_back({l.name, l.name == o_.sp});
-    } else {
-      const std::string id = stem_of(feat);
-      auto it = pinyin_.find(id);
-      if (it == pinyin_.end()) throw Error(feat, "", "no transcript for '" + id + "' in " + o_.pinyin);
-      names.push_back({o_.sil, false});
-      for (std::size_t i = 0; i < it->second.size(); ++i) {
-        const std::string& tok = it->second[i];
-        const io::PinyinSyllable syl = io::split_tone(tok);
-        const auto* phones = lexicon_.find(syl.base);
-        if (!phones) throw Error(o_.pinyin, "utterance " + id, "syllable '" + tok + "' is not in the lexicon " + o_.lexicon);
-        if (i > 0 && !o_.sp.empty()) names.push_back({o_.sp, true});
-        for (const auto& p : *phones) names.push_back({p, false});
-      }
-      names.push_back({o_.sil, false});
+      return align_sequence(label_transcript(labels_->labels_for(feat, source), o_.sp), list, feat);
     }
-    std::vector<AlignItem> seq;
-    for (const auto& [n, opt] : names) {
-      int m = list.find(n);
-      if (m < 0) throw Error(feat, "", "transcript phone '" + n + "' is not in the HMM list");
-      seq.push_back({m, n, opt});
-    }
-    return seq;
+    const std::string id = stem_of(feat);
+    auto it = pinyin_.find(id);
+    if (it == pinyin_.end()) throw Error(feat, "", "no transcript for '" + id + "' in " + o_.pinyin);
+    return align_sequence(pinyin_transcript(it->second, lexicon_, o_.sil, o_.sp, o_.pinyin, "utterance " + id), list, feat);
   }
 
  private:
@@ -104,33 +80,6 @@ class Transcripts {
   std::map<std::string, std::vector<std::string>> pinyin_;
   io::Lexicon lexicon_;
 };
-
-io::Labels to_labels(const Alignment& a, const std::vector<AlignItem>& seq, const ModelSet& set, long long period, const Options& o) {
-  io::Labels out;
-  for (const AlignedItem& it : a.items) {
-    const AlignItem& s = seq[it.item];
-    if (!o.states) {
-      io::Label l;
-      l.start = static_cast<long long>(it.first) * period;
-      l.end = static_cast<long long>(it.last) * period;
-      l.name = s.name;
-      if (o.scores) l.score = it.log_likelihood;
-      out.push_back(std::move(l));
-      continue;
-    }
-    (void)set;
-    for (std::size_t j = 0; j < it.states.size(); ++j) {
-      io::Label l;
-      l.start = static_cast<long long>(it.states[j].first) * period;
-      l.end = static_cast<long long>(it.states[j].last) * period;
-      l.name = s.name + "[" + std::to_string(j + 2) + "]";
-      if (o.scores) l.score = it.states[j].log_likelihood;
-      if (j == 0) l.aux.push_back({s.name, o.scores ? std::optional<double>(it.log_likelihood) : std::nullopt});
-      out.push_back(std::move(l));
-    }
-  }
-  return out;
-}
 
 int run(const Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
@@ -156,7 +105,7 @@ int run(const Options& o, int argc, char** argv) {
       check_features(p, set, f);
       std::vector<AlignItem> seq = transcripts.sequence(f, list);
       Alignment a = viterbi_align(set, seq, p, o.beam > 0 ? o.beam : std::numeric_limits<double>::infinity(), f);
-      io::Labels labels = to_labels(a, seq, set, p.sample_period, o);
+      io::Labels labels = alignment_labels(a, seq, p.sample_period, {o.states, o.scores});
       if (o.trace > 0)
         cli::warn("hmmalign", f + ": " + std::to_string(p.frames()) + " frames, log likelihood per frame " +
                                   std::to_string(a.log_likelihood / static_cast<double>(p.frames())));

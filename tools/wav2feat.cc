@@ -14,12 +14,10 @@
 // Example:
 //   wav2feat -C recipes/mandarin/conf/mfcc.conf cmn_0001.wav cmn_0001.mfc
 //   wav2feat -C mfcc.conf -S wav2mfc.scp
-#include <cmath>
 
 #include "cli/cli.h"
 #include "cli/file_batch.h"
-#include "glossa/audio/mfcc.h"
-#include "glossa/audio/sound_file.h"
+#include "glossa/audio/speech_analysis.h"
 #include "glossa/io/htk_config.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/util/error.h"
@@ -35,31 +33,6 @@ struct Options {
   bool resample = false, echo = false;
 };
 
-void analyse(const audio::MfccConfig& m, const io::ParamWriteOptions& save, const std::string& in, const std::string& out,
-             const Options& o) {
-  audio::Sound s = audio::read_sound(in);
-  std::vector<float> mono(s.frames());
-  if (s.channels != 1 && o.channel == 0)
-    throw Error(in, "", std::to_string(s.channels) + " channels; give a mono file or choose one with --channel");
-  if (o.channel > s.channels)
-    throw Error(in, "", "--channel " + std::to_string(o.channel) + " but the file has " + std::to_string(s.channels));
-  const int c = o.channel > 0 ? o.channel - 1 : 0;
-  for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = s.samples[i * s.channels + c] * 32768.0f;
-  double rate = s.rate;
-  if (m.source_rate > 0) {
-    const double want = 1.0e7 / m.source_rate;
-    if (std::fabs(want - rate) > 0.5) {
-      if (!o.resample)
-        throw Error(in, "",
-                    "sample rate " + std::to_string(s.rate) + " Hz, but the configuration (SOURCERATE) expects " +
-                        std::to_string(std::lround(want)) + " Hz; convert it or add --resample");
-      mono = audio::resample_audio(mono, rate, want);
-      rate = want;
-    }
-  }
-  io::write_param_file(out, audio::compute_mfcc(mono, rate, m, in), save);
-}
-
 int run(const Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
   const std::string where = o.configs.empty() ? "configuration" : o.configs.back();
@@ -69,7 +42,9 @@ int run(const Options& o, int argc, char** argv) {
   const auto target = config.get("TARGETKIND");
   save.crc = config.get_bool("SAVEWITHCRC").value_or(true) || (target && io::ParamKind::parse(*target).has(io::qual::K));
   if (config.get_bool("NATURALWRITEORDER").value_or(false)) save.order = io::native_order();
-  return io::FileBatch(o.args, o.script).run("wav2feat", [&](const io::FilePair& f) { analyse(m, save, f.in, f.out, o); });
+  return io::FileBatch(o.args, o.script).run("wav2feat", [&](const io::FilePair& f) {
+    io::write_param_file(f.out, audio::analyse_sound_file(f.in, m, {o.channel, o.resample}), save);
+  });
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ ModelSystem::ModelSystem(const SystemFiles& f) {
                 "models of kind " + kind.to_string() + " have " + std::to_string(kind.blocks()) + " blocks a frame, but " +
                     std::to_string(w) + " windows were given");
   if (set_.vecsize() % w != 0)
-    throw Error(source_, "", "vector size " + std::to_string(set_.vecsize()) + " is not a multiple of the " + std::to_string(w) + " windows");
+    throw Error(source_, "",
+                "vector size " + std::to_string(set_.vecsize()) + " is not a multiple of the " + std::to_string(w) + " windows");
   resolver_ = std::make_unique<ModelResolver>(set_, f.list.empty() ? nullptr : &list_, f.trees.empty() ? nullptr : &trees_);
   if ((!f.dur_tree.empty() || !f.dur_list.empty()) && f.dur_mmf.empty())
     throw Error("duration trees or a duration list go with duration models (an MMF)");

@@ -126,7 +126,8 @@ void RawSequenceWriter::write(const std::vector<Point3>& coarse) {
 
 void RawSequenceWriter::finish() { impl_->file.commit(); }
 
-std::string format_ply(const std::vector<Point3>& vertices, const std::vector<Point3>& normals, const std::vector<std::array<int, 3>>& faces) {
+std::string format_ply(const std::vector<Point3>& vertices, const std::vector<Point3>& normals,
+                       const std::vector<std::array<int, 3>>& faces) {
   std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(vertices.size()) +
                     "\nproperty float x\nproperty float y\nproperty float z\n";
   const bool with_normals = normals.size() == vertices.size();

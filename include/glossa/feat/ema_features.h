@@ -21,16 +21,16 @@
 namespace glossa::feat {
 
 struct EmaFeatureOptions {
-  std::string format;            // est txy csv tsv mat htk raw (empty: from the file's extension)
-  std::string corpus;            // a preset: mocha xrmb haskins glossa (channel_map.h)
-  std::string channels;          // six source channels (names or indices; overrides the preset's)
-  std::optional<double> scale;   // to mm (overrides the preset's)
+  std::string format;                   // est txy csv tsv mat htk raw (empty: from the file's extension)
+  std::string corpus;                   // a preset: mocha xrmb haskins glossa (channel_map.h)
+  std::string channels;                 // six source channels (names or indices; overrides the preset's)
+  std::optional<double> scale;          // to mm (overrides the preset's)
   bool flip_x = false, flip_y = false;  // toggle the preset's flips
-  io::TrackReadOptions read;     // raw input's channels, a rate override, HTK byte order
-  double rate = 200;             // output frames per second
-  double max_gap = 0.05;         // longest run of missing samples bridged, seconds
-  double lowpass = 0;            // zero-phase low-pass cut-off, Hz (0: none)
-  std::vector<io::Window> windows;  // static first (empty: eq. 1-2)
+  io::TrackReadOptions read;            // raw input's channels, a rate override, HTK byte order
+  double rate = 200;                    // output frames per second
+  double max_gap = 0.05;                // longest run of missing samples bridged, seconds
+  double lowpass = 0;                   // zero-phase low-pass cut-off, Hz (0: none)
+  std::vector<io::Window> windows;      // static first (empty: eq. 1-2)
 };
 
 class EmaFeatures {

@@ -24,22 +24,22 @@ namespace glossa::gen {
 
 // Where a system's parts are. Empty strings are parts it does not have.
 struct SystemFiles {
-  std::vector<std::string> mmfs;     // one or more MMFs (at least one)
-  std::string list, trees;           // tied HMM list; decision trees (HHEd's ST format)
-  std::vector<std::string> windows;  // HTS window files, static first (none: eq. 1-2)
+  std::vector<std::string> mmfs;            // one or more MMFs (at least one)
+  std::string list, trees;                  // tied HMM list; decision trees (HHEd's ST format)
+  std::vector<std::string> windows;         // HTS window files, static first (none: eq. 1-2)
   std::string dur_mmf, dur_list, dur_tree;  // state-duration models (hmmdur) and how to find them
-  std::string gv;                    // global variance pdf
+  std::string gv;                           // global variance pdf
 };
 
 struct GenerateOptions {
-  long long period = 50000;    // frame period, 100 ns: label times to frames
-  bool proportional = false;   // share timed phones by 1/(1 - a_ii) even with duration models
-  bool global_variance = true; // apply the system's GV when it has one
+  long long period = 50000;     // frame period, 100 ns: label times to frames
+  bool proportional = false;    // share timed phones by 1/(1 - a_ii) even with duration models
+  bool global_variance = true;  // apply the system's GV when it has one
   int gv_iterations = 20;
 };
 
 struct Trajectory {
-  std::vector<double> values;    // frames x static_dim
+  std::vector<double> values;  // frames x static_dim
   int static_dim = 0;
   io::ParamKind kind;            // the models' kind without _D and _A (USER for eq. 1-2 features)
   std::vector<StateSpan> spans;  // the state durations used, in label order

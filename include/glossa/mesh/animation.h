@@ -135,6 +135,7 @@ class RawSequenceWriter : public FrameWriter {
 };
 
 // One mesh as a binary little-endian PLY: float32 vertices and normals, int32 faces.
-std::string format_ply(const std::vector<Point3>& vertices, const std::vector<Point3>& normals, const std::vector<std::array<int, 3>>& faces);
+std::string format_ply(const std::vector<Point3>& vertices, const std::vector<Point3>& normals,
+                       const std::vector<std::array<int, 3>>& faces);
 
 }  // namespace glossa::mesh
