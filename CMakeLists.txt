@@ -186,6 +186,7 @@ glossa_library(mesh SOURCES
   src/mesh/ldlt_sweep.cc
   src/mesh/registration.cc
   src/mesh/frame_mesh.cc
+  src/mesh/tongue_mesh.cc
   src/mesh/animation.cc USES io PUBLIC CGAL::CGAL Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools)
 # OpenMesh's headers are not written for this project's warning flags.
 set_source_files_properties(src/mesh/frame_mesh.cc PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")

@@ -17,10 +17,7 @@
 #include <iostream>
 
 #include "cli/cli.h"
-#include "glossa/mesh/key_vertices.h"
-#include "glossa/mesh/loft.h"
-#include "glossa/mesh/mesh_check.h"
-#include "glossa/mesh/remesh.h"
+#include "glossa/mesh/tongue_mesh.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
 
@@ -67,11 +64,15 @@ int main(int argc, char** argv) {
   app.add_flag("-A", echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] {
     if (echo) cli::echo_command_line(argc, argv);
-    std::array<double, 3> dist = three_numbers(distances, "--key-distances");
-    std::array<Vec3, 3> marks{};
+    TongueMeshOptions opt;
+    opt.points = points;
+    opt.key_distances = three_numbers(distances, "--key-distances");
+    opt.band = band;
+    opt.remesh = remesh;
     if (!landmarks.empty()) {
       auto pts = split_on(landmarks, ';');
       if (pts.size() != 3) throw CLI::ValidationError("--landmarks", "expected three points separated by ';'");
+      std::array<Vec3, 3> marks{};
       for (int i = 0; i < 3; ++i) {
         auto c = split_blanks(pts[i]);
         auto x = c.size() == 3 ? parse_double(c[0]) : std::nullopt, y = c.size() == 3 ? parse_double(c[1]) : std::nullopt,
@@ -79,25 +80,14 @@ int main(int argc, char** argv) {
         if (!x || !y || !z) throw CLI::ValidationError("--landmarks", "each point is 'x y z'");
         marks[i] = {*x, *y, *z};
       }
+      opt.landmarks = marks;
     }
     const ContourStack stack = read_contours(in);
-    Mesh m = loft_contours(stack, points, in);
-    check_closed_mesh(m, in + " (lofted)");
-    auto pick = [&](const Mesh& mm) {
-      try {
-        return landmarks.empty() ? keys_along_midline(mm, dist, band) : keys_from_landmarks(mm, marks, band);
-      } catch (const Error& e) {
-        throw Error(in, "key vertices", e.what());
-      }
-    };
-    KeyVertices keys = pick(m);
-    if (remesh > 0) {
-      keys = remesh_keeping_keys(m, remesh, keys);
-      check_closed_mesh(m, in + " (remeshed)");
-    }
-    const MeshReport r = check_closed_mesh(m, out);
-    write_mesh(out, m);
-    write_keys(keys_out, keys);
+    const TongueMesh t = build_tongue_mesh(stack, opt, in);
+    const MeshReport& r = t.report;
+    write_mesh(out, t.mesh);
+    write_keys(keys_out, t.keys);
+    const KeyVertices& keys = t.keys;
     std::fprintf(stderr, "mrcontour2mesh: %zu contours -> %zu vertices, %zu faces, volume %.1f mm^3, area %.1f mm^2; keys %zu %zu %zu\n",
                  stack.size(), r.vertices, r.faces, r.volume, r.area, keys.index[0], keys.index[1], keys.index[2]);
     return 0;

@@ -12,10 +12,12 @@ io::ParamFile analyse_sound_file(const std::string& in, const MfccConfig& m, con
   Sound s = read_sound(in);
   if (s.channels != 1 && o.channel == 0)
     throw Error(in, "", std::to_string(s.channels) + " channels; give a mono file or choose one with --channel");
-  if (o.channel > s.channels) throw Error(in, "", "--channel " + std::to_string(o.channel) + " but the file has " + std::to_string(s.channels));
+  if (o.channel > s.channels)
+    throw Error(in, "", "--channel " + std::to_string(o.channel) + " but the file has " + std::to_string(s.channels));
   std::vector<float> mono(s.frames());
   const int c = o.channel > 0 ? o.channel - 1 : 0;
-  for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = s.samples[i * static_cast<std::size_t>(s.channels) + static_cast<std::size_t>(c)] * 32768.0f;
+  for (std::size_t i = 0; i < mono.size(); ++i)
+    mono[i] = s.samples[i * static_cast<std::size_t>(s.channels) + static_cast<std::size_t>(c)] * 32768.0f;
   double rate = s.rate;
   if (m.source_rate > 0) {
     const double want = 1.0e7 / m.source_rate;
