@@ -14,6 +14,7 @@ endif()
 option(GLOSSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLOSSA_TESTS "Build the unit tests" ON)
 option(GLOSSA_FUZZ "Build the libFuzzer targets only (clang; ASan + UBSan)" OFF)
+option(GLOSSA_PROGRAMS "Build the programs and the default tongue (off: the libraries and the Python module alone)" ON)
 
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -30,272 +31,141 @@ if(GLOSSA_FUZZ)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/GlossaLibrary.cmake)
+include(cmake/GlossaComponents.cmake)
+
+# --- what is built, and with what ------------------------------------------------------------
+# The HMM side always: its dependencies are required.
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
-
-# --- libraries, split by dependency -------------------------------------------------------
-# Each library is built once, position-independent, and linked both ways: glossa_NAME (static,
-# what the programs link) and glossa_NAME_shared (libglossa_NAME.so.MAJOR.MINOR). Both are
-# installed and exported as glossa::NAME (shared) and glossa::NAME_static (cmake/glossaConfig.cmake.in).
-set(GLOSSA_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-set(GLOSSA_LIBRARIES "")
-# glossa_library(NAME SOURCES ... [USES glossa libraries] [PUBLIC targets] [PRIVATE targets])
-function(glossa_library name)
-  cmake_parse_arguments(L "" "" "SOURCES;USES;PUBLIC;PRIVATE" ${ARGN})
-  add_library(glossa_${name}_objects OBJECT ${L_SOURCES})
-  set_target_properties(glossa_${name}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_include_directories(glossa_${name}_objects PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  set(static_uses "")
-  set(shared_uses "")
-  foreach(u IN LISTS L_USES)
-    list(APPEND static_uses glossa_${u})
-    list(APPEND shared_uses glossa_${u}_shared)
-  endforeach()
-  target_link_libraries(glossa_${name}_objects PUBLIC ${static_uses} ${L_PUBLIC} PRIVATE ${L_PRIVATE})
-  add_library(glossa_${name} STATIC $<TARGET_OBJECTS:glossa_${name}_objects>)
-  add_library(glossa_${name}_shared SHARED $<TARGET_OBJECTS:glossa_${name}_objects>)
-  foreach(kind IN ITEMS static shared)
-    set(t glossa_${name})
-    set(uses ${static_uses})
-    set(export ${name}_static)
-    if(kind STREQUAL "shared")
-      set(t glossa_${name}_shared)
-      set(uses ${shared_uses})
-      set(export ${name})
-    endif()
-    target_include_directories(${t} PUBLIC
-      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-    target_link_libraries(${t} PUBLIC ${uses} ${L_PUBLIC} PRIVATE ${L_PRIVATE})
-    set_target_properties(${t} PROPERTIES OUTPUT_NAME glossa_${name} EXPORT_NAME ${export})
-  endforeach()
-  # each installed library finds the others beside it
-  set_target_properties(glossa_${name}_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${GLOSSA_SOVERSION} INSTALL_RPATH "$ORIGIN")
-  set(GLOSSA_LIBRARIES ${GLOSSA_LIBRARIES} glossa_${name} glossa_${name}_shared PARENT_SCOPE)
-endfunction()
-
-# util: errors, atomic output files, text parsing, the version (no dependencies)
-# The git revision the programs were built from, rewritten at every build when it changes.
-set(GLOSSA_REVISION_CC ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cc)
-add_custom_target(glossa_revision
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${GLOSSA_REVISION_CC} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/revision.cmake
-  BYPRODUCTS ${GLOSSA_REVISION_CC}
-  COMMENT "" VERBATIM)
-glossa_library(util SOURCES
-  src/util/error.cc
-  src/util/atomic_file.cc
-  src/util/text.cc
-  src/util/glob.cc
-  src/util/version.cc
-  ${GLOSSA_REVISION_CC})
-add_dependencies(glossa_util_objects glossa_revision)
-set_source_files_properties(src/util/version.cc PROPERTIES COMPILE_DEFINITIONS GLOSSA_VERSION="${PROJECT_VERSION}")
-
-# io: HTK/HTS file formats and the EMA track readers (matio for MVIEW .mat files; zlib to
-# look at their sizes before matio does)
-glossa_library(io SOURCES
-  src/io/param_kind.cc
-  src/io/htk_param.cc
-  src/io/raw_float.cc
-  src/io/label.cc
-  src/io/mlf.cc
-  src/io/script.cc
-  src/io/text_lines.cc
-  src/io/prompts.cc
-  src/io/window.cc
-  src/io/textgrid.cc
-  src/io/seconds_labels.cc
-  src/io/phone_map.cc
-  src/io/label_bounds.cc
-  src/io/track.cc
-  src/io/est_track.cc
-  src/io/txy_track.cc
-  src/io/table_track.cc
-  src/io/mview_track.cc
-  src/io/track_format.cc
-  src/io/htk_config.cc
-  src/io/lexicon.cc USES util PRIVATE PkgConfig::MATIO PkgConfig::ZLIB)
-
-# feat: feature processing (libsamplerate for the anti-aliased resampler)
-glossa_library(feat SOURCES
-  src/feat/delta.cc
-  src/feat/gap_fill.cc
-  src/feat/resample.cc
-  src/feat/lowpass.cc
-  src/feat/normalise.cc
-  src/feat/channel_map.cc
-  src/feat/ema_features.cc USES io PRIVATE PkgConfig::SAMPLERATE)
-
-find_package(Threads REQUIRED)
-# hmm: model sets, MMFs, Baum-Welch training (no Eigen, CGAL or audio libraries)
-glossa_library(hmm SOURCES
-  src/hmm/model_set.cc
-  src/hmm/mmf.cc
-  src/hmm/training_data.cc
-  src/hmm/segments.cc
-  src/hmm/accumulators.cc
-  src/hmm/forward_backward.cc
-  src/hmm/model_update.cc
-  src/hmm/initialise.cc
-  src/hmm/reestimate.cc
-  src/hmm/stats_file.cc
-  src/hmm/state_durations.cc
-  src/hmm/viterbi_align.cc
-  src/hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
-
-# tree: decision trees, state clustering and the HHEd edit commands
-glossa_library(tree SOURCES
-  src/tree/decision_tree.cc
-  src/tree/cluster.cc
-  src/tree/hhed_script.cc
-  src/tree/hhed_editor.cc
-  src/tree/context.cc
-  src/tree/htk_name_table.cc
-  src/tree/hled_editor.cc USES hmm)
-
-# gen: trajectory generation from models (MLPG, durations, global variance)
-glossa_library(gen SOURCES
-  src/gen/mlpg.cc
-  src/gen/global_variance.cc
-  src/gen/model_sequence.cc
-  src/gen/model_system.cc USES tree)
-
-# mesh: contours, meshes, key vertices (CGAL, which only this library and the mesh programs see)
-find_package(CGAL CONFIG REQUIRED)
-find_package(Eigen3 3.4 CONFIG REQUIRED)
-# OpenMesh: the subdivision and normals of the frames written (frame_mesh.h).
-find_package(OpenMesh CONFIG REQUIRED)
-glossa_library(mesh SOURCES
-  src/mesh/contour_stack.cc
-  src/mesh/surface_mesh.cc
-  src/mesh/polygon_soup.cc
-  src/mesh/loft.cc
-  src/mesh/mesh_check.cc
-  src/mesh/slicing.cc
-  src/mesh/key_fitting.cc
-  src/mesh/key_vertices.cc
-  src/mesh/remesh.cc
-  src/mesh/deformation.cc
-  src/mesh/key_handles.cc
-  src/mesh/linear_deformation.cc
-  src/mesh/volume_newton.cc
-  src/mesh/plain_deformation.cc
-  src/mesh/volume_sums.cc
-  src/mesh/ldlt_sweep.cc
-  src/mesh/registration.cc
-  src/mesh/frame_mesh.cc
-  src/mesh/tongue_mesh.cc
-  src/mesh/animation.cc USES io PUBLIC CGAL::CGAL Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools)
-# OpenMesh's headers are not written for this project's warning flags.
-set_source_files_properties(src/mesh/frame_mesh.cc PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
-# The volume sums and the factor's sweep give the same bits on every instruction set: no fused
-# multiply-adds (GCC contracts them in C++ even under -std=c++20). See src/mesh/lanes.h.
-set_source_files_properties(src/mesh/volume_sums.cc src/mesh/ldlt_sweep.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
-
-# audio: sound files (libsndfile) and audio-rate conversion (libsamplerate)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-glossa_library(audio SOURCES
-  src/audio/sound_file.cc
-  src/audio/mfcc.cc
-  src/audio/speech_analysis.cc USES io PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::FFTW3)
+if(GLOSSA_PROGRAMS AND NOT GLOSSA_FUZZ)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
 
-# synth: the virtual speaker — its articulation (emasynth) and its voice (libespeak-ng)
-pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
-glossa_library(synth SOURCES
-  src/synth/random_stream.cc
-  src/synth/articulation.cc
-  src/synth/sensor_synthesis.cc
-  src/synth/pinyin_speaker.cc USES io audio PRIVATE PkgConfig::ESPEAK)
+glossa_component(MESH "the deformable tongue: the mesh library, mrcontour2mesh, mesh2contours, tdeform, the default tongue; CGAL, Eigen, OpenMesh")
+if(glossa_want_MESH)
+  find_package(CGAL CONFIG QUIET)
+  find_package(Eigen3 3.4 CONFIG QUIET)
+  find_package(OpenMesh CONFIG QUIET)
+  set(missing "")
+  foreach(dep IN ITEMS CGAL:libcgal-dev Eigen3:libeigen3-dev OpenMesh:libopenmesh-dev)
+    string(REPLACE ":" ";" dep "${dep}")
+    list(GET dep 0 pkg)
+    list(GET dep 1 deb)
+    if(NOT ${pkg}_FOUND)
+      list(APPEND missing "${pkg} (${deb})")
+    endif()
+  endforeach()
+  list(JOIN missing ", " missing)
+  if(missing STREQUAL "")
+    set(mesh_found TRUE)
+  else()
+    set(mesh_found FALSE)
+  endif()
+  glossa_component_found(MESH mesh_found "not found: ${missing}")
+endif()
 
+glossa_component(SPEAKER "the virtual speaker: the synth library, pinyin2wav, emasynth; espeak-ng")
+if(glossa_want_SPEAKER)
+  pkg_check_modules(ESPEAK QUIET IMPORTED_TARGET espeak-ng)
+  glossa_component_found(SPEAKER ESPEAK_FOUND "not found: espeak-ng (libespeak-ng-dev)")
+endif()
+
+glossa_component(VIEWER "the browser viewer with three.js; npm")
+if(glossa_want_VIEWER)
+  find_program(NPM npm)
+  if(NPM)
+    set(npm_found TRUE)
+  else()
+    set(npm_found FALSE)
+  endif()
+  glossa_component_found(VIEWER npm_found "not found: npm (npm)")
+endif()
+
+glossa_component(PYTHON "the Python module glossa; pybind11, Python 3 headers")
+if(glossa_want_PYTHON AND NOT GLOSSA_FUZZ)
+  # Debian's python3 (its pybind11 and numpy) unless told otherwise, e.g. by scikit-build-core.
+  if(NOT DEFINED Python_EXECUTABLE AND NOT DEFINED SKBUILD AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  # numpy is needed where the module runs, not to build it (pybind11 imports it at run time)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  set(missing "")
+  if(NOT Python_Interpreter_FOUND OR NOT Python_Development.Module_FOUND)
+    list(APPEND missing "Python 3 headers (python3-dev)")
+  endif()
+  if(NOT pybind11_FOUND)
+    list(APPEND missing "pybind11 (pybind11-dev)")
+  endif()
+  list(JOIN missing ", " missing)
+  if(missing STREQUAL "")
+    set(python_found TRUE)
+  else()
+    set(python_found FALSE)
+  endif()
+  glossa_component_found(PYTHON python_found "not found: ${missing}")
+elseif(GLOSSA_FUZZ)
+  set(GLOSSA_WITH_PYTHON FALSE)
+endif()
+
+# --- libraries, programs, data, viewer, Python -------------------------------------------------
+set(GLOSSA_SHARE_DIR ${PROJECT_BINARY_DIR}/share/glossa)
+add_subdirectory(src)
 # The fuzz build stops at the libraries: the targets are all it needs.
 if(GLOSSA_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
+if(GLOSSA_PROGRAMS)
+  add_subdirectory(tools)
+endif()
+if(GLOSSA_PROGRAMS)
+  # Bench helper, built by make bench only: MLPG called in-process, beside the Python module's.
+  add_executable(mlpg_call EXCLUDE_FROM_ALL bench/support/mlpg_call.cc)
+  target_link_libraries(mlpg_call PRIVATE glossa_gen)
+endif()
+if(GLOSSA_PROGRAMS AND GLOSSA_WITH_MESH)
+  add_subdirectory(data)
+  # Bench helper, built by make bench only: the reference side where Debian ships no tool.
+  include(CGAL_Eigen3_support)
+  add_executable(arap_frames EXCLUDE_FROM_ALL bench/support/arap_frames.cc)
+  target_link_libraries(arap_frames PRIVATE glossa_mesh glossa_io glossa_cli CGAL::Eigen3_support)
+endif()
+if(GLOSSA_WITH_VIEWER)
+  add_subdirectory(viewer)
+endif()
+if(GLOSSA_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
-# --- programs: one .cc per program in tools/ ------------------------------------------------
-# cli: what the programs share and nobody else needs (CLI11 runs, HTK batches, the training
-# switches); not installed.
-find_package(CLI11 CONFIG REQUIRED)
-add_library(glossa_cli STATIC src/cli/cli.cc src/cli/file_batch.cc src/cli/train_options.cc)
-target_include_directories(glossa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(glossa_cli PUBLIC glossa_hmm CLI11::CLI11)
-set(GLOSSA_FEAT_PROGRAMS ema2feat lab2htk)
-set(GLOSSA_HMM_PROGRAMS hmminit hmmrest hhed-cluster mono2tri mlpg hmmalign hmmdur)
-set(GLOSSA_MESH_PROGRAMS mrcontour2mesh mesh2contours tdeform)
-set(GLOSSA_SYNTH_PROGRAMS pinyin2wav emasynth wav2feat)
-set(GLOSSA_PROGRAMS ${GLOSSA_FEAT_PROGRAMS} ${GLOSSA_HMM_PROGRAMS} ${GLOSSA_MESH_PROGRAMS} ${GLOSSA_SYNTH_PROGRAMS})
-foreach(prog IN LISTS GLOSSA_SYNTH_PROGRAMS)
-  add_executable(${prog} tools/${prog}.cc)
-  target_link_libraries(${prog} PRIVATE glossa_synth glossa_audio glossa_cli)
-endforeach()
-foreach(prog IN LISTS GLOSSA_FEAT_PROGRAMS)
-  add_executable(${prog} tools/${prog}.cc)
-  target_link_libraries(${prog} PRIVATE glossa_feat glossa_cli)
-endforeach()
-foreach(prog IN LISTS GLOSSA_MESH_PROGRAMS)
-  add_executable(${prog} tools/${prog}.cc)
-  target_link_libraries(${prog} PRIVATE glossa_mesh glossa_io glossa_cli)
-endforeach()
-foreach(prog IN LISTS GLOSSA_HMM_PROGRAMS)
-  add_executable(${prog} tools/${prog}.cc)
-  target_link_libraries(${prog} PRIVATE glossa_gen glossa_cli)
-endforeach()
-install(TARGETS ${GLOSSA_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-# Bench helpers, built by make bench only: the reference side where Debian ships no tool.
-include(CGAL_Eigen3_support)
-add_executable(arap_frames EXCLUDE_FROM_ALL bench/support/arap_frames.cc)
-target_link_libraries(arap_frames PRIVATE glossa_mesh glossa_io glossa_cli CGAL::Eigen3_support)
-
-# The default tongue: built from the committed contours (data/tongue/SOURCES.md).
-set(GLOSSA_TONGUE_DIR ${CMAKE_BINARY_DIR}/share/glossa)
-add_custom_command(
-  OUTPUT ${GLOSSA_TONGUE_DIR}/tongue.off ${GLOSSA_TONGUE_DIR}/tongue.keys
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLOSSA_TONGUE_DIR}
-  COMMAND mrcontour2mesh ${CMAKE_SOURCE_DIR}/data/tongue/badin_tongue.contours
-          ${GLOSSA_TONGUE_DIR}/tongue.off ${GLOSSA_TONGUE_DIR}/tongue.keys
-  DEPENDS mrcontour2mesh ${CMAKE_SOURCE_DIR}/data/tongue/badin_tongue.contours
-  COMMENT "Building the default tongue mesh")
-add_custom_target(default_tongue ALL DEPENDS ${GLOSSA_TONGUE_DIR}/tongue.off)
-install(FILES ${GLOSSA_TONGUE_DIR}/tongue.off ${GLOSSA_TONGUE_DIR}/tongue.keys
-              data/tongue/badin_tongue.contours data/tongue/SOURCES.md data/tongue/ARTISYNTH_MODELS_LICENSE
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/glossa)
-# The browser viewer: its files and three.js (npm, pinned by viewer/package-lock.json), into
-# share/glossa/viewer; playwright-core (for the tests) stays in the build tree.
-find_program(NPM npm REQUIRED)
-set(GLOSSA_VIEWER_DIR ${GLOSSA_TONGUE_DIR}/viewer)
-set(GLOSSA_NPM_DIR ${CMAKE_BINARY_DIR}/viewer-npm)
-add_custom_command(
-  OUTPUT ${GLOSSA_NPM_DIR}/node_modules/three/build/three.module.js
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLOSSA_NPM_DIR}
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/viewer/package.json ${CMAKE_SOURCE_DIR}/viewer/package-lock.json ${GLOSSA_NPM_DIR}
-  COMMAND ${NPM} ci --prefix ${GLOSSA_NPM_DIR} --no-audit --no-fund --loglevel=error
-  DEPENDS ${CMAKE_SOURCE_DIR}/viewer/package.json ${CMAKE_SOURCE_DIR}/viewer/package-lock.json
-  COMMENT "Installing three.js and playwright-core from npm")
-set(GLOSSA_VIEWER_FILES index.html viewer.js style.css)
-add_custom_command(
-  OUTPUT ${GLOSSA_VIEWER_DIR}/index.html
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLOSSA_VIEWER_DIR}/lib/addons/controls
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/viewer/index.html ${CMAKE_SOURCE_DIR}/viewer/viewer.js
-          ${CMAKE_SOURCE_DIR}/viewer/style.css ${GLOSSA_VIEWER_DIR}
-  COMMAND ${CMAKE_COMMAND} -E copy ${GLOSSA_NPM_DIR}/node_modules/three/build/three.module.js
-          ${GLOSSA_NPM_DIR}/node_modules/three/build/three.core.js ${GLOSSA_NPM_DIR}/node_modules/three/LICENSE ${GLOSSA_VIEWER_DIR}/lib
-  COMMAND ${CMAKE_COMMAND} -E copy ${GLOSSA_NPM_DIR}/node_modules/three/examples/jsm/controls/OrbitControls.js
-          ${GLOSSA_VIEWER_DIR}/lib/addons/controls
-  DEPENDS ${GLOSSA_NPM_DIR}/node_modules/three/build/three.module.js ${CMAKE_SOURCE_DIR}/viewer/index.html
-          ${CMAKE_SOURCE_DIR}/viewer/viewer.js ${CMAKE_SOURCE_DIR}/viewer/style.css
-  COMMENT "Building the viewer")
-add_custom_target(viewer ALL DEPENDS ${GLOSSA_VIEWER_DIR}/index.html)
-install(DIRECTORY ${GLOSSA_VIEWER_DIR} DESTINATION ${CMAKE_INSTALL_DATADIR}/glossa)
 # The C++ package: libraries, headers, CMake config (find_package(glossa COMPONENTS ...)) and
 # pkg-config files (glossa: the HMM side; glossa-mesh: the deformable tongue).
+get_property(GLOSSA_LIBRARIES GLOBAL PROPERTY GLOSSA_LIBRARIES)
 install(TARGETS ${GLOSSA_LIBRARIES} EXPORT glossaTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(excluded_headers "")
+if(NOT GLOSSA_WITH_MESH)
+  list(APPEND excluded_headers PATTERN mesh EXCLUDE)
+endif()
+if(NOT GLOSSA_WITH_SPEAKER)
+  list(APPEND excluded_headers PATTERN synth EXCLUDE)
+endif()
+install(DIRECTORY include/glossa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${excluded_headers})
+# the components this build has, for find_package(glossa COMPONENTS ...)
+set(GLOSSA_BUILT_COMPONENTS util io feat hmm tree gen audio)
+if(GLOSSA_WITH_MESH)
+  list(APPEND GLOSSA_BUILT_COMPONENTS mesh)
+endif()
+if(GLOSSA_WITH_SPEAKER)
+  list(APPEND GLOSSA_BUILT_COMPONENTS synth)
+endif()
 set(GLOSSA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/glossa)
 install(EXPORT glossaTargets NAMESPACE glossa:: DESTINATION ${GLOSSA_CMAKE_DIR})
 include(CMakePackageConfigHelpers)
@@ -305,15 +175,26 @@ install(FILES ${CMAKE_BINARY_DIR}/glossaConfig.cmake ${CMAKE_BINARY_DIR}/glossaC
 # relocatable: the prefix is found from the .pc file's own place
 file(RELATIVE_PATH GLOSSA_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 string(REGEX REPLACE "/$" "" GLOSSA_PC_TO_PREFIX "${GLOSSA_PC_TO_PREFIX}")
-foreach(pc glossa glossa-mesh)
+set(pkg_configs glossa)
+if(GLOSSA_WITH_MESH)
+  list(APPEND pkg_configs glossa-mesh)
+endif()
+foreach(pc IN LISTS pkg_configs)
   configure_file(cmake/${pc}.pc.in ${CMAKE_BINARY_DIR}/${pc}.pc @ONLY)
   install(FILES ${CMAKE_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
-# --- tests -----------------------------------------------------------------------------------
+
+# --- tests: of the whole toolchain, so they need every component ------------------------------
+glossa_print_components()
 if(GLOSSA_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-  add_subdirectory(fuzz)
+  if(GLOSSA_PROGRAMS AND GLOSSA_WITH_MESH AND GLOSSA_WITH_SPEAKER AND GLOSSA_WITH_VIEWER)
+    enable_testing()
+    add_subdirectory(tests)
+    add_subdirectory(fuzz)
+    message(STATUS "  tests: on")
+  else()
+    message(STATUS "  tests: off (they need the programs and the mesh, speaker and viewer components)")
+  endif()
 endif()

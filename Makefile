@@ -21,6 +21,9 @@ PREFIX ?= /usr/local
 BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
+# The Makefile's builds are full builds: every component on, and a missing dependency is an
+# error at configure time (make deps installs them all). cmake alone turns off what it lacks.
+FULL = -DGLOSSA_MESH=ON -DGLOSSA_SPEAKER=ON -DGLOSSA_VIEWER=ON -DGLOSSA_PYTHON=ON
 
 .PHONY: all deps build test asan fuzz-build fuzz fuzz-ci bench demo format format-check install clean
 
@@ -30,7 +33,7 @@ deps:
 	@./scripts/install-deps.sh
 
 $(BUILD)/build.ninja:
-	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=$(PREFIX) $(CMAKE_FLAGS) >/dev/null
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=$(PREFIX) $(FULL) $(CMAKE_FLAGS) >/dev/null
 
 build: $(BUILD)/build.ninja
 	@cmake --build $(BUILD) -j $(JOBS)
@@ -39,7 +42,7 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 build-asan/build.ninja:
-	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON >/dev/null
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON $(FULL) >/dev/null
 
 asan: build-asan/build.ninja
 	@cmake --build build-asan -j $(JOBS)
@@ -60,7 +63,7 @@ fuzz-ci: fuzz-build
 	@./fuzz/run.sh --seconds 5 --jobs $(JOBS) --ci
 
 bench: build
-	@cmake --build $(BUILD) -j $(JOBS) --target arap_frames
+	@cmake --build $(BUILD) -j $(JOBS) --target arap_frames mlpg_call
 	@./bench/run.sh $(BUILD) $(BENCH)
 
 # Everything goes to exp/demo; Table 1 is printed and kept in exp/demo/results.md.

@@ -14,6 +14,7 @@ packages=(
   bats bats-support bats-assert                   # program tests
   sptk                                            # reference tools for tests and benchmarks
   python3-numpy                                   # the HTK interchange corpus (make_train_bench.py) in tests and benchmarks
+  python3-dev pybind11-dev python3-pytest         # the Python module and its tests
   bc perl curl time                               # arithmetic, binary and HTTP helpers, peak memory in tests and benchmarks
   gnuplot-nox ffmpeg                              # plots and the tongue video in docs and recipes
   chromium                                        # the viewer's tests, in a real browser

@@ -56,4 +56,35 @@ setup_file() {
   PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --exists glossa-mesh
   assert_success
 }
+# doc_block FILE MARKER LANG: the fenced LANG block that follows <!-- MARKER --> in FILE
+doc_block() {
+  awk -v m="<!-- $2 -->" -v l='```'"$3" '$0 == m { want = 1; next } want && $0 == l { inside = 1; next }
+       inside && $0 == "```" { exit } inside { print }' "$1"
+}
+
+@test "docs/api.md's C++ example builds against the install and animates what mlpg | tdeform animates" {
+  mkdir -p "$T/ex"
+  doc_block "$GLOSSA_SOURCE/docs/api.md" api-example-cpp cpp > "$T/ex/animate.cc"
+  [ -s "$T/ex/animate.cc" ]
+  { printf 'cmake_minimum_required(VERSION 3.25)\nproject(example LANGUAGES CXX)\nset(CMAKE_CXX_STANDARD 20)\n'
+    awk '/^```cmake$/ { inside = 1; next } inside && /^```$/ { exit } inside' "$GLOSSA_SOURCE/docs/api.md"; } > "$T/ex/CMakeLists.txt"
+  grep -q 'find_package(glossa' "$T/ex/CMakeLists.txt"
+  cmake -S "$T/ex" -B "$T/ex/b" -G Ninja -DCMAKE_PREFIX_PATH="$P" -DCMAKE_CXX_FLAGS="$SAN_FLAGS" -DCMAKE_EXE_LINKER_FLAGS="$SAN_FLAGS" \
+    > "$T/configure.log" 2>&1 || fail "configure: $(tail -20 "$T/configure.log")"
+  cmake --build "$T/ex/b" > "$T/build.log" 2>&1 || fail "build: $(tail -20 "$T/build.log")"
+  # a trained model of six statics (and their dynamics) and a timed label
+  hmmsample --truth 4 --dim 18 --states 5 --seed 7 -M "$T/m" 2>/dev/null
+  printf '0 1500000 sil\n1500000 3000000 p2\n3000000 4000000 p3\n4000000 5500000 sil\n' > "$T/u.lab"
+  run "$T/ex/b/animate" "$T/m/truth.mmf" "$T/u.lab" "$GLOSSA_TONGUE/tongue.off" "$GLOSSA_TONGUE/tongue.keys" "$T/frames"
+  assert_success
+  [[ "$output" =~ ^110\ frames,\ volume\ within\ [0-9.]+e-(09|1[0-9])\ of ]] || fail "$output"
+  # the programs' pipeline on the same input: the same frames (to float32's rounding of the trajectory)
+  mlpg -H "$T/m/truth.mmf" "$T/u.lab" | tdeform -m "$GLOSSA_TONGUE/tongue.off" -k "$GLOSSA_TONGUE/tongue.keys" --subdivide 1 -o "$T/prog" 2>/dev/null
+  [ "$(ls "$T/prog" | wc -l)" -eq 110 ]
+  worst=$(for f in frame_00000.obj frame_00055.obj frame_00109.obj; do
+    paste -d' ' <(grep '^v ' "$T/frames/$f") <(grep '^v ' "$T/prog/$f") | awk '{ for (i = 2; i <= 4; i++) { d = $i - $(i + 4); if (d < 0) d = -d; if (d > m) m = d } } END { print m + 0 }'
+  done | sort -g | tail -1)
+  echo "largest difference from mlpg | tdeform: $worst mm" >&3
+  awk -v w="$worst" 'BEGIN { exit !(w <= 0.001) }'
+}
 # SPDX-License-Identifier: GPL-3.0-or-later

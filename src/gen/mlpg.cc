@@ -31,13 +31,20 @@ std::vector<io::Window> regression_windows(int count, int l1, int l2) {
 }
 
 std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& windows) {
+  std::vector<double> out(static_cast<std::size_t>(std::max(p.frames, 0)) * static_cast<std::size_t>(std::max(p.static_dim, 0)));
+  mlpg(PdfView{p.frames, p.static_dim, p.windows, p.mean.data(), p.precision.data()}, windows, out.data());
+  return out;
+}
+
+void mlpg(const PdfView& p, const std::vector<io::Window>& windows, double* out) {
   if (static_cast<int>(windows.size()) != p.windows)
     throw Error("mlpg: " + std::to_string(windows.size()) + " windows for pdfs of " + std::to_string(p.windows));
   const int T = p.frames, M = p.static_dim;
-  if (T <= 0 || M <= 0) return {};
+  if (T <= 0 || M <= 0) return;
   int L = 0;
   for (const auto& w : windows) L = std::max(L, w.half());
   const int B = 2 * L;  // half-bandwidth of W'U^-1W
+  const std::size_t width = static_cast<std::size_t>(p.windows) * static_cast<std::size_t>(M);
   // Which (window, frame) rows HTS's edge rule keeps.
   std::vector<char> keep(static_cast<std::size_t>(p.windows) * static_cast<std::size_t>(T), 1);
   for (int k = 1; k < p.windows; ++k) {
@@ -47,7 +54,6 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
       for (int j = 0; j < static_cast<int>(c.size()); ++j)
         if (c[j] != 0 && (t + j - h < 0 || t + j - h >= T)) keep[k * T + t] = 0;
   }
-  std::vector<double> out(static_cast<std::size_t>(T) * static_cast<std::size_t>(M));
   // band[t][b] = R(t, t+b), b = 0..B
   std::vector<double> band(static_cast<std::size_t>(T) * static_cast<std::size_t>(B + 1)), rhs(static_cast<std::size_t>(T));
   auto R = [&](int t, int b) -> double& {
@@ -61,8 +67,9 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
       const int h = windows[k].half(), n = static_cast<int>(c.size());
       for (int t = 0; t < T; ++t) {
         if (!keep[k * T + t]) continue;
-        const std::size_t e = static_cast<std::size_t>(t) * p.width() + static_cast<std::size_t>(k * M + m);
-        const double prec = p.precision[e];
+        const std::size_t e = static_cast<std::size_t>(t) * width + static_cast<std::size_t>(k * M + m);
+        // 1/variance here rather than in a copy of the pdfs: the same number either way
+        const double prec = p.precision ? p.precision[e] : (std::isinf(p.variance[e]) ? 0.0 : 1.0 / p.variance[e]);
         if (prec == 0) continue;
         const double pm = prec * p.mean[e];
         for (int a = 0; a < n; ++a) {
@@ -99,7 +106,6 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
       for (int b = 1; b <= B && t + b < T; ++b) rhs[t] -= R(t, b) * rhs[t + b];
     for (int t = 0; t < T; ++t) out[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)] = rhs[t];
   }
-  return out;
 }
 
 PdfSequence pdfs_from_stream(const std::vector<float>& raw, int static_dim, int windows, int input_type, const std::string& source) {

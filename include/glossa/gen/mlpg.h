@@ -31,9 +31,21 @@ struct PdfSequence {
   }
 };
 
+// The same pdfs in arrays the caller owns (frames x (windows * static_dim) each, row-major):
+// the means, and the precisions or (precision null) the variances, positive (infinite: no
+// information).
+struct PdfView {
+  int frames = 0, static_dim = 0, windows = 0;
+  const double* mean = nullptr;
+  const double* precision = nullptr;
+  const double* variance = nullptr;
+};
+
 // Returns frames x static_dim. Throws glossa::Error if the windows do not match the pdfs or
 // the normal equations are singular (a static dimension with no information at some frame).
 std::vector<double> mlpg(const PdfSequence& pdfs, const std::vector<io::Window>& windows);
+// Writes frames x static_dim into `out` (no allocation there: arrays from elsewhere, numpy's).
+void mlpg(const PdfView& pdfs, const std::vector<io::Window>& windows, double* out);
 
 // The pdfs of SPTK mlpg's input stream: per frame static_dim * windows means, then as many
 // variances (input_type 0), inverse variances (1), or (2) means times inverse variances and

@@ -67,6 +67,7 @@ class TongueAnimator {
   const FrameReport& last_report() const { return report_; }
   const AnimationStats& stats() const { return stats_; }
   double rest_volume() const { return deformer_.rest_volume(); }
+  TongueDeformer& deformer() { return deformer_; }  // for frames given as key targets
   const Registration& registration() const { return registration_; }
   void set_registration(const Registration& r) { registration_ = r; }
 

@@ -21,11 +21,11 @@
 namespace glossa::mesh {
 
 struct TongueMeshOptions {
-  int points = 18;                                        // per contour (the paper's)
-  std::array<double, 3> key_distances{10, 30, 50};        // T1 T2 T3 from the tip along the upper midline, mm
-  std::optional<std::array<Vec3, 3>> landmarks;           // or the keys nearest these points
-  double band = 3.0;                                      // half-width of the midsagittal band, mm
-  double remesh = 0;                                      // isotropic edge length, mm (0: none)
+  int points = 18;                                  // per contour (the paper's)
+  std::array<double, 3> key_distances{10, 30, 50};  // T1 T2 T3 from the tip along the upper midline, mm
+  std::optional<std::array<Vec3, 3>> landmarks;     // or the keys nearest these points
+  double band = 3.0;                                // half-width of the midsagittal band, mm
+  double remesh = 0;                                // isotropic edge length, mm (0: none)
 };
 
 struct TongueMesh {

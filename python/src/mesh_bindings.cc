@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The deformable tongue: meshes and keys, the loft from MR contours (mrcontour2mesh), the
+// volume-preserving deformation of a frame or a whole trajectory (tdeform), mesh sequences.
+#include "bindings.h"
+#include "glossa/mesh/animation.h"
+#include "glossa/mesh/mesh_check.h"
+#include "glossa/mesh/tongue_mesh.h"
+#include "glossa/util/error.h"
+
+namespace glossa::python {
+
+namespace {
+
+py::array_t<int> faces_array(const std::vector<std::array<int, 3>>& f) {
+  py::array_t<int> out({static_cast<py::ssize_t>(f.size()), static_cast<py::ssize_t>(3)});
+  int* d = out.mutable_data();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t c = 0; c < 3; ++c) d[3 * i + c] = f[i][c];
+  return out;
+}
+
+std::vector<std::array<int, 3>> array_to_faces(const py::array_t<int, py::array::c_style | py::array::forcecast>& a, std::size_t vertices) {
+  check_shape(a, {-1, 3}, "faces");
+  std::vector<std::array<int, 3>> f(static_cast<std::size_t>(a.shape(0)));
+  const int* d = a.data();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f[i] = {d[3 * i], d[3 * i + 1], d[3 * i + 2]};
+    for (int v : f[i])
+      if (v < 0 || static_cast<std::size_t>(v) >= vertices)
+        throw py::value_error("faces: row " + std::to_string(i) + " names vertex " + std::to_string(v) + " of " + std::to_string(vertices));
+  }
+  return f;
+}
+
+mesh::SensorFrame sensor_row(const double* d) { return {d[0], d[1], d[2], d[3], d[4], d[5]}; }
+
+// A deformer with its mesh and keys, as tdeform reads them.
+class PyTongue {
+ public:
+  PyTongue(const std::string& mesh_path, const std::string& keys_path, const mesh::DeformOptions& o) : mesh_path_(mesh_path), options_(o) {
+    const mesh::Mesh m = mesh::read_mesh(mesh_path);
+    mesh::check_closed_mesh(m, mesh_path);
+    rest_ = mesh::to_arrays(m);
+    keys_ = mesh::read_keys(keys_path, rest_.vertices.size());
+    try {
+      animator_.emplace(rest_, keys_, mesh::Registration{}, options_);
+    } catch (const Error& e) {
+      throw Error(mesh_path, "", e.what());
+    }
+  }
+
+  py::array_t<double> deform(const Doubles& targets) {
+    check_shape(targets, {3, 3}, "targets");
+    std::array<mesh::Point3, 3> t{};
+    for (int k = 0; k < 3; ++k) t[k] = {targets.at(k, 0), targets.at(k, 1), targets.at(k, 2)};
+    std::vector<mesh::Point3> out;
+    {
+      py::gil_scoped_release free;
+      report_ = deformer().deform(t, out);
+    }
+    return points_to_array(out);
+  }
+
+  py::array_t<double> animate(const Doubles& trajectory, const std::optional<std::array<double, 4>>& registration, int ref_frame,
+                              double rate, double fps) {
+    check_shape(trajectory, {-1, 6}, "trajectory");
+    const auto T = static_cast<std::size_t>(trajectory.shape(0));
+    if (T == 0) throw py::value_error("trajectory: no frames");
+    if (ref_frame < 0 || static_cast<std::size_t>(ref_frame) >= T)
+      throw py::value_error("ref_frame " + std::to_string(ref_frame) + " is not a frame of the " + std::to_string(T) + " given");
+    const double* d = trajectory.data();
+    mesh::Registration reg;
+    if (registration)
+      reg = {(*registration)[0], (*registration)[1] * 3.14159265358979323846 / 180.0, (*registration)[2], (*registration)[3]};
+    else
+      reg = mesh::registration_to_keys(sensor_row(d + 6 * static_cast<std::size_t>(ref_frame)), rest_, keys_);
+    registration_ = reg;
+    animator_->set_registration(reg);
+    std::vector<double> frames;
+    std::size_t count = 0;
+    {
+      py::gil_scoped_release free;
+      mesh::FrameResampler resampler(rate, fps);
+      std::vector<mesh::SensorFrame> due;
+      for (std::size_t t = 0; t < T; ++t) {
+        resampler.push(sensor_row(d + 6 * t), due);
+        for (const auto& s : due) {
+          const auto& v = animator_->deform(s);
+          for (const auto& p : v) frames.insert(frames.end(), p.begin(), p.end());
+          ++count;
+        }
+      }
+    }
+    return to_array(frames, {static_cast<py::ssize_t>(count), static_cast<py::ssize_t>(rest_.vertices.size()), 3});
+  }
+
+  mesh::TongueDeformer& deformer() { return animator_->deformer(); }
+
+  std::string mesh_path_;
+  mesh::DeformOptions options_;
+  mesh::MeshArrays rest_;
+  mesh::KeyVertices keys_;
+  std::optional<mesh::TongueAnimator> animator_;
+  mesh::FrameReport report_;
+  mesh::Registration registration_;
+};
+
+}  // namespace
+
+void bind_mesh(py::module_& m) {
+  m.def(
+      "read_mesh",
+      [](const py::object& path) {
+        const mesh::MeshArrays a = mesh::to_arrays(mesh::read_mesh(fspath(path)));
+        return py::make_tuple(points_to_array(a.vertices), faces_array(a.faces));
+      },
+      py::arg("path"), "A triangle mesh (.off .obj .ply): (vertices (N, 3) mm, faces (M, 3) int, counter-clockwise from outside).");
+  m.def(
+      "read_keys",
+      [](const py::object& path) {
+        const mesh::KeyVertices k = mesh::read_keys(fspath(path));
+        return std::array<std::size_t, 3>{k.index[0], k.index[1], k.index[2]};
+      },
+      py::arg("path"), "A keys file's vertex indices of T1, T2, T3.");
+  m.def(
+      "read_contours",
+      [](const py::object& path) {
+        const mesh::ContourStack stack = mesh::read_contours(fspath(path));
+        auto points = [](const std::vector<mesh::Vec3>& v) {
+          std::vector<mesh::Point3> p;
+          for (const auto& q : v) p.push_back({q.x, q.y, q.z});
+          return points_to_array(p);
+        };
+        std::vector<py::array_t<double>> contours;
+        for (const auto& c : stack.contours) contours.push_back(points(c.points));
+        py::dict out;
+        out["contours"] = contours;
+        out["first_apex"] = points(stack.first_apex);
+        out["last_apex"] = points(stack.last_apex);
+        return out;
+      },
+      py::arg("path"),
+      "A contour stack file: {'contours': one (P, 3) array per contour, 'first_apex', 'last_apex': (K, 3) arrays, "
+      "K = 0 when an end has none} (mm), as loft(**stack) takes them.");
+  m.def(
+      "mesh_volume",
+      [](const Doubles& v, const py::array_t<int, py::array::c_style | py::array::forcecast>& f) {
+        const auto p = array_to_points(v, "vertices");
+        return mesh::mesh_volume(p, array_to_faces(f, p.size()));
+      },
+      py::arg("vertices"), py::arg("faces"), "The volume a closed mesh encloses (eq. 14), mm^3.");
+  m.def(
+      "loft",
+      [](const std::vector<Doubles>& contours, const std::optional<Doubles>& first_apex, const std::optional<Doubles>& last_apex,
+         int points, std::array<double, 3> key_distances, double band, double remesh) {
+        mesh::ContourStack stack;
+        auto apex = [](const std::optional<Doubles>& a, const char* what) {
+          std::vector<mesh::Vec3> out;
+          if (a)
+            for (const auto& p : array_to_points(*a, what)) out.push_back({p[0], p[1], p[2]});
+          return out;
+        };
+        stack.first_apex = apex(first_apex, "first_apex");
+        stack.last_apex = apex(last_apex, "last_apex");
+        for (std::size_t i = 0; i < contours.size(); ++i) {
+          const auto p = array_to_points(contours[i], ("contour " + std::to_string(i)).c_str());
+          mesh::Contour c;
+          c.label = std::to_string(i);
+          for (const auto& q : p) c.points.push_back({q[0], q[1], q[2]});
+          stack.contours.push_back(std::move(c));
+        }
+        mesh::TongueMeshOptions o;
+        o.points = points;
+        o.key_distances = key_distances;
+        o.band = band;
+        o.remesh = remesh;
+        mesh::TongueMesh t;
+        {
+          py::gil_scoped_release free;
+          t = mesh::build_tongue_mesh(stack, o, "contours");
+        }
+        const mesh::MeshArrays a = mesh::to_arrays(t.mesh);
+        return py::make_tuple(points_to_array(a.vertices), faces_array(a.faces),
+                              std::array<std::size_t, 3>{t.keys.index[0], t.keys.index[1], t.keys.index[2]});
+      },
+      py::arg("contours"), py::kw_only(), py::arg("first_apex") = py::none(), py::arg("last_apex") = py::none(), py::arg("points") = 18,
+      py::arg("key_distances") = std::array<double, 3>{10, 30, 50}, py::arg("band") = 3.0, py::arg("remesh") = 0.0,
+      "mrcontour2mesh: MR contours (a list of (P, 3) arrays, mm, in slice order; optional (K, 3) apexes where each end runs "
+      "out to) -> the closed tongue mesh and its keys: "
+      "(vertices (N, 3), faces (M, 3), (T1, T2, T3) vertex indices). Each contour is resampled to `points`; the keys "
+      "lie along the upper midline at key_distances mm from the tip; remesh: isotropic edge length, mm (0: none).");
+
+  py::class_<PyTongue>(m, "TongueDeformer",
+                       "The volume-preserving deformable tongue (eq. 5-16; tdeform): the rest mesh and its three key "
+                       "vertices; each frame puts the keys on their targets with the least deformation energy and the "
+                       "rest volume to 1e-9.")
+      .def(py::init([](const py::object& mesh_path, const py::object& keys_path, bool preserve_volume, double handle_radius,
+                       double stationarity) {
+             mesh::DeformOptions o;
+             o.preserve_volume = preserve_volume;
+             o.handle_radius = handle_radius;
+             o.stationarity_tolerance = stationarity;
+             o.report_energy = false;
+             return std::make_unique<PyTongue>(fspath(mesh_path), fspath(keys_path), o);
+           }),
+           py::arg("mesh"), py::arg("keys"), py::kw_only(), py::arg("preserve_volume") = true, py::arg("handle_radius") = 0.0,
+           py::arg("stationarity") = mesh::DeformOptions{}.stationarity_tolerance)
+      .def("deform", &PyTongue::deform, py::arg("targets"),
+           "Deform with the keys T1 T2 T3 at targets, shape (3, 3), mm in the mesh's frame -> vertices (N, 3). Frames are "
+           "meant to come in order (each starts from the previous one).")
+      .def("animate", &PyTongue::animate, py::arg("trajectory"), py::kw_only(), py::arg("registration") = py::none(),
+           py::arg("ref_frame") = 0, py::arg("rate") = 200.0, py::arg("fps") = 0.0,
+           "tdeform: a trajectory of T1x T1y T2x T2y T3x T3y (mm, EMA frame), shape (T, 6), at `rate` Hz -> frames "
+           "(F, N, 3). The sensors are registered to the keys (a midsagittal similarity: `registration` = (scale, "
+           "angle_degrees, tx, ty), or estimated from frame `ref_frame`); z is each key's rest z; fps resamples (0: rate).")
+      .def_property_readonly("rest_vertices", [](const PyTongue& t) { return points_to_array(t.rest_.vertices); })
+      .def_property_readonly("faces", [](const PyTongue& t) { return faces_array(t.rest_.faces); })
+      .def_property_readonly("keys", [](const PyTongue& t) { return t.keys_.index; })
+      .def_property_readonly(
+          "rest_volume", [](const PyTongue& t) { return t.animator_->rest_volume(); }, "mm^3")
+      .def_property_readonly(
+          "registration",
+          [](const PyTongue& t) {
+            return std::array<double, 4>{t.registration_.scale, t.registration_.angle * 180.0 / 3.14159265358979323846, t.registration_.tx,
+                                         t.registration_.ty};
+          },
+          "the last animate()'s registration: (scale, angle_degrees, tx, ty)")
+      .def_property_readonly(
+          "last_volume", [](const PyTongue& t) { return t.report_.volume; }, "the last deform()'s volume, mm^3");
+
+  m.def(
+      "write_frames",
+      [](const py::object& dir, const Doubles& frames, const py::array_t<int, py::array::c_style | py::array::forcecast>& faces,
+         const std::string& format, int subdivide, double tension) {
+        check_shape(frames, {-1, -1, 3}, "frames");
+        if (format != "obj" && format != "ply") throw py::value_error("format: 'obj' or 'ply', not '" + format + "'");
+        if (subdivide < 0 || subdivide > 3) throw py::value_error("subdivide: 0 to 3");
+        const auto n = static_cast<std::size_t>(frames.shape(1));
+        const auto f = array_to_faces(faces, n);
+        mesh::MeshSequenceWriter w(fspath(dir), n, f, {subdivide, tension},
+                                   format == "obj" ? mesh::MeshSequenceWriter::Format::obj : mesh::MeshSequenceWriter::Format::ply);
+        const double* d = frames.data();
+        std::vector<mesh::Point3> v(n);
+        for (py::ssize_t k = 0; k < frames.shape(0); ++k) {
+          for (std::size_t i = 0; i < n; ++i) {
+            const double* p = d + (static_cast<std::size_t>(k) * n + i) * 3;
+            v[i] = {p[0], p[1], p[2]};
+          }
+          w.write(v);
+        }
+        return w.frames();
+      },
+      py::arg("dir"), py::arg("frames"), py::arg("faces"), py::kw_only(), py::arg("format") = "obj", py::arg("subdivide") = 0,
+      py::arg("tension") = mesh::FrameMesh::kDefaultTension,
+      "Write frames (F, N, 3) as DIR/frame_00000.obj, ... (or .ply), each whole, with per-vertex normals, as tdeform -o "
+      "does; subdivide: modified butterfly levels (0 to 3). Returns the number of frames written.");
+}
+
+}  // namespace glossa::python

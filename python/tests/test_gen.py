@@ -1,0 +1,75 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""mlpg: pdf mode against `mlpg -i 0`, model mode against `mlpg -H`, bit for bit in the
+programs' float32."""
+import numpy as np
+import pytest
+
+import glossa
+from conftest import program_error, run
+
+
+def pdfs(T, M, W, seed=5):
+    r = np.random.default_rng(seed)
+    t = np.arange(T)[:, None]
+    means = (2 * np.sin(t / 9 + np.arange(M * W)) + r.uniform(-0.5, 0.5, (T, M * W))).astype(np.float32)
+    variances = r.uniform(0.05, 1.05, (T, M * W)).astype(np.float32)
+    return means, variances
+
+
+def test_pdf_mode_is_the_programs(tmp_path):
+    means, variances = pdfs(300, 4, 3)
+    np.hstack([means, variances]).tofile(tmp_path / "p.f32")
+    run("mlpg", "-l", 4, "-d", -0.5, 0, 0.5, "-d", 1, -2, 1, "-o", tmp_path / "c.f32", tmp_path / "p.f32")
+    prog = np.fromfile(tmp_path / "c.f32", dtype=np.float32).reshape(-1, 4)
+    c = glossa.mlpg(means, variances)
+    assert c.shape == (300, 4) and c.dtype == np.float64
+    assert (c.astype(np.float32) == prog).all()
+    # the same pdfs with the windows as files, and with two windows only
+    (tmp_path / "w1").write_text("1 1.0\n")
+    (tmp_path / "w2").write_text("3 -0.5 0.0 0.5\n")
+    (tmp_path / "w3").write_text("3 1.0 -2.0 1.0\n")
+    np.testing.assert_array_equal(glossa.mlpg(means, variances, windows=[tmp_path / "w1", tmp_path / "w2", tmp_path / "w3"]), c)
+    c2 = glossa.mlpg(means[:, :8], variances[:, :8], windows=[[1.0], [-0.5, 0, 0.5]])
+    assert c2.shape == (300, 4)
+
+
+def test_model_mode_is_the_programs(tmp_path, trained):
+    lab = tmp_path / "u.lab"
+    lab.write_text("0 1000000 sil\n1000000 1850000 p2\n1850000 2300000 p4\n2300000 3000000 sil\n")
+    mmf = trained / "hmm1" / "hmmdefs"
+    run("mlpg", "-H", mmf, "--state-labels", tmp_path / "st.lab", "-o", tmp_path / "u.f32", lab)
+    prog = np.fromfile(tmp_path / "u.f32", dtype=np.float32).reshape(-1, 1)
+    system = glossa.ModelSystem(mmf)
+    c, states = system.generate(lab, state_labels=True)
+    assert c.shape == (60, 1)
+    assert (c.astype(np.float32) == prog).all()
+    glossa.write_labels(tmp_path / "py.lab", states)
+    assert (tmp_path / "py.lab").read_bytes() == (tmp_path / "st.lab").read_bytes()
+    # labels as objects; untimed labels take the expected durations
+    np.testing.assert_array_equal(system.generate(glossa.read_labels(lab)), c)
+    untimed = [glossa.Label(-1, -1, n) for n in ("sil", "p3", "sil")]
+    assert system.generate(untimed).shape[0] > 15
+
+
+def test_model_errors_are_the_programs(tmp_path, trained):
+    lab = tmp_path / "u.lab"
+    lab.write_text("0 1000000 sil\n1000000 1850000 nonesuch\n")
+    mmf = trained / "hmm1" / "hmmdefs"
+    message = program_error("mlpg", "-H", mmf, "-o", tmp_path / "o.f32", lab)
+    with pytest.raises(glossa.Error) as e:
+        glossa.ModelSystem(mmf).generate(lab)
+    assert str(e.value) == message
+
+
+def test_wrong_shapes_are_value_errors():
+    with pytest.raises(ValueError, match=r"variances: expected an array of shape \(10, 3\), got \(10, 6\)"):
+        glossa.mlpg(np.zeros((10, 3)), np.ones((10, 6)))
+    with pytest.raises(ValueError, match="not a multiple of the 3 windows"):
+        glossa.mlpg(np.zeros((10, 4)), np.ones((10, 4)))
+    with pytest.raises(ValueError, match="not positive"):
+        glossa.mlpg(np.zeros((10, 3)), np.zeros((10, 3)))
+
+
+def test_triphones():
+    l = [glossa.Label(0, 10, "sil"), glossa.Label(10, 20, "a"), glossa.Label(20, 30, "b"), glossa.Label(30, 40, "sil")]
+    assert [x.name for x in glossa.expand_triphones(l)] == ["sil", "sil-a+b", "a-b+sil", "sil"]

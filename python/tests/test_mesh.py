@@ -1,0 +1,86 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The deformable tongue: the loft as mrcontour2mesh builds it, frames as tdeform deforms
+them (bit for bit in its float32), mesh sequences as tdeform writes them."""
+import numpy as np
+import pytest
+
+import glossa
+from conftest import DATA, SOURCE, TONGUE, need, program_error, run
+
+pytestmark = pytest.mark.skipif(not glossa.has_mesh, reason="built without the mesh component")
+MESH, KEYS = TONGUE / "tongue.off", TONGUE / "tongue.keys"
+
+
+def haskins(tmp_path, fps=None):
+    ema = need(DATA / "ema" / "haskins" / "F01_B01_S01_R01_N.tsv")
+    (tmp_path / "w1").write_text("1 1.0\n")
+    run("ema2feat", "--corpus", "haskins", "-w", tmp_path / "w1", "--raw", ema, tmp_path / "t.f32")
+    return np.fromfile(tmp_path / "t.f32", dtype=np.float32).reshape(-1, 6)
+
+
+def test_loft_is_mrcontour2mesh(tmp_path):
+    contours = SOURCE / "data" / "tongue" / "badin_tongue.contours"
+    stack = glossa.read_contours(contours)
+    assert len(stack["contours"]) > 10 and stack["first_apex"].shape[1] == 3
+    v, f, keys = glossa.loft(**stack)
+    pv, pf = glossa.read_mesh(MESH)
+    np.testing.assert_array_equal(f, pf)
+    np.testing.assert_allclose(v, pv, atol=5e-7)  # the OFF file's 6 decimals
+    assert list(keys) == glossa.read_keys(KEYS)
+    assert abs(glossa.mesh_volume(v, f) - glossa.TongueDeformer(MESH, KEYS).rest_volume) < 1e-3
+
+
+def test_animate_is_tdeform(tmp_path):
+    traj = haskins(tmp_path)
+    for extra in ([], ["--fps", 60], ["--no-volume"]):
+        run("tdeform", "-m", MESH, "-k", KEYS, *extra, "--save-registration", tmp_path / "reg", "--raw", tmp_path / "r.f32", tmp_path / "t.f32")
+        tongue = glossa.TongueDeformer(MESH, KEYS, preserve_volume="--no-volume" not in extra)
+        fps = extra[1] if extra[:1] == ["--fps"] else 0
+        frames = tongue.animate(traj, fps=fps)
+        prog = np.fromfile(tmp_path / "r.f32", dtype=np.float32).reshape(frames.shape)
+        assert (frames.astype(np.float32) == prog).all(), extra
+        if "--no-volume" not in extra:
+            volumes = [glossa.mesh_volume(x, tongue.faces) for x in frames]
+            assert max(abs(v / tongue.rest_volume - 1) for v in volumes) < 1e-9
+    # the registration tdeform saved is the one used
+    line = next(x for x in (tmp_path / "reg").read_text().splitlines() if x.strip() and not x.startswith("#"))
+    s, a, tx, ty = (float(x) for x in line.split())
+    np.testing.assert_allclose(tongue.registration, (s, a, tx, ty), rtol=1e-6, atol=1e-6)
+
+
+def test_deform_puts_the_keys_on_their_targets():
+    tongue = glossa.TongueDeformer(MESH, KEYS)
+    rest = tongue.rest_vertices
+    targets = rest[list(tongue.keys)] + [[0, 2, 0], [1, 0, 0], [0, -1, 0]]
+    v = tongue.deform(targets)
+    assert v.shape == rest.shape
+    np.testing.assert_allclose(v[list(tongue.keys)], targets, atol=1e-9)
+    assert abs(tongue.last_volume / tongue.rest_volume - 1) < 1e-9
+    np.testing.assert_allclose(tongue.deform(rest[list(tongue.keys)]), rest, atol=1e-6)
+
+
+def test_write_frames_is_tdeforms(tmp_path):
+    traj = haskins(tmp_path)[:40]
+    traj.tofile(tmp_path / "short.f32")
+    run("tdeform", "-m", MESH, "-k", KEYS, "--subdivide", 1, "-o", tmp_path / "prog", tmp_path / "short.f32")
+    tongue = glossa.TongueDeformer(MESH, KEYS)
+    assert glossa.write_frames(tmp_path / "py", tongue.animate(traj), tongue.faces, subdivide=1) == 40
+    for k in (0, 39):
+        name = f"frame_{k:05d}.obj"
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "prog" / name).read_bytes()
+
+
+def test_errors_are_tdeforms_and_shapes_are_value_errors(tmp_path):
+    (tmp_path / "open.off").write_text("OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n")
+    (tmp_path / "t.f32").write_bytes(np.zeros(6, dtype=np.float32).tobytes())
+    message = program_error("tdeform", "-m", tmp_path / "open.off", "-k", KEYS, "--raw", tmp_path / "o", tmp_path / "t.f32")
+    with pytest.raises(glossa.Error) as e:
+        glossa.TongueDeformer(tmp_path / "open.off", KEYS)
+    assert str(e.value) == message
+    tongue = glossa.TongueDeformer(MESH, KEYS)
+    with pytest.raises(ValueError, match=r"trajectory: expected an array of shape \(T, 6\), got \(10, 4\)"):
+        tongue.animate(np.zeros((10, 4)))
+    with pytest.raises(ValueError, match=r"targets: expected an array of shape \(3, 3\)"):
+        tongue.deform(np.zeros(9))
+    with pytest.raises(ValueError, match=r"faces: row 0 names vertex 9"):
+        glossa.mesh_volume(np.zeros((3, 3)), [[0, 1, 9]])
