@@ -52,10 +52,12 @@ if(GLOSSA_WITH_PYTHON)
   add_test(NAME pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
   set(pytest_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PATH=${CMAKE_BINARY_DIR}:${CMAKE_BINARY_DIR}/tests:/usr/libexec/sptk/bin:$ENV{PATH};GLOSSA_SOURCE=${CMAKE_SOURCE_DIR};GLOSSA_BUILD=${CMAKE_BINARY_DIR}")
   if(GLOSSA_SANITIZE)
-    # A sanitized module in an unsanitized python: the ASan runtime must be loaded first, and
-    # the interpreter's own allocations at exit are not the module's leaks.
+    # A sanitized module in an unsanitized python: the ASan runtime must be loaded first, with
+    # libstdc++ beside it (else ASan finds no __cxa_throw to intercept, and the module's first
+    # exception aborts); the interpreter's own allocations at exit are not the module's leaks.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND pytest_env "LD_PRELOAD=${libasan}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND pytest_env "LD_PRELOAD=${libasan} ${libstdcxx}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
   set_tests_properties(pytest PROPERTIES ENVIRONMENT "${pytest_env}")
 endif()
