@@ -66,6 +66,32 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
   done
 }
 
+@test "--chunk-size: -p jobs over a list cut at multiples of it give one job's bytes, for any jobs and threads" {
+  make_hmm_data
+  hmmrest --chunk-size 10 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/one" -s "$T/one.stats" "$D/list" 2>/dev/null
+  # 200 utterances as 3 jobs (70 + 70 + 60) and as 5 (40 each), one and two threads
+  head -70 "$D/train.scp" > "$T/3.1"; sed -n '71,140p' "$D/train.scp" > "$T/3.2"; tail -60 "$D/train.scp" > "$T/3.3"
+  "$GLOSSA_SOURCE/recipes/utils/split_scp.sh" --multiple 10 5 "$D/train.scp" "$T/5"
+  for n in 3 5; do
+    accs=()
+    for p in $(seq $n); do
+      hmmrest --chunk-size 10 -j $((p % 2 + 1)) -H "$H0" -S "$T/$n.$p" -I "$D/train.mlf" -M "$T/par$n" -p $p "$D/list" 2>/dev/null
+      accs+=("$T/par$n/HER$p.acc")
+    done
+    hmmrest -H "$H0" -M "$T/par$n" -p 0 -s "$T/par$n.stats" "$D/list" "${accs[@]}" 2>/dev/null
+    cmp "$T/par$n/hmmdefs" "$T/one/hmmdefs"
+    cmp "$T/par$n.stats" "$T/one.stats"
+  done
+  # the jobs' files hold their chunks: 7 + 7 + 6
+  run hmmrest --chunk-size 10 -H "$H0" -S "$T/3.1" -I "$D/train.mlf" -M "$T/x" -p 1 "$D/list"
+  assert_output --partial "(7 chunks)"
+  # a file cut short is refused
+  head -c 1000 "$T/par3/HER2.acc" > "$T/short.acc"
+  run --separate-stderr hmmrest -H "$H0" -M "$T/y" -p 0 "$D/list" "$T/par3/HER1.acc" "$T/short.acc"
+  assert_failure 1
+  [[ "$stderr" == *"short.acc"* ]]
+}
+
 @test "-s writes HERest's statistics: index, name, examples, occupancy per state" {
   make_hmm_data
   hmmrest -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/s" -s "$T/stats" "$D/list" 2>/dev/null

@@ -15,6 +15,9 @@
 //   -p 0        merge the accumulator files given after the HMM list and update.
 //   -j N        threads (up to 8 are used) sharing the utterances of this job; the model is
 //               the same bytes for every N.
+//   --chunk-size N  sums in chunks of N utterances (not eight of this job's list), which -p jobs
+//               write apart and -p 0 sums in order: jobs over a list cut at multiples of N give
+//               the bytes one job gives, for any number of jobs and threads.
 //
 // Reports per pass: log likelihood per frame, frames, utterances, seconds.
 //
@@ -45,7 +48,7 @@ struct Options {
   BeamSwitch beam;
   std::vector<std::string> mmfs, rest;  // rest: HMMLIST [ACC...]
   std::string out_dir, stats, label;
-  int part = -1, threads = 1, max_iterations = 20, trace = 0;
+  int part = -1, threads = 1, max_iterations = 20, trace = 0, chunk_size = 0;
   double epsilon = 1e-4, relative_epsilon = 0, mix_floor = 0;
   bool rounded_segments = false;
   bool isolated = false, echo = false;
@@ -106,14 +109,32 @@ int run(Options& o, int argc, char** argv) {
   }
 
   Accumulators acc;
+  std::vector<Accumulators> chunks;  // -p N --chunk-size: each chunk's, for the merge to sum in order
   if (o.part == 0) {
-    acc = Accumulators(set);
-    for (const auto& f : acc_files) acc.add(read_accumulators(f, set));
+    // every chunk of every file, in the order given, summed in turn from the first
+    bool first = true;
+    for (const auto& f : acc_files)
+      for (Accumulators& c : read_accumulator_chunks(f, set)) {
+        if (first)
+          acc = std::move(c);
+        else
+          acc.add(c);
+        first = false;
+      }
   } else {
     std::vector<Utterance> data = o.data.load(set, list, "hmmrest", false);  // read again one at a time
     std::vector<std::string> warnings;
     std::vector<double> per_utt;
-    acc = accumulate_embedded(set, data, beam, o.threads, warnings, o.trace > 0 ? &per_utt : nullptr);
+    const bool keep = o.part > 0 && o.chunk_size > 0;
+    chunks = accumulate_embedded_chunks(set, data, beam, o.threads, static_cast<std::size_t>(o.chunk_size), keep, warnings,
+                                        o.trace > 0 ? &per_utt : nullptr);
+    if (keep) {
+      acc = Accumulators(set);
+      for (const Accumulators& c : chunks) acc.add(c);  // for the report only
+    } else {
+      acc = std::move(chunks.front());
+      chunks.clear();
+    }
     for (const auto& w : warnings) cli::warn("hmmrest", "warning: " + w);
     for (std::size_t u = 0; u < per_utt.size(); ++u)
       if (!std::isnan(per_utt[u]))
@@ -127,8 +148,11 @@ int run(Options& o, int argc, char** argv) {
                static_cast<double>(acc.frames) / std::max(secs, 1e-9));
   if (o.part > 0) {
     const std::string path = (std::filesystem::path(o.out_dir) / ("HER" + std::to_string(o.part) + ".acc")).string();
-    write_accumulators(path, acc);
-    std::fprintf(stderr, "hmmrest: wrote %s\n", path.c_str());
+    std::vector<const Accumulators*> parts;
+    for (const Accumulators& c : chunks) parts.push_back(&c);
+    if (parts.empty()) parts.push_back(&acc);
+    write_accumulators(path, parts);
+    std::fprintf(stderr, "hmmrest: wrote %s (%zu chunks)\n", path.c_str(), parts.size());
     return 0;
   }
   if (!o.stats.empty()) write_stats_file(o.stats, set, list.models(), acc);
@@ -156,6 +180,10 @@ int main(int argc, char** argv) {
   app.add_option("-s", o.stats, "write state occupancy statistics (HERest's format)")->type_name("FILE");
   app.add_option("-p", o.part, "parallel job: N > 0 writes DIR/HERN.acc; 0 merges ACC files")->check(CLI::Range(0, 100000));
   app.add_option("-j", o.threads, "threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--chunk-size", o.chunk_size,
+                 "sum the statistics in chunks of N utterances, in order: -p jobs over a list cut at multiples of N give one job's bytes")
+      ->check(CLI::Range(1, 100000000))
+      ->type_name("N");
   app.add_flag("--isolated", o.isolated, "HRest: each phone on its own labelled segments");
   app.add_option("-l", o.label, "with --isolated: only this phone")->type_name("PHONE");
   app.add_option("-i", o.max_iterations, "with --isolated: maximum iterations")->capture_default_str()->check(CLI::Range(1, 1000));

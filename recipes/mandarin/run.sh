@@ -30,18 +30,23 @@
 #   --subdivide N    the animations' frames subdivided N times (smooth; tdeform --subdivide) [1]
 #   --context DIR    a folder with badin_palate.obj and badin_jaw.obj (the Badin model, metres):
 #                    shown around the tongue in the viewer           [none]
-#   --nj N           parallel jobs (GLOSSA_CMD=local|slurm, recipes/utils/run_jobs.sh)  [2]
+#   --nj N           parallel jobs of each stage                 [2]
+#   --cmd CMD        what runs them: recipes/utils/run_jobs.sh with its options, e.g.
+#                    "recipes/utils/run_jobs.sh --backend slurm --mem 2G" (docs/cluster.md)  [cmd.sh's: local]
+#   --chunk N        utterances per chunk of the training statistics (hmmrest --chunk-size):
+#                    the models are the same bytes for any --nj up to the number of chunks, on
+#                    any backend; 0: an eighth of the training set (eight chunks)  [0]
 #   --stage N, --stop-stage M
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 conf=$root/recipes/mandarin/conf
 steps=$root/recipes/steps
-jobs=$root/recipes/utils/run_jobs.sh
-exp=$root/recipes/mandarin/exp corpus="" context="" limit=0 iters=4 anim=2 subdivide=1 nj=2 stage=0 stop_stage=7
+. "$root/recipes/mandarin/cmd.sh"
+exp=$root/recipes/mandarin/exp corpus="" context="" limit=0 iters=4 anim=2 subdivide=1 nj=2 chunk=0 stage=0 stop_stage=7
 . "$root/recipes/utils/parse_options.sh"
 [ $# -eq 0 ] || { echo "$0: unexpected argument $1 (see --help)" >&2; exit 2; }
-for v in limit iters anim subdivide nj stage stop_stage; do
+for v in limit iters anim subdivide nj chunk stage stop_stage; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "$0: --${v//_/-} must be a non-negative integer" >&2; exit 2; }
 done
 [ "$nj" -ge 1 ] && [ "$iters" -ge 1 ] || { echo "$0: --nj and --iters must be at least 1" >&2; exit 2; }
@@ -67,13 +72,44 @@ step() {
     exit 1
   fi
 }
-# reestimate NAME DIR FROM SCP MLF LIST FLOORS: --iters HERest passes DIR/FROM0 -> DIR/FROM1..N,
-# the last copied to DIR/final.
+# jobstep NAME N LOG COMMAND...: one logged step of N jobs through $cmd (JOB in LOG and COMMAND
+# is each job's number); a failed job stops the run and names its log.
+jobstep() {
+  local name=$1 n=$2; shift 2
+  # shellcheck disable=SC2086  # $cmd is a command with its options
+  step "$name" $cmd "JOB=1:$n" "$@"
+}
+# parts N LIST PREFIX [B]: LIST split into at most N parts PREFIX.1.. (cut at multiples of B
+# lines); prints how many
+parts() {
+  local n=$1 list=$2 prefix=$3 multiple=${4:-1} lines
+  lines=$(wc -l < "$list")
+  [ "$n" -le $(( (lines + multiple - 1) / multiple )) ] || n=$(( (lines + multiple - 1) / multiple ))
+  rm -f "$prefix".[0-9]*
+  "$root/recipes/utils/split_scp.sh" --multiple "$multiple" "$n" "$list" "$prefix"
+  echo "$n"
+}
+# accumulate NAME IN OUT SCP MLF LIST FLOORS [MERGE-OPTIONS...]: one Baum-Welch pass as HERest
+# does it on a cluster: --nj hmmrest -p jobs over SCP cut at multiples of --chunk, then one
+# -p 0 merge that updates IN/hmmdefs into OUT (the same bytes for any --nj).
+accumulate() {
+  local name=$1 in=$2 out=$3 scp=$4 mlf=$5 list=$6 floors=$7 n accs=() b=$chunk
+  shift 7
+  mkdir -p "$out"
+  [ "$b" -gt 0 ] || b=$(( ($(wc -l < "$scp") + 7) / 8 ))
+  n=$(parts "$nj" "$scp" "$out/train.scp" "$b")
+  jobstep "$name.acc" "$n" "$exp/log/$name.acc.JOB.log" hmmrest -A --chunk-size "$b" -p JOB -H "$in/hmmdefs" -H "$floors" \
+    -S "$out/train.scp.JOB" -I "$mlf" -M "$out" "$list"
+  for j in $(seq "$n"); do accs+=("$out/HER$j.acc"); done
+  step "$name" hmmrest -A -m 1 -p 0 -H "$in/hmmdefs" -H "$floors" -M "$out" "$@" "$list" "${accs[@]}"
+  rm -f "${accs[@]}" "$out"/train.scp.[0-9]*
+}
+# reestimate NAME DIR FROM SCP MLF LIST FLOORS: --iters passes DIR/FROM0 -> DIR/FROM1..N, the
+# last copied to DIR/final.
 reestimate() {
   local name=$1 d=$2 from=$3 scp=$4 mlf=$5 list=$6 floors=$7 i
   for i in $(seq "$iters"); do
-    step "$name$i" hmmrest -A -m 1 -j "$nj" -H "$d/$from$((i - 1))/hmmdefs" -H "$floors" \
-      -S "$scp" -I "$mlf" -M "$d/$from$i" "$list"
+    accumulate "$name$i" "$d/$from$((i - 1))" "$d/$from$i" "$scp" "$mlf" "$list" "$floors"
   done
   rm -rf "$d/final" && cp -r "$d/$from$iters" "$d/final"
 }
@@ -83,7 +119,7 @@ lists() { [ -s "$corpus/train.list" ] && [ -s "$corpus/test.list" ] || { echo "$
 # --- 0: corpus -------------------------------------------------------------------------------
 if in_stage 0; then
   if [ "$corpus" = "$exp/corpus" ]; then
-    step corpus "$root/recipes/mandarin/local/make_corpus.sh" --nj "$nj" --limit "$limit" "$corpus"
+    step corpus "$root/recipes/mandarin/local/make_corpus.sh" --nj "$nj" --cmd "$cmd" --limit "$limit" "$corpus"
   fi
   lists
 fi
@@ -97,14 +133,16 @@ if in_stage 1; then
     awk -v c="$corpus" '{ print $1, c "/lab/" $1 ".lab" }' "$corpus/$set.list" > "$exp/data/$set/labels.scp"
   done
   win_opts="${windows[*]}"
-  step feats.train "$steps/make_ema_feats.sh" --corpus glossa --nj "$nj" --ema2feat-opts "$win_opts" \
+  step feats.train "$steps/make_ema_feats.sh" --corpus glossa --nj "$nj" --cmd "$cmd" --ema2feat-opts "$win_opts" \
     --lab2htk-opts --clip --stats "$exp/feats/norm.stats" --train "$exp/data/train" "$exp/feats/train"
-  step feats.test "$steps/make_ema_feats.sh" --corpus glossa --nj "$nj" --ema2feat-opts "$win_opts" \
+  step feats.test "$steps/make_ema_feats.sh" --corpus glossa --nj "$nj" --cmd "$cmd" --ema2feat-opts "$win_opts" \
     --lab2htk-opts --clip --stats "$exp/feats/norm.stats" "$exp/data/test" "$exp/feats/test"
   # the reference tracks in mm, statics only, for the evaluation
   mkdir -p "$exp/feats/ref"
-  step feats.ref bash -c "for id in \$(cat '$corpus/test.list'); do
+  n=$(parts "$nj" "$corpus/test.list" "$exp/feats/ref/test.list")
+  jobstep feats.ref "$n" "$exp/log/feats.ref.JOB.log" bash -c "for id in \$(cat '$exp/feats/ref/test.list.JOB'); do
       ema2feat --corpus glossa -w '$conf/win/win1' --raw '$corpus/ema/'\$id.tsv '$exp/feats/ref/'\$id.f32 || exit 1; done"
+  rm -f "$exp/feats/ref"/test.list.[0-9]*
 fi
 
 train_scp=$exp/feats/train/feats.scp train_mlf=$exp/feats/train/labels.mlf
@@ -128,8 +166,7 @@ if in_stage 3; then
   step tri.clone hhed-cluster -H "$exp/mono/final/hmmdefs" -H "$exp/mono/hmm0/vFloors" -M "$d/hmm0" "$d/mktri.hed" "$exp/phones"
   for i in 1 2; do
     stats=(); [ "$i" -eq 2 ] && stats=(-s "$d/hmm2/stats")
-    step "tri.rest$i" hmmrest -A -m 1 -j "$nj" -H "$d/hmm$((i - 1))/hmmdefs" -H "$exp/mono/hmm0/vFloors" \
-      -S "$train_scp" -I "$d/tri.mlf" -M "$d/hmm$i" "${stats[@]}" "$d/triphones"
+    accumulate "tri.rest$i" "$d/hmm$((i - 1))" "$d/hmm$i" "$train_scp" "$d/tri.mlf" "$d/triphones" "$exp/mono/hmm0/vFloors" "${stats[@]}"
   done
   { echo "RO 50 $d/hmm2/stats"; grep '^QS' "$conf/questions.hed"
     while read -r p; do for s in 2 3 4 5 6; do echo "TB 0 \"${p}_s${s}_\" {($p,*-$p+*,$p+*,*-$p).state[$s]}"; done; done < "$exp/phones"
@@ -150,10 +187,9 @@ if in_stage 4; then
   d=$exp/am
   mkdir -p "$d/mfc"
   for id in $(cat "$corpus/train.list" "$corpus/test.list"); do echo "$corpus/wav/$id.wav $d/mfc/$id.mfc"; done > "$d/wav2mfc.scp"
-  split -n "l/$nj" -d -a 3 --additional-suffix=.scp "$d/wav2mfc.scp" "$d/wav2mfc."
-  ls "$d"/wav2mfc.[0-9][0-9][0-9].scp | awk '{ printf "%s %s\n", NR, $0 }' > "$d/parts"
-  step am.mfcc "$jobs" "JOB=1:$(wc -l < "$d/parts")" "$exp/log/am.mfcc.JOB.log" \
-    bash -c "wav2feat -C '$conf/mfcc.conf' --resample -S \$(awk -v j=JOB '\$1 == j { print \$2 }' '$d/parts')"
+  n=$(parts "$nj" "$d/wav2mfc.scp" "$d/wav2mfc.scp")
+  jobstep am.mfcc "$n" "$exp/log/am.mfcc.JOB.log" wav2feat -C "$conf/mfcc.conf" --resample -S "$d/wav2mfc.scp.JOB"
+  rm -f "$d"/wav2mfc.scp.[0-9]*
   for set in train test; do
     sed "s|.*|$d/mfc/&.mfc|" "$corpus/$set.list" > "$d/$set.scp"
     step "am.labels.$set" bash -c "lab2htk --feature-dir '$d/mfc' --feature-ext mfc --clip -i '$d/$set.mlf' \
@@ -161,8 +197,11 @@ if in_stage 4; then
   done
   step am.init hmminit -A -m 1 -f 0.01 -S "$d/train.scp" -I "$d/train.mlf" -M "$d/hmm0" "$exp/phones"
   reestimate am.rest "$d" hmm "$d/train.scp" "$d/train.mlf" "$exp/phones" "$d/hmm0/vFloors"
-  step am.align hmmalign -A -H "$d/final/hmmdefs" -S "$d/test.scp" --pinyin "$corpus/prompts.tsv" \
-    --lexicon "$conf/lexicon" --sp sp -i "$d/aligned.mlf" "$exp/phones"
+  n=$(parts "$nj" "$d/test.scp" "$d/test.scp")
+  jobstep am.align "$n" "$exp/log/am.align.JOB.log" hmmalign -A -H "$d/final/hmmdefs" -S "$d/test.scp.JOB" --pinyin "$corpus/prompts.tsv" \
+    --lexicon "$conf/lexicon" --sp sp -i "$d/aligned.JOB.mlf" "$exp/phones"
+  { echo '#!MLF!#'; for j in $(seq "$n"); do tail -n +2 "$d/aligned.$j.mlf"; done; } > "$d/aligned.mlf"
+  rm -f "$d"/aligned.[0-9]*.mlf "$d"/test.scp.[0-9]*
   step am.accuracy "$steps/align_accuracy.sh" "$d/test.mlf" "$d/aligned.mlf"
   cat "$exp/log/am.accuracy.log" >&2
 fi
@@ -189,10 +228,12 @@ if in_stage 5; then
         out=$exp/gen/$sys.$dur
         [ "$split" = proportional ] && out=$out.prop
         mkdir -p "$out"
-        step "gen.$sys.$dur.$split" bash -c "for id in \$(cat '$corpus/test.list'); do
+        n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
+        jobstep "gen.$sys.$dur.$split" "$n" "$exp/log/gen.$sys.$dur.$split.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
             mlpg ${model[*]} ${durs[*]} --split $split ${windows[*]} -o '$out/'\$id.norm.f32 '$exp/gen/labels/$dur/'\$id.lab || exit 1
             '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
           done"
+        rm -f "$out"/test.list.[0-9]*
       done
     done
   done
@@ -209,11 +250,10 @@ if in_stage 7; then
   lists
   head -n "$anim" "$corpus/test.list" > "$exp/anim.list"
   read -r -a mean < <(awk '!/^#/ && NF == 3 { printf "%s ", $2 } END { print "" }' "$exp/feats/norm.stats")
-  for id in $(cat "$exp/anim.list"); do
-    step "anim.$id" "$root/recipes/mandarin/local/animate.sh" --tongue "$tongue" --ref "${mean[*]:0:6}" \
-      --wav "$corpus/wav/$id.wav" --reference "$exp/feats/ref/$id.f32" \
-      --prediction "$exp/gen/tri.aligned/$id.f32" --subdivide "$subdivide" --out "$exp/anim/$id"
-  done
+  # one job a sentence (animate.sh renders it too): JOB is its line in anim.list
+  jobstep anim "$(wc -l < "$exp/anim.list")" "$exp/log/anim.JOB.log" bash -c "id=\$(sed -n JOBp '$exp/anim.list')
+    '$root/recipes/mandarin/local/animate.sh' --tongue '$tongue' --ref '${mean[*]:0:6}' --wav '$corpus/wav/'\$id.wav \
+      --reference '$exp/feats/ref/'\$id.f32 --prediction '$exp/gen/tri.aligned/'\$id.f32 --subdivide $subdivide --out '$exp/anim/'\$id"
   echo "$0: animations in $exp/anim/ ($(cat "$exp/anim.list" | tr '\n' ' '))" >&2
   # the browser viewer's bundle of the first animated sentence, with the Badin palate and jaw
   # for context when --context names them

@@ -13,13 +13,14 @@
 #   --ema2feat-opts S  further ema2feat options, e.g. "--channels ... --scale 0.01"
 #   --lab2htk-opts S   further lab2htk options, e.g. "--clip --map phones.map"
 #   --nj N             parallel jobs                                   [2]
+#   --cmd CMD          what runs the jobs (recipes/utils/run_jobs.sh [options])  [local]
 #   --stats FILE       normalise: with --train, write statistics here; else read them
 #   --train            this is the training set (compute --stats rather than apply them)
 set -euo pipefail
 echo "$0 $*" >&2
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
-corpus="" ema2feat_opts="" lab2htk_opts="" nj=2 stats="" train=false
+corpus="" ema2feat_opts="" lab2htk_opts="" nj=2 stats="" train=false cmd=$root/recipes/utils/run_jobs.sh
 . "$root/recipes/utils/parse_options.sh"
 [ $# -eq 2 ] || { sed -n '4,5p' "$0" >&2; exit 2; }
 data=$1 feat=$2
@@ -49,7 +50,8 @@ n=$(wc -l < "$feat/ema2feat.scp")
 [ "$nj" -le "$n" ] || nj=$n
 "$root/recipes/utils/split_scp.sh" "$nj" "$feat/ema2feat.scp" "$feat/ema2feat.scp"
 failed=0
-"$root/recipes/utils/run_jobs.sh" JOB=1:"$nj" "$feat/log/ema2feat.JOB.log" ema2feat -A "${opts[@]}" -S "$feat/ema2feat.scp.JOB" || failed=1
+# shellcheck disable=SC2086  # $cmd is a command with its options
+$cmd JOB=1:"$nj" "$feat/log/ema2feat.JOB.log" ema2feat -A "${opts[@]}" -S "$feat/ema2feat.scp.JOB" || failed=1
 rm -f "$feat"/ema2feat.scp.[0-9]*
 errors=$(grep -h "with errors" "$feat"/log/ema2feat.*.log | awk '{ s += $(NF - 2) } END { print s + 0 }')
 if [ "$failed" -ne 0 ] || [ "$errors" -ne 0 ]; then

@@ -1,49 +1,128 @@
 #!/usr/bin/env bash
-# The one way recipes run parallel jobs (Kaldi's run.pl / slurm.pl in one file).
+# The one way recipes run parallel jobs: Kaldi's run.pl and slurm.pl behind one interface.
 #
-#   recipes/utils/run_jobs.sh JOB=1:N LOG COMMAND...
+#   recipes/utils/run_jobs.sh [options] JOB=1:N LOG COMMAND...
+#   recipes/utils/run_jobs.sh [options] LOG COMMAND...          (one job)
 #
 # Runs COMMAND N times with every "JOB" in LOG and in the arguments replaced by the job
-# number, each job's stdout and stderr into its LOG; waits for all and fails (naming the logs
-# of the failed jobs) if any failed. GLOSSA_CMD chooses where:
-#   local (default)  background processes on this machine
-#   slurm            one Slurm array job, srun-free: sbatch --array=1-N --wait, with
-#                    GLOSSA_SLURM_OPTS (e.g. "-p cpu --mem=2G") passed to sbatch
+# number; each job's stdout and stderr go to its LOG, between a header (the command, where and
+# when it started) and a footer (its exit status and when it ended), as Kaldi writes them.
+# Waits for all; if any failed, prints which and their logs and exits 1. A recipe chooses the
+# backend in its cmd.sh or with --cmd "recipes/utils/run_jobs.sh --backend slurm --mem 2G".
+#
+# Options:
+#   --backend local|slurm   local: background processes here [local]; slurm: one array job
+#                           (sbatch --array), its status polled with squeue
+#   --max-jobs-run K        at most K jobs at once (local: here; slurm: --array=...%K) [all]
+#   --num-threads T         CPUs per job (slurm: --cpus-per-task) [1]
+#   --mem SIZE              memory per job, e.g. 2G (slurm: --mem) [the cluster's default]
+#   --time LIMIT            wall time per job, e.g. 1:00:00 (slurm: --time) [the cluster's]
+#   --partition NAME        Slurm partition (-p) [the cluster's default]
+#   --poll SECONDS          how often the Slurm backend looks at its jobs [1]
 set -euo pipefail
-[ $# -ge 3 ] || { sed -n '4p' "$0" >&2; exit 2; }
-range=$1 log=$2
-shift 2
-[[ "$range" =~ ^JOB=1:([0-9]+)$ ]] || { echo "$0: expected JOB=1:N, got $range" >&2; exit 2; }
-n=${BASH_REMATCH[1]}
-mkdir -p "$(dirname "$log")"
-case "${GLOSSA_CMD:-local}" in
+usage() { sed -n '4,5p' "$0" | sed 's/^# *//' >&2; exit 2; }
+
+backend=local max_jobs=0 threads=1 mem="" time_limit="" partition="" poll=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --backend) backend=$2; shift 2 ;;
+    --max-jobs-run) max_jobs=$2; shift 2 ;;
+    --num-threads) threads=$2; shift 2 ;;
+    --mem) mem=$2; shift 2 ;;
+    --time) time_limit=$2; shift 2 ;;
+    --partition) partition=$2; shift 2 ;;
+    --poll) poll=$2; shift 2 ;;
+    --*) echo "$0: unknown option $1" >&2; usage ;;
+    *) break ;;
+  esac
+done
+case "$backend" in local|slurm) ;; *) echo "$0: --backend must be local or slurm, not '$backend'" >&2; exit 2 ;; esac
+[[ "$max_jobs" =~ ^[0-9]+$ ]] || { echo "$0: --max-jobs-run takes a number" >&2; exit 2; }
+[[ "$threads" =~ ^[1-9][0-9]*$ ]] || { echo "$0: --num-threads takes a positive number" >&2; exit 2; }
+n=1
+if [[ "${1:-}" =~ ^JOB=1:([0-9]+)$ ]]; then
+  n=${BASH_REMATCH[1]}
+  shift
+elif [[ "${1:-}" =~ ^[A-Za-z]+= ]]; then
+  echo "$0: expected JOB=1:N, got $1" >&2; exit 2
+fi
+[ $# -ge 2 ] || usage
+[ "$n" -ge 1 ] || { echo "$0: JOB=1:$n runs no job" >&2; exit 2; }
+log=$1
+shift
+logdir=$(dirname "$log")
+mkdir -p "$logdir"
+logdir=$(cd "$logdir" && pwd)
+log=$logdir/$(basename "$log")
+log_of() { echo "${log//JOB/$1}"; }
+
+# Where the jobs' exit statuses go (one file each, written last) and the script every job
+# runs: the command with JOB replaced by its number, between the log's header and footer.
+base=$(basename "${log//JOB/x}" .log)
+status_dir=$logdir/q/$base.status
+script=$logdir/q/$base.sh
+# A rerun starts clean: no status file of an earlier run may stand for a job of this one.
+rm -rf "$status_dir"
+mkdir -p "$status_dir"
+{
+  echo '#!/usr/bin/env bash'
+  echo 'j=${SLURM_ARRAY_TASK_ID:-$1}'
+  printf 'args=('; printf ' %q' "$@"; echo ' )'
+  printf 'log=%q\n' "$log"
+  printf 'status=%q/$j\n' "$status_dir"
+  printf 'threads=%q\n' "$threads"
+  cat <<'EOF'
+args=("${args[@]//JOB/$j}")
+log=${log//JOB/$j}
+{ printf '#'; printf ' %q' "${args[@]}"; echo; echo "# Running on $(hostname)"; echo "# Started at $(date)"; echo "#"; } > "$log"
+start=$(date +%s)
+( "${args[@]}" ) >> "$log" 2>&1
+rc=$?
+end=$(date +%s)
+echo "# Accounting: time=$((end - start)) threads=$threads" >> "$log"
+echo "# Ended (code $rc) at $(date), elapsed time $((end - start)) seconds" >> "$log"
+echo "$rc" > "$status.tmp" && mv "$status.tmp" "$status"
+exit "$rc"
+EOF
+} > "$script"
+
+failed=()
+case "$backend" in
   local)
-    pids=()
+    running=0
     for j in $(seq "$n"); do
-      args=()
-      for a in "$@"; do args+=("${a//JOB/$j}"); done
-      ( "${args[@]}" ) > "${log//JOB/$j}" 2>&1 &
-      pids+=($!)
+      if [ "$max_jobs" -gt 0 ] && [ "$running" -ge "$max_jobs" ]; then
+        wait -n || true
+        running=$((running - 1))
+      fi
+      bash "$script" "$j" > /dev/null 2>&1 &
+      running=$((running + 1))
     done
-    failed=()
-    for j in $(seq "$n"); do wait "${pids[$((j - 1))]}" || failed+=("${log//JOB/$j}"); done
+    wait || true
     ;;
   slurm)
-    script=$(mktemp)
-    { echo '#!/usr/bin/env bash'; echo 'j=$SLURM_ARRAY_TASK_ID'
-      printf 'exec > "%s" 2>&1\n' "${log//JOB/\$j}"
-      printf '%q ' "$@" | sed 's/JOB/$j/g'; echo
-      printf 'echo $? > "%s.rc"\n' "${log//JOB/\$j}"; } > "$script"
-    # shellcheck disable=SC2086
-    sbatch --array=1-"$n" --wait ${GLOSSA_SLURM_OPTS:-} "$script" >/dev/null || true
-    rm -f "$script"
-    failed=()
-    for j in $(seq "$n"); do
-      [ "$(cat "${log//JOB/$j}.rc" 2>/dev/null)" = 0 ] || failed+=("${log//JOB/$j}")
-    done
+    name=$(basename "$log" .log)
+    name=${name//.JOB/}
+    array=1-$n
+    [ "$max_jobs" -eq 0 ] || array=$array%$max_jobs
+    opts=(--parsable --array="$array" --job-name="${name//JOB/}"
+          --output=/dev/null --cpus-per-task="$threads")
+    [ -n "$mem" ] && opts+=(--mem="$mem")
+    [ -n "$time_limit" ] && opts+=(--time="$time_limit")
+    [ -n "$partition" ] && opts+=(--partition="$partition")
+    if ! id=$(sbatch "${opts[@]}" "$script" 2> "$status_dir/sbatch.err"); then
+      echo "$0: sbatch refused the jobs of $log: $(tr '\n' ' ' < "$status_dir/sbatch.err")" >&2
+      exit 1
+    fi
+    id=${id%%;*}
+    # until Slurm holds none of the array's tasks
+    while [ -n "$(squeue -h -j "$id" -o %i 2>/dev/null)" ]; do sleep "$poll"; done
     ;;
-  *) echo "$0: GLOSSA_CMD must be local or slurm" >&2; exit 2 ;;
 esac
+# A job without a status file never finished: cancelled, killed, or its node lost.
+for j in $(seq "$n"); do
+  [ "$(cat "$status_dir/$j" 2>/dev/null)" = 0 ] || failed+=("$(log_of "$j")")
+done
 if [ ${#failed[@]} -gt 0 ]; then
   echo "$0: ${#failed[@]} of $n jobs failed; see ${failed[*]}" >&2
   exit 1

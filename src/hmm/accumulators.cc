@@ -84,10 +84,24 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
+void append_accumulators(std::string& out, const Accumulators& acc);
+Accumulators read_one(class Reader& r, const ModelSet& set);
+
 }  // namespace
 
 void write_accumulators(const std::string& path, const Accumulators& acc) {
+  write_accumulators(path, std::vector<const Accumulators*>{&acc});
+}
+
+void write_accumulators(const std::string& path, const std::vector<const Accumulators*>& chunks) {
   std::string out;
+  for (const Accumulators* a : chunks) append_accumulators(out, *a);
+  write_file(path, out);
+}
+
+namespace {
+
+void append_accumulators(std::string& out, const Accumulators& acc) {
   put(out, kMagic, sizeof kMagic);
   auto u64 = [&](std::uint64_t v) { put(out, &v, 8); };
   auto f64 = [&](double v) { put(out, &v, 8); };
@@ -108,13 +122,33 @@ void write_accumulators(const std::string& path, const Accumulators& acc) {
   for (const auto& t : acc.trans)
     for (double v : t) f64(v);
   for (double v : acc.examples) f64(v);
-  write_file(path, out);
 }
 
+}  // namespace
+
 Accumulators read_accumulators(const std::string& path, const ModelSet& set) {
+  std::vector<Accumulators> chunks = read_accumulator_chunks(path, set);
+  if (chunks.size() != 1)
+    throw Error(path, "", "holds " + std::to_string(chunks.size()) + " chunks of accumulators; read them with read_accumulator_chunks");
+  return std::move(chunks.front());
+}
+
+std::vector<Accumulators> read_accumulator_chunks(const std::string& path, const ModelSet& set) {
   Reader r(read_file(path), path);
-  if (r.bytes().compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) throw Error(path, at_byte(0), "not a glossa accumulator file");
-  r.skip(sizeof kMagic);
+  std::vector<Accumulators> out;
+  do {
+    if (r.bytes().compare(r.pos(), sizeof kMagic, kMagic, sizeof kMagic) != 0)
+      throw Error(path, at_byte(static_cast<long long>(r.pos())),
+                  out.empty() ? "not a glossa accumulator file" : "expected another chunk of accumulators");
+    r.skip(sizeof kMagic);
+    out.push_back(read_one(r, set));
+  } while (!r.done());
+  return out;
+}
+
+namespace {
+
+Accumulators read_one(Reader& r, const ModelSet& set) {
   Accumulators acc(set);
   r.expect(acc.states(), "states");
   r.expect(static_cast<std::uint64_t>(set.vecsize()), "vector size");
@@ -133,8 +167,9 @@ Accumulators read_accumulators(const std::string& path, const ModelSet& set) {
   for (auto& t : acc.trans)
     for (double& v : t) v = r.get<double>();
   for (double& v : acc.examples) v = r.get<double>();
-  if (!r.done()) throw Error(path, at_byte(static_cast<long long>(r.pos())), "trailing data after the accumulators");
   return acc;
 }
+
+}  // namespace
 
 }  // namespace glossa::hmm

@@ -30,14 +30,25 @@ std::optional<double> with_beam(const ForwardBackward& fb, const io::ParamFile& 
 
 Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam, int threads,
                                  std::vector<std::string>& warnings, std::vector<double>* per_utterance) {
+  return std::move(accumulate_embedded_chunks(set, data, beam, threads, 0, false, warnings, per_utterance).front());
+}
+
+std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam, int threads,
+                                                     std::size_t chunk_size, bool keep_chunks, std::vector<std::string>& warnings,
+                                                     std::vector<double>* per_utterance) {
   const ForwardBackward fb(set);
   // The utterances fall into a fixed number of chunks, each accumulated in order and the chunks
   // summed in order, whatever the number of threads: floating-point sums then come out the same
   // with -j 1 and -j 8, so a model does not depend on the machine it was trained on. A chunk is
   // added to the total as soon as those before it are, and its storage serves the next chunk,
   // so one thread holds two accumulators, not one per chunk.
+  // With chunk_size, the chunks are runs of that many utterances instead, the same wherever the
+  // list was cut at multiples of it: -p jobs that keep their chunks apart (keep_chunks) and a
+  // merge that sums them in order give one job's bytes.
   constexpr std::size_t kChunks = 8;
-  const std::size_t chunks = std::clamp<std::size_t>(data.size(), 1, kChunks);
+  const std::size_t chunks = chunk_size > 0 ? std::max<std::size_t>(1, (data.size() + chunk_size - 1) / chunk_size)
+                                            : std::clamp<std::size_t>(data.size(), 1, kChunks);
+  auto chunk_from = [&](std::size_t c) { return chunk_size > 0 ? std::min(data.size(), c * chunk_size) : data.size() * c / chunks; };
   const std::size_t jobs = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, chunks);
   std::vector<std::vector<std::string>> notes(chunks);
   if (per_utterance) per_utterance->assign(data.size(), std::numeric_limits<double>::quiet_NaN());
@@ -48,7 +59,7 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
   std::size_t merged = 0;
   auto accumulate_chunk = [&](std::size_t c, Accumulators& acc) {
     io::ParamFile scratch;
-    const std::size_t from = data.size() * c / chunks, to = data.size() * (c + 1) / chunks;
+    const std::size_t from = chunk_from(c), to = chunk_from(c + 1);
     for (std::size_t u = from; u < to; ++u) {
       const Utterance& x = data[u];
       const io::ParamFile& f = x.frames(scratch);
@@ -76,6 +87,7 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
       accumulate_chunk(c, acc);
       std::lock_guard<std::mutex> g(lock);
       finished[c] = std::move(acc);
+      if (keep_chunks) continue;
       for (; merged < chunks && finished[merged]; ++merged) {
         if (!total) {
           total = std::move(finished[merged]);
@@ -96,7 +108,13 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
     for (auto& t : pool) t.join();
   }
   for (auto& n : notes) warnings.insert(warnings.end(), n.begin(), n.end());
-  return std::move(*total);
+  std::vector<Accumulators> out;
+  if (keep_chunks) {
+    for (auto& f : finished) out.push_back(std::move(*f));
+  } else {
+    out.push_back(std::move(*total));
+  }
+  return out;
 }
 
 IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments, const UpdateOptions& update,

@@ -39,6 +39,10 @@ struct Accumulators {
 
 // Binary accumulator files (native byte order, a shape header checked on read).
 void write_accumulators(const std::string& path, const Accumulators& acc);  // atomic
+// Several chunks' accumulators, one after the other, in order (hmmrest -p N --chunk-size).
+void write_accumulators(const std::string& path, const std::vector<const Accumulators*>& chunks);
+// A file of one chunk; read_accumulator_chunks reads every chunk of a file, in order.
 Accumulators read_accumulators(const std::string& path, const ModelSet& set);
+std::vector<Accumulators> read_accumulator_chunks(const std::string& path, const ModelSet& set);
 
 }  // namespace glossa::hmm

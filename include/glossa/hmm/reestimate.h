@@ -31,6 +31,12 @@ struct Beam {
 // per_utterance, if given, receives each utterance's log likelihood (NaN if skipped).
 Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam, int threads,
                                  std::vector<std::string>& warnings, std::vector<double>* per_utterance = nullptr);
+// The same with chunks of chunk_size utterances (0: the eight chunks above); keep_chunks returns
+// each chunk's accumulators in order instead of their sum (what a -p job writes, so that the
+// merge sums the chunks of all jobs in the order one job would: the same bytes).
+std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam, int threads,
+                                                     std::size_t chunk_size, bool keep_chunks, std::vector<std::string>& warnings,
+                                                     std::vector<double>* per_utterance = nullptr);
 
 struct IsolatedReport {
   int iterations = 0;

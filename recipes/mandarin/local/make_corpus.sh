@@ -11,6 +11,7 @@
 #
 # Options:
 #   --nj N          parallel jobs                                    [2]
+#   --cmd CMD       what runs the jobs (recipes/utils/run_jobs.sh [options])  [local]
 #   --seed S        the virtual speaker's token-to-token variation   [1]
 #   --limit N       only the first N prompts (tests, quick runs)     [all]
 #   --prompts FILE  prompts file                                     [data/mandarin/prompts.tsv]
@@ -18,7 +19,7 @@ set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 conf=$root/recipes/mandarin/conf
-nj=2 seed=1 limit=0 prompts=$root/data/mandarin/prompts.tsv
+nj=2 seed=1 limit=0 prompts=$root/data/mandarin/prompts.tsv cmd=$root/recipes/utils/run_jobs.sh
 . "$root/recipes/utils/parse_options.sh"
 [ $# -eq 1 ] || { sed -n '4p' "$0" >&2; exit 2; }
 for v in nj seed limit; do
@@ -66,7 +67,8 @@ job() {
 export -f job
 export conf seed out PATH
 status=0
-"$root/recipes/utils/run_jobs.sh" JOB=1:"$nj" "$out/log/corpus.JOB.log" bash -euo pipefail -c 'job "$0"' "$out/log/prompts.JOB" || status=1
+# shellcheck disable=SC2086  # $cmd is a command with its options
+$cmd JOB=1:"$nj" "$out/log/corpus.JOB.log" bash -euo pipefail -c 'job "$0"' "$out/log/prompts.JOB" || status=1
 rm -f "$out"/log/prompts.[0-9]* "$out"/log/prompts.*.scp
 [ "$status" -eq 0 ] || exit 1
 
