@@ -37,13 +37,13 @@ mesh::SensorFrame sensor_row(const double* d) { return {d[0], d[1], d[2], d[3], 
 // A deformer with its mesh and keys, as tdeform reads them.
 class PyTongue {
  public:
-  PyTongue(const std::string& mesh_path, const std::string& keys_path, const mesh::DeformOptions& o) : mesh_path_(mesh_path), options_(o) {
+  PyTongue(const std::string& mesh_path, const std::string& keys_path, const mesh::DeformOptions& o) {
     const mesh::Mesh m = mesh::read_mesh(mesh_path);
     mesh::check_closed_mesh(m, mesh_path);
     rest_ = mesh::to_arrays(m);
     keys_ = mesh::read_keys(keys_path, rest_.vertices.size());
     try {
-      animator_.emplace(rest_, keys_, mesh::Registration{}, options_);
+      animator_.emplace(rest_, keys_, mesh::Registration{}, o);
     } catch (const Error& e) {
       throw Error(mesh_path, "", e.what());
     }
@@ -96,8 +96,6 @@ class PyTongue {
 
   mesh::TongueDeformer& deformer() { return animator_->deformer(); }
 
-  std::string mesh_path_;
-  mesh::DeformOptions options_;
   mesh::MeshArrays rest_;
   mesh::KeyVertices keys_;
   std::optional<mesh::TongueAnimator> animator_;

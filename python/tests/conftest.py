@@ -40,7 +40,7 @@ def need(path):
     return pathlib.Path(path)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def trained(tmp_path_factory):
     """Models trained by the programs on data sampled from a known set: 6 phones, 3 dimensions
     (1 static and its 2 dynamics, as mlpg reads them), 5 emitting states."""
