@@ -67,6 +67,7 @@ glossa_library(hmm SOURCES
   hmm/reestimate.cc
   hmm/stats_file.cc
   hmm/state_durations.cc
+  hmm/joint_model.cc
   hmm/viterbi_align.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 

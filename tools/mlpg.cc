@@ -9,7 +9,9 @@
 //   (--dur-mmf, found like the models through --dur-list or --dur-tree), a timed phone's
 //   frames are shared as HTS shares them (d = mu + rho sigma^2) and an untimed one takes the
 //   means; else (or --split proportional) by expected duration 1/(1 - a_ii). Then the static
-//   trajectory that maximises the likelihood of [c, dc, d2c] is solved exactly.
+//   trajectory that maximises the likelihood of [c, dc, d2c] is solved exactly. With --joint
+//   (hmmjoint) and --acoustic, each frame's Gaussian is first conditioned on that frame of the
+//   utterance's speech features.
 // Pdf mode (SPTK's interface):
 //   mlpg [-m M | -l L] [-d COEF... | -d FILE]... [-r N T1 [T2]] [-i 0|1|2] [-s S] [PDFS] > params
 //   Each input frame: L*W means then L*W variances (-i 0), inverse variances (-i 1), or
@@ -47,7 +49,7 @@ using namespace glossa;
 struct Options {
   // model mode
   std::vector<std::string> mmfs, window_files;
-  std::string tree_file, list_file, label, state_labels, gv_file, ci = "sil,sp", skip = "sp";
+  std::string tree_file, list_file, label, state_labels, gv_file, joint_file, acoustic_file, ci = "sil,sp", skip = "sp";
   std::string dur_mmf, dur_tree, dur_list, split = "durations";
   long long period = 50000;
   bool triphones = false;
@@ -90,7 +92,8 @@ int model_mode(const Options& o) {
   if (o.label.empty()) throw CLI::ValidationError("LABEL", "model mode needs a label file");
   if ((!o.dur_tree.empty() || !o.dur_list.empty()) && o.dur_mmf.empty())
     throw CLI::ValidationError("--dur-tree/--dur-list", "go with --dur-mmf");
-  gen::SystemFiles files{o.mmfs, o.list_file, o.tree_file, o.window_files, "", "", "", o.gv_file};
+  if (o.joint_file.empty() != o.acoustic_file.empty()) throw CLI::ValidationError("--joint/--acoustic", "go together");
+  gen::SystemFiles files{o.mmfs, o.list_file, o.tree_file, o.window_files, "", "", "", o.gv_file, o.joint_file};
   if (o.split == "durations") {
     files.dur_mmf = o.dur_mmf;
     files.dur_list = o.dur_list;
@@ -111,6 +114,11 @@ int model_mode(const Options& o) {
   gen::GenerateOptions go;
   go.period = o.period;
   go.gv_iterations = o.gv_iterations;
+  io::ParamFile acoustic;
+  if (!o.acoustic_file.empty()) {
+    acoustic = io::read_param_file(o.acoustic_file);
+    go.acoustic = &acoustic;
+  }
   const gen::Trajectory tr = system.generate(labels, o.label, go);
   if (!o.state_labels.empty()) io::write_htk_labels(o.state_labels, gen::state_labels(labels, tr.spans, o.period));
   write_output(o, tr.values, tr.static_dim, tr.kind);
@@ -193,6 +201,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1LL, 100000000LL));
   app.add_option("--state-labels", o.state_labels, "write the state durations used, as HSMMAlign labels")->type_name("FILE");
   app.add_option("--gv", o.gv_file, "global variance pdf (one-state MMF or 'mean variance' lines): off unless given")->type_name("FILE");
+  app.add_option("--joint", o.joint_file, "joint acoustic-articulatory states (hmmjoint): condition on --acoustic")->type_name("FILE");
+  app.add_option("--acoustic", o.acoustic_file, "with --joint: the utterance's acoustic features (HTK, frame-synchronous)")
+      ->type_name("FILE");
   app.add_option("--gv-iterations", o.gv_iterations, "global variance iterations")->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("-m", o.order, "pdf mode: order of vector")->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("-l", o.length, "pdf mode: length of vector [m+1]")->check(CLI::Range(1, 100000));

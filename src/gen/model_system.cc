@@ -39,7 +39,36 @@ ModelSystem::ModelSystem(const SystemFiles& f) {
     gv_ = read_global_variance(f.gv);
     has_gv_ = true;
   }
+  if (!f.joint.empty()) joint_ = hmm::JointConditioner(hmm::read_joint(f.joint, set_));
 }
+
+namespace {
+
+// Each frame's Gaussian conditioned on its acoustic frame; a zero precision (a window past
+// the utterance's ends) stays zero.
+void condition_on_acoustics(PdfSequence& pdfs, const std::vector<StateSpan>& spans, const hmm::ModelSet& set,
+                            const hmm::JointConditioner& joint, const io::ParamFile& acoustic, const std::string& source) {
+  if (acoustic.dim != joint.acoustic_dim || acoustic.kind.to_string() != joint.acoustic_kind)
+    throw Error(source, "",
+                "the acoustic features are " + acoustic.kind.to_string() + " with " + std::to_string(acoustic.dim) +
+                    " values a frame; the joint model wants " + joint.acoustic_kind + " with " + std::to_string(joint.acoustic_dim));
+  const std::size_t D = pdfs.width();
+  std::vector<double> mean(D), var(D);
+  std::size_t t = 0;
+  for (const StateSpan& s : spans)
+    for (int i = 0; i < s.frames; ++i, ++t) {
+      if (t >= acoustic.frames()) return;
+      joint.condition(s.pool, set.states[static_cast<std::size_t>(s.pool)], acoustic.frame(t), mean.data(), var.data());
+      double* m = &pdfs.mean[t * D];
+      double* p = &pdfs.precision[t * D];
+      for (std::size_t d = 0; d < D; ++d) {
+        m[d] = mean[d];
+        if (p[d] > 0) p[d] = 1.0 / var[d];
+      }
+    }
+}
+
+}  // namespace
 
 Trajectory ModelSystem::generate(const io::Labels& labels, const std::string& source, const GenerateOptions& o) const {
   if (labels.empty()) throw Error(source, "", "no labels");
@@ -47,8 +76,11 @@ Trajectory ModelSystem::generate(const io::Labels& labels, const std::string& so
   if (dur_resolver_ && !o.proportional) durations = {&dur_set_, dur_resolver_.get()};
   Trajectory tr;
   tr.spans = assign_states(labels, *resolver_, set_, o.period, source, durations);
-  const PdfSequence pdfs = pdfs_of(tr.spans, set_, static_cast<int>(windows_.size()));
+  PdfSequence pdfs = pdfs_of(tr.spans, set_, static_cast<int>(windows_.size()));
   if (pdfs.frames == 0) throw Error(source, "", "the labels last no frames");
+  if (has_joint() != (o.acoustic != nullptr))
+    throw Error(source, "", has_joint() ? "a joint model needs the utterance's acoustic features" : "acoustic features need a joint model");
+  if (o.acoustic) condition_on_acoustics(pdfs, tr.spans, set_, joint_, *o.acoustic, source);
   tr.values = mlpg(pdfs, windows_);
   if (has_gv_ && o.global_variance) apply_global_variance(pdfs, windows_, gv_, tr.values, o.gv_iterations);
   tr.static_dim = pdfs.static_dim;

@@ -32,6 +32,12 @@ struct Segment {
 
 std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last,
                                                   const std::vector<int>& models, double beam, Accumulators& acc) const {
+  return accumulate(feats, first, last, models, beam, acc, {});
+}
+
+std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last,
+                                                  const std::vector<int>& models, double beam, Accumulators& acc,
+                                                  const OccupancyObserver& observe) const {
   if (last <= first || models.empty()) return std::nullopt;
   const std::size_t T = last - first, Q = models.size();
   const std::size_t D = static_cast<std::size_t>(set_.vecsize());
@@ -207,6 +213,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         if (gamma <= 0) continue;
         const std::size_t p = static_cast<std::size_t>(pool_of[si]);
         acc.occ[p] += gamma;
+        if (observe) observe(first + t, static_cast<int>(p), gamma);
         double* sum = acc.sum_of(p);
         double* sq = acc.sq_of(p);
         for (std::size_t d = 0; d < D; ++d) {

@@ -14,6 +14,7 @@
 
 #include "glossa/gen/global_variance.h"
 #include "glossa/gen/model_sequence.h"
+#include "glossa/hmm/joint_model.h"
 #include "glossa/hmm/model_set.h"
 #include "glossa/io/label.h"
 #include "glossa/io/param_kind.h"
@@ -29,6 +30,7 @@ struct SystemFiles {
   std::vector<std::string> windows;         // HTS window files, static first (none: eq. 1-2)
   std::string dur_mmf, dur_list, dur_tree;  // state-duration models (hmmdur) and how to find them
   std::string gv;                           // global variance pdf
+  std::string joint;                        // acoustic side of joint Gaussians (hmmjoint)
 };
 
 struct GenerateOptions {
@@ -36,6 +38,9 @@ struct GenerateOptions {
   bool proportional = false;    // share timed phones by 1/(1 - a_ii) even with duration models
   bool global_variance = true;  // apply the system's GV when it has one
   int gv_iterations = 20;
+  // With a joint model: the utterance's frame-synchronous acoustic features; each frame's
+  // state Gaussian is conditioned on its acoustic frame (frames beyond them stay as they are).
+  const io::ParamFile* acoustic = nullptr;
 };
 
 struct Trajectory {
@@ -62,6 +67,7 @@ class ModelSystem {
   const std::vector<io::Window>& windows() const { return windows_; }
   bool has_durations() const { return dur_resolver_ != nullptr; }
   bool has_global_variance() const { return has_gv_; }
+  bool has_joint() const { return !joint_.parts.empty(); }
 
  private:
   hmm::ModelSet set_, dur_set_;
@@ -69,6 +75,7 @@ class ModelSystem {
   tree::TreeSet trees_, dur_trees_;
   std::vector<io::Window> windows_;
   GlobalVariance gv_;
+  hmm::JointConditioner joint_;
   bool has_gv_ = false;
   std::unique_ptr<ModelResolver> resolver_, dur_resolver_;
   std::string source_;  // the first MMF, for errors

@@ -9,6 +9,7 @@
 // whose forward probability falls below the frame's best by more than `beam` in log units.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -27,6 +28,11 @@ class ForwardBackward {
   // beam <= 0: no pruning.
   std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last, const std::vector<int>& models,
                                    double beam, Accumulators& acc) const;
+  // The same, and every occupancy it adds is also handed to `observe` (frame index in the
+  // file, pooled state, occupancy): statistics of other features along the same posteriors.
+  using OccupancyObserver = std::function<void(std::size_t frame, int state, double occupancy)>;
+  std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last, const std::vector<int>& models,
+                                   double beam, Accumulators& acc, const OccupancyObserver& observe) const;
 
  private:
   const ModelSet& set_;
