@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # glossa — the front door. The real build is CMake; this file names the jobs.
 #
-#   make deps      install missing Debian packages (idempotent, quiet when all is there)
+#   make deps      install missing Debian packages (idempotent, quiet when all is there) and the
+#                  VocalTractLab speaker's venv (PyPI's vocaltractlab-cython, GPL-3.0)
 #   make           build every program (Release: -O2, warnings on)
 #   make test      build, then run the C++ unit tests and the bats tests through ctest
 #   make asan      the same suite under AddressSanitizer + UndefinedBehaviorSanitizer
@@ -31,6 +32,7 @@ all: build
 
 deps:
 	@./scripts/install-deps.sh
+	@./recipes/utils/vtl_python.sh >/dev/null
 
 $(BUILD)/build.ninja:
 	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=$(PREFIX) $(FULL) $(CMAKE_FLAGS) >/dev/null

@@ -15,6 +15,7 @@ packages=(
   sptk                                            # reference tools for tests and benchmarks
   python3-numpy                                   # the HTK interchange corpus (make_train_bench.py) in tests and benchmarks
   python3-dev pybind11-dev python3-pytest         # the Python module and its tests
+  python3-venv samplerate-programs                # the VocalTractLab speaker's venv, and libsamplerate's resampler
   slurm-wlm munge                                 # a one-node Slurm for the cluster tests
   bc perl curl time                               # arithmetic, binary and HTTP helpers, peak memory in tests and benchmarks
   gnuplot-nox ffmpeg                              # plots and the tongue video in docs and recipes

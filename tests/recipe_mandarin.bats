@@ -14,7 +14,8 @@ setup_file() {
 
 @test "every stage runs and logs: corpus, features, mono, tri, acoustic, alignment, generation, animation" {
   for l in corpus feats.train feats.test mono.init mono.rest1 tri.clone tri.cluster tri.tied1 am.mfcc am.align \
-           mono.durations tri.durations tri.durations.cluster gen.mono.aligned.durations gen.tri.true.proportional evaluate; do
+           mono.durations tri.durations tri.durations.cluster mono.joint tri.joint gen.mono.aligned.durations \
+           gen.tri.true.proportional gen.tri.aligned.joint evaluate; do
     [ -s "$E/log/$l.log" ] || [ -e "$E/log/$l.log" ] || fail "no log for step $l"
   done
   grep -q "done; results in" "$BATS_FILE_TMPDIR/err"
@@ -24,10 +25,11 @@ setup_file() {
 
 @test "Table 1 is printed and saved: 7 rows per system, RMS in mm, the paper's numbers, the synthetic statement" {
   grep -q "^| T1x |" "$BATS_FILE_TMPDIR/out"
-  [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 14 ]
+  [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 21 ]  # aligned, true, and conditioned on the speech
   grep -q "SYNTHETIC" "$E/results.md"
   grep -q "| Average | .* | .* | 2.58 | 2.06 |" "$E/results.md"
-  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 56 ]  # 2 systems x 2 durations x 2 splits x 7
+  # 2 systems x (2 durations x 2 splits + aligned conditioned on the speech) x 7
+  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 70 ]
   # every RMS finite and plausible (a tongue sensor predicted within 10 mm), correlations in [-1, 1]
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 10 && $5 >= -1 && $5 <= 1) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
 }

@@ -6,23 +6,27 @@
 #   recipes/mandarin/run.sh [options]
 #
 # Stages (--stage N starts at N, --stop-stage M ends after M; every step logs to EXP/log/):
-#   0  corpus: the virtual speaker (SYNTHETIC; local/make_corpus.sh), unless --corpus DIR
+#   0  corpus: a virtual speaker (SYNTHETIC; local/make_corpus.sh --speaker), unless --corpus DIR
 #   1  articulatory features: ema2feat, x Δx Δ²x (eq. 1-3), normalised by training statistics
 #   2  monophones: hmminit (HInit), hmmrest (HERest) x --iters; their state-duration models
 #      (hmmdur: each training phone aligned to its model inside its labelled frames)
 #   3  triphones: clone, re-estimate, cluster by decision trees (questions.hed), re-estimate;
 #      state-duration models per triphone, clustered by trees of their own
-#   4  acoustic models on wav2feat MFCCs, forced alignment of the test speech (hmmalign)
+#   4  acoustic models on wav2feat MFCCs, forced alignment of the test speech (hmmalign); the
+#      acoustic side of joint acoustic-articulatory Gaussians per state (hmmjoint)
 #   5  generation (mlpg) for the test sentences, phone durations from the alignment and, to
 #      compare, from the true labels, with monophones and triphones; each phone's frames shared
-#      among its states by the duration models and, to compare, in proportion (1/(1 - a_ii))
+#      among its states by the duration models and, to compare, in proportion (1/(1 - a_ii));
+#      and, beyond the paper, with each state's Gaussian conditioned on the test speech's MFCCs
 #   6  evaluation: Table 1 (RMS in mm and correlation per channel) -> EXP/results.{md,tsv}
 #   7  animation: tdeform on the default tongue for --anim test sentences (OBJ sequences, with
 #      and without volume preservation), pictures, track plots, a video with the sound, and a
 #      bundle for the browser viewer (EXP/viewer/<id>)
 #
 # Options:
-#   --exp DIR        where everything goes                       [recipes/mandarin/exp]
+#   --speaker S      the virtual speaker of stage 0: espeak (espeak-ng speech, emasynth tongue)
+#                    or vtl (VocalTractLab: speech and tongue from one simulated vocal tract)  [espeak]
+#   --exp DIR        where everything goes         [recipes/mandarin/exp; exp-vtl with --speaker vtl]
 #   --corpus DIR     a corpus in the layout of docs/corpus.md    [EXP/corpus, the virtual speaker]
 #   --limit N        only the first N prompts of the virtual speaker (quick runs)     [all 380]
 #   --iters N        re-estimation passes per training step     [4]
@@ -43,9 +47,11 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 conf=$root/recipes/mandarin/conf
 steps=$root/recipes/steps
 . "$root/recipes/mandarin/cmd.sh"
-exp=$root/recipes/mandarin/exp corpus="" context="" limit=0 iters=4 anim=2 subdivide=1 nj=2 chunk=0 stage=0 stop_stage=7
+speaker=espeak exp="" corpus="" context="" limit=0 iters=4 anim=2 subdivide=1 nj=2 chunk=0 stage=0 stop_stage=7
 . "$root/recipes/utils/parse_options.sh"
 [ $# -eq 0 ] || { echo "$0: unexpected argument $1 (see --help)" >&2; exit 2; }
+case "$speaker" in espeak) : "${exp:=$root/recipes/mandarin/exp}" ;; vtl) : "${exp:=$root/recipes/mandarin/exp-vtl}" ;;
+  *) echo "$0: --speaker must be espeak or vtl, not '$speaker'" >&2; exit 2 ;; esac
 for v in limit iters anim subdivide nj chunk stage stop_stage; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "$0: --${v//_/-} must be a non-negative integer" >&2; exit 2; }
 done
@@ -119,7 +125,7 @@ lists() { [ -s "$corpus/train.list" ] && [ -s "$corpus/test.list" ] || { echo "$
 # --- 0: corpus -------------------------------------------------------------------------------
 if in_stage 0; then
   if [ "$corpus" = "$exp/corpus" ]; then
-    step corpus "$root/recipes/mandarin/local/make_corpus.sh" --nj "$nj" --cmd "$cmd" --limit "$limit" "$corpus"
+    step corpus "$root/recipes/mandarin/local/make_corpus.sh" --speaker "$speaker" --nj "$nj" --cmd "$cmd" --limit "$limit" "$corpus"
   fi
   lists
 fi
@@ -204,6 +210,13 @@ if in_stage 4; then
   rm -f "$d"/aligned.[0-9]*.mlf "$d"/test.scp.[0-9]*
   step am.accuracy "$steps/align_accuracy.sh" "$d/test.mlf" "$d/aligned.mlf"
   cat "$exp/log/am.accuracy.log" >&2
+  # the acoustic side of joint Gaussians: each training frame's MFCCs along the articulatory
+  # models' occupancies (the same utterances, in the same order as the features)
+  awk -v d="$d/mfc" '{ f = $0; sub(/.*\//, "", f); sub(/\.[^.]*$/, "", f); print d "/" f ".mfc" }' "$train_scp" > "$d/joint.scp"
+  step mono.joint hmmjoint -A -H "$exp/mono/final/hmmdefs" -S "$train_scp" -I "$train_mlf" --acoustic-scp "$d/joint.scp" \
+    -M "$exp/mono/joint"
+  step tri.joint hmmjoint -A -H "$exp/tri/final/hmmdefs" --list "$exp/tri/tiedlist" -S "$train_scp" -I "$exp/tri/tri.mlf" \
+    --acoustic-scp "$d/joint.scp" -M "$exp/tri/joint"
 fi
 
 # --- 5: generation -----------------------------------------------------------------------------
@@ -236,6 +249,16 @@ if in_stage 5; then
         rm -f "$out"/test.list.[0-9]*
       done
     done
+    # gen/SYS.aligned.joint: aligned durations, each frame's Gaussian conditioned on its MFCCs
+    out=$exp/gen/$sys.aligned.joint
+    mkdir -p "$out"
+    n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
+    jobstep "gen.$sys.aligned.joint" "$n" "$exp/log/gen.$sys.aligned.joint.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
+        mlpg ${model[*]} ${durs[*]} --joint '$exp/$sys/joint/joint' --acoustic '$exp/am/mfc/'\$id.mfc ${windows[*]} \
+          -o '$out/'\$id.norm.f32 '$exp/gen/labels/aligned/'\$id.lab || exit 1
+        '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
+      done"
+    rm -f "$out"/test.list.[0-9]*
   done
 fi
 

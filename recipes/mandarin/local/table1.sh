@@ -3,7 +3,8 @@
 # sensors against the reference, per channel and on average, monophone against triphone;
 # durations from the forced alignment of the speech (the paper's setting) and, to compare,
 # from the true labels; each phone's frames shared among its states by the state-duration
-# models and, to compare, in proportion. Writes EXP/results.tsv and EXP/results.md.
+# models and, to compare, in proportion; and each state's Gaussian conditioned on the test
+# speech's MFCCs (joint acoustic-articulatory states). Writes EXP/results.tsv and EXP/results.md.
 #
 #   recipes/mandarin/local/table1.sh --corpus DIR --exp DIR
 set -euo pipefail
@@ -14,9 +15,10 @@ corpus="" exp=""
 ids=$(cat "$corpus/test.list")
 {
   printf 'system\tdurations\tchannel\trms_mm\tcorrelation\tframes\tsplit\n'
-  for sys in mono tri; do for dur in aligned true; do for split in durations proportional; do
+  for sys in mono tri; do for dur in aligned true; do for split in durations proportional joint; do
     gen=$exp/gen/$sys.$dur
     [ "$split" = proportional ] && gen=$gen.prop
+    if [ "$split" = joint ]; then [ "$dur" = aligned ] || continue; gen=$gen.joint; fi
     SYS=$sys DUR=$dur SPLIT=$split perl -e '
       my ($ref, $gen, @ids) = @ARGV; my @ch = qw(T1x T1y T2x T2y T3x T3y); my (@se, @sx, @sy, @sxx, @syy, @sxy); my $n = 0;
       for my $id (@ids) {
@@ -37,11 +39,18 @@ ids=$(cat "$corpus/test.list")
 } > "$exp/results.tsv"
 
 # The Markdown table, laid out like Table 1, the paper's numbers beside ours.
-synthetic="the virtual speaker (SYNTHETIC: espeak-ng speech, emasynth tongue tracks; docs/corpus.md)"
-[ -f "$corpus/README.md" ] && grep -q SYNTHETIC "$corpus/README.md" || synthetic="$corpus (as given)"
+synthetic="$corpus (as given)"
+if [ -f "$corpus/README.md" ] && grep -q SYNTHETIC "$corpus/README.md"; then
+  if grep -q VocalTractLab "$corpus/README.md"; then
+    synthetic="the VocalTractLab speaker (SYNTHETIC: speech and tongue of one simulated vocal tract; docs/corpus.md)"
+  else
+    synthetic="the virtual speaker (SYNTHETIC: espeak-ng speech, emasynth tongue tracks; docs/corpus.md)"
+  fi
+fi
 awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v ntrain="$(wc -l < "$corpus/train.list")" '
   NR > 1 && $7 == "durations" { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; frames = $6 }
   NR > 1 && $7 == "proportional" { prop[$1, $2, $3] = $4 }
+  NR > 1 && $7 == "joint" { joint[$1, $3] = $4; jcor[$1, $3] = $5 }
   END {
     split("T1x T1y T2x T2y T3x T3y Average", ch, " ")
     split("2.56 2.47 2.61 2.32 2.41 3.11 2.58", pm, " "); split("2.06 1.91 1.88 2.02 2.12 2.41 2.06", pt, " ")
@@ -76,5 +85,14 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
       printf "| %s | duration models | %s | %s |\n", dur, rms["mono", dur, "Average"], rms["tri", dur, "Average"]
       printf "| %s | proportional | %s | %s |\n", dur, prop["mono", dur, "Average"], prop["tri", dur, "Average"]
     }
+    print ""
+    print "Beyond the paper, the speech itself drives the tongue: each state holds a joint Gaussian of the"
+    print "articulatory features and the MFCCs (hmmjoint), and each frame'"'"'s articulatory Gaussian is"
+    print "conditioned on that frame of the test speech (mlpg --joint --acoustic); durations from the"
+    print "alignment. RMS (mm), alignment only against conditioned on the acoustics:"
+    print ""
+    print "| channel | monophone | monophone + acoustics | triphone | triphone + acoustics | corr. tri + acoustics |"
+    print "|---|---|---|---|---|---|"
+    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], joint["mono", ch[i]], rms["tri", "aligned", ch[i]], joint["tri", ch[i]], jcor["tri", ch[i]]
   }' "$exp/results.tsv" > "$exp/results.md"
 # SPDX-License-Identifier: GPL-3.0-or-later
