@@ -64,9 +64,10 @@ void bind_gen(py::module_& m) {
 
   py::class_<gen::ModelSystem>(m, "ModelSystem",
                                "A trained system ready to generate (mlpg -H): models, a tied list or decision trees to find "
-                               "each label's model, windows, optional state-duration models and global variance.")
+                               "each label's model, windows, optional state-duration models, global variance and joint acoustic states.")
       .def(py::init([](const py::object& mmf, const py::object& tree, const py::object& list, const py::object& windows,
-                       const py::object& dur_mmf, const py::object& dur_tree, const py::object& dur_list, const py::object& gv) {
+                       const py::object& dur_mmf, const py::object& dur_tree, const py::object& dur_list, const py::object& gv,
+                       const py::object& joint) {
              gen::SystemFiles f;
              f.mmfs = paths_of(mmf);
              f.trees = path_or_empty(tree);
@@ -76,14 +77,16 @@ void bind_gen(py::module_& m) {
              f.dur_tree = path_or_empty(dur_tree);
              f.dur_list = path_or_empty(dur_list);
              f.gv = path_or_empty(gv);
+             f.joint = path_or_empty(joint);
              return std::make_unique<gen::ModelSystem>(f);
            }),
            py::arg("mmf"), py::kw_only(), py::arg("tree") = py::none(), py::arg("list") = py::none(), py::arg("windows") = py::none(),
-           py::arg("dur_mmf") = py::none(), py::arg("dur_tree") = py::none(), py::arg("dur_list") = py::none(), py::arg("gv") = py::none())
+           py::arg("dur_mmf") = py::none(), py::arg("dur_tree") = py::none(), py::arg("dur_list") = py::none(), py::arg("gv") = py::none(),
+           py::arg("joint") = py::none())
       .def(
           "generate",
           [](const gen::ModelSystem& s, const py::object& labels, bool triphones, long long period, bool proportional, bool gv,
-             bool state_labels) -> py::object {
+             bool state_labels, const py::object& acoustic) -> py::object {
             std::string source;
             io::Labels l = labels_of(labels, source);
             if (triphones) l = tree::expand_triphones(l, tree::ContextOptions{});
@@ -91,6 +94,11 @@ void bind_gen(py::module_& m) {
             o.period = period;
             o.proportional = proportional;
             o.global_variance = gv;
+            io::ParamFile speech;
+            if (!acoustic.is_none()) {
+              speech = is_path(acoustic) ? io::read_param_file(path_or_empty(acoustic)) : acoustic.cast<io::ParamFile>();
+              o.acoustic = &speech;
+            }
             gen::Trajectory t;
             {
               py::gil_scoped_release free;
@@ -101,12 +109,15 @@ void bind_gen(py::module_& m) {
             return py::make_tuple(c, gen::state_labels(l, t.spans, period));
           },
           py::arg("labels"), py::kw_only(), py::arg("triphones") = false, py::arg("period") = 50000, py::arg("proportional") = false,
-          py::arg("gv") = true, py::arg("state_labels") = false,
+          py::arg("gv") = true, py::arg("state_labels") = false, py::arg("acoustic") = py::none(),
           "The trajectory for timed (or untimed) phone labels, a label file or a list of Label: shape (T, M), mm for "
           "articulatory models. triphones=True expands monophone labels first (mono2tri's convention). With "
-          "state_labels=True, also the state durations used, as labels. period: the frame period, 100 ns.")
+          "state_labels=True, also the state durations used, as labels. period: the frame period, 100 ns. With a "
+          "joint system (joint=, from hmmjoint), acoustic= is the utterance's speech features (an HtkFile or its path), "
+          "as mlpg --joint --acoustic.")
       .def_property_readonly("has_durations", &gen::ModelSystem::has_durations)
       .def_property_readonly("has_global_variance", &gen::ModelSystem::has_global_variance)
+      .def_property_readonly("has_joint", &gen::ModelSystem::has_joint)
       .def_property_readonly("models", &gen::ModelSystem::models, py::return_value_policy::reference_internal);
 
   m.def(

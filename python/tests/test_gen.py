@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """mlpg: pdf mode against `mlpg -i 0`, model mode against `mlpg -H`, bit for bit in the
 programs' float32."""
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -73,3 +75,31 @@ def test_wrong_shapes_are_value_errors():
 def test_triphones():
     l = [glossa.Label(0, 10, "sil"), glossa.Label(10, 20, "a"), glossa.Label(20, 30, "b"), glossa.Label(30, 40, "sil")]
     assert [x.name for x in glossa.expand_triphones(l)] == ["sil", "sil-a+b", "a-b+sil", "sil"]
+
+
+def test_joint_generation_is_the_programs(tmp_path, trained):
+    # acoustic features made from the articulatory ones (a known map plus noise), per utterance
+    rng = np.random.default_rng(8)
+    scp = (trained / "train.scp").read_text().split()
+    with open(tmp_path / "acoustic.scp", "w") as out:
+        for path in scp:
+            x = glossa.read_htk(path).data
+            y = np.hstack([2 * x[:, :1], -x[:, 1:2]]) + 0.3 * rng.standard_normal((x.shape[0], 2))
+            glossa.write_htk(tmp_path / (pathlib.Path(path).stem + ".ac"), glossa.HtkFile(y.astype(np.float32), sample_period=glossa.read_htk(path).sample_period))
+            out.write(str(tmp_path / (pathlib.Path(path).stem + ".ac")) + "\n")
+    mmf = trained / "hmm1" / "hmmdefs"
+    run("hmmjoint", "-H", mmf, "-S", trained / "train.scp", "-I", trained / "train.mlf", "--acoustic-scp", tmp_path / "acoustic.scp",
+        "--min-occupancy", 20, "-M", tmp_path / "j")
+    lab = tmp_path / "u.lab"
+    lab.write_text("0 1000000 sil\n1000000 1850000 p2\n1850000 2300000 p4\n2300000 3000000 sil\n")
+    speech = tmp_path / (pathlib.Path(scp[0]).stem + ".ac")
+    run("mlpg", "-H", mmf, "--joint", tmp_path / "j" / "joint", "--acoustic", speech, "-o", tmp_path / "u.f32", lab)
+    prog = np.fromfile(tmp_path / "u.f32", dtype=np.float32).reshape(-1, 1)
+    system = glossa.ModelSystem(mmf, joint=tmp_path / "j" / "joint")
+    assert system.has_joint
+    c = system.generate(lab, acoustic=speech)
+    assert (c.astype(np.float32) == prog).all()
+    np.testing.assert_array_equal(system.generate(lab, acoustic=glossa.read_htk(speech)), c)
+    assert not np.array_equal(c, glossa.ModelSystem(mmf).generate(lab))
+    with pytest.raises(glossa.Error, match="a joint model needs the utterance's acoustic features"):
+        system.generate(lab)
