@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
-# docs/results.md from a run of recipes/mandarin/run.sh: Table 1, the alignment accuracy, the
-# run's time and size, and the pictures of the first animated sentence (copied to docs/img/).
+# docs/results.md from runs of recipes/mandarin/run.sh: Table 1, the alignment accuracy, the
+# run's time and size, and the pictures of the first animated sentence (copied to docs/img/);
+# with a second run on the VocalTractLab speaker, its Table 1 beside, and what the two differ in.
 #
-#   scripts/results-doc.sh EXP [SECONDS]      # e.g. after: time make demo  ->  scripts/results-doc.sh exp/demo 610
+#   scripts/results-doc.sh EXP [SECONDS [VTL-EXP [VTL-SECONDS]]]
+#   e.g. after: time make demo; time recipes/mandarin/run.sh --speaker vtl
+#     ->  scripts/results-doc.sh exp/demo 610 recipes/mandarin/exp-vtl 700
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-[ $# -ge 1 ] || { sed -n '5p' "$0" >&2; exit 2; }
-exp=$1 secs=${2:-}
-[ -s "$exp/results.md" ] || { echo "$0: $exp/results.md: missing (run the recipe first)" >&2; exit 1; }
+[ $# -ge 1 ] || { sed -n '6p' "$0" >&2; exit 2; }
+exp=$1 secs=${2:-} vtl=${3:-} vtl_secs=${4:-}
+for e in "$exp" ${vtl:+"$vtl"}; do
+  [ -s "$e/results.md" ] || { echo "$0: $e/results.md: missing (run the recipe first)" >&2; exit 1; }
+done
+# avg EXP SYSTEM DURATIONS SPLIT -> the average RMS of that row family
+avg() { awk -F'\t' -v s="$2" -v d="$3" -v p="$4" '$1 == s && $2 == d && $7 == p && $3 == "Average" { print $4 }' "$1/results.tsv"; }
+# gain A B -> how much lower B is than A, in %
+gain() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", 100 * (a - b) / a }'; }
 id=$(head -1 "$exp/anim.list")
 mkdir -p "$root/docs/img"
 for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/results-$f.png"; done
@@ -41,6 +50,41 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
   echo "![tracks](img/results-tracks.png)"
   echo
   echo "The video with the sentence's sound is \`$exp/anim/$id/tongue.mp4\` after a run."
+  if [ -n "$vtl" ]; then
+    echo
+    echo "# The VocalTractLab speaker"
+    echo
+    echo "The same experiment on the second virtual speaker (\`recipes/mandarin/run.sh --speaker vtl\`;"
+    echo "$(nproc) cores${vtl_secs:+, $vtl_secs s wall time after its corpus was made}, $(du -sm "$vtl" | cut -f1) MB written): the same"
+    echo "prompts with the same phones at the same times, but speech and tongue both come from"
+    echo "VocalTractLab's simulated vocal tract ([corpus.md](corpus.md)). **It is synthetic too.**"
+    echo
+    sed 's/^# /## /' "$vtl/results.md"
+    echo
+    echo "## Forced alignment of its test speech"
+    echo
+    echo "    $(cat "$vtl/log/am.accuracy.log")"
+    echo
+    echo "## What the two speakers tell apart"
+    echo
+    em=$(avg "$exp" mono aligned durations) et=$(avg "$exp" tri aligned durations) ej=$(avg "$exp" tri aligned joint)
+    vm=$(avg "$vtl" mono aligned durations) vt=$(avg "$vtl" tri aligned durations) vj=$(avg "$vtl" tri aligned joint)
+    echo "Average RMS (mm), durations from the alignment:"
+    echo
+    echo "| speaker | monophone | triphone | triphone gain | triphone + acoustics | acoustic gain |"
+    echo "|---|---|---|---|---|---|"
+    echo "| espeak-ng + emasynth | $em | $et | $(gain "$em" "$et") % | $ej | $(gain "$et" "$ej") % |"
+    echo "| VocalTractLab | $vm | $vt | $(gain "$vm" "$vt") % | $vj | $(gain "$vt" "$vj") % |"
+    echo "| the paper's real speaker | 2.58 | 2.06 | 20.2 % | | |"
+    echo
+    echo "On the first speaker the tongue tracks are generated from the phone labels alone (emasynth),"
+    echo "and the speech (espeak-ng) is made from the same labels by another program: the speech says"
+    echo "nothing about the tongue that the phones and their times do not, so what the acoustics add"
+    echo "there is what the alignment already knew. On the VocalTractLab speaker one tract makes both:"
+    echo "its gestures overlap and its tongue moves by its own dynamics, and the spectrum is that"
+    echo "tongue's. The triphone gain measures how much context-dependent coarticulation the tracks"
+    echo "hold; the acoustic gain how much of the tongue the speech carries beyond its phones."
+  fi
 } > "$root/docs/results.md"
 echo "$0: wrote docs/results.md" >&2
 # SPDX-License-Identifier: GPL-3.0-or-later

@@ -104,6 +104,14 @@ vtl_python() { "$GLOSSA_SOURCE/recipes/utils/vtl_python.sh"; }
   [ "$(awk -F'\t' '$7 == "joint"' "$E/results.tsv" | wc -l)" -eq 14 ]
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 20) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
   [ -s "$E/mono/joint/joint" ] && [ -s "$E/tri/joint/joint" ]
+  # the wiring: the monophones' joint states with the cross-covariance zeroed generate the
+  # alignment-only trajectory exactly; with it, another one
+  grep -q '^<STATE>' "$E/mono/joint/joint"
+  awk '/^<CROSS>/ { printf "%s %s", $1, $2; for (i = 3; i <= NF; i++) printf " 0"; print ""; next } { print }' "$E/mono/joint/joint" > "$T/zero"
+  sys=(-H "$E/mono/final/hmmdefs" --dur-mmf "$E/mono/dur/durations.mmf" -w "$CONF/win/win1" -w "$CONF/win/win2" -w "$CONF/win/win3")
+  mlpg "${sys[@]}" --joint "$T/zero" --acoustic "$E/am/mfc/cmn_0008.mfc" -o "$T/zero.f32" "$E/gen/labels/aligned/cmn_0008.lab"
+  cmp "$T/zero.f32" "$E/gen/mono.aligned/cmn_0008.norm.f32"
+  ! cmp -s "$E/gen/mono.aligned.joint/cmn_0008.norm.f32" "$E/gen/mono.aligned/cmn_0008.norm.f32"
   id=$(head -1 "$E/anim.list")
   [ "$(ls "$E/anim/$id/frames" | wc -l)" -gt 20 ]
 }
