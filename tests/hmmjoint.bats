@@ -80,3 +80,4 @@ setup_file() {
   assert_failure 1
   [[ "$stderr" == *"2 values a frame; the joint model wants USER with 3"* ]]
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

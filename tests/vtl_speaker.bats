@@ -115,3 +115,4 @@ vtl_python() { "$GLOSSA_SOURCE/recipes/utils/vtl_python.sh"; }
   id=$(head -1 "$E/anim.list")
   [ "$(ls "$E/anim/$id/frames" | wc -l)" -gt 20 ]
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

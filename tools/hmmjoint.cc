@@ -55,15 +55,18 @@ int run(const Options& o, int argc, char** argv) {
     const io::ParamFile y = io::read_param_file(acoustic[u].in, read);
     if (!acc) acc.emplace(set, y.dim, y.kind.to_string());
     if (y.dim != acc->acoustic_dim || y.kind.to_string() != acc->acoustic_kind)
-      throw Error(acoustic[u].in, "", "is " + y.kind.to_string() + " with " + std::to_string(y.dim) + " values a frame, the first file " +
-                                          acc->acoustic_kind + " with " + std::to_string(acc->acoustic_dim));
+      throw Error(acoustic[u].in, "",
+                  "is " + y.kind.to_string() + " with " + std::to_string(y.dim) + " values a frame, the first file " + acc->acoustic_kind +
+                      " with " + std::to_string(acc->acoustic_dim));
     if (y.sample_period != feats.sample_period)
-      throw Error(acoustic[u].in, "", "frame period " + std::to_string(y.sample_period) + " (100 ns), the features' " +
-                                          std::to_string(feats.sample_period) + ": the two must be frame-synchronous");
+      throw Error(acoustic[u].in, "",
+                  "frame period " + std::to_string(y.sample_period) + " (100 ns), the features' " + std::to_string(feats.sample_period) +
+                      ": the two must be frame-synchronous");
     const std::size_t longer = std::max(y.frames(), feats.frames()), shorter = std::min(y.frames(), feats.frames());
     if (longer - shorter > std::max<std::size_t>(10, longer / 20))
-      throw Error(acoustic[u].in, "", std::to_string(y.frames()) + " frames against " + std::to_string(feats.frames()) + " in " +
-                                          data[u].path + ": not the same utterance");
+      throw Error(acoustic[u].in, "",
+                  std::to_string(y.frames()) + " frames against " + std::to_string(feats.frames()) + " in " + data[u].path +
+                      ": not the same utterance");
     if (hmm::accumulate_joint(set, fb, feats, data[u].models, y, o.beam.beam().width, *acc))
       frames += static_cast<long long>(shorter);
     else {

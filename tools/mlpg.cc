@@ -132,7 +132,17 @@ int pdf_mode(const Options& o) {
   const int W = static_cast<int>(windows.size());
   const std::string in = o.pdf_file.empty() ? "-" : o.pdf_file;
   const std::vector<float> raw = io::read_raw_floats(in, 2 * L * W);
-  write_output(o, gen::mlpg(gen::pdfs_from_stream(raw, L, W, o.input_type, in), windows), L);
+  if (o.htk || o.text) {
+    write_output(o, gen::mlpg(gen::pdfs_from_stream(raw, L, W, o.input_type, in), windows), L);
+    return 0;
+  }
+  // the float32 pipe: from the stream's floats straight to the output's
+  const std::size_t frames = raw.size() / (2 * static_cast<std::size_t>(L * W));
+  std::vector<float> c(frames * static_cast<std::size_t>(L));
+  gen::mlpg_stream(raw.data(), raw.size(), L, W, o.input_type, windows, c.data(), in);
+  AtomicFile f(o.out, true);
+  f.write(c.data(), c.size() * sizeof(float));
+  f.commit();
   return 0;
 }
 

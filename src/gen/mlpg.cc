@@ -36,76 +36,144 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
   return out;
 }
 
-void mlpg(const PdfView& p, const std::vector<io::Window>& windows, double* out) {
-  if (static_cast<int>(windows.size()) != p.windows)
-    throw Error("mlpg: " + std::to_string(windows.size()) + " windows for pdfs of " + std::to_string(p.windows));
-  const int T = p.frames, M = p.static_dim;
+namespace {
+
+// The exact solution for every static dimension at once: the band of W'U^-1W and the
+// right-hand side are laid out dimension-fastest, so each step of the build, of the L D L'
+// factorisation and of the substitutions runs over the M dimensions in one contiguous inner
+// loop. pdf(t, j, mean, precision) gives element j of frame t; put(t, m, c) takes the result.
+template <class Pdf, class Put>
+void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pdf& pdf, const Put& put) {
+  if (static_cast<int>(windows.size()) != W)
+    throw Error("mlpg: " + std::to_string(windows.size()) + " windows for pdfs of " + std::to_string(W));
   if (T <= 0 || M <= 0) return;
   int L = 0;
   for (const auto& w : windows) L = std::max(L, w.half());
   const int B = 2 * L;  // half-bandwidth of W'U^-1W
-  const std::size_t width = static_cast<std::size_t>(p.windows) * static_cast<std::size_t>(M);
-  // Which (window, frame) rows HTS's edge rule keeps.
-  std::vector<char> keep(static_cast<std::size_t>(p.windows) * static_cast<std::size_t>(T), 1);
-  for (int k = 1; k < p.windows; ++k) {
+  const std::size_t S = static_cast<std::size_t>(M), row = static_cast<std::size_t>(B + 1) * S;
+  // band[(t (B+1) + b) M + m] = R_m(t, t+b); rhs[t M + m]
+  std::vector<double> band(static_cast<std::size_t>(T) * row, 0.0), rhs(static_cast<std::size_t>(T) * S, 0.0);
+  std::vector<double> mean(S), prec(S);
+  for (int k = 0; k < W; ++k) {
     const auto& c = windows[k].coef;
-    const int h = windows[k].half();
-    for (int t = 0; t < T; ++t)
-      for (int j = 0; j < static_cast<int>(c.size()); ++j)
-        if (c[j] != 0 && (t + j - h < 0 || t + j - h >= T)) keep[k * T + t] = 0;
-  }
-  // band[t][b] = R(t, t+b), b = 0..B
-  std::vector<double> band(static_cast<std::size_t>(T) * static_cast<std::size_t>(B + 1)), rhs(static_cast<std::size_t>(T));
-  auto R = [&](int t, int b) -> double& {
-    return band[static_cast<std::size_t>(t) * static_cast<std::size_t>(B + 1) + static_cast<std::size_t>(b)];
-  };
-  for (int m = 0; m < M; ++m) {
-    std::fill(band.begin(), band.end(), 0.0);
-    std::fill(rhs.begin(), rhs.end(), 0.0);
-    for (int k = 0; k < p.windows; ++k) {
-      const auto& c = windows[k].coef;
-      const int h = windows[k].half(), n = static_cast<int>(c.size());
-      for (int t = 0; t < T; ++t) {
-        if (!keep[k * T + t]) continue;
-        const std::size_t e = static_cast<std::size_t>(t) * width + static_cast<std::size_t>(k * M + m);
-        // 1/variance here rather than in a copy of the pdfs: the same number either way
-        const double prec = p.precision ? p.precision[e] : (std::isinf(p.variance[e]) ? 0.0 : 1.0 / p.variance[e]);
-        if (prec == 0) continue;
-        const double pm = prec * p.mean[e];
-        for (int a = 0; a < n; ++a) {
-          const double wa = c[a];
-          const int ta = t + a - h;
-          if (wa == 0 || ta < 0 || ta >= T) continue;
-          rhs[ta] += wa * pm;
-          for (int b = a; b < n; ++b) {
-            const double wb = c[b];
-            const int tb = t + b - h;
-            if (wb == 0 || tb < 0 || tb >= T) continue;
-            R(ta, tb - ta) += prec * wa * wb;
-          }
+    const int h = windows[k].half(), n = static_cast<int>(c.size());
+    // HTS's edge rule: a dynamic row whose window reaches past either end is dropped
+    int lo = 0, hi = T;
+    if (k > 0)
+      for (int j = 0; j < n; ++j)
+        if (c[j] != 0) {
+          lo = std::max(lo, h - j);
+          hi = std::min(hi, T - (j - h));
+        }
+    for (int t = lo; t < hi; ++t) {
+      bool any = false;
+      for (int m = 0; m < M; ++m) {
+        pdf(t, k * M + m, mean[m], prec[m]);
+        if (prec[m] == 0) mean[m] = 0;  // no information, whatever the mean says
+        any |= prec[m] != 0;
+      }
+      if (!any) continue;
+      for (int a = 0; a < n; ++a) {
+        const double wa = c[a];
+        const int ta = t + a - h;
+        if (wa == 0 || ta < 0 || ta >= T) continue;
+        double* r = &rhs[static_cast<std::size_t>(ta) * S];
+        for (int m = 0; m < M; ++m) r[m] += wa * prec[m] * mean[m];
+        for (int b = a; b < n; ++b) {
+          const double wb = c[b];
+          const int tb = t + b - h;
+          if (wb == 0 || tb < 0 || tb >= T) continue;
+          double* q = &band[static_cast<std::size_t>(ta) * row + static_cast<std::size_t>(tb - ta) * S];
+          const double w = wa * wb;
+          for (int m = 0; m < M; ++m) q[m] += w * prec[m];
         }
       }
     }
-    // L D L' in place: band row t holds D(t) at 0 and L(t+b, t) at b.
-    for (int t = 0; t < T; ++t) {
-      for (int b = 1; b <= B && t - b >= 0; ++b) R(t, 0) -= R(t - b, b) * R(t - b, b) * R(t - b, 0);
-      if (!(R(t, 0) > 0) || !std::isfinite(R(t, 0)))
+  }
+  auto R = [&](int t, int b) { return &band[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(b) * S]; };
+  // L D L' in place: band row t holds D(t) at 0 and L(t+b, t) at b.
+  std::vector<double> v(S);
+  for (int t = 0; t < T; ++t) {
+    double* d = R(t, 0);
+    for (int b = 1; b <= B && t - b >= 0; ++b) {
+      const double *l = R(t - b, b), *e = R(t - b, 0);
+      for (int m = 0; m < M; ++m) d[m] -= l[m] * l[m] * e[m];
+    }
+    for (int m = 0; m < M; ++m)
+      if (!(d[m] > 0) || !std::isfinite(d[m]))
         throw Error("mlpg: the equations are singular at frame " + std::to_string(t) + ", dimension " + std::to_string(m) +
                     " (no static information there)");
-      for (int b = 1; b <= B && t + b < T; ++b) {
-        double v = R(t, b);
-        for (int j = 1; j + b <= B && t - j >= 0; ++j) v -= R(t - j, j) * R(t - j, j + b) * R(t - j, 0);
-        R(t, b) = v / R(t, 0);
+    for (int b = 1; b <= B && t + b < T; ++b) {
+      double* x = R(t, b);
+      for (int j = 1; j + b <= B && t - j >= 0; ++j) {
+        const double *l1 = R(t - j, j), *l2 = R(t - j, j + b), *e = R(t - j, 0);
+        for (int m = 0; m < M; ++m) x[m] -= l1[m] * l2[m] * e[m];
       }
+      for (int m = 0; m < M; ++m) x[m] /= d[m];
     }
-    // Forward (L y = r), scale (D z = y), backward (L' c = z).
-    for (int t = 0; t < T; ++t)
-      for (int b = 1; b <= B && t - b >= 0; ++b) rhs[t] -= R(t - b, b) * rhs[t - b];
-    for (int t = 0; t < T; ++t) rhs[t] /= R(t, 0);
-    for (int t = T - 1; t >= 0; --t)
-      for (int b = 1; b <= B && t + b < T; ++b) rhs[t] -= R(t, b) * rhs[t + b];
-    for (int t = 0; t < T; ++t) out[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)] = rhs[t];
   }
+  // Forward (L y = r), scale (D z = y), backward (L' c = z).
+  for (int t = 0; t < T; ++t) {
+    double* r = &rhs[static_cast<std::size_t>(t) * S];
+    for (int b = 1; b <= B && t - b >= 0; ++b) {
+      const double *l = R(t - b, b), *y = &rhs[static_cast<std::size_t>(t - b) * S];
+      for (int m = 0; m < M; ++m) r[m] -= l[m] * y[m];
+    }
+  }
+  for (int t = 0; t < T; ++t) {
+    double *r = &rhs[static_cast<std::size_t>(t) * S], *d = R(t, 0);
+    for (int m = 0; m < M; ++m) r[m] /= d[m];
+  }
+  for (int t = T - 1; t >= 0; --t) {
+    double* r = &rhs[static_cast<std::size_t>(t) * S];
+    for (int b = 1; b <= B && t + b < T; ++b) {
+      const double *l = R(t, b), *z = &rhs[static_cast<std::size_t>(t + b) * S];
+      for (int m = 0; m < M; ++m) r[m] -= l[m] * z[m];
+    }
+    for (int m = 0; m < M; ++m) put(t, m, r[m]);
+  }
+}
+
+}  // namespace
+
+void mlpg(const PdfView& p, const std::vector<io::Window>& windows, double* out) {
+  const std::size_t width = static_cast<std::size_t>(p.windows) * static_cast<std::size_t>(p.static_dim);
+  const std::size_t M = static_cast<std::size_t>(p.static_dim);
+  solve(
+      p.frames, p.static_dim, p.windows, windows,
+      [&](int t, int j, double& mean, double& prec) {
+        const std::size_t e = static_cast<std::size_t>(t) * width + static_cast<std::size_t>(j);
+        mean = p.mean[e];
+        // 1/variance here rather than in a copy of the pdfs: the same number either way
+        prec = p.precision ? p.precision[e] : (std::isinf(p.variance[e]) ? 0.0 : 1.0 / p.variance[e]);
+      },
+      [&](int t, int m, double c) { out[static_cast<std::size_t>(t) * M + static_cast<std::size_t>(m)] = c; });
+}
+
+void mlpg_stream(const float* raw, std::size_t values, int static_dim, int windows, int input_type, const std::vector<io::Window>& w,
+                 float* out, const std::string& source) {
+  if (static_dim < 1 || windows < 1) throw Error(source, "", "a pdf stream needs at least one static dimension and one window");
+  if (input_type < 0 || input_type > 2) throw Error(source, "", "input type " + std::to_string(input_type) + " (expected 0, 1 or 2)");
+  const std::size_t width = static_cast<std::size_t>(static_dim) * static_cast<std::size_t>(windows), frame = 2 * width;
+  const int T = static_cast<int>(values / frame);
+  const std::size_t M = static_cast<std::size_t>(static_dim);
+  solve(
+      T, static_dim, windows, w,
+      [&](int t, int j, double& mean, double& prec) {
+        const float* f = raw + static_cast<std::size_t>(t) * frame;
+        const double a = f[j], b = f[width + static_cast<std::size_t>(j)];
+        auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
+        if (input_type == 0) {
+          if (!(b > 0)) throw Error(source, where(), "variance must be positive, found " + std::to_string(b));
+          mean = a;
+          prec = 1.0 / b;
+        } else {
+          if (b < 0) throw Error(source, where(), "inverse variance must not be negative, found " + std::to_string(b));
+          prec = b;
+          mean = input_type == 1 ? a : (b > 0 ? a / b : 0.0);
+        }
+      },
+      [&](int t, int m, double c) { out[static_cast<std::size_t>(t) * M + static_cast<std::size_t>(m)] = static_cast<float>(c); });
 }
 
 PdfSequence pdfs_from_stream(const std::vector<float>& raw, int static_dim, int windows, int input_type, const std::string& source) {

@@ -103,8 +103,7 @@ void JointAccumulators::add(const float* x, const float* y, int state, double g)
 }
 
 std::optional<double> accumulate_joint(const ModelSet& set, const ForwardBackward& fb, const io::ParamFile& feats,
-                                       const std::vector<int>& models, const io::ParamFile& acoustic, double beam,
-                                       JointAccumulators& acc) {
+                                       const std::vector<int>& models, const io::ParamFile& acoustic, double beam, JointAccumulators& acc) {
   if (acoustic.dim != acc.acoustic_dim)
     throw Error("acoustic features of " + std::to_string(acoustic.dim) + " values a frame, the statistics have " +
                 std::to_string(acc.acoustic_dim));

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <sys/stat.h>
+
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 
@@ -12,13 +14,30 @@ namespace glossa::io {
 
 std::vector<float> read_raw_floats(const std::string& path, int dim) {
   if (dim <= 0) throw Error(path, "", "frame dimension must be positive");
-  std::string bytes = read_file(path);
+  std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+  if (!f) throw Error(path, "", std::string("cannot open: ") + std::strerror(errno));
+  // Straight into the floats: the file's size when it has one, else doubling for a pipe.
+  std::vector<float> data;
+  struct stat st {};
+  std::size_t capacity = fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) / 4 + 1 : 1 << 16;
+  data.resize(capacity);
+  std::size_t bytes = 0;
+  for (;;) {
+    char* at = reinterpret_cast<char*>(data.data()) + bytes;
+    const std::size_t room = data.size() * 4 - bytes;
+    const std::size_t n = std::fread(at, 1, room, f);
+    bytes += n;
+    if (n < room) break;
+    data.resize(data.size() * 2);
+  }
+  const bool bad = std::ferror(f);
+  if (f != stdin) std::fclose(f);
+  if (bad) throw Error(path, "", "read error");
   const std::size_t frame_bytes = 4 * static_cast<std::size_t>(dim);
-  if (bytes.size() % frame_bytes != 0)
-    throw Error(path, at_byte(static_cast<long long>(bytes.size() - bytes.size() % frame_bytes)),
-                "stream of " + std::to_string(bytes.size()) + " bytes is not a whole number of " + std::to_string(dim) + "-float frames");
-  std::vector<float> data(bytes.size() / 4);
-  std::memcpy(data.data(), bytes.data(), bytes.size());
+  if (bytes % frame_bytes != 0)
+    throw Error(path, at_byte(static_cast<long long>(bytes - bytes % frame_bytes)),
+                "stream of " + std::to_string(bytes) + " bytes is not a whole number of " + std::to_string(dim) + "-float frames");
+  data.resize(bytes / 4);
   for (std::size_t i = 0; i < data.size(); ++i)
     if (!std::isfinite(data[i]))
       throw Error(path, at_byte(static_cast<long long>(4 * i)), "value is not a finite number (frame " + std::to_string(i / dim) + ")");

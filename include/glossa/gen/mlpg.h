@@ -47,6 +47,12 @@ std::vector<double> mlpg(const PdfSequence& pdfs, const std::vector<io::Window>&
 // Writes frames x static_dim into `out` (no allocation there: arrays from elsewhere, numpy's).
 void mlpg(const PdfView& pdfs, const std::vector<io::Window>& windows, double* out);
 
+// Straight from SPTK mlpg's input stream (below) to float32 frames x static_dim in `out`,
+// without a copy of the pdfs between: what `mlpg` does in pdf mode. values: the stream's
+// length in floats (whole frames are used). The same errors as pdfs_from_stream.
+void mlpg_stream(const float* stream, std::size_t values, int static_dim, int windows, int input_type,
+                 const std::vector<io::Window>& windows_used, float* out, const std::string& source);
+
 // The pdfs of SPTK mlpg's input stream: per frame static_dim * windows means, then as many
 // variances (input_type 0), inverse variances (1), or (2) means times inverse variances and
 // the inverse variances. Whole frames only (a trailing part is ignored). Throws glossa::Error

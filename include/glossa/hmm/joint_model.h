@@ -49,8 +49,7 @@ struct JointAccumulators {
 // Returns the log likelihood, or nullopt if no path survives (nothing added).
 // fb must be over `set`.
 std::optional<double> accumulate_joint(const ModelSet& set, const ForwardBackward& fb, const io::ParamFile& feats,
-                                       const std::vector<int>& models, const io::ParamFile& acoustic, double beam,
-                                       JointAccumulators& acc);
+                                       const std::vector<int>& models, const io::ParamFile& acoustic, double beam, JointAccumulators& acc);
 
 // Means and covariances from the sums; a state seen for less than min_occupancy frames gets no
 // acoustic side. ridge adds ridge * its variance to each diagonal element of S_yy (shrinkage
