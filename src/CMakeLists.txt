@@ -86,7 +86,8 @@ glossa_library(gen SOURCES
   gen/mlpg.cc
   gen/global_variance.cc
   gen/model_sequence.cc
-  gen/model_system.cc USES tree)
+  gen/model_system.cc
+  gen/text_labels.cc USES tree)
 
 # audio: sound files (libsndfile), audio-rate conversion (libsamplerate), HTK's MFCCs (FFTW)
 glossa_library(audio SOURCES

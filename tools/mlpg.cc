@@ -35,6 +35,7 @@
 #include "cli/cli.h"
 #include "glossa/gen/mlpg.h"
 #include "glossa/gen/model_system.h"
+#include "glossa/gen/text_labels.h"
 #include "glossa/io/htk_param.h"
 #include "glossa/io/raw_float.h"
 #include "glossa/tree/context.h"
@@ -50,6 +51,8 @@ struct Options {
   // model mode
   std::vector<std::string> mmfs, window_files;
   std::string tree_file, list_file, label, state_labels, gv_file, joint_file, acoustic_file, ci = "sil,sp", skip = "sp";
+  std::string pinyin, lexicon;
+  double rate = 1.0;
   std::string dur_mmf, dur_tree, dur_list, split = "durations";
   long long period = 50000;
   bool triphones = false;
@@ -89,7 +92,8 @@ void write_output(const Options& o, const std::vector<double>& c, int dim,
 }
 
 int model_mode(const Options& o) {
-  if (o.label.empty()) throw CLI::ValidationError("LABEL", "model mode needs a label file");
+  if (o.pinyin.empty() == o.label.empty()) throw CLI::ValidationError("LABEL", "model mode needs a label file or --pinyin, not both");
+  if (o.pinyin.empty() != o.lexicon.empty()) throw CLI::ValidationError("--pinyin/--lexicon", "go together");
   if ((!o.dur_tree.empty() || !o.dur_list.empty()) && o.dur_mmf.empty())
     throw CLI::ValidationError("--dur-tree/--dur-list", "go with --dur-mmf");
   if (o.joint_file.empty() != o.acoustic_file.empty()) throw CLI::ValidationError("--joint/--acoustic", "go together");
@@ -100,7 +104,8 @@ int model_mode(const Options& o) {
     files.dur_tree = o.dur_tree;
   }
   const gen::ModelSystem system(files);
-  io::Labels labels = io::read_htk_labels(o.label);
+  const std::string source = o.pinyin.empty() ? o.label : "--pinyin";
+  io::Labels labels = o.pinyin.empty() ? io::read_htk_labels(o.label) : gen::pinyin_labels(o.pinyin, io::read_lexicon(o.lexicon), source);
   if (o.triphones) {
     tree::ContextOptions co;
     co.independent.clear();
@@ -114,12 +119,13 @@ int model_mode(const Options& o) {
   gen::GenerateOptions go;
   go.period = o.period;
   go.gv_iterations = o.gv_iterations;
+  go.rate = o.rate;
   io::ParamFile acoustic;
   if (!o.acoustic_file.empty()) {
     acoustic = io::read_param_file(o.acoustic_file);
     go.acoustic = &acoustic;
   }
-  const gen::Trajectory tr = system.generate(labels, o.label, go);
+  const gen::Trajectory tr = system.generate(labels, source, go);
   if (!o.state_labels.empty()) io::write_htk_labels(o.state_labels, gen::state_labels(labels, tr.spans, o.period));
   write_output(o, tr.values, tr.static_dim, tr.kind);
   return 0;
@@ -203,6 +209,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"durations", "proportional"}));
   app.add_option("-w,--window", o.window_files, "HTS window file, repeatable [eq. 1-2]")->type_name("FILE")->allow_extra_args(false);
+  app.add_option("--pinyin", o.pinyin, "a sentence in tone-numbered pinyin instead of LABEL (untimed, through --lexicon)")
+      ->type_name("TEXT");
+  app.add_option("--lexicon", o.lexicon, "with --pinyin: syllable -> phones (HTK dictionary)")->type_name("FILE");
+  app.add_option("--rate", o.rate, "speaking rate of untimed phones with --dur-mmf (hts_engine's -r: 2 = twice as fast)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10.0));
   app.add_flag("--triphones", o.triphones, "expand monophone labels to triphones first (mono2tri's convention)");
   app.add_option("--ci", o.ci, "with --triphones: context-independent phones")->capture_default_str();
   app.add_option("--skip", o.skip, "with --triphones: phones context looks through")->capture_default_str();

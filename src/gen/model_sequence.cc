@@ -110,6 +110,11 @@ int frames_of(long long start, long long end, long long period) {
 std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set, long long period,
                                      const std::string& source, const DurationModels& durations) {
   std::vector<StateSpan> out;
+  struct Pending {  // a state of an untimed phone with a duration model: placed after the loop
+    std::size_t span;
+    double mean, var;
+  };
+  std::vector<Pending> pending;
   const bool state_level = !labels.empty() && std::all_of(labels.begin(), labels.end(),
                                                           [](const io::Label& l) { return io::parse_state_name(l.name) && l.timed(); });
   for (std::size_t k = 0; k < labels.size(); ++k) {
@@ -150,7 +155,8 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
         if (frames < 0) throw Error(source, place, "label ends before it starts");
         split = split_by_durations(frames, ds.mean, ds.var);
       } else {
-        for (double m : ds.mean) split.push_back(std::max(1, static_cast<int>(std::lround(m))));
+        split.assign(r.states.size(), 0);
+        for (std::size_t s = 0; s < r.states.size(); ++s) pending.push_back({out.size() + s, ds.mean[s], ds.var[s]});
       }
     } else if (l.timed()) {
       const int frames = frames_of(l.start, l.end, period);
@@ -162,6 +168,20 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
       for (double d : expected) split.push_back(std::max(1, static_cast<int>(std::lround(d))));
     }
     for (std::size_t s = 0; s < r.states.size(); ++s) out.push_back({k, static_cast<int>(s) + 2, r.states[s], split[s]});
+  }
+  if (!pending.empty()) {
+    if (!(durations.rate > 0)) throw Error(source, "", "the speaking rate must be positive");
+    double sum_mean = 0, sum_var = 0;
+    for (const Pending& p : pending) {
+      sum_mean += p.mean;
+      sum_var += p.var;
+    }
+    const double total = sum_mean / durations.rate;
+    const double rho = sum_var > 0 ? (total - sum_mean) / sum_var : 0.0;
+    std::vector<double> d;
+    for (const Pending& p : pending) d.push_back(std::max(p.mean + rho * p.var, 1e-6));
+    const std::vector<int> frames = split_frames(static_cast<int>(std::lround(total)), d);
+    for (std::size_t i = 0; i < pending.size(); ++i) out[pending[i].span].frames = frames[i];
   }
   return out;
 }

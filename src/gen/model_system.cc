@@ -73,7 +73,7 @@ void condition_on_acoustics(PdfSequence& pdfs, const std::vector<StateSpan>& spa
 Trajectory ModelSystem::generate(const io::Labels& labels, const std::string& source, const GenerateOptions& o) const {
   if (labels.empty()) throw Error(source, "", "no labels");
   DurationModels durations;
-  if (dur_resolver_ && !o.proportional) durations = {&dur_set_, dur_resolver_.get()};
+  if (dur_resolver_ && !o.proportional) durations = {&dur_set_, dur_resolver_.get(), o.rate};
   Trajectory tr;
   tr.spans = assign_states(labels, *resolver_, set_, o.period, source, durations);
   PdfSequence pdfs = pdfs_of(tr.spans, set_, static_cast<int>(windows_.size()));

@@ -6,7 +6,8 @@
 // the same centre phone), in that order. State durations come from a state-level label
 // (HSMMAlign's "name[k]" lines); else, with state-duration models (hmm/state_durations.h), a
 // timed phone's frames go to its states as HTS shares them, d_i = mu_i + rho sigma_i^2 with the
-// one rho that makes them sum to the phone, and an untimed phone takes the means; else the
+// one rho that makes them sum to the phone, and untimed phones take the means (or, at another
+// speaking rate, mu_i + rho sigma_i^2 with one rho for the sentence, as hts_engine); else the
 // phone's frames are shared in proportion to the expected durations 1/(1 - a_ii) (largest
 // remainders, so the phone keeps its frame count), or an untimed phone takes those.
 #pragma once
@@ -50,9 +51,13 @@ std::vector<int> split_frames(int frames, const std::vector<double>& weights);
 std::vector<int> split_by_durations(int frames, const std::vector<double>& mean, const std::vector<double>& var);
 
 // State-duration models and how to find a label's: by name, a tied list, or their own trees.
+// rate: the speaking rate for untimed phones (hts_engine's -r): the sentence lasts sum(mu) /
+// rate frames, each state d_i = mu_i + rho sigma_i^2 with the one rho that makes them sum to
+// that, rounded by largest remainders over the sentence (so its total is exact).
 struct DurationModels {
   const hmm::ModelSet* set = nullptr;
   const ModelResolver* resolver = nullptr;
+  double rate = 1.0;
 };
 
 struct StateSpan {

@@ -36,6 +36,7 @@ struct SystemFiles {
 struct GenerateOptions {
   long long period = 50000;     // frame period, 100 ns: label times to frames
   bool proportional = false;    // share timed phones by 1/(1 - a_ii) even with duration models
+  double rate = 1.0;            // speaking rate of untimed phones with duration models (hts_engine's -r)
   bool global_variance = true;  // apply the system's GV when it has one
   int gv_iterations = 20;
   // With a joint model: the utterance's frame-synchronous acoustic features; each frame's
