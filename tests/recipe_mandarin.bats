@@ -25,11 +25,11 @@ setup_file() {
 
 @test "Table 1 is printed and saved: 7 rows per system, RMS in mm, the paper's numbers, the synthetic statement" {
   grep -q "^| T1x |" "$BATS_FILE_TMPDIR/out"
-  [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 21 ]  # aligned, true, and conditioned on the speech
+  [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 28 ]  # aligned, true, conditioned on the speech, from text
   grep -q "SYNTHETIC" "$E/results.md"
   grep -q "| Average | .* | .* | 2.58 | 2.06 |" "$E/results.md"
-  # 2 systems x (2 durations x 2 splits + aligned conditioned on the speech) x 7
-  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 70 ]
+  # 2 systems x (2 durations x 2 splits + aligned conditioned on the speech + from text) x 7
+  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 84 ]
   # every RMS finite and plausible (a tongue sensor predicted within 10 mm), correlations in [-1, 1]
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 10 && $5 >= -1 && $5 <= 1) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
 }
@@ -43,6 +43,17 @@ setup_file() {
       fail "$sys $dur: the duration models do not beat the proportional split"
   done; done
   [ -s "$E/tri/dur/trees" ] && [ -s "$E/tri/dur/tiedlist" ]
+}
+
+@test "from text alone: durations predicted, the duration error reported, and the text-only tongue further off than the aligned one" {
+  [ -s "$E/durations.tsv" ]
+  awk -F'\t' 'NR > 1 && !($2 > 100 && $3 > 0 && $3 < 200) { print; bad = 1 } END { exit bad }' "$E/durations.tsv"
+  grep -q "^Duration error of the [0-9]* test phones" "$E/results.md"
+  grep -q "The gap between text-only and aligned durations, triphones: +" "$E/results.md"
+  # the prediction says the prompt's phones (sil, initials and finals, sp at the comma, sil)
+  id=$(head -1 "$E/corpus/test.list")
+  [ "$(awk 'NF == 4 { sub(/^.*-/, "", $4); sub(/\+.*$/, "", $4); print $4 }' "$E/gen/tri.text/$id.states" | tr '\n' ' ')" = \
+    "$(awk '{ print $3 }' "$E/gen/labels/true/$id.lab" | tr '\n' ' ')" ]
 }
 
 @test "every final MMF says the kind of the features it was trained on, as HERest and HVite require" {

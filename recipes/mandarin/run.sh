@@ -17,7 +17,8 @@
 #   5  generation (mlpg) for the test sentences, phone durations from the alignment and, to
 #      compare, from the true labels, with monophones and triphones; each phone's frames shared
 #      among its states by the duration models and, to compare, in proportion (1/(1 - a_ii));
-#      and, beyond the paper, with each state's Gaussian conditioned on the test speech's MFCCs
+#      and, beyond the paper, with each state's Gaussian conditioned on the test speech's MFCCs,
+#      and from the prompt's text alone (durations predicted by the duration models)
 #   6  evaluation: Table 1 (RMS in mm and correlation per channel) -> EXP/results.{md,tsv}
 #   7  animation: tdeform on the default tongue for --anim test sentences (OBJ sequences, with
 #      and without volume preservation), pictures, track plots, a video with the sound, and a
@@ -257,6 +258,21 @@ if in_stage 5; then
         mlpg ${model[*]} ${durs[*]} --joint '$exp/$sys/joint/joint' --acoustic '$exp/am/mfc/'\$id.mfc ${windows[*]} \
           -o '$out/'\$id.norm.f32 '$exp/gen/labels/aligned/'\$id.lab || exit 1
         '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
+      done"
+    rm -f "$out"/test.list.[0-9]*
+    # gen/SYS.text: from the prompt's pinyin alone, durations predicted by the duration models;
+    # warped onto the true timing to be compared (local/warp_to_labels.sh, which also writes the
+    # duration error)
+    out=$exp/gen/$sys.text
+    mkdir -p "$out"
+    n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
+    jobstep "gen.$sys.text" "$n" "$exp/log/gen.$sys.text.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
+        pinyin=\$(awk -F'\t' -v id=\$id '\$1 == id { print \$NF }' '$corpus/prompts.tsv')
+        mlpg ${model[*]} ${durs[*]} ${windows[*]} --pinyin \"\$pinyin\" --lexicon '$conf/lexicon' --state-labels '$out/'\$id.states \
+          -o '$out/'\$id.pred.norm.f32 || exit 1
+        '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.pred.norm.f32 > '$out/'\$id.pred.f32 || exit 1
+        '$root/recipes/mandarin/local/warp_to_labels.sh' 6 '$out/'\$id.pred.f32 '$out/'\$id.states '$exp/gen/labels/true/'\$id.lab \
+          '$out/'\$id.durations > '$out/'\$id.f32 || exit 1
       done"
     rm -f "$out"/test.list.[0-9]*
   done

@@ -4,7 +4,8 @@
 # durations from the forced alignment of the speech (the paper's setting) and, to compare,
 # from the true labels; each phone's frames shared among its states by the state-duration
 # models and, to compare, in proportion; and each state's Gaussian conditioned on the test
-# speech's MFCCs (joint acoustic-articulatory states). Writes EXP/results.tsv and EXP/results.md.
+# speech's MFCCs (joint acoustic-articulatory states); and from the text alone, durations
+# predicted. Writes EXP/results.tsv, EXP/durations.tsv and EXP/results.md.
 #
 #   recipes/mandarin/local/table1.sh --corpus DIR --exp DIR
 set -euo pipefail
@@ -15,8 +16,9 @@ corpus="" exp=""
 ids=$(cat "$corpus/test.list")
 {
   printf 'system\tdurations\tchannel\trms_mm\tcorrelation\tframes\tsplit\n'
-  for sys in mono tri; do for dur in aligned true; do for split in durations proportional joint; do
+  for sys in mono tri; do for dur in aligned true text; do for split in durations proportional joint; do
     gen=$exp/gen/$sys.$dur
+    [ "$dur" = text ] && [ "$split" != durations ] && continue
     [ "$split" = proportional ] && gen=$gen.prop
     if [ "$split" = joint ]; then [ "$dur" = aligned ] || continue; gen=$gen.joint; fi
     SYS=$sys DUR=$dur SPLIT=$split perl -e '
@@ -37,6 +39,14 @@ ids=$(cat "$corpus/test.list")
       printf "%s\t%s\tAverage\t%.3f\t%.3f\t%d\t%s\n", $ENV{SYS}, $ENV{DUR}, $ra, $ca, $n, $ENV{SPLIT}' "$exp/feats/ref" "$gen" $ids
   done; done; done
 } > "$exp/results.tsv"
+# the duration error of the text-only route: RMS over the test phones of predicted - true (ms)
+{
+  printf 'system\tphones\trms_ms\tmean_true_ms\n'
+  for sys in mono tri; do
+    cat "$exp/gen/$sys.text/"*.durations | awk -F'\t' -v s=$sys '{ n++; e += ($3 - $2) ^ 2; t += $2 }
+      END { printf "%s\t%d\t%.1f\t%.1f\n", s, n, sqrt(e / n), t / n }'
+  done
+} > "$exp/durations.tsv"
 
 # The Markdown table, laid out like Table 1, the paper's numbers beside ours.
 synthetic="$corpus (as given)"
@@ -48,9 +58,10 @@ if [ -f "$corpus/README.md" ] && grep -q SYNTHETIC "$corpus/README.md"; then
   fi
 fi
 awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v ntrain="$(wc -l < "$corpus/train.list")" '
-  NR > 1 && $7 == "durations" { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; frames = $6 }
-  NR > 1 && $7 == "proportional" { prop[$1, $2, $3] = $4 }
-  NR > 1 && $7 == "joint" { joint[$1, $3] = $4; jcor[$1, $3] = $5 }
+  FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "durations" { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; if ($2 != "text") frames = $6 }
+  FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "proportional" { prop[$1, $2, $3] = $4 }
+  FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "joint" { joint[$1, $3] = $4; jcor[$1, $3] = $5 }
+  FILENAME ~ /durations.tsv$/ && FNR > 1 { durms[$1] = $3; durn = $2; durmean = $4 }
   END {
     split("T1x T1y T2x T2y T3x T3y Average", ch, " ")
     split("2.56 2.47 2.61 2.32 2.41 3.11 2.58", pm, " "); split("2.06 1.91 1.88 2.02 2.12 2.41 2.06", pt, " ")
@@ -94,5 +105,16 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
     print "| channel | monophone | monophone + acoustics | triphone | triphone + acoustics | corr. tri + acoustics |"
     print "|---|---|---|---|---|---|"
     for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], joint["mono", ch[i]], rms["tri", "aligned", ch[i]], joint["tri", ch[i]], jcor["tri", ch[i]]
-  }' "$exp/results.tsv" > "$exp/results.md"
+    print ""
+    print "From text alone: no speech, the prompt'"'"'s pinyin through the lexicon, every state'"'"'s duration"
+    print "predicted by the duration models (mlpg --pinyin; clustered duration trees for triphones). To"
+    print "be compared with the recording frame by frame, each predicted phone is stretched onto its"
+    print "true frames (local/warp_to_labels.sh); the duration error itself is below. RMS (mm):"
+    print ""
+    print "| channel | mono: aligned | mono: true | mono: text | tri: aligned | tri: true | tri: text | corr. tri: text |"
+    print "|---|---|---|---|---|---|---|---|"
+    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], rms["mono", "true", ch[i]], rms["mono", "text", ch[i]], rms["tri", "aligned", ch[i]], rms["tri", "true", ch[i]], rms["tri", "text", ch[i]], cor["tri", "text", ch[i]]
+    print ""
+    printf "Duration error of the %d test phones (true mean %s ms): RMS %s ms with monophone duration models, %s ms with triphone ones. The gap between text-only and aligned durations, triphones: %+.3f mm.\n", durn, durmean, durms["mono"], durms["tri"], rms["tri", "text", "Average"] - rms["tri", "aligned", "Average"]
+  }' "$exp/results.tsv" "$exp/durations.tsv" > "$exp/results.md"
 # SPDX-License-Identifier: GPL-3.0-or-later
