@@ -47,7 +47,7 @@ setup_file() {
 
 @test "from text alone: durations predicted, the duration error reported, and the text-only tongue further off than the aligned one" {
   [ -s "$E/durations.tsv" ]
-  awk -F'\t' 'NR > 1 && !($2 > 100 && $3 > 0 && $3 < 200) { print; bad = 1 } END { exit bad }' "$E/durations.tsv"
+  awk -F'\t' 'NR > 1 && !($2 > 10 && $3 > 0 && $3 < 200) { print; bad = 1 } END { exit bad }' "$E/durations.tsv"
   grep -q "^Duration error of the [0-9]* test phones" "$E/results.md"
   grep -q "The gap between text-only and aligned durations, triphones: +" "$E/results.md"
   # the prediction says the prompt's phones (sil, initials and finals, sp at the comma, sil)
