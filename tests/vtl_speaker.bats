@@ -26,6 +26,11 @@ vtl_python() { "$GLOSSA_SOURCE/recipes/utils/vtl_python.sh"; }
   echo "$output" | grep -qP '^sp\t-\t-$'
   echo "$output" | grep -qP '^zh\td S\t.*tt-postalveolar-fricative'
   echo "$output" | grep -qP '^ang\ta N\t.*tb-velar-closure'
+  # the apical vowels follow the lexicon's use: ix after zh ch sh r, iy after z c s
+  [ "$(awk '$3 == "ix" { print $2 }' "$CONF/lexicon" | sort -u | tr '\n' ' ')" = "ch r sh zh " ]
+  [ "$(awk '$3 == "iy" { print $2 }' "$CONF/lexicon" | sort -u | tr '\n' ' ')" = "c s z " ]
+  echo "$output" | grep -qP '^ix\tZ\t.*tt-postalveolar-fricative'
+  echo "$output" | grep -qP '^iy\tz\t.*tt-alveolar-fricative'
 }
 
 @test "docs/corpus.md's mapping table is recipes/mandarin/conf/vtl.map" {
