@@ -120,4 +120,17 @@ vtl_python() { "$GLOSSA_SOURCE/recipes/utils/vtl_python.sh"; }
   id=$(head -1 "$E/anim.list")
   [ "$(ls "$E/anim/$id/frames" | wc -l)" -gt 20 ]
 }
+@test "text to speech and tongue in sync: predicted timing, a trajectory and VocalTractLab speech of one length" {
+  [ -s "$E/tri/dur/tied/durations.mmf" ] || skip "needs the trained run of the test before"
+  pinyin=$(awk -F'\t' '$1 == "cmn_0008" { print $NF }' "$E/corpus/prompts.tsv")
+  "$GLOSSA_SOURCE/recipes/mandarin/local/text2tongue.sh" --exp "$E" --rate 1.2 "$pinyin" "$T/t2t" 2> "$T/err" || { cat "$T/err"; false; }
+  frames=$(( $(stat -c %s "$T/t2t/utt.f32") / 24 ))
+  lab=$(tail -1 "$T/t2t/utt.lab" | awk '{ print $2 / 50000 }')
+  wav=$(wav_samples "$T/t2t/utt.wav" | awk '{ print $1 / 80 }')   # 5 ms frames of 16 kHz audio
+  awk -v f="$frames" -v l="$lab" -v w="$wav" 'BEGIN { exit !((f - l) ^ 2 < 1 && (f - w) ^ 2 <= 1) }' ||
+    fail "trajectory $frames frames, labels $lab, speech $wav"
+  # the predicted timing says the prompt's phones
+  [ "$(awk '{ print $3 }' "$T/t2t/utt.lab" | tr '\n' ' ')" = "$(awk '{ print $3 }' "$E/corpus/lab/cmn_0008.lab" | tr '\n' ' ')" ]
+  [ "$(ls "$T/t2t/anim/frames" | wc -l)" -gt 10 ]
+}
 # SPDX-License-Identifier: GPL-3.0-or-later
