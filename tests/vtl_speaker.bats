@@ -132,5 +132,6 @@ vtl_python() { "$GLOSSA_SOURCE/recipes/utils/vtl_python.sh"; }
   # the predicted timing says the prompt's phones
   [ "$(awk '{ print $3 }' "$T/t2t/utt.lab" | tr '\n' ' ')" = "$(awk '{ print $3 }' "$E/corpus/lab/cmn_0008.lab" | tr '\n' ' ')" ]
   [ "$(ls "$T/t2t/anim/frames" | wc -l)" -gt 10 ]
+  grep -q '"audio": *"audio.wav"' "$T/t2t/viewer/manifest.json"
 }
 # SPDX-License-Identifier: GPL-3.0-or-later

@@ -9,7 +9,8 @@
 #
 # --rate: speaking rate (hts_engine's -r; 1 = the duration models' means). --speech none makes
 # no audio (no VocalTractLab needed). OUT gets utt.lab (the predicted phone timing, HTK),
-# utt.states, utt.f32 (T1x..T3y, mm, 200 Hz), utt.wav (16 kHz, SYNTHETIC) and anim/.
+# utt.states, utt.f32 (T1x..T3y, mm, 200 Hz), utt.wav (16 kHz, SYNTHETIC), anim/ and viewer/
+# (the browser viewer's bundle, playing the speech with the tongue).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 conf=$root/recipes/mandarin/conf
@@ -43,5 +44,10 @@ fi
 read -r -a mean < <(awk '!/^#/ && NF == 3 { printf "%s ", $2 } END { print "" }' "$exp/feats/norm.stats")
 "$root/recipes/mandarin/local/animate.sh" --tongue "$build/share/glossa" --ref "${mean[*]:0:6}" "${wav_opt[@]}" \
   --prediction "$out/utt.f32" --out "$out/anim"
-echo "$0: $out/utt.lab (predicted timing), $out/utt.f32 (T1x..T3y, mm, 200 Hz)${wav_opt:+, $out/utt.wav (speech)}, $out/anim/" >&2
+# the browser viewer's bundle: the tongue with the speech it was made for
+"$root/recipes/steps/make_viewer_bundle.sh" --mesh "$build/share/glossa/tongue.off" --keys "$build/share/glossa/tongue.keys" \
+  --trajectory "$out/utt.f32" --registration "$out/anim/registration" "${wav_opt[@]}" --title "$pinyin (from text)" --synthetic \
+  "$out/viewer" 2> "$out/viewer.log" || { cat "$out/viewer.log" >&2; exit 1; }
+echo "$0: $out/utt.lab (predicted timing), $out/utt.f32 (T1x..T3y, mm, 200 Hz)${wav_opt:+, $out/utt.wav (speech)}, $out/anim/," \
+  "$out/viewer/ (python3 -m http.server -d $out/viewer 8000)" >&2
 # SPDX-License-Identifier: GPL-3.0-or-later
