@@ -5,7 +5,9 @@
 #include "bindings.h"
 #include "glossa/gen/mlpg.h"
 #include "glossa/gen/model_system.h"
+#include "glossa/gen/text_labels.h"
 #include "glossa/io/label.h"
+#include "glossa/io/lexicon.h"
 #include "glossa/tree/context.h"
 
 namespace glossa::python {
@@ -86,7 +88,7 @@ void bind_gen(py::module_& m) {
       .def(
           "generate",
           [](const gen::ModelSystem& s, const py::object& labels, bool triphones, long long period, bool proportional, bool gv,
-             bool state_labels, const py::object& acoustic) -> py::object {
+             bool state_labels, const py::object& acoustic, double rate) -> py::object {
             std::string source;
             io::Labels l = labels_of(labels, source);
             if (triphones) l = tree::expand_triphones(l, tree::ContextOptions{});
@@ -94,6 +96,7 @@ void bind_gen(py::module_& m) {
             o.period = period;
             o.proportional = proportional;
             o.global_variance = gv;
+            o.rate = rate;
             io::ParamFile speech;
             if (!acoustic.is_none()) {
               speech = is_path(acoustic) ? io::read_param_file(path_or_empty(acoustic)) : acoustic.cast<io::ParamFile>();
@@ -109,17 +112,26 @@ void bind_gen(py::module_& m) {
             return py::make_tuple(c, gen::state_labels(l, t.spans, period));
           },
           py::arg("labels"), py::kw_only(), py::arg("triphones") = false, py::arg("period") = 50000, py::arg("proportional") = false,
-          py::arg("gv") = true, py::arg("state_labels") = false, py::arg("acoustic") = py::none(),
+          py::arg("gv") = true, py::arg("state_labels") = false, py::arg("acoustic") = py::none(), py::arg("rate") = 1.0,
           "The trajectory for timed (or untimed) phone labels, a label file or a list of Label: shape (T, M), mm for "
           "articulatory models. triphones=True expands monophone labels first (mono2tri's convention). With "
           "state_labels=True, also the state durations used, as labels. period: the frame period, 100 ns. With a "
           "joint system (joint=, from hmmjoint), acoustic= is the utterance's speech features (an HtkFile or its path), "
-          "as mlpg --joint --acoustic.")
+          "as mlpg --joint --acoustic. rate: the speaking rate of untimed labels with duration models (mlpg --rate).")
       .def_property_readonly("has_durations", &gen::ModelSystem::has_durations)
       .def_property_readonly("has_global_variance", &gen::ModelSystem::has_global_variance)
       .def_property_readonly("has_joint", &gen::ModelSystem::has_joint)
       .def_property_readonly("models", &gen::ModelSystem::models, py::return_value_policy::reference_internal);
 
+  m.def(
+      "pinyin_labels",
+      [](const std::string& sentence, const py::object& lexicon) {
+        const std::string path = path_or_empty(lexicon);
+        return gen::pinyin_labels(sentence, io::read_lexicon(path), "pinyin");
+      },
+      py::arg("sentence"), py::arg("lexicon"),
+      "A tone-numbered pinyin sentence as untimed phone labels (sil, phones, sp at inner pauses, sil) through an "
+      "HTK-dictionary lexicon file, as mlpg --pinyin spells it.");
   m.def(
       "expand_triphones",
       [](const io::Labels& l, const std::vector<std::string>& independent, const std::vector<std::string>& skip) {

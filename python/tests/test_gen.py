@@ -103,3 +103,17 @@ def test_joint_generation_is_the_programs(tmp_path, trained):
     assert not np.array_equal(c, glossa.ModelSystem(mmf).generate(lab))
     with pytest.raises(glossa.Error, match="a joint model needs the utterance's acoustic features"):
         system.generate(lab)
+
+
+def test_from_text_is_the_programs(tmp_path, trained):
+    mmf = trained / "hmm1" / "hmmdefs"
+    run("hmmdur", "-H", mmf, "-S", trained / "train.scp", "-I", trained / "train.mlf", "-M", tmp_path / "dur")
+    (tmp_path / "lexicon").write_text("ma p2 p3\nni p4\n")
+    dur = tmp_path / "dur" / "durations.mmf"
+    run("mlpg", "-H", mmf, "--dur-mmf", dur, "--pinyin", "ma1 ni3", "--lexicon", tmp_path / "lexicon", "--rate", 1.3,
+        "-o", tmp_path / "t.f32")
+    prog = np.fromfile(tmp_path / "t.f32", dtype=np.float32).reshape(-1, 1)
+    assert [l.name for l in glossa.pinyin_labels("ma1 , ni3 .", tmp_path / "lexicon")] == ["sil", "p2", "p3", "sp", "p4", "sil"]
+    labels = glossa.pinyin_labels("ma1 ni3", tmp_path / "lexicon")
+    c = glossa.ModelSystem(mmf, dur_mmf=dur).generate(labels, rate=1.3)
+    assert (c.astype(np.float32) == prog).all()
