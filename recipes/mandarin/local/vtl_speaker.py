@@ -21,8 +21,8 @@
 # (mm, origin at the upper incisor edge, x anterior, y up): T1 = TT, T2 = TM, T3 = TB, and
 # UL, LL, JAW as extra columns. Audio and EMA are cut or padded to the labels' end.
 #
-# An utterance whose gestural score and settings have not changed since its outputs were written
-# (CACHE-DIR/<id>.key) is skipped. --check-units makes a score for every unit of UNITS and fails
+# An utterance whose gestural score, rendering (RENDERING below) and VocalTractLab version have
+# not changed since its outputs were written (CACHE-DIR/<id>.key) is skipped. --check-units makes a score for every unit of UNITS and fails
 # unless VocalTractLab gave each non-pause unit a gesture (an unknown symbol is silently a pause
 # in VocalTractLab, so this is how a mapping is proven).
 import argparse
@@ -44,6 +44,10 @@ VTL_RATE = 44100        # Hz, VocalTractLab's audio rate
 OUT_RATE = 16000        # Hz, the corpus's audio rate
 GAIN = 4.0              # VTL's speech peaks near 0.13; this puts it near -6 dB full scale
 HTK_UNIT = 1e-7         # seconds per HTK label time unit
+MAX_SLOPE = 75.0        # st/s: VocalTractLab refuses an f0 slope beyond 80
+# What the outputs are made from besides the gestural score (which holds the segments, the f0
+# and the pressure): bump when the audio or EMA rendering below changes, so the cache knows.
+RENDERING = "1: gain 4, 16 kHz by sndfile-resample -c 0, EMA in mm from the incisor edge, cut to the labels"
 
 # VocalTractLab's SAMPA symbols (its Sampa.cpp): anything else it silently takes as a pause.
 VTL_SYMBOLS = set("""a: e: i: o: u: E: 2: y: a e i o u E 2 y I O U 9 Y @ 6
@@ -53,8 +57,14 @@ PAUSE = "-"
 
 # Tones as target-approximation f0 targets (semitones re 1 Hz; slope in st/s over the
 # syllable): Chao's five levels on 76..88 st (81..162 Hz). Tone 3 is the low target it has in
-# connected speech; tone 5 (neutral) a mid level.
+# connected speech; tone 5 (neutral) a mid level. Slopes are kept within VocalTractLab's
+# range (a very short falling syllable falls less).
 def tone_target(tone, duration):
+    value, slope = _tone_target(tone, duration)
+    return value, max(-MAX_SLOPE, min(MAX_SLOPE, slope))
+
+
+def _tone_target(tone, duration):
     level = lambda k: 76.0 + 3.0 * (k - 1)
     if tone == 1:
         return level(5), 0.0
@@ -277,7 +287,7 @@ def write_wav16(path, samples, rate):
         w.writeframes(pcm.tobytes())
 
 
-def speak(uid, pinyin, args, units, lexicon, api, origin, script_digest):
+def speak(uid, pinyin, args, units, lexicon, api, origin):
     labels = read_labels(os.path.join(args.lab_dir, uid + ".lab"))
     end = labels[-1][1]
     spans = syllable_spans(uid, pinyin, labels, lexicon)
@@ -290,8 +300,8 @@ def speak(uid, pinyin, args, units, lexicon, api, origin, script_digest):
         set_pressure_tier(score, labels, units, end)
         with open(score, "rb") as f:
             score_bytes = f.read()
-        key = hashlib.sha256(b"\0".join([script_digest, vtl.get_version().encode(), score_bytes,
-                                         f"{end:.7f} {GAIN} {OUT_RATE}".encode()])).hexdigest()
+        key = hashlib.sha256(b"\0".join([RENDERING.encode(), vtl.get_version().encode(), score_bytes,
+                                         f"{end:.7f}".encode()])).hexdigest()
         wav_path = os.path.join(args.wav_dir, uid + ".wav")
         ema_path = os.path.join(args.ema_dir, uid + ".tsv")
         key_path = os.path.join(args.cache_dir, uid + ".key")
@@ -405,9 +415,7 @@ def main():
             os.makedirs(d, exist_ok=True)
         api = ctypes.CDLL(os.path.join(os.path.dirname(vtl.__file__), "libVocalTractLabApi.so"))
         origin = incisor_origin(api)
-        with open(os.path.abspath(__file__), "rb") as f:
-            script_digest = hashlib.sha256(f.read()).digest()
-        made = sum(speak(uid, pinyin, args, units, lexicon, api, origin, script_digest)
+        made = sum(speak(uid, pinyin, args, units, lexicon, api, origin)
                    for uid, pinyin in prompts)
         print(f"{PROG}: {made} utterances made, {len(prompts) - made} unchanged", file=sys.stderr)
     except (Failure, OSError, vtl.VtlApiError if hasattr(vtl, "VtlApiError") else Failure) as e:
