@@ -15,7 +15,7 @@ namespace glossa::gen {
 // sil, each syllable's phones (its tone taken off, spelt by the lexicon), `sp` for a pause
 // (, . ? ! ;) between syllables, sil. Throws glossa::Error naming `source` for a syllable the
 // lexicon lacks or a sentence without syllables.
-io::Labels pinyin_labels(const std::string& sentence, const io::Lexicon& lexicon, const std::string& source,
-                         const std::string& sil = "sil", const std::string& sp = "sp");
+io::Labels pinyin_labels(const std::string& sentence, const io::Lexicon& lexicon, const std::string& source, const std::string& sil = "sil",
+                         const std::string& sp = "sp");
 
 }  // namespace glossa::gen
