@@ -38,6 +38,26 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
 
 namespace {
 
+// Element j of frame t of SPTK mlpg's input stream (a, b: its mean-side and variance-side
+// values) as a mean and a precision, by input type; throws naming the frame and element.
+void decode_stream_pdf(double a, double b, int input_type, int t, std::size_t j, const std::string& source, double& mean, double& prec) {
+  auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
+  if (input_type == 0) {
+    if (!(b > 0)) throw Error(source, where(), "variance must be positive, found " + std::to_string(b));
+    mean = a;
+    prec = 1.0 / b;
+  } else {
+    if (b < 0) throw Error(source, where(), "inverse variance must not be negative, found " + std::to_string(b));
+    prec = b;
+    mean = input_type == 1 ? a : (b > 0 ? a / b : 0.0);
+  }
+}
+
+void check_stream(int static_dim, int windows, int input_type, const std::string& source) {
+  if (static_dim < 1 || windows < 1) throw Error(source, "", "a pdf stream needs at least one static dimension and one window");
+  if (input_type < 0 || input_type > 2) throw Error(source, "", "input type " + std::to_string(input_type) + " (expected 0, 1 or 2)");
+}
+
 // The exact solution for every static dimension at once: the band of W'U^-1W and the
 // right-hand side are laid out dimension-fastest, so each step of the build, of the L D L'
 // factorisation and of the substitutions runs over the M dimensions in one contiguous inner
@@ -152,8 +172,7 @@ void mlpg(const PdfView& p, const std::vector<io::Window>& windows, double* out)
 
 void mlpg_stream(const float* raw, std::size_t values, int static_dim, int windows, int input_type, const std::vector<io::Window>& w,
                  float* out, const std::string& source) {
-  if (static_dim < 1 || windows < 1) throw Error(source, "", "a pdf stream needs at least one static dimension and one window");
-  if (input_type < 0 || input_type > 2) throw Error(source, "", "input type " + std::to_string(input_type) + " (expected 0, 1 or 2)");
+  check_stream(static_dim, windows, input_type, source);
   const std::size_t width = static_cast<std::size_t>(static_dim) * static_cast<std::size_t>(windows), frame = 2 * width;
   const int T = static_cast<int>(values / frame);
   const std::size_t M = static_cast<std::size_t>(static_dim);
@@ -161,24 +180,13 @@ void mlpg_stream(const float* raw, std::size_t values, int static_dim, int windo
       T, static_dim, windows, w,
       [&](int t, int j, double& mean, double& prec) {
         const float* f = raw + static_cast<std::size_t>(t) * frame;
-        const double a = f[j], b = f[width + static_cast<std::size_t>(j)];
-        auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
-        if (input_type == 0) {
-          if (!(b > 0)) throw Error(source, where(), "variance must be positive, found " + std::to_string(b));
-          mean = a;
-          prec = 1.0 / b;
-        } else {
-          if (b < 0) throw Error(source, where(), "inverse variance must not be negative, found " + std::to_string(b));
-          prec = b;
-          mean = input_type == 1 ? a : (b > 0 ? a / b : 0.0);
-        }
+        decode_stream_pdf(f[j], f[width + static_cast<std::size_t>(j)], input_type, t, static_cast<std::size_t>(j), source, mean, prec);
       },
       [&](int t, int m, double c) { out[static_cast<std::size_t>(t) * M + static_cast<std::size_t>(m)] = static_cast<float>(c); });
 }
 
 PdfSequence pdfs_from_stream(const std::vector<float>& raw, int static_dim, int windows, int input_type, const std::string& source) {
-  if (static_dim < 1 || windows < 1) throw Error(source, "", "a pdf stream needs at least one static dimension and one window");
-  if (input_type < 0 || input_type > 2) throw Error(source, "", "input type " + std::to_string(input_type) + " (expected 0, 1 or 2)");
+  check_stream(static_dim, windows, input_type, source);
   PdfSequence p;
   p.static_dim = static_dim;
   p.windows = windows;
@@ -191,16 +199,7 @@ PdfSequence pdfs_from_stream(const std::vector<float>& raw, int static_dim, int 
       const double a = raw[static_cast<std::size_t>(t) * frame + j];
       const double b = raw[static_cast<std::size_t>(t) * frame + p.width() + j];
       const std::size_t e = static_cast<std::size_t>(t) * p.width() + j;
-      auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
-      if (input_type == 0) {
-        if (!(b > 0)) throw Error(source, where(), "variance must be positive, found " + std::to_string(b));
-        p.mean[e] = a;
-        p.precision[e] = 1.0 / b;
-      } else {
-        if (b < 0) throw Error(source, where(), "inverse variance must not be negative, found " + std::to_string(b));
-        p.precision[e] = b;
-        p.mean[e] = input_type == 1 ? a : (b > 0 ? a / b : 0.0);
-      }
+      decode_stream_pdf(a, b, input_type, t, j, source, p.mean[e], p.precision[e]);
     }
   return p;
 }

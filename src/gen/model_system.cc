@@ -44,8 +44,7 @@ ModelSystem::ModelSystem(const SystemFiles& f) {
 
 namespace {
 
-// Each frame's Gaussian conditioned on its acoustic frame; a zero precision (a window past
-// the utterance's ends) stays zero.
+// Each frame's Gaussian conditioned on its acoustic frame (mlpg applies HTS's edge rule after).
 void condition_on_acoustics(PdfSequence& pdfs, const std::vector<StateSpan>& spans, const hmm::ModelSet& set,
                             const hmm::JointConditioner& joint, const io::ParamFile& acoustic, const std::string& source) {
   if (acoustic.dim != joint.acoustic_dim || acoustic.kind.to_string() != joint.acoustic_kind)
@@ -63,7 +62,7 @@ void condition_on_acoustics(PdfSequence& pdfs, const std::vector<StateSpan>& spa
       double* p = &pdfs.precision[t * D];
       for (std::size_t d = 0; d < D; ++d) {
         m[d] = mean[d];
-        if (p[d] > 0) p[d] = 1.0 / var[d];
+        p[d] = 1.0 / var[d];
       }
     }
 }

@@ -189,9 +189,8 @@ def segment_sequence(uid, labels, units):
     return "\n".join(lines) + "\n"
 
 
-def set_f0_tier(score_path, spans, end):
+def set_f0_tier(tree, spans, end):
     """Replace the score's default f0 tier by one target per syllable (pauses hold a mid level)."""
-    tree = ET.parse(score_path)
     tier = tree.getroot().find("gesture_sequence[@type='f0-gestures']")
     for g in list(tier):
         tier.remove(g)
@@ -207,10 +206,9 @@ def set_f0_tier(score_path, spans, end):
         add(*tone_target(tone, stop - start), stop - start)
         t = stop
     add(80.0, 0.0, end - t)
-    tree.write(score_path, encoding="unicode")
 
 
-def set_pressure_tier(score_path, labels, units, end):
+def set_pressure_tier(tree, labels, units, end):
     """Lung pressure per phrase, by VocalTractLab's own rule for a whole utterance (on 50 ms
     before a first plosive, else 20 ms; off 90 ms before a last p or k, 70 before t, else 120
     ms): without it the tract would phonate a schwa through every pause inside a sentence."""
@@ -224,7 +222,6 @@ def set_pressure_tier(score_path, labels, units, end):
             current = [start, stop, symbols[0], symbols[-1]]
             phrases.append(current)
         current[1], current[3] = stop, symbols[-1]
-    tree = ET.parse(score_path)
     tier = tree.getroot().find("gesture_sequence[@type='lung-pressure-gestures']")
     for g in list(tier):
         tier.remove(g)
@@ -243,10 +240,9 @@ def set_pressure_tier(score_path, labels, units, end):
         hold(0.0, max(on, t), 0.012)
         hold(8000.0, max(off, t + 0.01), 0.005)
     hold(0.0, max(end, t + 0.17), 0.012)
-    tree.write(score_path, encoding="unicode")
 
 
-def incisor_origin(api):
+def incisor_origin():
     """The upper incisor edge in the model's midsagittal plane (cm): the lowest midline vertex of
     the front of the upper teeth, which do not move."""
     teeth = vtl.get_surface_vertices(np.asarray(vtl.get_shape("a", "tract")), 0).reshape(-1, 3)
@@ -296,8 +292,10 @@ def speak(uid, pinyin, args, units, lexicon, api, origin):
         with open(seg, "w") as f:
             f.write(segment_sequence(uid, labels, units))
         vtl.phoneme_file_to_gesture_file(seg, score)
-        set_f0_tier(score, spans, end)
-        set_pressure_tier(score, labels, units, end)
+        tree = ET.parse(score)
+        set_f0_tier(tree, spans, end)
+        set_pressure_tier(tree, labels, units, end)
+        tree.write(score, encoding="unicode")
         with open(score, "rb") as f:
             score_bytes = f.read()
         key = hashlib.sha256(b"\0".join([RENDERING.encode(), vtl.get_version().encode(), score_bytes,
@@ -414,7 +412,7 @@ def main():
         for d in (args.wav_dir, args.ema_dir, args.cache_dir):
             os.makedirs(d, exist_ok=True)
         api = ctypes.CDLL(os.path.join(os.path.dirname(vtl.__file__), "libVocalTractLabApi.so"))
-        origin = incisor_origin(api)
+        origin = incisor_origin()
         made = sum(speak(uid, pinyin, args, units, lexicon, api, origin)
                    for uid, pinyin in prompts)
         print(f"{PROG}: {made} utterances made, {len(prompts) - made} unchanged", file=sys.stderr)
