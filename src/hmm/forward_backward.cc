@@ -9,7 +9,28 @@
 
 namespace glossa::hmm {
 
+namespace {
+
+double safe_log(double p) { return p > 0 ? std::log(p) : -std::numeric_limits<double>::infinity(); }
+
+}  // namespace
+
+ForwardBackward::LogTransitions::LogTransitions(const Transitions& t) : n(t.n) {
+  for (double v : t.a) la.push_back(safe_log(v));
+  pred_at.push_back(0);
+  succ_at.push_back(0);
+  for (int s = 1; s <= n - 2; ++s) {
+    for (int i = 1; i <= n - 2; ++i)
+      if (t.at(i, s) > 0) pred.push_back(i);
+    for (int j = 1; j <= n - 2; ++j)
+      if (t.at(s, j) > 0) succ.push_back(j);
+    pred_at.push_back(static_cast<int>(pred.size()));
+    succ_at.push_back(static_cast<int>(succ.size()));
+  }
+}
+
 ForwardBackward::ForwardBackward(const ModelSet& set) : set_(set) {
+  for (const Transitions& t : set.transitions) log_trans_.emplace_back(t);
   for (const State& s : set.states) {
     gconst_.push_back(s.gconst());
     std::vector<double> iv(s.var.size());
@@ -20,13 +41,27 @@ ForwardBackward::ForwardBackward(const ModelSet& set) : set_(set) {
 
 namespace {
 
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+
 // One model's place in the composite: its emitting states occupy [offset, offset + n).
 struct Segment {
-  const Transitions* t;
-  int n;  // emitting states
+  const ForwardBackward::LogTransitions* lt;
+  int trans;  // pool index of its matrix
+  int n;      // emitting states
   std::size_t offset;
-  double tee;  // a_{1,N}: entry straight to exit
+  double log_tee;  // log a_{1,N}: entry straight to exit
 };
+
+// log(sum exp(x[k])) over terms that are not -inf; the largest is factored out, so nothing
+// overflows. Also leaves each exp(x[k] - top) in x, for the callers that need the shares.
+double log_sum_shares(double* x, int k, double& top, double& total) {
+  top = kNegInf;
+  for (int i = 0; i < k; ++i) top = std::max(top, x[i]);
+  total = 0;
+  if (top == kNegInf) return kNegInf;
+  for (int i = 0; i < k; ++i) total += (x[i] = x[i] == top ? 1.0 : std::exp(x[i] - top));
+  return top + std::log(total);
+}
 
 }  // namespace
 
@@ -41,19 +76,21 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   if (last <= first || models.empty()) return std::nullopt;
   const std::size_t T = last - first, Q = models.size();
   const std::size_t D = static_cast<std::size_t>(set_.vecsize());
-  constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+  const double width = beam > 0 ? std::min(beam, kDeepestPath) : kDeepestPath;
 
   // The composite model: model q's emitting states occupy [offset, offset + n).
   std::vector<Segment> seg(Q);
   std::vector<int> pool_of;  // composite state -> pool state
-  std::size_t S = 0;
+  std::size_t S = 0, widest = 1;
   for (std::size_t q = 0; q < Q; ++q) {
     const Model& m = set_.models[models[q]];
     const Transitions& tr = set_.transitions[m.trans];
-    seg[q] = {&tr, static_cast<int>(m.states.size()), S, tr.at(0, tr.n - 1)};
+    seg[q] = {&log_trans_[static_cast<std::size_t>(m.trans)], m.trans, static_cast<int>(m.states.size()), S, safe_log(tr.at(0, tr.n - 1))};
     pool_of.insert(pool_of.end(), m.states.begin(), m.states.end());
     S += m.states.size();
+    widest = std::max(widest, m.states.size());
   }
+  std::vector<double> terms(widest + 1);
   auto log_density = [&](std::size_t t, std::size_t s) {
     const std::size_t p = static_cast<std::size_t>(pool_of[s]);
     const float* x = feats.frame(first + t);
@@ -67,23 +104,22 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     return -0.5 * (gconst_[p] + q);
   };
 
-  // Forward. A[t*S + s] scaled so that each frame sums to 1; ent[t*(Q+1) + q] is the
-  // probability of entering model q before frame t in frame t-1's scale (ent[.. + Q]: the end).
-  // Only models [lo[t], hi[t]] have forward mass at frame t: where the mass has underflowed
-  // (or the beam cut it), nothing is computed, not even the state's output probability; A and
-  // logb hold values only inside that band.
-  std::vector<double> A(T * S), logb(T * S), ent((T + 1) * (Q + 1), 0.0), m(T), c(T);
+  // Forward, in logs as HERest does. LA[t*S + s] = log alpha_t(s); ent[t*(Q+1) + q] = log
+  // probability of entering model q before frame t (ent[.. + Q]: the end). Only models
+  // [lo[t], hi[t]] have forward mass at frame t: outside that band (or where the beam cut it)
+  // nothing is computed, not even the state's output probability; LA and logb hold values
+  // only inside it.
+  std::vector<double> LA(T * S, kNegInf), logb(T * S), ent((T + 1) * (Q + 1), kNegInf);
   std::vector<std::size_t> lo(T), hi(T);
-  const double prune = beam > 0 ? std::exp(-beam) : 0.0;
-  ent[0] = 1.0;
-  for (std::size_t q = 1; q <= Q; ++q) ent[q] = ent[q - 1] * seg[q - 1].tee;
-  std::vector<double> v(S);
+  ent[0] = 0.0;
+  for (std::size_t q = 1; q <= Q; ++q) ent[q] = ent[q - 1] + seg[q - 1].log_tee;
   auto in_band = [&](std::size_t t, std::size_t q) { return q >= lo[t] && q <= hi[t]; };
+  double top = 0, total = 0;
   for (std::size_t t = 0; t < T; ++t) {
     const double* e = &ent[t * (Q + 1)];
     std::size_t qlo = Q, qhi = 0;
     for (std::size_t q = 0; q < Q; ++q)
-      if (e[q] > 0) {
+      if (e[q] > kNegInf) {
         qlo = std::min(qlo, q);
         qhi = q;
       }
@@ -95,135 +131,138 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     double best = kNegInf;
     for (std::size_t q = qlo; q <= qhi; ++q) {
       const Segment& g = seg[q];
+      const LogTransitions& lt = *g.lt;
       const bool had = t > 0 && in_band(t - 1, q);
+      const double* prev = had ? &LA[(t - 1) * S + g.offset] : nullptr;  // by state 1..n, from prev[0]
       for (int j = 1; j <= g.n; ++j) {
-        double pred = e[q] * g.t->at(0, j);
+        int k = 0;
+        terms[k++] = e[q] + lt.at(0, j);
         if (had)
-          for (int i = 1; i <= g.n; ++i) pred += A[(t - 1) * S + g.offset + static_cast<std::size_t>(i - 1)] * g.t->at(i, j);
+          for (int p = lt.pred_at[j - 1]; p < lt.pred_at[j]; ++p) terms[k++] = prev[lt.pred[p] - 1] + lt.at(lt.pred[p], j);
+        const double pred = log_sum_shares(terms.data(), k, top, total);
         const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
-        if (pred > 0) {
+        if (pred > kNegInf) {
           logb[t * S + s] = log_density(t, s);
-          v[s] = std::log(pred) + logb[t * S + s];
+          LA[t * S + s] = pred + logb[t * S + s];
+          best = std::max(best, LA[t * S + s]);
         } else {
-          v[s] = kNegInf;
+          LA[t * S + s] = kNegInf;
         }
-        best = std::max(best, v[s]);
       }
     }
     if (!std::isfinite(best)) return std::nullopt;
-    double sum = 0;
     std::size_t nlo = Q, nhi = 0;
     for (std::size_t q = qlo; q <= qhi; ++q)
       for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) {
-        double a = v[s] == kNegInf ? 0.0 : std::exp(v[s] - best);
-        if (a < prune) a = 0;
-        A[t * S + s] = a;
-        sum += a;
-        if (a > 0) {
+        double& v = LA[t * S + s];
+        if (v < best - width) v = kNegInf;
+        if (v > kNegInf) {
           nlo = std::min(nlo, q);
           nhi = q;
         }
       }
     lo[t] = nlo;
     hi[t] = nhi;
-    m[t] = best;
-    c[t] = sum;
-    for (std::size_t q = nlo; q <= nhi && nlo <= nhi; ++q)
-      for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) A[t * S + s] /= sum;
     // Exits after frame t become entries before frame t+1 (tees pass straight through).
     double* next = &ent[(t + 1) * (Q + 1)];
-    next[0] = 0;
+    next[0] = kNegInf;
     for (std::size_t q = 0; q < Q; ++q) {
       const Segment& g = seg[q];
-      double ex = 0;
+      const LogTransitions& lt = *g.lt;
+      int k = 0;
+      terms[k++] = next[q] + g.log_tee;
       if (in_band(t, q))
-        for (int i = 1; i <= g.n; ++i) ex += A[t * S + g.offset + static_cast<std::size_t>(i - 1)] * g.t->at(i, g.n + 1);
-      next[q + 1] = ex + next[q] * g.tee;
+        for (int i = 1; i <= g.n; ++i) terms[k++] = LA[t * S + g.offset + static_cast<std::size_t>(i - 1)] + lt.at(i, lt.n - 1);
+      next[q + 1] = log_sum_shares(terms.data(), k, top, total);
     }
   }
-  const double final = ent[T * (Q + 1) + Q];
-  if (!(final > 0)) return std::nullopt;
-  double log_like = std::log(final);
-  for (std::size_t t = 0; t < T; ++t) log_like += m[t] + std::log(c[t]);
+  const double log_like = ent[T * (Q + 1) + Q];
+  if (!std::isfinite(log_like)) return std::nullopt;
 
-  // Backward, accumulating as we go. W(t, s) = b~_t(s) / c_t turns B_{t} into the next frame's
-  // scale. Bnext and Wnext hold values for the models in frame t+1's band only.
-  std::vector<double> B(S, 0.0), Bnext(S, 0.0), Wnext(S, 0.0), xB(Q), eB(Q + 1);
-  const double inv_final = 1.0 / final;
+  // Backward, accumulating as we go. LB[s] = log beta_t(s); WB[s] = log b_{t+1}(s) + log
+  // beta_{t+1}(s), the only way frame t+1 enters the sums, for frame t+1's band only. An
+  // occupancy is exp(log alpha + log beta - log_like); a transition's count shares its
+  // source's occupancy in proportion to the terms of that source's beta.
+  std::vector<double> LB(S, kNegInf), WB(S, kNegInf), xB(Q), eB(Q + 1);
+  double occupancy = 0;                      // over all frames: T, up to rounding
   for (std::size_t t1 = T + 1; t1-- > 0;) {  // t1 = t + 1 runs T .. 0; t = t1 - 1 runs T-1 .. -1
     const bool has_next = t1 < T;            // frame t+1 exists
-    if (has_next)
-      for (std::size_t q = lo[t1]; q <= hi[t1]; ++q)
-        for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s)
-          Wnext[s] = A[t1 * S + s] > 0 ? std::exp(logb[t1 * S + s] - m[t1]) / c[t1] : 0.0;
     auto next_band = [&](std::size_t q) { return has_next && in_band(t1, q); };
     // Exit and entry values around the boundary between frame t and t+1.
-    eB[Q] = 0;
+    eB[Q] = kNegInf;
     for (std::size_t q = Q; q-- > 0;) {
       const Segment& g = seg[q];
-      xB[q] = q + 1 < Q ? eB[q + 1] : (t1 == T ? 1.0 : 0.0);
-      double in = 0;
+      const LogTransitions& lt = *g.lt;
+      xB[q] = q + 1 < Q ? eB[q + 1] : (t1 == T ? 0.0 : kNegInf);
+      int k = 0;
+      terms[k++] = g.log_tee + xB[q];
       if (next_band(q))
-        for (int j = 1; j <= g.n; ++j) {
-          const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
-          in += g.t->at(0, j) * Wnext[s] * Bnext[s];
-        }
-      eB[q] = in + g.tee * xB[q];
+        for (int j = 1; j <= g.n; ++j) terms[k++] = lt.at(0, j) + WB[g.offset + static_cast<std::size_t>(j - 1)];
+      eB[q] = log_sum_shares(terms.data(), k, top, total);
     }
     // Entries before frame t+1 and tees between t and t+1.
     const double* e = &ent[t1 * (Q + 1)];
     for (std::size_t q = 0; q < Q; ++q) {
       const Segment& g = seg[q];
-      if (e[q] == 0) continue;
-      std::vector<double>& ta = acc.trans[set_.models[models[q]].trans];
-      const int n = g.t->n;
+      if (e[q] == kNegInf) continue;
+      const LogTransitions& lt = *g.lt;
+      std::vector<double>& ta = acc.trans[static_cast<std::size_t>(g.trans)];
+      const double from = e[q] - log_like;
       if (next_band(q))
         for (int j = 1; j <= g.n; ++j) {
-          const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
-          ta[j] += e[q] * g.t->at(0, j) * Wnext[s] * Bnext[s] * inv_final;
+          const double w = lt.at(0, j) + WB[g.offset + static_cast<std::size_t>(j - 1)];
+          if (w > kNegInf) ta[static_cast<std::size_t>(j)] += std::exp(from + w);
         }
-      if (g.tee > 0) ta[n - 1] += e[q] * g.tee * xB[q] * inv_final;
+      if (g.log_tee > kNegInf && xB[q] > kNegInf) ta[static_cast<std::size_t>(lt.n - 1)] += std::exp(from + g.log_tee + xB[q]);
     }
     if (t1 == 0) break;
     const std::size_t t = t1 - 1;
     const float* x = feats.frame(first + t);
     for (std::size_t q = lo[t]; q <= hi[t]; ++q) {
       const Segment& g = seg[q];
-      std::vector<double>& ta = acc.trans[set_.models[models[q]].trans];
-      const int n = g.t->n;
+      const LogTransitions& lt = *g.lt;
+      const int n = lt.n;
+      std::vector<double>& ta = acc.trans[static_cast<std::size_t>(g.trans)];
       const bool onward = next_band(q);
+      const double* wb = &WB[g.offset];  // by state 1..n, from wb[0]
       for (int i = 1; i <= g.n; ++i) {
         const std::size_t si = g.offset + static_cast<std::size_t>(i - 1);
-        const double a = A[t * S + si];
-        if (a == 0) {
-          B[si] = 0;
-          continue;
-        }
-        double b = g.t->at(i, n - 1) * xB[q];
-        ta[i * n + n - 1] += a * g.t->at(i, n - 1) * xB[q] * inv_final;
+        const double a = LA[t * S + si];
+        LB[si] = kNegInf;
+        if (a == kNegInf) continue;
+        int k = 0;
+        terms[k++] = lt.at(i, n - 1) + xB[q];  // exit
         if (onward)
-          for (int j = 1; j <= g.n; ++j) {
-            const std::size_t sj = g.offset + static_cast<std::size_t>(j - 1);
-            const double w = g.t->at(i, j) * Wnext[sj] * Bnext[sj];
-            b += w;
-            ta[i * n + j] += a * w * inv_final;
-          }
-        B[si] = b;
-        const double gamma = a * b * inv_final;
+          for (int p = lt.succ_at[i - 1]; p < lt.succ_at[i]; ++p) terms[k++] = lt.at(i, lt.succ[p]) + wb[lt.succ[p] - 1];
+        LB[si] = log_sum_shares(terms.data(), k, top, total);
+        if (LB[si] == kNegInf) continue;
+        const double gamma = std::exp(a + LB[si] - log_like);
+        const double share = gamma / total;  // the occupancy of a term whose exp(x - top) is 1
+        const std::size_t row = static_cast<std::size_t>(i * n);
+        k = 0;
+        ta[row + static_cast<std::size_t>(n - 1)] += share * terms[k++];
+        if (onward)
+          for (int p = lt.succ_at[i - 1]; p < lt.succ_at[i]; ++p) ta[row + static_cast<std::size_t>(lt.succ[p])] += share * terms[k++];
+        occupancy += gamma;
         if (gamma <= 0) continue;
-        const std::size_t p = static_cast<std::size_t>(pool_of[si]);
-        acc.occ[p] += gamma;
-        if (observe) observe(first + t, static_cast<int>(p), gamma);
-        double* sum = acc.sum_of(p);
-        double* sq = acc.sq_of(p);
+        const std::size_t pool = static_cast<std::size_t>(pool_of[si]);
+        acc.occ[pool] += gamma;
+        if (observe) observe(first + t, static_cast<int>(pool), gamma);
+        double* sum = acc.sum_of(pool);
+        double* sq = acc.sq_of(pool);
         for (std::size_t d = 0; d < D; ++d) {
           sum[d] += gamma * x[d];
           sq[d] += gamma * x[d] * x[d];
         }
       }
     }
-    std::swap(B, Bnext);
+    for (std::size_t q = lo[t]; q <= hi[t]; ++q)
+      for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s)
+        WB[s] = LB[s] == kNegInf ? kNegInf : logb[t * S + s] + LB[s];
   }
+  // Each frame's occupancies sum to 1; anything else is arithmetic gone wrong, never a model.
+  if (!(std::abs(occupancy - static_cast<double>(T)) <= 1e-6 * static_cast<double>(T)))
+    throw Error("forward-backward: the occupancies of " + std::to_string(T) + " frames sum to " + std::to_string(occupancy));
   for (int q : models) acc.examples[q] += 1;
   acc.log_likelihood += log_like;
   acc.frames += static_cast<long long>(T);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -63,7 +64,12 @@ std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const 
     for (std::size_t u = from; u < to; ++u) {
       const Utterance& x = data[u];
       const io::ParamFile& f = x.frames(scratch);
-      auto ll = with_beam(fb, f, 0, f.frames(), x.models, beam, acc);
+      std::optional<double> ll;
+      try {
+        ll = with_beam(fb, f, 0, f.frames(), x.models, beam, acc);
+      } catch (const Error& e) {
+        throw Error(x.path + ": " + e.what());
+      }
       if (ll && per_utterance) (*per_utterance)[u] = *ll;  // each chunk writes its own slots
       if (!ll) {
         acc.failed += 1;
@@ -73,32 +79,37 @@ std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const 
     }
   };
   std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;  // the first, rethrown once every thread has stopped
   auto work = [&] {
-    for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
-      Accumulators acc;
-      {
+    for (std::size_t c; (c = next.fetch_add(1)) < chunks;) try {
+        Accumulators acc;
+        {
+          std::lock_guard<std::mutex> g(lock);
+          if (!spare.empty()) {
+            acc = std::move(spare.back());
+            spare.pop_back();
+          }
+        }
+        if (acc.occ.empty()) acc = Accumulators(set);
+        accumulate_chunk(c, acc);
         std::lock_guard<std::mutex> g(lock);
-        if (!spare.empty()) {
-          acc = std::move(spare.back());
-          spare.pop_back();
+        finished[c] = std::move(acc);
+        if (keep_chunks) continue;
+        for (; merged < chunks && finished[merged]; ++merged) {
+          if (!total) {
+            total = std::move(finished[merged]);
+          } else {
+            total->add(*finished[merged]);
+            finished[merged]->clear();
+            spare.push_back(std::move(*finished[merged]));
+          }
+          finished[merged].reset();
         }
+      } catch (...) {
+        std::lock_guard<std::mutex> g(lock);
+        if (!failure) failure = std::current_exception();
+        next = chunks;
       }
-      if (acc.occ.empty()) acc = Accumulators(set);
-      accumulate_chunk(c, acc);
-      std::lock_guard<std::mutex> g(lock);
-      finished[c] = std::move(acc);
-      if (keep_chunks) continue;
-      for (; merged < chunks && finished[merged]; ++merged) {
-        if (!total) {
-          total = std::move(finished[merged]);
-        } else {
-          total->add(*finished[merged]);
-          finished[merged]->clear();
-          spare.push_back(std::move(*finished[merged]));
-        }
-        finished[merged].reset();
-      }
-    }
   };
   if (jobs == 1) {
     work();
@@ -107,6 +118,7 @@ std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const 
     for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(work);
     for (auto& t : pool) t.join();
   }
+  if (failure) std::rethrow_exception(failure);
   for (auto& n : notes) warnings.insert(warnings.end(), n.begin(), n.end());
   std::vector<Accumulators> out;
   if (keep_chunks) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string_view>
+#include <unordered_map>
 
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
@@ -49,12 +51,17 @@ std::pair<std::size_t, std::size_t> Utterance::frames_of(std::size_t k) const {
 }
 
 ModelList::ModelList(const ModelSet& set, const std::vector<HmmListEntry>& list) {
+  // A tied list has thousands of entries: look names up once, not entry by model.
+  std::unordered_map<std::string_view, int> by_name;
+  for (std::size_t i = 0; i < set.models.size(); ++i) by_name.emplace(set.models[i].name, static_cast<int>(i));
+  std::vector<bool> listed(set.models.size(), false);
   for (const HmmListEntry& e : list) {
-    const Model* m = set.find(e.physical);
-    if (!m) throw Error("model '" + e.physical + "' of the HMM list is not in the loaded models");
-    const int i = static_cast<int>(m - set.models.data());
+    auto it = by_name.find(e.physical);
+    if (it == by_name.end()) throw Error("model '" + e.physical + "' of the HMM list is not in the loaded models");
+    const int i = it->second;
     index_[e.logical] = i;
-    if (std::find(models_.begin(), models_.end(), i) == models_.end()) models_.push_back(i);
+    if (!listed[static_cast<std::size_t>(i)]) models_.push_back(i);
+    listed[static_cast<std::size_t>(i)] = true;
   }
 }
 

@@ -4,9 +4,11 @@
 //
 // The models are joined through their non-emitting states: model q's exit leads to model
 // q+1's entry in no time, and a model with a_{1,N} > 0 (a "tee" model such as sp) can be
-// skipped. Probabilities are kept per frame as scaled values with the log scale aside, so
-// long utterances neither underflow nor pay for log-add; the beam (HERest's -t) drops states
-// whose forward probability falls below the frame's best by more than `beam` in log units.
+// skipped. Probabilities are kept in logs, as HERest keeps them: a path far below a frame's
+// best that later becomes the only one left (a speaker at rest gives such peaked states) is
+// followed, not lost to underflow. The beam (HERest's -t) drops states whose forward
+// probability falls below the frame's best by more than `beam` in log units; without one, by
+// more than kDeepestPath.
 #pragma once
 
 #include <functional>
@@ -23,9 +25,13 @@ class ForwardBackward {
  public:
   explicit ForwardBackward(const ModelSet& set);
 
+  // The beam when none is given: far below the paths that matter, and it keeps the work on
+  // the likely alignments rather than on every state the label sequence could reach.
+  static constexpr double kDeepestPath = 2000;
+
   // Adds the statistics of frames [first, last) aligned to `models` (indices into the set)
   // to acc and returns the log likelihood; nullopt (acc untouched) if no path survives.
-  // beam <= 0: no pruning.
+  // beam <= 0: kDeepestPath.
   std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last, const std::vector<int>& models,
                                    double beam, Accumulators& acc) const;
   // The same, and every occupancy it adds is also handed to `observe` (frame index in the
@@ -34,8 +40,19 @@ class ForwardBackward {
   std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last, const std::vector<int>& models,
                                    double beam, Accumulators& acc, const OccupancyObserver& observe) const;
 
+  // A transition matrix in logs, with the emitting states each emitting state comes from and
+  // goes to (a left-to-right model has two of each, a full matrix N-2), as CSR lists.
+  struct LogTransitions {
+    int n = 0;
+    std::vector<double> la;  // n x n, log a_ij
+    std::vector<int> pred_at, pred, succ_at, succ;
+    explicit LogTransitions(const Transitions& t);
+    double at(int i, int j) const { return la[static_cast<std::size_t>(i * n + j)]; }
+  };
+
  private:
   const ModelSet& set_;
+  std::vector<LogTransitions> log_trans_;
   std::vector<double> gconst_;
   std::vector<std::vector<double>> inv_var_;
 };

@@ -121,6 +121,71 @@ TEST(ForwardBackward, ImpossibleAlignmentIsReportedNotGuessed) {
   EXPECT_EQ(acc.frames, 0);
 }
 
+// A state the forward mass barely reaches (here through an exit of probability 1e-310, below
+// the reciprocal of the largest double) but whose output probability dwarfs every other: the
+// backward pass must still give each frame an occupancy of 1, not inf * 0.
+TEST(ForwardBackward, PeakedStateReachedThroughASubnormalExit) {
+  ModelSet s;
+  s.options.vecsize = 1;
+  auto add = [&](const std::string& name, double mu, double var, std::vector<double> a) {
+    s.states.push_back({{mu}, {var}, ""});
+    s.transitions.push_back({3, std::move(a), ""});
+    s.models.push_back({name, {static_cast<int>(s.states.size() - 1)}, static_cast<int>(s.transitions.size() - 1)});
+  };
+  const double tiny = 1e-310;
+  add("rest", 0.0, 1.0, {0, 1, 0, 0, 1, tiny, 0, 0, 0});
+  add("peak", 100.0, 1e-6, {0, 1, 0, 0, 0.5, 0.5, 0, 0, 0});
+  io::ParamFile f;
+  f.dim = 1;
+  f.data = {0, 0, 0, 0, 0, 100, 100, 100, 100, 100};
+  ForwardBackward fb(s);
+  Accumulators acc(s);
+  auto ll = fb.accumulate(f, 0, f.frames(), {0, 1}, 0, acc);
+  ASSERT_TRUE(ll);
+  const double expected =
+      std::log(tiny) + 5 * std::log(0.5) + 5 * s.states[0].log_density(&f.data[0]) + 5 * s.states[1].log_density(&f.data[5]);
+  EXPECT_NEAR(*ll, expected, 1e-9);
+  EXPECT_NEAR(acc.occ[0], 5, 1e-9);
+  EXPECT_NEAR(acc.occ[1], 5, 1e-9);
+  EXPECT_NEAR(acc.trans[0][4], 4, 1e-9);  // rest's self-loop
+  EXPECT_NEAR(acc.trans[0][5], 1, 1e-9);  // its exit
+  EXPECT_NEAR(acc.trans[1][5], 1, 1e-9);
+}
+
+// The only complete path is 1000 nats below the frame's best at frame 8: "tight" fits the
+// frames at 0 far better than "end" does, but the sequence must finish in end's two states.
+// A forward pass that lets that path underflow finds no alignment at all.
+TEST(ForwardBackward, PathFarBelowTheFrameBestIsFollowed) {
+  ModelSet s;
+  s.options.vecsize = 1;
+  s.states = {{{0.0}, {1e-6}, ""}, {{0.1}, {5e-6}, ""}, {{0.1}, {5e-6}, ""}};
+  s.transitions = {{3, {0, 1, 0, 0, 0.5, 0.5, 0, 0, 0}, ""}, {4, {0, 1, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 0}, ""}};
+  s.models = {{"tight", {0}, 0}, {"end", {1, 2}, 1}};
+  io::ParamFile f;
+  f.dim = 1;
+  f.data = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0.1f};
+  ForwardBackward fb(s);
+  Accumulators acc(s);
+  auto ll = fb.accumulate(f, 0, f.frames(), {0, 1}, 0, acc);
+  ASSERT_TRUE(ll);
+  // Every path: tight for frames 0..k-1, end's first state at k, its second at k+1..9.
+  const double h = std::log(0.5);
+  double top = -1e300, terms[9];
+  for (int k = 1; k <= 8; ++k) {
+    double v = k * s.states[0].log_density(&f.data[0]) + k * h + s.states[1].log_density(&f.data[static_cast<std::size_t>(k)]) + h;
+    for (int t = k + 1; t <= 9; ++t) v += s.states[2].log_density(&f.data[static_cast<std::size_t>(t)]) + h;
+    terms[k] = v;
+    top = std::max(top, v);
+  }
+  double sum = 0;
+  for (int k = 1; k <= 8; ++k) sum += std::exp(terms[k] - top);
+  EXPECT_NEAR(*ll, top + std::log(sum), 1e-9);
+  EXPECT_GT(s.states[0].log_density(&f.data[0]) - s.states[1].log_density(&f.data[0]), 900);  // that deep at frame 8
+  EXPECT_NEAR(acc.occ[0], 8, 1e-9);
+  EXPECT_NEAR(acc.occ[1], 1, 1e-9);
+  EXPECT_NEAR(acc.occ[2], 1, 1e-9);
+}
+
 TEST(ModelUpdate, FloorsMinimumExamplesAndKeptStates) {
   ModelSet set = small_set();
   set.variance_floors["varFloor1"] = {0.3};
