@@ -61,6 +61,13 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
     echo
     sed 's/^# /## /' "$vtl/results.md"
     echo
+    vid=$(head -1 "$vtl/anim.list")
+    cp "$vtl/anim/$vid/tracks.png" "$root/docs/img/results-vtl-tracks.png"
+    echo "Predicted (red) against reference (black) sensor tracks of $vid (triphones, durations from"
+    echo "the alignment):"
+    echo
+    echo "![tracks of the VocalTractLab speaker](img/results-vtl-tracks.png)"
+    echo
     echo "## Forced alignment of its test speech"
     echo
     echo "    $(cat "$vtl/log/am.accuracy.log")"
@@ -69,13 +76,17 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
     echo
     em=$(avg "$exp" mono aligned durations) et=$(avg "$exp" tri aligned durations) ej=$(avg "$exp" tri aligned joint)
     vm=$(avg "$vtl" mono aligned durations) vt=$(avg "$vtl" tri aligned durations) vj=$(avg "$vtl" tri aligned joint)
-    echo "Average RMS (mm), durations from the alignment:"
+    etr=$(avg "$exp" tri true durations) vtr=$(avg "$vtl" tri true durations)
+    etx=$(avg "$exp" tri text durations) vtx=$(avg "$vtl" tri text durations)
+    # within ACCURACY-LOG -> the share of boundaries within 20 ms
+    within() { sed -n 's/^boundaries within 20 ms: \([0-9.]* %\).*/\1/p' "$1"; }
+    echo "Average RMS (mm); the first five columns with durations from the alignment:"
     echo
-    echo "| speaker | monophone | triphone | triphone gain | triphone + acoustics | acoustic gain |"
-    echo "|---|---|---|---|---|---|"
-    echo "| espeak-ng + emasynth | $em | $et | $(gain "$em" "$et") % | $ej | $(gain "$et" "$ej") % |"
-    echo "| VocalTractLab | $vm | $vt | $(gain "$vm" "$vt") % | $vj | $(gain "$vt" "$vj") % |"
-    echo "| the paper's real speaker | 2.58 | 2.06 | 20.2 % | | |"
+    echo "| speaker | monophone | triphone | triphone gain | triphone + acoustics | acoustic gain | boundaries within 20 ms | triphone, true durations | triphone, text |"
+    echo "|---|---|---|---|---|---|---|---|---|"
+    echo "| espeak-ng + emasynth | $em | $et | $(gain "$em" "$et") % | $ej | $(gain "$et" "$ej") % | $(within "$exp/log/am.accuracy.log") | $etr | $etx |"
+    echo "| VocalTractLab | $vm | $vt | $(gain "$vm" "$vt") % | $vj | $(gain "$vt" "$vj") % | $(within "$vtl/log/am.accuracy.log") | $vtr | $vtx |"
+    echo "| the paper's real speaker | 2.58 | 2.06 | 20.2 % | | | | | |"
     echo
     echo "On the first speaker the tongue tracks are generated from the phone labels alone (emasynth),"
     echo "and the speech (espeak-ng) is made from the same labels by another program: the speech says"
@@ -84,6 +95,13 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
     echo "its gestures overlap and its tongue moves by its own dynamics, and the spectrum is that"
     echo "tongue's. The triphone gain measures how much context-dependent coarticulation the tracks"
     echo "hold; the acoustic gain how much of the tongue the speech carries beyond its phones."
+    echo
+    echo "The alignment is harder on the VocalTractLab speech (fewer boundaries within 20 ms), so"
+    echo "there the aligned durations cost more against the true ones. The text-only rows are"
+    echo "stretched onto the true phone boundaries to be compared frame by frame, so they are to be"
+    echo "read against the true-duration rows (what the duration models' split inside each phone"
+    echo "costs); their timing error is the duration RMS under each Table 1, nearly the same on both"
+    echo "speakers, because both say each phone at the same times."
   fi
 } > "$root/docs/results.md"
 echo "$0: wrote docs/results.md" >&2

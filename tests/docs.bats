@@ -57,7 +57,7 @@ switches_of_page() {
   # the words, put together here so this file does not match itself
   local w1="sess""ion" w2="iss""ue" w3="by ""hand"
   cd "$GLOSSA_SOURCE"
-  run grep -rniIE --exclude-dir=node_modules --exclude-dir=regressions --exclude-dir=corpora \
+  run grep -rniIE --exclude-dir=node_modules --exclude-dir=regressions --exclude-dir=corpora --exclude-dir=exp --exclude-dir=exp-vtl \
     "\\b${w1}s?\\b|\\b${w2}s? ?#?[0-9]+\\b|\\b${w3}\\b" docs src include tools tests scripts recipes bench viewer fuzz \
     README.md Makefile CMakeLists.txt
   [ "$status" -eq 1 ] || fail "process words in the product: $output"

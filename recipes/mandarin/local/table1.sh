@@ -106,6 +106,10 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
     print "|---|---|---|---|---|---|"
     for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], joint["mono", ch[i]], rms["tri", "aligned", ch[i]], joint["tri", ch[i]], jcor["tri", ch[i]]
     print ""
+    print "For scale, not as a target (the real EMA of another speaker and language): Ling et al. (2010),"
+    print "HMMs and MLPG as here, give 1.945 mm from text alone, 1.076 mm from the acoustics alone and"
+    print "0.90 mm from text and acoustics together."
+    print ""
     print "From text alone: no speech, the prompt'"'"'s pinyin through the lexicon, every state'"'"'s duration"
     print "predicted by the duration models (mlpg --pinyin; clustered duration trees for triphones). To"
     print "be compared with the recording frame by frame, each predicted phone is stretched onto its"
