@@ -13,6 +13,7 @@ packages=(
   googletest libgtest-dev                         # C++ unit tests
   bats bats-support bats-assert                   # program tests
   sptk                                            # reference tools for tests and benchmarks
+  libhtsengine-dev                                # hts_engine API 1.10: reads the voices htsvoice exports, in tests
   python3-numpy                                   # the HTK interchange corpus (make_train_bench.py) in tests and benchmarks
   python3-dev pybind11-dev python3-pytest         # the Python module and its tests
   python3-venv samplerate-programs                # the VocalTractLab speaker's venv, and libsamplerate's resampler

@@ -87,7 +87,8 @@ glossa_library(gen SOURCES
   gen/global_variance.cc
   gen/model_sequence.cc
   gen/model_system.cc
-  gen/text_labels.cc USES tree)
+  gen/text_labels.cc
+  gen/hts_voice.cc USES tree)
 
 # audio: sound files (libsndfile), audio-rate conversion (libsamplerate), HTK's MFCCs (FFTW)
 glossa_library(audio SOURCES

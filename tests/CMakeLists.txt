@@ -26,6 +26,17 @@ foreach(helper hmmsample mmfcmp)
   add_executable(${helper} support/${helper}.cc)
   target_link_libraries(${helper} PRIVATE glossa_hmm glossa_cli)
 endforeach()
+# hts_engine_generate: Debian's hts_engine API run on an exported voice (htsvoice.bats); its
+# absence fails that test, it does not skip it.
+find_path(HTS_ENGINE_INCLUDE HTS_engine.h)
+find_library(HTS_ENGINE_LIBRARY HTSEngine)
+if(HTS_ENGINE_INCLUDE AND HTS_ENGINE_LIBRARY)
+  add_executable(hts_engine_generate support/hts_engine_generate.c)
+  target_include_directories(hts_engine_generate PRIVATE ${HTS_ENGINE_INCLUDE})
+  target_link_libraries(hts_engine_generate PRIVATE ${HTS_ENGINE_LIBRARY} m)
+else()
+  message(WARNING "hts_engine API not found (libhtsengine-dev): tests/htsvoice.bats will fail")
+endif()
 
 # An LD_PRELOAD shim that slows chosen writes, so interruption.bats can kill a program mid-write;
 # never sanitized (it is preloaded into sanitized programs too).

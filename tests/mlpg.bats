@@ -200,23 +200,28 @@ random_pdfs() {
   run mlpg -H "$D/truth.mmf" --dur-tree x -o "$T/x.f32" "$T/b.lab"
   assert_failure 2
 }
-@test "from text: untimed phones (or pinyin through a lexicon) take the duration means, summed exactly; --rate scales them" {
+@test "from text: untimed phones (or pinyin through a lexicon) take the duration means as hts_engine rounds them; --rate scales the sentence" {
   load hmm_helper
   make_hmm_data
   hmmalign -f -H "$D/truth.mmf" -I "$D/train.mlf" -i "$T/states.mlf" -S "$D/train.scp" "$D/list" 2>/dev/null
   hmmdur -I "$T/states.mlf" -M "$T/dur" 2>/dev/null
   printf 'sil\np2\np3\np2\nsil\n' > "$T/u.lab"
   mlpg -H "$D/truth.mmf" --dur-mmf "$T/dur/durations.mmf" --state-labels "$T/u.st" -o "$T/u.f32" "$T/u.lab"
-  # the sentence lasts the sum of its states' duration means, rounded once; each state about its mean
-  want=$(perl -0777 -e 'open F, $ARGV[0]; my $m = <F>; my %mu; while ($m =~ /~h "([^"]+)".*?<MEAN> 5\n\s*([^\n]*)/gs) { my $s = 0; $s += $_ for split " ", $2; $mu{$1} = $s }
-    my $t = 0; $t += $mu{$_} for qw(sil p2 p3 p2 sil); printf "%d\n", $t + 0.5' "$T/dur/durations.mmf")
-  got=$(awk '{ s += ($2 - $1) / 50000 } END { print s }' "$T/u.st")
-  [ "$got" -eq "$want" ] || fail "the sentence has $got frames, its duration means sum to $want"
-  [ "$(stat -c %s "$T/u.f32")" -eq $((got * 4)) ]
-  # twice the rate: half the frames (to rounding), every state at least one
+  # each state its duration mean rounded (at least a frame), as hts_engine without -r
+  means() {  # the duration means of the sentence's states, one per line
+    perl -0777 -e 'open F, $ARGV[0]; my $m = <F>; my %mu; while ($m =~ /~h "([^"]+)".*?<MEAN> 5\n\s*([^\n]*)/gs) { $mu{$1} = $2 }
+      print join("\n", split " ", $mu{$_}), "\n" for qw(sil p2 p3 p2 sil)' "$T/dur/durations.mmf"
+  }
+  want=$(means | awk '{ d = int($1 + 0.5); print d < 1 ? 1 : d }' | paste -sd' ')
+  got=$(awk '{ print ($2 - $1) / 50000 }' "$T/u.st" | paste -sd' ')
+  [ "$got" = "$want" ] || fail "state frames $got, the rounded means $want"
+  frames=$(awk '{ s += ($2 - $1) / 50000 } END { print s }' "$T/u.st")
+  [ "$(stat -c %s "$T/u.f32")" -eq $((frames * 4)) ]
+  # twice the rate: the sentence lasts half the sum of its means, rounded; every state at least one
   mlpg -H "$D/truth.mmf" --dur-mmf "$T/dur/durations.mmf" --rate 2 --state-labels "$T/f.st" -o "$T/f.f32" "$T/u.lab"
   fast=$(awk '{ s += ($2 - $1) / 50000; if ($2 <= $1) bad = 1 } END { print bad ? -1 : s }' "$T/f.st")
-  awk -v f="$fast" -v w="$want" 'BEGIN { exit !(f > 0 && (f - w / 2) ^ 2 <= 0.25) }' || fail "at rate 2: $fast frames for $want at rate 1"
+  half=$(means | awk '{ s += $1 } END { print int(s / 2 + 0.5) }')
+  [ "$fast" -eq "$half" ] || fail "at rate 2: $fast frames, half the means' sum is $half"
   # pinyin through a lexicon gives the same labels as written out: sil, the phones, sil
   printf 'ma p2 p3\nni p2\n' > "$T/lexicon"
   mlpg -H "$D/truth.mmf" --dur-mmf "$T/dur/durations.mmf" --pinyin "ma1 ni3" --lexicon "$T/lexicon" -o "$T/p.f32"

@@ -76,6 +76,32 @@ setup_file() {
   if command -v ffmpeg >/dev/null; then [ -s "$a/tongue.mp4" ]; fi
 }
 
+@test "the trained triphone system as an HTS voice: hts_engine gives mlpg's state durations and trajectory" {
+  command -v hts_engine_generate > /dev/null || fail "hts_engine_generate was not built: no hts_engine API (make deps)"
+  w="$GLOSSA_SOURCE/recipes/mandarin/conf/win"
+  sys=(-H "$E/tri/final/hmmdefs" --tree "$E/tri/trees" --dur-mmf "$E/tri/dur/tied/durations.mmf" --dur-tree "$E/tri/dur/trees"
+       -w "$w/win1" -w "$w/win2" -w "$w/win3")
+  htsvoice "${sys[@]}" -o "$T/tri.htsvoice" 2> /dev/null
+  # a test sentence's phones as the triphones mlpg makes of them (names only, then with times)
+  id=$(head -1 "$E/corpus/test.list")
+  awk '{ print $3 }' "$E/gen/labels/true/$id.lab" > "$T/mono.lab"
+  mlpg "${sys[@]}" --triphones --state-labels "$T/names.st" -o "$T/x.f32" "$T/mono.lab"
+  awk '$3 ~ /\[2\]$/ { sub(/\[2\]$/, "", $3); print $3 }' "$T/names.st" > "$T/u.lab"
+  paste -d' ' <(awk '{ print $1, $2 }' "$E/gen/labels/true/$id.lab") "$T/u.lab" > "$T/t.lab"
+  grep -q -- '-.*+' "$T/u.lab"
+  for mode in "untimed::u" "timed:-a:t" "rate:-r 1.3:u"; do
+    IFS=: read -r name opt lab <<< "$mode"
+    rate=()
+    [ "$name" = rate ] && rate=(--rate 1.3)
+    # shellcheck disable=SC2086
+    hts_engine_generate $opt "$T/tri.htsvoice" "$T/$lab.lab" "$T/hts.f32" "$T/hts.st"
+    mlpg "${sys[@]}" "${rate[@]}" --state-labels "$T/glossa.st" -o "$T/glossa.f32" "$T/$lab.lab"
+    diff <(awk '{ print $2 - $1, $3 }' "$T/hts.st") <(awk '{ print $2 - $1, $3 }' "$T/glossa.st") > /dev/null ||
+      fail "$name: state durations differ"
+    aeq -a 1e-4 "$T/hts.f32" "$T/glossa.f32" > /dev/null || fail "$name: $(aeq -a 1e-4 "$T/hts.f32" "$T/glossa.f32" 2>&1)"
+  done
+}
+
 @test "a failing step stops the run, names its log; --stage resumes after the fix" {
   cp "$E/feats/train/labels.mlf" "$BATS_FILE_TMPDIR/good.mlf"
   echo "garbage" >> "$E/feats/train/labels.mlf"

@@ -86,16 +86,51 @@ std::vector<int> split_frames(int frames, const std::vector<double>& weights) {
   return out;
 }
 
-std::vector<int> split_by_durations(int frames, const std::vector<double>& mean, const std::vector<double>& var) {
-  double sum_mean = 0, sum_var = 0;
+int hts_default_durations(const std::vector<double>& mean, int* out) {
+  int sum = 0;
   for (std::size_t i = 0; i < mean.size(); ++i) {
-    sum_mean += mean[i];
-    sum_var += var[i];
+    const double t = mean[i] + 0.5;
+    out[i] = t < 1.0 ? 1 : static_cast<int>(t);
+    sum += out[i];
   }
-  const double rho = sum_var > 0 ? (frames - sum_mean) / sum_var : 0.0;
-  std::vector<double> d;
-  for (std::size_t i = 0; i < mean.size(); ++i) d.push_back(std::max(mean[i] + rho * var[i], 1e-6));
-  return split_frames(frames, d);  // shares of d, which sum to frames: d itself, rounded
+  return sum;
+}
+
+int hts_specified_durations(const std::vector<double>& mean, const std::vector<double>& var, double frame_length, int* out) {
+  const int n = static_cast<int>(mean.size());
+  const int target = frame_length + 0.5 < 1.0 ? 1 : static_cast<int>(frame_length + 0.5);
+  if (target <= n) {
+    for (int i = 0; i < n; ++i) out[i] = 1;
+    return n;
+  }
+  double sum_mean = 0, sum_var = 0;
+  for (int i = 0; i < n; ++i) {
+    sum_mean += mean[static_cast<std::size_t>(i)];
+    sum_var += var[static_cast<std::size_t>(i)];
+  }
+  const double rho = (target - sum_mean) / sum_var;
+  int sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = mean[static_cast<std::size_t>(i)] + rho * var[static_cast<std::size_t>(i)] + 0.5;
+    out[i] = t < 1.0 ? 1 : static_cast<int>(t);
+    sum += out[i];
+  }
+  while (sum != target) {
+    const int step = target > sum ? 1 : -1;
+    int best = -1;
+    double nearest = 0;
+    for (int i = 0; i < n; ++i) {
+      if (step < 0 && out[i] <= 1) continue;
+      const double d = std::fabs(rho - (out[i] + step - mean[static_cast<std::size_t>(i)]) / var[static_cast<std::size_t>(i)]);
+      if (best < 0 || nearest > d) {
+        best = i;
+        nearest = d;
+      }
+    }
+    out[best] += step;
+    sum += step;
+  }
+  return target;
 }
 
 namespace {
@@ -110,11 +145,11 @@ int frames_of(long long start, long long end, long long period) {
 std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolver& resolver, const hmm::ModelSet& set, long long period,
                                      const std::string& source, const DurationModels& durations) {
   std::vector<StateSpan> out;
-  struct Pending {  // a state of an untimed phone with a duration model: placed after the loop
-    std::size_t span;
-    double mean, var;
-  };
-  std::vector<Pending> pending;
+  // States with duration models get their frames after the loop, as hts_engine gives them:
+  // per label, its states' means and variances and (timed) its end in frames.
+  std::vector<double> dur_mean, dur_var;
+  std::vector<std::size_t> dur_span;                 // the span of each of those states
+  std::vector<std::pair<std::size_t, double>> ends;  // (states so far, end frame) per timed label
   const bool state_level = !labels.empty() && std::all_of(labels.begin(), labels.end(),
                                                           [](const io::Label& l) { return io::parse_state_name(l.name) && l.timed(); });
   for (std::size_t k = 0; k < labels.size(); ++k) {
@@ -150,14 +185,22 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
         throw Error(source, place,
                     "the duration model of '" + l.name + "' has " + std::to_string(ds.mean.size()) + " state durations, the model " +
                         std::to_string(r.states.size()) + " states");
-      if (l.timed()) {
-        const int frames = frames_of(l.start, l.end, period);
-        if (frames < 0) throw Error(source, place, "label ends before it starts");
-        split = split_by_durations(frames, ds.mean, ds.var);
-      } else {
-        split.assign(r.states.size(), 0);
-        for (std::size_t s = 0; s < r.states.size(); ++s) pending.push_back({out.size() + s, ds.mean[s], ds.var[s]});
+      for (std::size_t s = 0; s < r.states.size(); ++s) {
+        if (!(ds.var[s] > 0)) throw Error(source, place, "the duration model of '" + l.name + "' has a variance that is not positive");
+        dur_mean.push_back(ds.mean[s]);
+        dur_var.push_back(ds.var[s]);
+        dur_span.push_back(out.size() + s);
       }
+      // As hts_engine reads labels: an untimed label just before a timed one ends where that
+      // one starts (so it is a phone of no length there, one frame a state).
+      const bool next_timed = k + 1 < labels.size() && labels[k + 1].timed();
+      if (l.timed()) {
+        if (l.end < l.start) throw Error(source, place, "label ends before it starts");
+        ends.emplace_back(dur_mean.size(), static_cast<double>(l.end) / static_cast<double>(period));
+      } else if (next_timed) {
+        ends.emplace_back(dur_mean.size(), static_cast<double>(labels[k + 1].start) / static_cast<double>(period));
+      }
+      split.assign(r.states.size(), 0);
     } else if (l.timed()) {
       const int frames = frames_of(l.start, l.end, period);
       if (frames < 0) throw Error(source, place, "label ends before it starts");
@@ -169,19 +212,32 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
     }
     for (std::size_t s = 0; s < r.states.size(); ++s) out.push_back({k, static_cast<int>(s) + 2, r.states[s], split[s]});
   }
-  if (!pending.empty()) {
-    if (!(durations.rate > 0)) throw Error(source, "", "the speaking rate must be positive");
-    double sum_mean = 0, sum_var = 0;
-    for (const Pending& p : pending) {
-      sum_mean += p.mean;
-      sum_var += p.var;
+  if (!dur_mean.empty()) {
+    std::vector<int> frames(dur_mean.size());
+    auto range = [&](std::size_t from, std::size_t to) {
+      return std::pair{std::vector<double>(dur_mean.begin() + static_cast<long>(from), dur_mean.begin() + static_cast<long>(to)),
+                       std::vector<double>(dur_var.begin() + static_cast<long>(from), dur_var.begin() + static_cast<long>(to))};
+    };
+    if (ends.empty()) {  // synthesis from text: the means, or the sentence at another rate
+      if (!(durations.rate > 0)) throw Error(source, "", "the speaking rate must be positive");
+      if (durations.rate == 1.0) {
+        hts_default_durations(dur_mean, frames.data());
+      } else {
+        const double total = std::accumulate(dur_mean.begin(), dur_mean.end(), 0.0);
+        hts_specified_durations(dur_mean, dur_var, total / durations.rate, frames.data());
+      }
+    } else {  // phone alignment: each timed label ends its span, untimed ones before it join it
+      const io::Label& first = labels.front();
+      double next_time = first.timed() ? std::round(static_cast<double>(first.start) / static_cast<double>(period)) : 0.0;
+      std::size_t next_state = 0;
+      for (const auto& [upto, end] : ends) {
+        const auto [m, v] = range(next_state, upto);
+        next_time += hts_specified_durations(m, v, end - next_time, &frames[next_state]);
+        next_state = upto;
+      }
+      if (next_state < dur_mean.size()) hts_default_durations(range(next_state, dur_mean.size()).first, &frames[next_state]);
     }
-    const double total = sum_mean / durations.rate;
-    const double rho = sum_var > 0 ? (total - sum_mean) / sum_var : 0.0;
-    std::vector<double> d;
-    for (const Pending& p : pending) d.push_back(std::max(p.mean + rho * p.var, 1e-6));
-    const std::vector<int> frames = split_frames(static_cast<int>(std::lround(total)), d);
-    for (std::size_t i = 0; i < pending.size(); ++i) out[pending[i].span].frames = frames[i];
+    for (std::size_t i = 0; i < frames.size(); ++i) out[dur_span[i]].frames = frames[i];
   }
   return out;
 }

@@ -4,10 +4,10 @@
 // Each label names a model: directly in the MMF, through a tied HMM list (logical ->
 // physical), or through decision trees (a leaf per state, the transitions of a model with
 // the same centre phone), in that order. State durations come from a state-level label
-// (HSMMAlign's "name[k]" lines); else, with state-duration models (hmm/state_durations.h), a
-// timed phone's frames go to its states as HTS shares them, d_i = mu_i + rho sigma_i^2 with the
-// one rho that makes them sum to the phone, and untimed phones take the means (or, at another
-// speaking rate, mu_i + rho sigma_i^2 with one rho for the sentence, as hts_engine); else the
+// (HSMMAlign's "name[k]" lines); else, with state-duration models (hmm/state_durations.h), as
+// hts_engine gives them: a timed phone's frames go to its states as d_i = mu_i + rho sigma_i^2
+// with the one rho that makes them sum to the phone, and untimed phones take the means (or, at
+// another speaking rate, mu_i + rho sigma_i^2 with one rho for the sentence); else the
 // phone's frames are shared in proportion to the expected durations 1/(1 - a_ii) (largest
 // remainders, so the phone keeps its frame count), or an untimed phone takes those.
 #pragma once
@@ -45,10 +45,15 @@ std::vector<double> expected_durations(const hmm::Transitions& t);
 // when frames allows it.
 std::vector<int> split_frames(int frames, const std::vector<double>& weights);
 
-// HTS's split of `frames` among states with duration means and variances: d_i = mu_i +
-// rho sigma_i^2, rho = (frames - sum mu) / sum sigma^2, rounded by largest remainders to sum to
-// frames, every state at least one frame when frames allows it.
-std::vector<int> split_by_durations(int frames, const std::vector<double>& mean, const std::vector<double>& var);
+// hts_engine's state durations (HTS_sstream.c), rule for rule, so that a voice gives the same
+// frames here and there. Default: each state its mean rounded, at least 1 frame. Specified: a
+// span of `frame_length` frames (not yet rounded) shared as d_i = mu_i + rho sigma_i^2, rho =
+// (target - sum mu) / sum sigma^2, each rounded and at least 1, then one frame at a time added
+// to (or taken from) the state whose (d_i +- 1 - mu_i) / sigma_i^2 lies nearest rho until they
+// sum to the target; a span shorter than its states gives each one frame. Returns the frames
+// given.
+int hts_default_durations(const std::vector<double>& mean, int* out);
+int hts_specified_durations(const std::vector<double>& mean, const std::vector<double>& var, double frame_length, int* out);
 
 // State-duration models and how to find a label's: by name, a tied list, or their own trees.
 // rate: the speaking rate for untimed phones (hts_engine's -r): the sentence lasts sum(mu) /

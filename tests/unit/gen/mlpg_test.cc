@@ -96,14 +96,26 @@ TEST(Mlpg, RegressionWindowsAreSptks) {
   EXPECT_EQ(w[2].coef, (std::vector<double>{1.0, -2.0, 1.0}));
 }
 
-TEST(Durations, DurationModelSplitIsHtsRule) {
-  // A phone as long as the means: the means. Longer or shorter: rho sigma^2 on top, summing.
-  EXPECT_EQ(split_by_durations(11, {3, 5, 3}, {1, 1, 1}), (std::vector<int>{3, 5, 3}));
-  EXPECT_EQ(split_by_durations(14, {3, 5, 3}, {1, 4, 1}), (std::vector<int>{4, 7, 3}));  // d = 3.5, 7, 3.5; a tie to the earlier
-  std::vector<int> s = split_by_durations(4, {3, 5, 3}, {1, 4, 1});
-  EXPECT_EQ(s[0] + s[1] + s[2], 4);
-  for (int f : s) EXPECT_GE(f, 1);
-  EXPECT_EQ(split_by_durations(2, {3, 5, 3}, {1, 1, 1}).size(), 3u);  // fewer frames than states: what fits
+TEST(Durations, DurationModelsAreSharedAsHtsEngineDoes) {
+  auto specified = [](double frames, std::vector<double> m, std::vector<double> v) {
+    std::vector<int> d(m.size());
+    const int given = hts_specified_durations(m, v, frames, d.data());
+    d.push_back(given);
+    return d;
+  };
+  // A phone as long as the means: the means. Longer: rho = 0.5, d = 4, 7.5, 4 rounded to 4, 7,
+  // 4 (15), and the frame taken where (d - 1 - mu) / sigma^2 is nearest rho: the middle state.
+  EXPECT_EQ(specified(11, {3, 5, 3}, {1, 1, 1}), (std::vector<int>{3, 5, 3, 11}));
+  EXPECT_EQ(specified(14, {3, 5, 3}, {1, 4, 1}), (std::vector<int>{4, 6, 4, 14}));
+  // Shorter: rho = -7/6, d = 2, 1 (floored), 2; one frame too many, taken from the first of the
+  // two equally near.
+  EXPECT_EQ(specified(4, {3, 5, 3}, {1, 4, 1}), (std::vector<int>{1, 1, 2, 4}));
+  // Fewer frames than states: one each, and the span is as long as its states.
+  EXPECT_EQ(specified(2, {3, 5, 3}, {1, 1, 1}), (std::vector<int>{1, 1, 1, 3}));
+  EXPECT_EQ(specified(13.6, {3, 5, 3}, {1, 1, 1})[3], 14);  // the span is rounded first
+  std::vector<int> d(3);
+  EXPECT_EQ(hts_default_durations({2.4, 2.5, 0.3}, d.data()), 6);
+  EXPECT_EQ(d, (std::vector<int>{2, 3, 1}));
 }
 
 TEST(Durations, SplitKeepsTheFrameCountInProportion) {
