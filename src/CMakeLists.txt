@@ -14,6 +14,7 @@ glossa_library(util SOURCES
   util/atomic_file.cc
   util/text.cc
   util/glob.cc
+  util/zeroed_buffer.cc
   util/version.cc
   ${GLOSSA_REVISION_CC})
 add_dependencies(glossa_util_objects glossa_revision)

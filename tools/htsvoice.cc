@@ -47,8 +47,8 @@ int run(const Options& o) {
   spec.comment = o.comment;
   const std::string voice = gen::format_hts_voice(spec);
   write_file(o.out, voice);
-  std::cerr << "htsvoice: " << models.models.size() << " models, " << durations.models.size() << " duration models; wrote " << o.out
-            << " (" << voice.size() << " bytes)\n";
+  std::cerr << "htsvoice: " << models.models.size() << " models, " << durations.models.size() << " duration models; wrote " << o.out << " ("
+            << voice.size() << " bytes)\n";
   return 0;
 }
 

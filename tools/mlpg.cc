@@ -42,6 +42,7 @@
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 #include "glossa/util/text.h"
+#include "glossa/util/zeroed_buffer.h"
 
 namespace {
 
@@ -137,17 +138,18 @@ int pdf_mode(const Options& o) {
   windows.insert(windows.begin(), io::Window{{1.0}});
   const int W = static_cast<int>(windows.size());
   const std::string in = o.pdf_file.empty() ? "-" : o.pdf_file;
-  const std::vector<float> raw = io::read_raw_floats(in, 2 * L * W);
   if (o.htk || o.text) {
+    const std::vector<float> raw = io::read_raw_floats(in, 2 * L * W);
     write_output(o, gen::mlpg(gen::pdfs_from_stream(raw, L, W, o.input_type, in), windows), L);
     return 0;
   }
-  // the float32 pipe: from the stream's floats straight to the output's
+  // the float32 pipe: from the stream's floats (a file mapped, not copied) straight to the output's
+  const io::MappedRawFloats raw(in, 2 * L * W);
   const std::size_t frames = raw.size() / (2 * static_cast<std::size_t>(L * W));
-  std::vector<float> c(frames * static_cast<std::size_t>(L));
-  gen::mlpg_stream(raw.data(), raw.size(), L, W, o.input_type, windows, c.data(), in);
+  const ZeroedBuffer c(frames * static_cast<std::size_t>(L) * sizeof(float));
+  gen::mlpg_stream(raw.data(), raw.size(), L, W, o.input_type, windows, c.as<float>(), in);
   AtomicFile f(o.out, true);
-  f.write(c.data(), c.size() * sizeof(float));
+  f.write(c.data(), frames * static_cast<std::size_t>(L) * sizeof(float));
   f.commit();
   return 0;
 }

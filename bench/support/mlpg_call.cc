@@ -3,12 +3,13 @@
 // SPTK pdf stream (means, variances; float32), then times gen::mlpg on it in-process (best of
 // 5, no file I/O), and prints the seconds.
 // mlpg_call --split PDFS STATIC_DIM OUT — where `mlpg`'s pdf mode spends its time, with the
-// calls it makes: reading the stream, solving (gen::mlpg_stream), writing float32 to OUT; the
+// calls it makes: reading (mapping) the stream, solving (gen::mlpg_stream), writing float32 to OUT; the
 // best of 5 of each, printed as "read solve write" seconds.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "glossa/gen/mlpg.h"
@@ -40,10 +41,14 @@ int main(int argc, char** argv) {
   const int m = std::stoi(argv[split ? 3 : 2]);
   const auto windows = glossa::io::default_windows();
   if (split) {
-    std::vector<float> raw, c;
-    const double read = best_of_5([&] { raw = glossa::io::read_raw_floats(in, 2 * 3 * m); });
-    c.resize(raw.size() / 6 / static_cast<std::size_t>(m) * static_cast<std::size_t>(m));
-    const double solve = best_of_5([&] { glossa::gen::mlpg_stream(raw.data(), raw.size(), m, 3, 0, windows, c.data(), in); });
+    std::vector<float> c;
+    std::unique_ptr<glossa::io::MappedRawFloats> raw;
+    const double read = best_of_5([&] {
+      raw.reset();
+      raw = std::make_unique<glossa::io::MappedRawFloats>(in, 2 * 3 * m);
+    });
+    c.resize(raw->size() / 6 / static_cast<std::size_t>(m) * static_cast<std::size_t>(m));
+    const double solve = best_of_5([&] { glossa::gen::mlpg_stream(raw->data(), raw->size(), m, 3, 0, windows, c.data(), in); });
     const double write = best_of_5([&] {
       glossa::AtomicFile f(argv[4], true);
       f.write(c.data(), c.size() * sizeof(float));

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/gen/hts_voice.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
-#include <algorithm>
 #include <iterator>
 #include <set>
 #include <unordered_map>
@@ -50,8 +50,9 @@ std::vector<VoiceTree> voice_trees(const VoiceModels& m, int states, const std::
   std::unordered_map<std::string, const hmm::Model*> models;
   for (const hmm::Model& x : set.models) {
     if (static_cast<int>(x.states.size()) != states)
-      throw Error(m.source, "", "model '" + x.name + "' has " + std::to_string(x.states.size()) + " emitting states, not " +
-                                    std::to_string(states) + " as the voice's every model must");
+      throw Error(m.source, "",
+                  "model '" + x.name + "' has " + std::to_string(x.states.size()) + " emitting states, not " + std::to_string(states) +
+                      " as the voice's every model must");
     models.emplace(x.name, &x);
   }
   // Every name a label may carry: the list's, or the models' own.
@@ -144,7 +145,8 @@ std::string pdf_bytes(const std::vector<VoiceTree>& trees, std::size_t length, c
   for (const VoiceTree& v : trees)
     for (const hmm::State* p : v.pdfs) {
       if (p->mean.size() != length || p->var.size() != length)
-        throw Error(source, "", "a state of " + std::to_string(p->mean.size()) + " dimensions where " + std::to_string(length) + " are due");
+        throw Error(source, "",
+                    "a state of " + std::to_string(p->mean.size()) + " dimensions where " + std::to_string(length) + " are due");
       append_floats(out, p->mean);
       append_floats(out, p->var);
     }
@@ -162,10 +164,11 @@ std::string format_hts_voice(const VoiceSpec& spec) {
   const int windows = static_cast<int>(spec.windows.size());
   const int D = set.vecsize();
   if (windows < 1 || D % windows != 0)
-    throw Error(spec.stream.source, "", "vector size " + std::to_string(D) + " does not split into " + std::to_string(windows) + " windows");
+    throw Error(spec.stream.source, "",
+                "vector size " + std::to_string(D) + " does not split into " + std::to_string(windows) + " windows");
   if (spec.durations.set->vecsize() != states)
-    throw Error(spec.durations.source, "", "duration models of " + std::to_string(spec.durations.set->vecsize()) + " states for models of " +
-                                               std::to_string(states));
+    throw Error(spec.durations.source, "",
+                "duration models of " + std::to_string(spec.durations.set->vecsize()) + " states for models of " + std::to_string(states));
   if (spec.stream_name.empty() || spec.stream_name.find_first_of(",[]: \t\n") != std::string::npos)
     throw Error("stream name '" + spec.stream_name + "' cannot name an HTS stream");
 

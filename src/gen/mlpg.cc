@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "glossa/util/error.h"
+#include "glossa/util/zeroed_buffer.h"
 
 namespace glossa::gen {
 
@@ -38,16 +39,22 @@ std::vector<double> mlpg(const PdfSequence& p, const std::vector<io::Window>& wi
 
 namespace {
 
+[[noreturn, gnu::cold, gnu::noinline]] void bad_stream_pdf(double b, int input_type, int t, std::size_t j, const std::string& source) {
+  const std::string where = "frame " + std::to_string(t) + ", element " + std::to_string(j);
+  if (input_type == 0) throw Error(source, where, "variance must be positive, found " + std::to_string(b));
+  throw Error(source, where, "inverse variance must not be negative, found " + std::to_string(b));
+}
+
 // Element j of frame t of SPTK mlpg's input stream (a, b: its mean-side and variance-side
 // values) as a mean and a precision, by input type; throws naming the frame and element.
-void decode_stream_pdf(double a, double b, int input_type, int t, std::size_t j, const std::string& source, double& mean, double& prec) {
-  auto where = [&] { return "frame " + std::to_string(t) + ", element " + std::to_string(j); };
+inline void decode_stream_pdf(double a, double b, int input_type, int t, std::size_t j, const std::string& source, double& mean,
+                              double& prec) {
   if (input_type == 0) {
-    if (!(b > 0)) throw Error(source, where(), "variance must be positive, found " + std::to_string(b));
+    if (!(b > 0)) bad_stream_pdf(b, input_type, t, j, source);
     mean = a;
     prec = 1.0 / b;
   } else {
-    if (b < 0) throw Error(source, where(), "inverse variance must not be negative, found " + std::to_string(b));
+    if (b < 0) bad_stream_pdf(b, input_type, t, j, source);
     prec = b;
     mean = input_type == 1 ? a : (b > 0 ? a / b : 0.0);
   }
@@ -61,7 +68,11 @@ void check_stream(int static_dim, int windows, int input_type, const std::string
 // The exact solution for every static dimension at once: the band of W'U^-1W and the
 // right-hand side are laid out dimension-fastest, so each step of the build, of the L D L'
 // factorisation and of the substitutions runs over the M dimensions in one contiguous inner
-// loop. pdf(t, j, mean, precision) gives element j of frame t; put(t, m, c) takes the result.
+// loop. One sweep builds, factorises and forward-substitutes: row t is complete once the
+// frames its windows reach (up to t + the widest half window) are in, and then only rows just
+// before it are needed, still in cache; a second sweep substitutes backward. The arithmetic
+// is that of building everything first, row by row in the same order.
+// pdf(t, j, mean, precision) gives element j of frame t; put(t, m, c) takes the result.
 template <class Pdf, class Put>
 void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pdf& pdf, const Put& put) {
   if (static_cast<int>(windows.size()) != W)
@@ -72,48 +83,50 @@ void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pd
   const int B = 2 * L;  // half-bandwidth of W'U^-1W
   const std::size_t S = static_cast<std::size_t>(M), row = static_cast<std::size_t>(B + 1) * S;
   // band[(t (B+1) + b) M + m] = R_m(t, t+b); rhs[t M + m]
-  std::vector<double> band(static_cast<std::size_t>(T) * row, 0.0), rhs(static_cast<std::size_t>(T) * S, 0.0);
-  std::vector<double> mean(S), prec(S);
-  for (int k = 0; k < W; ++k) {
-    const auto& c = windows[k].coef;
-    const int h = windows[k].half(), n = static_cast<int>(c.size());
-    // HTS's edge rule: a dynamic row whose window reaches past either end is dropped
-    int lo = 0, hi = T;
-    if (k > 0)
-      for (int j = 0; j < n; ++j)
-        if (c[j] != 0) {
-          lo = std::max(lo, h - j);
-          hi = std::min(hi, T - (j - h));
-        }
-    for (int t = lo; t < hi; ++t) {
-      bool any = false;
-      for (int m = 0; m < M; ++m) {
-        pdf(t, k * M + m, mean[m], prec[m]);
-        if (prec[m] == 0) mean[m] = 0;  // no information, whatever the mean says
-        any |= prec[m] != 0;
+  const ZeroedBuffer band_memory(static_cast<std::size_t>(T) * row * sizeof(double)),
+      rhs_memory(static_cast<std::size_t>(T) * S * sizeof(double));
+  double *const band = band_memory.as<double>(), *const rhs = rhs_memory.as<double>();
+  auto R = [&](int t, int b) { return &band[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(b) * S]; };
+  // HTS's edge rule: a dynamic row whose window reaches past either end is dropped
+  std::vector<int> lo(static_cast<std::size_t>(W), 0), hi(static_cast<std::size_t>(W), T);
+  for (int k = 1; k < W; ++k) {
+    const auto& c = windows[static_cast<std::size_t>(k)].coef;
+    const int h = windows[static_cast<std::size_t>(k)].half(), n = static_cast<int>(c.size());
+    for (int j = 0; j < n; ++j)
+      if (c[static_cast<std::size_t>(j)] != 0) {
+        lo[static_cast<std::size_t>(k)] = std::max(lo[static_cast<std::size_t>(k)], h - j);
+        hi[static_cast<std::size_t>(k)] = std::min(hi[static_cast<std::size_t>(k)], T - (j - h));
       }
-      if (!any) continue;
-      for (int a = 0; a < n; ++a) {
-        const double wa = c[a];
-        const int ta = t + a - h;
-        if (wa == 0 || ta < 0 || ta >= T) continue;
-        double* r = &rhs[static_cast<std::size_t>(ta) * S];
-        for (int m = 0; m < M; ++m) r[m] += wa * prec[m] * mean[m];
-        for (int b = a; b < n; ++b) {
-          const double wb = c[b];
-          const int tb = t + b - h;
-          if (wb == 0 || tb < 0 || tb >= T) continue;
-          double* q = &band[static_cast<std::size_t>(ta) * row + static_cast<std::size_t>(tb - ta) * S];
-          const double w = wa * wb;
-          for (int m = 0; m < M; ++m) q[m] += w * prec[m];
-        }
+  }
+  std::vector<double> mean(S), prec(S);
+  auto add_frame = [&](int t, int k) {
+    const auto& c = windows[static_cast<std::size_t>(k)].coef;
+    const int h = windows[static_cast<std::size_t>(k)].half(), n = static_cast<int>(c.size());
+    bool any = false;
+    for (int m = 0; m < M; ++m) {
+      pdf(t, k * M + m, mean[static_cast<std::size_t>(m)], prec[static_cast<std::size_t>(m)]);
+      if (prec[static_cast<std::size_t>(m)] == 0) mean[static_cast<std::size_t>(m)] = 0;  // no information, whatever the mean says
+      any |= prec[static_cast<std::size_t>(m)] != 0;
+    }
+    if (!any) return;
+    for (int a = 0; a < n; ++a) {
+      const double wa = c[static_cast<std::size_t>(a)];
+      const int ta = t + a - h;
+      if (wa == 0 || ta < 0 || ta >= T) continue;
+      double* r = &rhs[static_cast<std::size_t>(ta) * S];
+      for (int m = 0; m < M; ++m) r[m] += wa * prec[static_cast<std::size_t>(m)] * mean[static_cast<std::size_t>(m)];
+      for (int b = a; b < n; ++b) {
+        const double wb = c[static_cast<std::size_t>(b)];
+        const int tb = t + b - h;
+        if (wb == 0 || tb < 0 || tb >= T) continue;
+        double* q = R(ta, tb - ta);
+        const double w = wa * wb;
+        for (int m = 0; m < M; ++m) q[m] += w * prec[static_cast<std::size_t>(m)];
       }
     }
-  }
-  auto R = [&](int t, int b) { return &band[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(b) * S]; };
-  // L D L' in place: band row t holds D(t) at 0 and L(t+b, t) at b.
-  std::vector<double> v(S);
-  for (int t = 0; t < T; ++t) {
+  };
+  // L D L' of row t in place (D(t) at 0, L(t+b, t) at b), then L y = r at row t.
+  auto factor_row = [&](int t) {
     double* d = R(t, 0);
     for (int b = 1; b <= B && t - b >= 0; ++b) {
       const double *l = R(t - b, b), *e = R(t - b, 0);
@@ -131,21 +144,24 @@ void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pd
       }
       for (int m = 0; m < M; ++m) x[m] /= d[m];
     }
-  }
-  // Forward (L y = r), scale (D z = y), backward (L' c = z).
-  for (int t = 0; t < T; ++t) {
     double* r = &rhs[static_cast<std::size_t>(t) * S];
     for (int b = 1; b <= B && t - b >= 0; ++b) {
       const double *l = R(t - b, b), *y = &rhs[static_cast<std::size_t>(t - b) * S];
       for (int m = 0; m < M; ++m) r[m] -= l[m] * y[m];
     }
+  };
+  // Frame f's windows go in together (not window 0's frames, then window 1's, ...), so each
+  // row is built in one visit; its terms are summed in frame order, the same sums to rounding.
+  for (int f = 0; f < T + L; ++f) {
+    if (f < T)
+      for (int k = 0; k < W; ++k)
+        if (f >= lo[static_cast<std::size_t>(k)] && f < hi[static_cast<std::size_t>(k)]) add_frame(f, k);
+    if (f - L >= 0) factor_row(f - L);
   }
-  for (int t = 0; t < T; ++t) {
+  // D z = y and L' c = z, from the last frame.
+  for (int t = T - 1; t >= 0; --t) {
     double *r = &rhs[static_cast<std::size_t>(t) * S], *d = R(t, 0);
     for (int m = 0; m < M; ++m) r[m] /= d[m];
-  }
-  for (int t = T - 1; t >= 0; --t) {
-    double* r = &rhs[static_cast<std::size_t>(t) * S];
     for (int b = 1; b <= B && t + b < T; ++b) {
       const double *l = R(t, b), *z = &rhs[static_cast<std::size_t>(t + b) * S];
       for (int m = 0; m < M; ++m) r[m] -= l[m] * z[m];

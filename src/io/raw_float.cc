@@ -3,14 +3,38 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
 
 namespace glossa::io {
+namespace {
+
+// A stream of `bytes` must be whole dim-float frames of finite numbers.
+void check_stream(const std::string& path, const float* data, std::size_t bytes, int dim) {
+  const std::size_t frame_bytes = 4 * static_cast<std::size_t>(dim);
+  if (bytes % frame_bytes != 0)
+    throw Error(path, at_byte(static_cast<long long>(bytes - bytes % frame_bytes)),
+                "stream of " + std::to_string(bytes) + " bytes is not a whole number of " + std::to_string(dim) + "-float frames");
+  // An all-ones exponent is inf or nan: one test over the bits, without a branch per value.
+  const std::size_t n = bytes / 4;
+  const auto* bits = reinterpret_cast<const std::uint32_t*>(data);
+  std::uint32_t any = 0;
+  for (std::size_t i = 0; i < n; ++i) any |= static_cast<std::uint32_t>((bits[i] & 0x7f800000u) == 0x7f800000u);
+  if (!any) return;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(data[i]))
+      throw Error(path, at_byte(static_cast<long long>(4 * i)), "value is not a finite number (frame " + std::to_string(i / dim) + ")");
+}
+
+}  // namespace
 
 std::vector<float> read_raw_floats(const std::string& path, int dim) {
   if (dim <= 0) throw Error(path, "", "frame dimension must be positive");
@@ -33,15 +57,41 @@ std::vector<float> read_raw_floats(const std::string& path, int dim) {
   const bool bad = std::ferror(f);
   if (f != stdin) std::fclose(f);
   if (bad) throw Error(path, "", "read error");
-  const std::size_t frame_bytes = 4 * static_cast<std::size_t>(dim);
-  if (bytes % frame_bytes != 0)
-    throw Error(path, at_byte(static_cast<long long>(bytes - bytes % frame_bytes)),
-                "stream of " + std::to_string(bytes) + " bytes is not a whole number of " + std::to_string(dim) + "-float frames");
   data.resize(bytes / 4);
-  for (std::size_t i = 0; i < data.size(); ++i)
-    if (!std::isfinite(data[i]))
-      throw Error(path, at_byte(static_cast<long long>(4 * i)), "value is not a finite number (frame " + std::to_string(i / dim) + ")");
+  check_stream(path, data.data(), bytes, dim);
   return data;
+}
+
+MappedRawFloats::MappedRawFloats(const std::string& path, int dim) {
+  if (dim <= 0) throw Error(path, "", "frame dimension must be positive");
+  struct stat st {};
+  const int fd = path == "-" ? -1 : open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    mapped_ = static_cast<std::size_t>(st.st_size);
+    map_ = mmap(nullptr, mapped_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    close(fd);
+    if (map_ == MAP_FAILED) {
+      map_ = nullptr;
+      throw Error(path, "", std::string("cannot map: ") + std::strerror(errno));
+    }
+    data_ = static_cast<const float*>(map_);
+    try {
+      check_stream(path, data_, mapped_, dim);
+    } catch (...) {
+      munmap(map_, mapped_);
+      throw;
+    }
+    size_ = mapped_ / 4;
+    return;
+  }
+  if (fd >= 0) close(fd);
+  copy_ = read_raw_floats(path, dim);
+  data_ = copy_.data();
+  size_ = copy_.size();
+}
+
+MappedRawFloats::~MappedRawFloats() {
+  if (map_) munmap(map_, mapped_);
 }
 
 void write_raw_floats(const std::string& path, const std::vector<float>& data) {

@@ -68,13 +68,13 @@ int main(int argc, char** argv) {
   if (!out) return fail("cannot write", params);
   for (size_t t = 0; t < p->length; ++t)
     for (size_t d = 0; d < p->vector_length; ++d) {
-      const float f = (float) p->par[t][d];
+      const float f = (float)p->par[t][d];
       fwrite(&f, sizeof f, 1, out);
     }
   if (fclose(out) != 0) return fail("cannot write", params);
 
   /* the frame period in 100 ns, from the voice */
-  const double period = 1e7 * (double) HTS_Engine_get_fperiod(&engine) / (double) HTS_Engine_get_sampling_frequency(&engine);
+  const double period = 1e7 * (double)HTS_Engine_get_fperiod(&engine) / (double)HTS_Engine_get_sampling_frequency(&engine);
   const size_t per_phone = HTS_Engine_get_nstate(&engine);
   out = fopen(states, "w");
   if (!out) return fail("cannot write", states);
@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
   for (size_t s = 0; s < HTS_Engine_get_total_state(&engine); ++s) {
     const char* name = strrchr(lines[s / per_phone], ' ');
     name = name ? name + 1 : lines[s / per_phone];
-    const double d = (double) HTS_Engine_get_state_duration(&engine, s);
-    fprintf(out, "%lld %lld %s[%zu]\n", (long long) (t * period + 0.5), (long long) ((t + d) * period + 0.5), name, s % per_phone + 2);
+    const double d = (double)HTS_Engine_get_state_duration(&engine, s);
+    fprintf(out, "%lld %lld %s[%zu]\n", (long long)(t * period + 0.5), (long long)((t + d) * period + 0.5), name, s % per_phone + 2);
     t += d;
   }
   if (fclose(out) != 0) return fail("cannot write", states);

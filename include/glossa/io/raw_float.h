@@ -15,6 +15,25 @@ namespace glossa::io {
 // of dim-float frames or a value is not finite (naming the byte offset).
 std::vector<float> read_raw_floats(const std::string& path, int dim);
 
+// The same stream, checked the same way, but a regular file is mapped (and its pages taken in
+// one go) instead of copied: for the long pdf streams mlpg reads.
+class MappedRawFloats {
+ public:
+  MappedRawFloats(const std::string& path, int dim);
+  ~MappedRawFloats();
+  MappedRawFloats(const MappedRawFloats&) = delete;
+  MappedRawFloats& operator=(const MappedRawFloats&) = delete;
+  const float* data() const { return data_; }
+  std::size_t size() const { return size_; }
+
+ private:
+  std::vector<float> copy_;  // a pipe's floats
+  void* map_ = nullptr;
+  std::size_t mapped_ = 0;
+  const float* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 // Writes frames x dim floats; "-" = stdout. Files are written atomically.
 void write_raw_floats(const std::string& path, const std::vector<float>& data);
 
