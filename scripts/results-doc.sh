@@ -37,7 +37,11 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
   echo
   echo "## Animation of $id (triphones, durations from the alignment)"
   echo
-  echo "Profile view at four moments (the paper's Fig. 3); the black dots are the key vertices:"
+  echo "Profile view at four moments (the paper's Fig. 3); the black dots are the key vertices, and"
+  echo "the grey lines the same speaker's palate (with the upper teeth and the pharyngeal wall) and"
+  echo "jaw cut at the midsagittal plane. The tongue is drawn whole (every edge, seen from the side),"
+  echo "the mouth only at the midline; the deformation does not know the mouth, so nothing keeps the"
+  echo "tongue out of it:"
   echo
   echo "![profile](img/results-profile.png)"
   echo

@@ -67,13 +67,20 @@ setup_file() {
   [ "$(htk_header "$m" | cut -d' ' -f4)" -eq $((6 + 0400 + 01000 + 020000 + 010000)) ]
 }
 
-@test "an animation: OBJ sequences with and without volume, pictures, tracks, a video" {
+@test "an animation: OBJ sequences with and without volume, pictures, tracks, a video; the mouth around the tongue" {
   id=$(head -1 "$E/anim.list")
   a="$E/anim/$id"
   n=$(ls "$a/frames" | wc -l)
   [ "$n" -gt 20 ] && [ "$(ls "$a/frames-novol" | wc -l)" -eq "$n" ]
   for f in profile.png volume.png tracks.png; do [ "$(head -c 4 "$a/$f" | od -An -c | tr -d ' ')" = "211PNG" ]; done
   if command -v ffmpeg >/dev/null; then [ -s "$a/tongue.mp4" ]; fi
+  # the default tongue's palate and jaw in the viewer, and cut at the midline for the pictures
+  grep -q '"name":"palate"' "$E/viewer/$id/manifest.json"
+  grep -q '"name":"jaw"' "$E/viewer/$id/manifest.json"
+  run --separate-stderr "$GLOSSA_SOURCE/recipes/mandarin/local/animate.sh" --tongue "$GLOSSA_TONGUE" --ref "0 0 0 0 0 0" \
+    --prediction "$E/gen/tri.aligned/$id.f32" --context "$T/nothing.obj" --out "$T/anim"
+  assert_failure 1
+  [[ "$stderr" == *"--context: no $T/nothing.obj"* ]]
 }
 
 @test "the trained triphone system as an HTS voice: hts_engine gives mlpg's state durations and trajectory" {

@@ -33,8 +33,9 @@
 #   --iters N        re-estimation passes per training step     [4]
 #   --anim N         test sentences to animate                  [2]
 #   --subdivide N    the animations' frames subdivided N times (smooth; tdeform --subdivide) [1]
-#   --context DIR    a folder with badin_palate.obj and badin_jaw.obj (the Badin model, metres):
-#                    shown around the tongue in the viewer           [none]
+#   --context DIR    a folder with palate.obj and jaw.obj in the tongue's frame (mm): the mouth
+#                    around the tongue in the pictures, the video and the viewer; none: without
+#                                                   [the default tongue's: build/share/glossa]
 #   --nj N           parallel jobs of each stage                 [2]
 #   --cmd CMD        what runs them: recipes/utils/run_jobs.sh with its options, e.g.
 #                    "recipes/utils/run_jobs.sh --backend slurm --mem 2G" (docs/cluster.md)  [cmd.sh's: local]
@@ -287,23 +288,26 @@ fi
 # --- 7: animation ------------------------------------------------------------------------------
 if in_stage 7; then
   lists
+  # the mouth around the tongue (its palate and jaw, in its frame) in every picture and the viewer
+  [ -n "$context" ] || context=$tongue
+  context_opts=()
+  if [ "$context" != none ]; then
+    for m in palate jaw; do
+      [ -s "$context/$m.obj" ] || { echo "$0: --context: no $context/$m.obj" >&2; exit 1; }
+    done
+    context_opts=(--context "$context/palate.obj" --context "$context/jaw.obj")
+  fi
+  context_args=""
+  [ ${#context_opts[@]} -eq 0 ] || context_args=$(printf ' %q' "${context_opts[@]}")
   head -n "$anim" "$corpus/test.list" > "$exp/anim.list"
   read -r -a mean < <(awk '!/^#/ && NF == 3 { printf "%s ", $2 } END { print "" }' "$exp/feats/norm.stats")
   # one job a sentence (animate.sh renders it too): JOB is its line in anim.list
   jobstep anim "$(wc -l < "$exp/anim.list")" "$exp/log/anim.JOB.log" bash -c "id=\$(sed -n JOBp '$exp/anim.list')
     '$root/recipes/mandarin/local/animate.sh' --tongue '$tongue' --ref '${mean[*]:0:6}' --wav '$corpus/wav/'\$id.wav \
-      --reference '$exp/feats/ref/'\$id.f32 --prediction '$exp/gen/tri.aligned/'\$id.f32 --subdivide $subdivide --out '$exp/anim/'\$id"
+      --reference '$exp/feats/ref/'\$id.f32 --prediction '$exp/gen/tri.aligned/'\$id.f32 --subdivide $subdivide$context_args --out '$exp/anim/'\$id"
   echo "$0: animations in $exp/anim/ ($(cat "$exp/anim.list" | tr '\n' ' '))" >&2
-  # the browser viewer's bundle of the first animated sentence, with the Badin palate and jaw
-  # for context when --context names them
+  # the browser viewer's bundle of the first animated sentence
   id=$(head -1 "$exp/anim.list")
-  context_opts=()
-  if [ -n "$context" ]; then
-    for m in badin_palate badin_jaw; do
-      [ -s "$context/$m.obj" ] || { echo "$0: --context: no $context/$m.obj" >&2; exit 1; }
-    done
-    context_opts=(--context "$context/badin_palate.obj" --context "$context/badin_jaw.obj" --context-axes -x,z,y --context-scale 1000)
-  fi
   synthetic=()
   grep -qs SYNTHETIC "$corpus/README.md" && synthetic=(--synthetic)
   step "viewer.$id" "$steps/make_viewer_bundle.sh" --mesh "$tongue/tongue.off" --keys "$tongue/tongue.keys" \
