@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   }
   if (fclose(out) != 0) return fail("cannot write", states);
 
+  HTS_Engine_refresh(&engine); /* the label, state and parameter sequences: clear keeps them */
   HTS_Engine_clear(&engine);
   for (size_t i = 0; i < n; ++i) free(lines[i]);
   free(lines);
