@@ -96,6 +96,7 @@ setup_file() {
   awk '$3 ~ /\[2\]$/ { sub(/\[2\]$/, "", $3); print $3 }' "$T/names.st" > "$T/u.lab"
   paste -d' ' <(awk '{ print $1, $2 }' "$E/gen/labels/true/$id.lab") "$T/u.lab" > "$T/t.lab"
   grep -q -- '-.*+' "$T/u.lab"
+  # within 1e-5 in the models' normalised units: below 1e-4 mm for any channel's spread under 10 mm
   for mode in "untimed::u" "timed:-a:t" "rate:-r 1.3:u"; do
     IFS=: read -r name opt lab <<< "$mode"
     rate=()
@@ -105,7 +106,7 @@ setup_file() {
     mlpg "${sys[@]}" "${rate[@]}" --state-labels "$T/glossa.st" -o "$T/glossa.f32" "$T/$lab.lab"
     diff <(awk '{ print $2 - $1, $3 }' "$T/hts.st") <(awk '{ print $2 - $1, $3 }' "$T/glossa.st") > /dev/null ||
       fail "$name: state durations differ"
-    aeq -a 1e-4 "$T/hts.f32" "$T/glossa.f32" > /dev/null || fail "$name: $(aeq -a 1e-4 "$T/hts.f32" "$T/glossa.f32" 2>&1)"
+    aeq -a 1e-5 "$T/hts.f32" "$T/glossa.f32" > /dev/null || fail "$name: $(aeq -a 1e-5 "$T/hts.f32" "$T/glossa.f32" 2>&1)"
   done
 }
 
