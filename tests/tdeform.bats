@@ -71,6 +71,40 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   assert_output --regexp "max volume change [0-9.]+%"
 }
 
+@test "--dim 9: the keys follow the sensors' z, scaled as the midsagittal plane; a z that never moves changes nothing" {
+  need_data
+  echo "1 1.0" > "$T/w1"
+  ema2feat --corpus haskins -w "$T/w1" --raw "$EMA/haskins/F01_B01_S01_R01_N.tsv" "$T/t6.f32" 2>/dev/null
+  tdeform -m "$MESH" -k "$KEYS" --save-registration "$T/reg" --raw "$T/v6.f32" "$T/t6.f32" 2>/dev/null
+  # x y z per sensor: z fixed at 4 mm, then T2's z swinging 3 mm either way from frame 0's
+  perl -e 'open F, $ARGV[0]; binmode F; local $/; my @v = unpack "f*", <F>; my $n = @v / 6;
+    for my $sway (0, 1) { open O, ">", $ARGV[1 + $sway]; binmode O;
+      for my $t (0 .. $n - 1) { my @f = @v[6 * $t .. 6 * $t + 5];
+        print O pack "f*", $f[0], $f[1], 4, $f[2], $f[3], 4 + ($sway ? 3 * sin($t / 20) : 0), $f[4], $f[5], 4 } }' \
+    "$T/t6.f32" "$T/t9.f32" "$T/sway.f32"
+  tdeform --dim 9 -m "$MESH" -k "$KEYS" --raw "$T/v9.f32" "$T/t9.f32" 2>/dev/null
+  cmp "$T/v6.f32" "$T/v9.f32"
+  tdeform --dim 9 -m "$MESH" -k "$KEYS" --registration "$T/reg" --raw "$T/v9r.f32" "$T/t9.f32" 2>/dev/null  # z reference: frame 0
+  cmp "$T/v6.f32" "$T/v9r.f32"
+  run tdeform --dim 9 -m "$MESH" -k "$KEYS" --raw "$T/vs.f32" "$T/sway.f32"
+  assert_success
+  # T2's key vertex: its z is rest z + scale x (z - frame 0's z); T1's and T3's stay at rest z
+  n=$(awk 'NR == 2 { print $1 }' "$MESH")
+  perl -e 'my ($n, $scale) = @ARGV[2, 3]; my %k; open K, $ARGV[1]; while (<K>) { next if /^#/; my @a = split; $k{$a[0]} = [$a[1], $a[4]] }
+    open F, $ARGV[0]; binmode F; my @v = unpack "f*", do { local $/; <F> };
+    my $frames = @v / (3 * $n); my $worst = 0;
+    for my $t (0 .. $frames - 1) { for my $s ("T1", "T2", "T3") { my ($i, $z0) = @{$k{$s}};
+      my $want = $z0 + ($s eq "T2" ? $scale * 3 * sin($t / 20) : 0); my $d = abs($v[3 * ($n * $t + $i) + 2] - $want);
+      $worst = $d if $d > $worst } }
+    printf "%d frames, worst key z miss %.2e mm\n", $frames, $worst; exit($worst < 1e-4 ? 0 : 1)' \
+    "$T/vs.f32" "$KEYS" "$n" "$(grep -v '^#' "$T/reg" | cut -d' ' -f1)" >&3
+  run meshseq --check "$MESH" "$KEYS" "$T/reg" "$T/t6.f32" "$T/vs.f32"  # x, y on target, volume exact
+  [[ "$output" =~ "max volume change 0.0000" ]] || fail "$output"
+  run tdeform --dim 9 -m "$MESH" -k "$KEYS" --ref-positions "1 2 3 4 5 6" --raw "$T/x.f32" "$T/t9.f32"
+  assert_failure 2
+  [[ "$output" == *"expected 9 numbers"* ]]
+}
+
 @test "the default Newton tolerance gives the float32 output of a 1e-10 solve, to 2 ulps" {
   need_data
   echo "1 1.0" > "$T/w1"

@@ -14,12 +14,14 @@
 // keys' rest positions; or --registration FILE; --save-registration writes what was used.
 // --fit-keys moves the keys first to the upper-midsagittal vertices nearest the registered
 // reference sensors (this speaker's sensor spacing; scale held), --save-keys writes them.
-// The key vertices then sit exactly on the registered sensors (z: the keys' rest z), the
+// The key vertices then sit exactly on the registered sensors (z: the keys' rest z, moved by
+// the sensors' z from the reference frame's with --dim 9: x y z per sensor), the
 // rest of the mesh follows with the least deformation energy, and the volume stays the rest
 // volume to 1e-9 (--no-volume: unconstrained, the paper's Fig. 4 comparison).
 //
 // Example:
 //   mlpg -H tied/hmmdefs --tree tied/trees --triphones utt.lab | tdeform -m tongue.off -k tongue.keys -o frames
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,30 +43,43 @@ namespace {
 
 using namespace glossa;
 using namespace glossa::mesh;
-using Frame = std::array<double, 6>;
+using Frame = SensorFrame;
+
+// One frame's values as given (--dim 6: T1x T1y T2x T2y T3x T3y; --dim 9: x y z per sensor)
+// in the animator's order.
+Frame to_frame(const float* v, int dim) {
+  Frame f{};
+  if (dim == 6) {
+    for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = v[j];
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      f[static_cast<std::size_t>(2 * k)] = v[3 * k];
+      f[static_cast<std::size_t>(2 * k + 1)] = v[3 * k + 1];
+      f[static_cast<std::size_t>(6 + k)] = v[3 * k + 2];
+    }
+  }
+  return f;
+}
 
 // Frames from a raw stream (as they arrive) or an HTK file (read whole: it is a file).
 class FrameSource {
  public:
-  FrameSource(const std::string& path, bool htk) : path_(path) {
+  FrameSource(const std::string& path, bool htk, int dim) : path_(path), dim_(dim) {
     if (htk) {
       io::ParamFile p = io::read_param_file(path);
-      if (p.dim < 6) throw Error(path, at_byte(8), "frames have " + std::to_string(p.dim) + " values, 6 needed");
-      for (std::size_t t = 0; t < p.frames(); ++t) {
-        Frame f;
-        for (int j = 0; j < 6; ++j) f[j] = p.frame(t)[j];
-        htk_.push_back(f);
-      }
+      if (p.dim < dim)
+        throw Error(path, at_byte(8), "frames have " + std::to_string(p.dim) + " values, " + std::to_string(dim) + " needed");
+      for (std::size_t t = 0; t < p.frames(); ++t) htk_.push_back(to_frame(p.frame(t), dim));
       rate_ = p.rate_hz();
     } else {
-      raw_ = std::make_unique<io::RawFrameReader>(path, 6);
+      raw_ = std::make_unique<io::RawFrameReader>(path, dim);
     }
   }
   bool next(Frame& f) {
     if (raw_) {
-      float v[6];
+      float v[9];
       if (!raw_->next(v)) return false;
-      for (int j = 0; j < 6; ++j) f[j] = v[j];
+      f = to_frame(v, dim_);
       return true;
     }
     if (htk_.empty()) return false;
@@ -76,6 +91,7 @@ class FrameSource {
 
  private:
   std::string path_;
+  int dim_;
   std::unique_ptr<io::RawFrameReader> raw_;
   std::deque<Frame> htk_;
   double rate_ = 0;
@@ -86,7 +102,7 @@ class FrameSource {
 int main(int argc, char** argv) {
   std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out, keys_out;
   std::string mesh_out, format = "obj";
-  int ref_frame = 0, subdivide = 0;
+  int ref_frame = 0, subdivide = 0, dim = 6;
   double tension = FrameMesh::kDefaultTension;
   double rate = 200, fps = 0, handle_radius = 0, band = 3.0, stationarity = DeformOptions{}.stationarity_tolerance;
   bool htk = false, no_volume = false, echo = false, report_energy = false, fit_keys = false;
@@ -94,7 +110,8 @@ int main(int argc, char** argv) {
       "The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
       "Usage: tdeform -m MESH -k KEYS (-o DIR | --raw FILE) [options] [TRAJECTORY]",
       "tdeform"};
-  app.add_option("TRAJECTORY", input, "T1x T1y T2x T2y T3x T3y per frame, float32 ('-' = stdin)")->capture_default_str();
+  app.add_option("TRAJECTORY", input, "T1x T1y T2x T2y T3x T3y per frame (--dim 9: T1x T1y T1z ...), float32 ('-' = stdin)")
+      ->capture_default_str();
   app.add_option("-m,--mesh", mesh_path, "rest mesh (closed; .off .obj .ply)")->required()->type_name("FILE");
   app.add_option("-k,--keys", keys_path, "key vertices (mrcontour2mesh's keys file)")->required()->type_name("FILE");
   app.add_option("-o,--out", out_dir, "write DIR/frame_%05d.obj (or .ply)")->type_name("DIR");
@@ -102,7 +119,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"obj", "ply"}));
   app.add_option("--raw", raw_out, "write vertex positions as float32 (N x 3 per frame; '-' = stdout)")->type_name("FILE");
-  app.add_flag("--htk", htk, "the trajectory is an HTK parameter file (first 6 values per frame)");
+  app.add_option("--dim", dim, "values per frame: 6 (x y of T1 T2 T3) or 9 (x y z of each: 3-D EMA, the keys follow z)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({6, 9}));
+  app.add_flag("--htk", htk, "the trajectory is an HTK parameter file (its first --dim values per frame)");
   app.add_option("--rate", rate, "input frame rate, Hz (an HTK file gives its own)")->capture_default_str()->check(CLI::Range(0.001, 1e6));
   app.add_option("--fps", fps, "output frame rate (0 = the input's); frames interpolated linearly")
       ->capture_default_str()
@@ -110,7 +130,8 @@ int main(int argc, char** argv) {
   app.add_option("--ref-frame", ref_frame, "frame whose sensors map onto the keys' rest positions")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000000));
-  app.add_option("--ref-positions", ref_positions, "reference sensor positions instead: \"T1x T1y T2x T2y T3x T3y\" (mm)");
+  app.add_option("--ref-positions", ref_positions,
+                 "reference sensor positions instead: \"T1x T1y T2x T2y T3x T3y\" (mm; --dim 9: x y z each)");
   auto* fit = app.add_flag("--fit-keys", fit_keys, "move the keys to the upper-midline vertices nearest the registered reference sensors");
   app.add_option("--registration", reg_in, "use this registration (scale angle_degrees tx ty)")->type_name("FILE")->excludes(fit);
   app.add_option("--save-registration", reg_out, "write the registration used")->type_name("FILE");
@@ -163,34 +184,53 @@ int main(int argc, char** argv) {
     if (!fit_keys) make_animator();  // a bad mesh is reported before any input is waited for
     SensorFrame reference{};
 
-    FrameSource src(input, htk);
+    FrameSource src(input, htk, dim);
     if (htk) rate = src.rate();
     std::deque<Frame> pending;  // frames read before the reference frame is known
     std::optional<Registration> reg;
     if (!reg_in.empty()) reg = read_registration(reg_in);
-    if (!reg && !ref_positions.empty()) {
+    bool have_reference = false;
+    if (!ref_positions.empty()) {
       auto tok = split_blanks(ref_positions);
-      if (tok.size() != 6) throw CLI::ValidationError("--ref-positions", "expected six numbers");
-      for (int j = 0; j < 6; ++j) {
-        auto v = parse_double(tok[j]);
-        if (!v) throw CLI::ValidationError("--ref-positions", "expected numbers");
-        reference[j] = *v;
+      if (static_cast<int>(tok.size()) != dim)
+        throw CLI::ValidationError("--ref-positions", "expected " + std::to_string(dim) + " numbers");
+      std::vector<double> v;
+      for (const auto& t : tok) {
+        auto x = parse_double(t);
+        if (!x) throw CLI::ValidationError("--ref-positions", "expected numbers");
+        v.push_back(*x);
       }
-      reg = registration_to_keys(reference, rest, keys);
+      for (int k = 0; k < 3; ++k) {  // as the frames are ordered (to_frame)
+        const std::size_t at = static_cast<std::size_t>(dim == 9 ? 3 * k : 2 * k);
+        reference[static_cast<std::size_t>(2 * k)] = v[at];
+        reference[static_cast<std::size_t>(2 * k + 1)] = v[at + 1];
+        if (dim == 9) reference[static_cast<std::size_t>(6 + k)] = v[at + 2];
+      }
+      have_reference = true;
+      if (!reg) reg = registration_to_keys(reference, rest, keys);
     }
-    if (!reg) {
+    // The reference frame gives the registration, or with --registration and --dim 9 the z
+    // the keys' rest z stand for.
+    if (!reg || (dim == 9 && !have_reference)) {
       Frame f;
       while (static_cast<int>(pending.size()) <= ref_frame && src.next(f)) pending.push_back(f);
       if (static_cast<int>(pending.size()) <= ref_frame)
         throw Error(
             input, "",
             "the trajectory has " + std::to_string(pending.size()) + " frames; --ref-frame " + std::to_string(ref_frame) + " is beyond it");
-      reference = pending[ref_frame];
-      reg = registration_to_keys(reference, rest, keys);
+      const Frame& r = pending[static_cast<std::size_t>(ref_frame)];
+      if (reg) {
+        std::copy(r.begin() + 6, r.end(), reference.begin() + 6);
+      } else {
+        reference = r;
+        reg = registration_to_keys(reference, rest, keys);
+      }
     }
     if (fit_keys) {
       try {
-        const FittedKeys fitted = fit_keys_to_sensors(m, keys, reference, band);
+        std::array<double, 6> xy{};
+        std::copy(reference.begin(), reference.begin() + 6, xy.begin());
+        const FittedKeys fitted = fit_keys_to_sensors(m, keys, xy, band);
         keys = fitted.keys;
         reg = fitted.registration;
       } catch (const Error& e) {
@@ -199,6 +239,7 @@ int main(int argc, char** argv) {
       make_animator();
     }
     animator->set_registration(*reg);
+    if (dim == 9) animator->set_lateral_reference({reference[6], reference[7], reference[8]});
     if (!keys_out.empty()) write_keys(keys_out, keys);
     if (!reg_out.empty()) write_registration(reg_out, *reg);
     const ShownMesh shown{subdivide, tension};

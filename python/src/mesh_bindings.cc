@@ -32,7 +32,11 @@ std::vector<std::array<int, 3>> array_to_faces(const py::array_t<int, py::array:
   return f;
 }
 
-mesh::SensorFrame sensor_row(const double* d) { return {d[0], d[1], d[2], d[3], d[4], d[5]}; }
+// A row of 6 (x y of T1 T2 T3) or 9 values (x y z of each) in the animator's order.
+mesh::SensorFrame sensor_row(const double* d, std::size_t dim) {
+  if (dim == 6) return {d[0], d[1], d[2], d[3], d[4], d[5], 0, 0, 0};
+  return {d[0], d[1], d[3], d[4], d[6], d[7], d[2], d[5], d[8]};
+}
 
 // A deformer with its mesh and keys, as tdeform reads them.
 class PyTongue {
@@ -63,7 +67,8 @@ class PyTongue {
 
   py::array_t<double> animate(const Doubles& trajectory, const std::optional<std::array<double, 4>>& registration, int ref_frame,
                               double rate, double fps) {
-    check_shape(trajectory, {-1, 6}, "trajectory");
+    const std::size_t dim = trajectory.ndim() == 2 ? static_cast<std::size_t>(trajectory.shape(1)) : 0;
+    check_shape(trajectory, {-1, dim == 9 ? 9 : 6}, "trajectory");
     const auto T = static_cast<std::size_t>(trajectory.shape(0));
     if (T == 0) throw py::value_error("trajectory: no frames");
     if (ref_frame < 0 || static_cast<std::size_t>(ref_frame) >= T)
@@ -73,9 +78,13 @@ class PyTongue {
     if (registration)
       reg = {(*registration)[0], (*registration)[1] * 3.14159265358979323846 / 180.0, (*registration)[2], (*registration)[3]};
     else
-      reg = mesh::registration_to_keys(sensor_row(d + 6 * static_cast<std::size_t>(ref_frame)), rest_, keys_);
+      reg = mesh::registration_to_keys(sensor_row(d + dim * static_cast<std::size_t>(ref_frame), dim), rest_, keys_);
     registration_ = reg;
     animator_->set_registration(reg);
+    if (dim == 9) {
+      const mesh::SensorFrame r = sensor_row(d + dim * static_cast<std::size_t>(ref_frame), dim);
+      animator_->set_lateral_reference({r[6], r[7], r[8]});
+    }
     std::vector<double> frames;
     std::size_t count = 0;
     {
@@ -83,7 +92,7 @@ class PyTongue {
       mesh::FrameResampler resampler(rate, fps);
       std::vector<mesh::SensorFrame> due;
       for (std::size_t t = 0; t < T; ++t) {
-        resampler.push(sensor_row(d + 6 * t), due);
+        resampler.push(sensor_row(d + dim * t, dim), due);
         for (const auto& s : due) {
           const auto& v = animator_->deform(s);
           for (const auto& p : v) frames.insert(frames.end(), p.begin(), p.end());
@@ -208,9 +217,11 @@ void bind_mesh(py::module_& m) {
            "meant to come in order (each starts from the previous one).")
       .def("animate", &PyTongue::animate, py::arg("trajectory"), py::kw_only(), py::arg("registration") = py::none(),
            py::arg("ref_frame") = 0, py::arg("rate") = 200.0, py::arg("fps") = 0.0,
-           "tdeform: a trajectory of T1x T1y T2x T2y T3x T3y (mm, EMA frame), shape (T, 6), at `rate` Hz -> frames "
-           "(F, N, 3). The sensors are registered to the keys (a midsagittal similarity: `registration` = (scale, "
-           "angle_degrees, tx, ty), or estimated from frame `ref_frame`); z is each key's rest z; fps resamples (0: rate).")
+           "tdeform: a trajectory of T1x T1y T2x T2y T3x T3y (mm, EMA frame), shape (T, 6), or of x y z per sensor, "
+           "shape (T, 9), at `rate` Hz -> frames (F, N, 3). The sensors are registered to the keys (a midsagittal "
+           "similarity: `registration` = (scale, angle_degrees, tx, ty), or estimated from frame `ref_frame`); a key's z "
+           "is its rest z, and with (T, 9) moves by scale x the sensor's z change from frame `ref_frame`; fps resamples "
+           "(0: rate).")
       .def_property_readonly("rest_vertices", [](const PyTongue& t) { return points_to_array(t.rest_.vertices); })
       .def_property_readonly("faces", [](const PyTongue& t) { return faces_array(t.rest_.faces); })
       .def_property_readonly("keys", [](const PyTongue& t) { return t.keys_.index; })

@@ -48,6 +48,23 @@ def test_animate_is_tdeform(tmp_path):
     np.testing.assert_allclose(tongue.registration, (s, a, tx, ty), rtol=1e-6, atol=1e-6)
 
 
+def test_animate_3d_is_tdeform_dim_9(tmp_path):
+    traj = haskins(tmp_path)[:120]
+    t9 = np.zeros((len(traj), 9), dtype=np.float32)
+    for k in range(3):  # x y z per sensor; T3 drifts sideways
+        t9[:, 3 * k : 3 * k + 2] = traj[:, 2 * k : 2 * k + 2]
+        t9[:, 3 * k + 2] = 2 + (np.arange(len(traj)) / 40 if k == 2 else 0)
+    t9.tofile(tmp_path / "t9.f32")
+    run("tdeform", "--dim", 9, "-m", MESH, "-k", KEYS, "--raw", tmp_path / "r.f32", tmp_path / "t9.f32")
+    tongue = glossa.TongueDeformer(MESH, KEYS)
+    frames = tongue.animate(t9)
+    prog = np.fromfile(tmp_path / "r.f32", dtype=np.float32).reshape(frames.shape)
+    assert (frames.astype(np.float32) == prog).all()
+    k3 = tongue.keys[2]
+    rest_z = tongue.rest_vertices[k3, 2]
+    np.testing.assert_allclose(frames[:, k3, 2], rest_z + tongue.registration[0] * (t9[:, 8] - t9[0, 8]), atol=1e-6)
+
+
 def test_deform_puts_the_keys_on_their_targets():
     tongue = glossa.TongueDeformer(MESH, KEYS)
     rest = tongue.rest_vertices

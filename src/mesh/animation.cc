@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/mesh/animation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,7 +18,9 @@ namespace glossa::mesh {
 Registration registration_to_keys(const SensorFrame& reference, const MeshArrays& rest, const KeyVertices& keys) {
   std::array<std::array<double, 2>, 3> key_xy{};
   for (int k = 0; k < 3; ++k) key_xy[k] = {rest.vertices.at(keys.index[k])[0], rest.vertices.at(keys.index[k])[1]};
-  return estimate_registration(reference, key_xy);
+  std::array<double, 6> xy{};
+  std::copy(reference.begin(), reference.begin() + 6, xy.begin());
+  return estimate_registration(xy, key_xy);
 }
 
 FrameResampler::FrameResampler(double in_rate, double out_rate) : in_rate_(in_rate), out_rate_(out_rate > 0 ? out_rate : in_rate) {
@@ -37,7 +40,7 @@ void FrameResampler::push(const SensorFrame& cur, std::vector<SensorFrame>& out)
     SensorFrame f = cur;
     if (index > 0 && t_out < t_cur) {
       const double a = (t_out - t_prev) * in_rate_;
-      for (int j = 0; j < 6; ++j) f[j] = prev_[j] + a * (cur[j] - prev_[j]);
+      for (std::size_t j = 0; j < f.size(); ++j) f[j] = prev_[j] + a * (cur[j] - prev_[j]);
     }
     out.push_back(f);
     ++out_;
@@ -55,7 +58,8 @@ std::array<Point3, 3> TongueAnimator::key_targets(const SensorFrame& f) const {
   std::array<Point3, 3> targets{};
   for (int k = 0; k < 3; ++k) {
     const auto xy = registration_.apply(f[2 * k], f[2 * k + 1]);
-    targets[k] = {xy[0], xy[1], rest_keys_[k][2]};
+    const double z = lateral_reference_ ? rest_keys_[k][2] + registration_.scale * (f[6 + k] - (*lateral_reference_)[k]) : rest_keys_[k][2];
+    targets[k] = {xy[0], xy[1], z};
   }
   return targets;
 }

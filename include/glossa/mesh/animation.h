@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // From an articulatory trajectory to tongue frames: what tdeform does between reading and
 // writing. Each sensor frame (T1x T1y T2x T2y T3x T3y, mm, EMA frame) is registered into the
-// mesh's frame (registration.h), the three key vertices are put there (z: each key's rest z),
-// and the tongue is deformed (deformation.h). FrameResampler changes the frame rate on the way.
+// mesh's frame (registration.h), the three key vertices are put there, and the tongue is
+// deformed (deformation.h). A key's lateral coordinate z is its rest z; when the sensors carry
+// z too (3-D EMA) and a lateral reference is set, it is rest z + scale (z - the reference
+// frame's z): the reference frame still maps onto the rest keys, and a sensor that moves
+// sideways moves its key as far as the registration scales the midsagittal plane.
+// FrameResampler changes the frame rate on the way.
 //
 //   mesh::TongueAnimator anim(rest, keys, mesh::registration_to_keys(first_frame, rest, keys), {});
 //   mesh::MeshSequenceWriter out("frames", rest.vertices.size(), rest.faces, {});
@@ -10,6 +14,7 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +26,8 @@
 
 namespace glossa::mesh {
 
-using SensorFrame = std::array<double, 6>;  // T1x T1y T2x T2y T3x T3y, mm
+// T1x T1y T2x T2y T3x T3y, then T1z T2z T3z (mm); the z are 0 unless the sensors carry them.
+using SensorFrame = std::array<double, 9>;
 using Point3 = std::array<double, 3>;
 
 // The registration that puts the sensors of `reference` on the keys' rest positions.
@@ -70,10 +76,13 @@ class TongueAnimator {
   TongueDeformer& deformer() { return deformer_; }  // for frames given as key targets
   const Registration& registration() const { return registration_; }
   void set_registration(const Registration& r) { registration_ = r; }
+  // The sensors' z in the reference frame: from now on the frames' z move the keys sideways.
+  void set_lateral_reference(const std::array<double, 3>& z) { lateral_reference_ = z; }
 
  private:
   TongueDeformer deformer_;
   Registration registration_;
+  std::optional<std::array<double, 3>> lateral_reference_;
   std::array<Point3, 3> rest_keys_;
   std::vector<Point3> vertices_;
   FrameReport report_;
