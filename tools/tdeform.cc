@@ -45,22 +45,6 @@ using namespace glossa;
 using namespace glossa::mesh;
 using Frame = SensorFrame;
 
-// One frame's values as given (--dim 6: T1x T1y T2x T2y T3x T3y; --dim 9: x y z per sensor)
-// in the animator's order.
-Frame to_frame(const float* v, int dim) {
-  Frame f{};
-  if (dim == 6) {
-    for (int j = 0; j < 6; ++j) f[static_cast<std::size_t>(j)] = v[j];
-  } else {
-    for (int k = 0; k < 3; ++k) {
-      f[static_cast<std::size_t>(2 * k)] = v[3 * k];
-      f[static_cast<std::size_t>(2 * k + 1)] = v[3 * k + 1];
-      f[static_cast<std::size_t>(6 + k)] = v[3 * k + 2];
-    }
-  }
-  return f;
-}
-
 // Frames from a raw stream (as they arrive) or an HTK file (read whole: it is a file).
 class FrameSource {
  public:
@@ -69,7 +53,7 @@ class FrameSource {
       io::ParamFile p = io::read_param_file(path);
       if (p.dim < dim)
         throw Error(path, at_byte(8), "frames have " + std::to_string(p.dim) + " values, " + std::to_string(dim) + " needed");
-      for (std::size_t t = 0; t < p.frames(); ++t) htk_.push_back(to_frame(p.frame(t), dim));
+      for (std::size_t t = 0; t < p.frames(); ++t) htk_.push_back(sensor_frame(p.frame(t), dim));
       rate_ = p.rate_hz();
     } else {
       raw_ = std::make_unique<io::RawFrameReader>(path, dim);
@@ -79,7 +63,7 @@ class FrameSource {
     if (raw_) {
       float v[9];
       if (!raw_->next(v)) return false;
-      f = to_frame(v, dim_);
+      f = sensor_frame(v, dim_);
       return true;
     }
     if (htk_.empty()) return false;
@@ -200,12 +184,7 @@ int main(int argc, char** argv) {
         if (!x) throw CLI::ValidationError("--ref-positions", "expected numbers");
         v.push_back(*x);
       }
-      for (int k = 0; k < 3; ++k) {  // as the frames are ordered (to_frame)
-        const std::size_t at = static_cast<std::size_t>(dim == 9 ? 3 * k : 2 * k);
-        reference[static_cast<std::size_t>(2 * k)] = v[at];
-        reference[static_cast<std::size_t>(2 * k + 1)] = v[at + 1];
-        if (dim == 9) reference[static_cast<std::size_t>(6 + k)] = v[at + 2];
-      }
+      reference = sensor_frame(v.data(), dim);
       have_reference = true;
       if (!reg) reg = registration_to_keys(reference, rest, keys);
     }
@@ -228,9 +207,7 @@ int main(int argc, char** argv) {
     }
     if (fit_keys) {
       try {
-        std::array<double, 6> xy{};
-        std::copy(reference.begin(), reference.begin() + 6, xy.begin());
-        const FittedKeys fitted = fit_keys_to_sensors(m, keys, xy, band);
+        const FittedKeys fitted = fit_keys_to_sensors(m, keys, sensor_xy(reference), band);
         keys = fitted.keys;
         reg = fitted.registration;
       } catch (const Error& e) {

@@ -32,11 +32,7 @@ std::vector<std::array<int, 3>> array_to_faces(const py::array_t<int, py::array:
   return f;
 }
 
-// A row of 6 (x y of T1 T2 T3) or 9 values (x y z of each) in the animator's order.
-mesh::SensorFrame sensor_row(const double* d, std::size_t dim) {
-  if (dim == 6) return {d[0], d[1], d[2], d[3], d[4], d[5], 0, 0, 0};
-  return {d[0], d[1], d[3], d[4], d[6], d[7], d[2], d[5], d[8]};
-}
+mesh::SensorFrame sensor_row(const double* d, std::size_t dim) { return mesh::sensor_frame(d, static_cast<int>(dim)); }
 
 // A deformer with its mesh and keys, as tdeform reads them.
 class PyTongue {

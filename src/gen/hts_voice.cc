@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <cstring>
 #include <iterator>
 #include <set>
 #include <unordered_map>
@@ -171,6 +170,7 @@ std::string format_hts_voice(const VoiceSpec& spec) {
                 "duration models of " + std::to_string(spec.durations.set->vecsize()) + " states for models of " + std::to_string(states));
   if (spec.stream_name.empty() || spec.stream_name.find_first_of(",[]: \t\n") != std::string::npos)
     throw Error("stream name '" + spec.stream_name + "' cannot name an HTS stream");
+  if (spec.comment.find('\n') != std::string::npos) throw Error("the voice's comment must be one line");
 
   const std::vector<VoiceTree> dur = voice_trees(spec.durations, 1, "dur");
   const std::vector<VoiceTree> str = voice_trees(spec.stream, states, spec.stream_name);

@@ -70,8 +70,7 @@ void check_stream(int static_dim, int windows, int input_type, const std::string
 // factorisation and of the substitutions runs over the M dimensions in one contiguous inner
 // loop. One sweep builds, factorises and forward-substitutes: row t is complete once the
 // frames its windows reach (up to t + the widest half window) are in, and then only rows just
-// before it are needed, still in cache; a second sweep substitutes backward. The arithmetic
-// is that of building everything first, row by row in the same order.
+// before it are needed, still in cache; a second sweep substitutes backward.
 // pdf(t, j, mean, precision) gives element j of frame t; put(t, m, c) takes the result.
 template <class Pdf, class Put>
 void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pdf& pdf, const Put& put) {
@@ -87,41 +86,42 @@ void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pd
       rhs_memory(static_cast<std::size_t>(T) * S * sizeof(double));
   double *const band = band_memory.as<double>(), *const rhs = rhs_memory.as<double>();
   auto R = [&](int t, int b) { return &band[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(b) * S]; };
+  auto Y = [&](int t) { return &rhs[static_cast<std::size_t>(t) * S]; };
   // HTS's edge rule: a dynamic row whose window reaches past either end is dropped
-  std::vector<int> lo(static_cast<std::size_t>(W), 0), hi(static_cast<std::size_t>(W), T);
+  std::vector<int> lo(W, 0), hi(W, T);
   for (int k = 1; k < W; ++k) {
-    const auto& c = windows[static_cast<std::size_t>(k)].coef;
-    const int h = windows[static_cast<std::size_t>(k)].half(), n = static_cast<int>(c.size());
+    const auto& c = windows[k].coef;
+    const int h = windows[k].half(), n = static_cast<int>(c.size());
     for (int j = 0; j < n; ++j)
-      if (c[static_cast<std::size_t>(j)] != 0) {
-        lo[static_cast<std::size_t>(k)] = std::max(lo[static_cast<std::size_t>(k)], h - j);
-        hi[static_cast<std::size_t>(k)] = std::min(hi[static_cast<std::size_t>(k)], T - (j - h));
+      if (c[j] != 0) {
+        lo[k] = std::max(lo[k], h - j);
+        hi[k] = std::min(hi[k], T - (j - h));
       }
   }
   std::vector<double> mean(S), prec(S);
   auto add_frame = [&](int t, int k) {
-    const auto& c = windows[static_cast<std::size_t>(k)].coef;
-    const int h = windows[static_cast<std::size_t>(k)].half(), n = static_cast<int>(c.size());
+    const auto& c = windows[k].coef;
+    const int h = windows[k].half(), n = static_cast<int>(c.size());
     bool any = false;
     for (int m = 0; m < M; ++m) {
-      pdf(t, k * M + m, mean[static_cast<std::size_t>(m)], prec[static_cast<std::size_t>(m)]);
-      if (prec[static_cast<std::size_t>(m)] == 0) mean[static_cast<std::size_t>(m)] = 0;  // no information, whatever the mean says
-      any |= prec[static_cast<std::size_t>(m)] != 0;
+      pdf(t, k * M + m, mean[m], prec[m]);
+      if (prec[m] == 0) mean[m] = 0;  // no information, whatever the mean says
+      any |= prec[m] != 0;
     }
     if (!any) return;
     for (int a = 0; a < n; ++a) {
-      const double wa = c[static_cast<std::size_t>(a)];
+      const double wa = c[a];
       const int ta = t + a - h;
       if (wa == 0 || ta < 0 || ta >= T) continue;
-      double* r = &rhs[static_cast<std::size_t>(ta) * S];
-      for (int m = 0; m < M; ++m) r[m] += wa * prec[static_cast<std::size_t>(m)] * mean[static_cast<std::size_t>(m)];
+      double* r = Y(ta);
+      for (int m = 0; m < M; ++m) r[m] += wa * prec[m] * mean[m];
       for (int b = a; b < n; ++b) {
-        const double wb = c[static_cast<std::size_t>(b)];
+        const double wb = c[b];
         const int tb = t + b - h;
         if (wb == 0 || tb < 0 || tb >= T) continue;
         double* q = R(ta, tb - ta);
         const double w = wa * wb;
-        for (int m = 0; m < M; ++m) q[m] += w * prec[static_cast<std::size_t>(m)];
+        for (int m = 0; m < M; ++m) q[m] += w * prec[m];
       }
     }
   };
@@ -144,9 +144,9 @@ void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pd
       }
       for (int m = 0; m < M; ++m) x[m] /= d[m];
     }
-    double* r = &rhs[static_cast<std::size_t>(t) * S];
+    double* r = Y(t);
     for (int b = 1; b <= B && t - b >= 0; ++b) {
-      const double *l = R(t - b, b), *y = &rhs[static_cast<std::size_t>(t - b) * S];
+      const double *l = R(t - b, b), *y = Y(t - b);
       for (int m = 0; m < M; ++m) r[m] -= l[m] * y[m];
     }
   };
@@ -155,15 +155,15 @@ void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pd
   for (int f = 0; f < T + L; ++f) {
     if (f < T)
       for (int k = 0; k < W; ++k)
-        if (f >= lo[static_cast<std::size_t>(k)] && f < hi[static_cast<std::size_t>(k)]) add_frame(f, k);
+        if (f >= lo[k] && f < hi[k]) add_frame(f, k);
     if (f - L >= 0) factor_row(f - L);
   }
   // D z = y and L' c = z, from the last frame.
   for (int t = T - 1; t >= 0; --t) {
-    double *r = &rhs[static_cast<std::size_t>(t) * S], *d = R(t, 0);
+    double *r = Y(t), *d = R(t, 0);
     for (int m = 0; m < M; ++m) r[m] /= d[m];
     for (int b = 1; b <= B && t + b < T; ++b) {
-      const double *l = R(t, b), *z = &rhs[static_cast<std::size_t>(t + b) * S];
+      const double *l = R(t, b), *z = Y(t + b);
       for (int m = 0; m < M; ++m) r[m] -= l[m] * z[m];
     }
     for (int m = 0; m < M; ++m) put(t, m, r[m]);

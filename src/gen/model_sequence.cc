@@ -86,7 +86,7 @@ std::vector<int> split_frames(int frames, const std::vector<double>& weights) {
   return out;
 }
 
-int hts_default_durations(const std::vector<double>& mean, int* out) {
+int hts_default_durations(std::span<const double> mean, int* out) {
   int sum = 0;
   for (std::size_t i = 0; i < mean.size(); ++i) {
     const double t = mean[i] + 0.5;
@@ -96,22 +96,18 @@ int hts_default_durations(const std::vector<double>& mean, int* out) {
   return sum;
 }
 
-int hts_specified_durations(const std::vector<double>& mean, const std::vector<double>& var, double frame_length, int* out) {
+int hts_specified_durations(std::span<const double> mean, std::span<const double> var, double frame_length, int* out) {
   const int n = static_cast<int>(mean.size());
   const int target = frame_length + 0.5 < 1.0 ? 1 : static_cast<int>(frame_length + 0.5);
   if (target <= n) {
     for (int i = 0; i < n; ++i) out[i] = 1;
     return n;
   }
-  double sum_mean = 0, sum_var = 0;
-  for (int i = 0; i < n; ++i) {
-    sum_mean += mean[static_cast<std::size_t>(i)];
-    sum_var += var[static_cast<std::size_t>(i)];
-  }
+  const double sum_mean = std::accumulate(mean.begin(), mean.end(), 0.0), sum_var = std::accumulate(var.begin(), var.end(), 0.0);
   const double rho = (target - sum_mean) / sum_var;
   int sum = 0;
   for (int i = 0; i < n; ++i) {
-    const double t = mean[static_cast<std::size_t>(i)] + rho * var[static_cast<std::size_t>(i)] + 0.5;
+    const double t = mean[i] + rho * var[i] + 0.5;
     out[i] = t < 1.0 ? 1 : static_cast<int>(t);
     sum += out[i];
   }
@@ -121,7 +117,7 @@ int hts_specified_durations(const std::vector<double>& mean, const std::vector<d
     double nearest = 0;
     for (int i = 0; i < n; ++i) {
       if (step < 0 && out[i] <= 1) continue;
-      const double d = std::fabs(rho - (out[i] + step - mean[static_cast<std::size_t>(i)]) / var[static_cast<std::size_t>(i)]);
+      const double d = std::fabs(rho - (out[i] + step - mean[i]) / var[i]);
       if (best < 0 || nearest > d) {
         best = i;
         nearest = d;
@@ -214,10 +210,7 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
   }
   if (!dur_mean.empty()) {
     std::vector<int> frames(dur_mean.size());
-    auto range = [&](std::size_t from, std::size_t to) {
-      return std::pair{std::vector<double>(dur_mean.begin() + static_cast<long>(from), dur_mean.begin() + static_cast<long>(to)),
-                       std::vector<double>(dur_var.begin() + static_cast<long>(from), dur_var.begin() + static_cast<long>(to))};
-    };
+    const std::span<const double> means(dur_mean), vars(dur_var);
     if (ends.empty()) {  // synthesis from text: the means, or the sentence at another rate
       if (!(durations.rate > 0)) throw Error(source, "", "the speaking rate must be positive");
       if (durations.rate == 1.0) {
@@ -231,11 +224,11 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
       double next_time = first.timed() ? std::round(static_cast<double>(first.start) / static_cast<double>(period)) : 0.0;
       std::size_t next_state = 0;
       for (const auto& [upto, end] : ends) {
-        const auto [m, v] = range(next_state, upto);
-        next_time += hts_specified_durations(m, v, end - next_time, &frames[next_state]);
+        next_time += hts_specified_durations(means.subspan(next_state, upto - next_state), vars.subspan(next_state, upto - next_state),
+                                             end - next_time, &frames[next_state]);
         next_state = upto;
       }
-      if (next_state < dur_mean.size()) hts_default_durations(range(next_state, dur_mean.size()).first, &frames[next_state]);
+      if (next_state < dur_mean.size()) hts_default_durations(means.subspan(next_state), &frames[next_state]);
     }
     for (std::size_t i = 0; i < frames.size(); ++i) out[dur_span[i]].frames = frames[i];
   }

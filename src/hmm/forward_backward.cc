@@ -11,7 +11,9 @@ namespace glossa::hmm {
 
 namespace {
 
-double safe_log(double p) { return p > 0 ? std::log(p) : -std::numeric_limits<double>::infinity(); }
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+
+double safe_log(double p) { return p > 0 ? std::log(p) : kNegInf; }
 
 }  // namespace
 
@@ -40,8 +42,6 @@ ForwardBackward::ForwardBackward(const ModelSet& set) : set_(set) {
 }
 
 namespace {
-
-constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
 // One model's place in the composite: its emitting states occupy [offset, offset + n).
 struct Segment {

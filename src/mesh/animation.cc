@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/mesh/animation.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,9 +17,7 @@ namespace glossa::mesh {
 Registration registration_to_keys(const SensorFrame& reference, const MeshArrays& rest, const KeyVertices& keys) {
   std::array<std::array<double, 2>, 3> key_xy{};
   for (int k = 0; k < 3; ++k) key_xy[k] = {rest.vertices.at(keys.index[k])[0], rest.vertices.at(keys.index[k])[1]};
-  std::array<double, 6> xy{};
-  std::copy(reference.begin(), reference.begin() + 6, xy.begin());
-  return estimate_registration(xy, key_xy);
+  return estimate_registration(sensor_xy(reference), key_xy);
 }
 
 FrameResampler::FrameResampler(double in_rate, double out_rate) : in_rate_(in_rate), out_rate_(out_rate > 0 ? out_rate : in_rate) {

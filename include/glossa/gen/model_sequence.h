@@ -12,6 +12,7 @@
 // remainders, so the phone keeps its frame count), or an untimed phone takes those.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,8 +53,8 @@ std::vector<int> split_frames(int frames, const std::vector<double>& weights);
 // to (or taken from) the state whose (d_i +- 1 - mu_i) / sigma_i^2 lies nearest rho until they
 // sum to the target; a span shorter than its states gives each one frame. Returns the frames
 // given.
-int hts_default_durations(const std::vector<double>& mean, int* out);
-int hts_specified_durations(const std::vector<double>& mean, const std::vector<double>& var, double frame_length, int* out);
+int hts_default_durations(std::span<const double> mean, int* out);
+int hts_specified_durations(std::span<const double> mean, std::span<const double> var, double frame_length, int* out);
 
 // State-duration models and how to find a label's: by name, a tied list, or their own trees.
 // rate: the speaking rate for untimed phones (hts_engine's -r): the sentence lasts sum(mu) /

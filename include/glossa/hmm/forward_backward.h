@@ -31,7 +31,8 @@ class ForwardBackward {
 
   // Adds the statistics of frames [first, last) aligned to `models` (indices into the set)
   // to acc and returns the log likelihood; nullopt (acc untouched) if no path survives.
-  // beam <= 0: kDeepestPath.
+  // beam <= 0: kDeepestPath. Throws glossa::Error if the occupancies of the frames do not sum
+  // to their number (arithmetic gone wrong; acc is then not to be used).
   std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last, const std::vector<int>& models,
                                    double beam, Accumulators& acc) const;
   // The same, and every occupancy it adds is also handed to `observe` (frame index in the

@@ -28,6 +28,21 @@ namespace glossa::mesh {
 
 // T1x T1y T2x T2y T3x T3y, then T1z T2z T3z (mm); the z are 0 unless the sensors carry them.
 using SensorFrame = std::array<double, 9>;
+
+// A frame as trajectories give it: 6 values (x y of T1, T2, T3) or 9 (x y z of each).
+template <class T>
+SensorFrame sensor_frame(const T* v, int dim) {
+  SensorFrame f{};
+  const int stride = dim == 9 ? 3 : 2;
+  for (int k = 0; k < 3; ++k) {
+    f[2 * k] = v[stride * k];
+    f[2 * k + 1] = v[stride * k + 1];
+    if (dim == 9) f[6 + k] = v[stride * k + 2];
+  }
+  return f;
+}
+// Its midsagittal part, T1x T1y T2x T2y T3x T3y.
+inline std::array<double, 6> sensor_xy(const SensorFrame& f) { return {f[0], f[1], f[2], f[3], f[4], f[5]}; }
 using Point3 = std::array<double, 3>;
 
 // The registration that puts the sensors of `reference` on the keys' rest positions.

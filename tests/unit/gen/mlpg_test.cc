@@ -114,7 +114,8 @@ TEST(Durations, DurationModelsAreSharedAsHtsEngineDoes) {
   EXPECT_EQ(specified(2, {3, 5, 3}, {1, 1, 1}), (std::vector<int>{1, 1, 1, 3}));
   EXPECT_EQ(specified(13.6, {3, 5, 3}, {1, 1, 1})[3], 14);  // the span is rounded first
   std::vector<int> d(3);
-  EXPECT_EQ(hts_default_durations({2.4, 2.5, 0.3}, d.data()), 6);
+  const std::vector<double> means{2.4, 2.5, 0.3};
+  EXPECT_EQ(hts_default_durations(means, d.data()), 6);
   EXPECT_EQ(d, (std::vector<int>{2, 3, 1}));
 }
 
