@@ -67,6 +67,12 @@ keys_on_upper_midline() {
   assert_success
   diff <(cut -d' ' -f3-5 "$GLOSSA_TONGUE/tongue.keys") <(cut -d' ' -f3-5 "$T/r.keys")
   [ "$(head -c 3 "$T/r.ply")" = ply ]
+  # and the remeshed mesh's key vertices are there (the remesher's relaxation may not move them)
+  mrcontour2mesh --remesh 2 "$c" "$T/r.off" "$T/r2.keys" 2>/dev/null
+  awk 'NR == FNR { if (!/^#/) { k[$2] = $3 " " $4 " " $5 } next }
+       FNR == 2 { n = $1 } FNR > 2 && NF == 3 && i < n { if (i in k) { split(k[i], p, " "); d = sqrt(($1-p[1])^2 + ($2-p[2])^2 + ($3-p[3])^2)
+         print "key vertex " i " from its key position: " d " mm"; if (d > 1e-5) bad = 1 } i++ }
+       END { exit bad }' "$T/r2.keys" "$T/r.off" >&3
 }
 
 @test "bad contours: self-intersecting, fewer than 3 points, NaN, opposite orientation, empty" {

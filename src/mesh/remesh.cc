@@ -21,9 +21,13 @@ KeyVertices remesh_keeping_keys(Mesh& m, double edge, const KeyVertices& keys, i
   m.collect_garbage();
   KeyVertices out = keys;
   int found = 0;
+  // CGAL 5.5's tangential relaxation ignores the constrained-vertex map (it builds its own from
+  // the edges' status), so a key may have slid by a fraction of an edge: put it back.
   for (auto v : m.vertices())
     if (tag[v] >= 0) {
       out.index[tag[v]] = v.idx();
+      const auto& p = keys.position[tag[v]];
+      m.point(v) = Point(p.x, p.y, p.z);
       ++found;
     }
   m.remove_property_map(fixed);
