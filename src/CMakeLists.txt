@@ -113,6 +113,7 @@ if(GLOSSA_WITH_MESH)
     mesh/tongue_mesh.cc
     mesh/deformation.cc
     mesh/key_handles.cc
+    mesh/bending_rows.cc
     mesh/linear_deformation.cc
     mesh/volume_newton.cc
     mesh/plain_deformation.cc

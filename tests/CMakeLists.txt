@@ -16,7 +16,7 @@ gtest_discover_tests(glossa_unit_tests DISCOVERY_TIMEOUT 60)
 # Test-only helpers (not installed): numeric comparison of float streams.
 add_executable(aeq support/aeq.cc)
 target_link_libraries(aeq PRIVATE glossa_util glossa_cli)
-foreach(helper meshcmp meshseq deformpaths)
+foreach(helper meshcmp meshseq meshseqcmp deformpaths)
   add_executable(${helper} support/${helper}.cc)
   target_link_libraries(${helper} PRIVATE glossa_mesh glossa_io glossa_cli)
 endforeach()

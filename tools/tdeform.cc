@@ -85,10 +85,11 @@ class FrameSource {
 
 int main(int argc, char** argv) {
   std::string mesh_path, keys_path, input = "-", out_dir, raw_out, ref_positions, reg_in, reg_out, keys_out;
-  std::string mesh_out, format = "obj";
+  std::string mesh_out, format = "obj", model = "paper";
   int ref_frame = 0, subdivide = 0, dim = 6;
   double tension = FrameMesh::kDefaultTension;
-  double rate = 200, fps = 0, handle_radius = 0, band = 3.0, stationarity = DeformOptions{}.stationarity_tolerance;
+  double rate = 200, fps = 0, handle_radius = 0, bending_length = kSmoothBendingLength, band = 3.0,
+         stationarity = DeformOptions{}.stationarity_tolerance;
   bool htk = false, no_volume = false, echo = false, report_energy = false, fit_keys = false;
   CLI::App app{
       "The volume-preserving tongue driven by three key vertices: trajectory in, OBJ sequence out.\n"
@@ -126,11 +127,21 @@ int main(int argc, char** argv) {
   app.add_option("--stationarity", stationarity, "Newton stops when the volume gradient moves less than this (relative)")
       ->capture_default_str()
       ->check(CLI::Range(1e-14, 1e-2));
+  app.add_option("--model", model,
+                 "paper: the paper's energy (eq. 10-11); smooth: the bending of the displacement too, so that a key spreads its "
+                 "strain over --bending-length mm of tongue and no triangle turns over")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"paper", "smooth"}));
   app.add_option("--handle-radius", handle_radius,
-                 "each key carries the surface within R mm of it, as a sensor coil would (0 = the key vertex alone)")
+                 "each key carries the surface within R mm of it along the surface, rigidly translated (0 = the key vertex alone)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0))
       ->type_name("R");
+  auto* bending_opt =
+      app.add_option("--bending-length", bending_length, "--model smooth: the length, mm, over which a key spreads its strain")
+          ->capture_default_str()
+          ->check(CLI::Range(0.1, 1000.0))
+          ->type_name("L");
   app.add_flag("--no-volume", no_volume, "no volume constraint (the paper's Fig. 4 comparison)");
   app.add_option("--subdivide", subdivide, "write each frame subdivided N times (modified butterfly: the deformed vertices stay)")
       ->capture_default_str()
@@ -156,6 +167,10 @@ int main(int argc, char** argv) {
     opt.preserve_volume = !no_volume;
     opt.report_energy = report_energy;
     opt.handle_radius = handle_radius;
+    if (model == "smooth")
+      opt.bending_length = bending_length;
+    else if (bending_opt->count())
+      throw CLI::ValidationError("--bending-length", "needs --model smooth (the paper's energy has no bending)");
     opt.stationarity_tolerance = stationarity;
     std::optional<TongueAnimator> animator;
     auto make_animator = [&] {
@@ -254,14 +269,21 @@ int main(int argc, char** argv) {
       }
     }
     writer->finish();
+    if (opt.handle_radius > 0) {
+      const auto patches = animator->deformer().handles();
+      std::fprintf(stderr, "tdeform: handle patches (radius %g mm of surface, disk %.1f mm^2):", opt.handle_radius,
+                   M_PI * opt.handle_radius * opt.handle_radius);
+      for (int k = 0; k < 3; ++k)
+        std::fprintf(stderr, " T%d %d vertices %.1f mm^2%s", k + 1, patches[k].vertices, patches[k].area, k < 2 ? "," : "\n");
+    }
     const AnimationStats& st = animator->stats();
     const long long written = writer->frames();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::fprintf(
         stderr,
-        "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, mean energy %s, "
+        "tdeform: %lld frames in, %lld out, %.2f s (%.0f frames/s), max volume error %.2e, max key miss %.1e mm, mean energy %s, "
         "%.1f Newton steps (%.2f by the cubic) and %.2f solves a frame (%.0f%% of the time%s)%s\n",
-        resampler.frames_in(), written, secs, static_cast<double>(written) / std::max(secs, 1e-9), st.max_volume_error,
+        resampler.frames_in(), written, secs, static_cast<double>(written) / std::max(secs, 1e-9), st.max_volume_error, st.max_key_miss,
         report_energy && written ? std::to_string(st.energy_sum / static_cast<double>(written)).c_str() : "(--energy)",
         written ? static_cast<double>(st.newton_steps) / static_cast<double>(written) : 0.0,
         written ? static_cast<double>(st.cubic_steps) / static_cast<double>(written) : 0.0,

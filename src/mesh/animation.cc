@@ -47,7 +47,7 @@ void FrameResampler::push(const SensorFrame& cur, std::vector<SensorFrame>& out)
 
 TongueAnimator::TongueAnimator(const MeshArrays& rest, const KeyVertices& keys, const Registration& registration,
                                const DeformOptions& options)
-    : deformer_(rest.vertices, rest.faces, keys.index, options), registration_(registration) {
+    : deformer_(rest.vertices, rest.faces, keys.index, options), registration_(registration), key_index_(keys.index) {
   for (int k = 0; k < 3; ++k) rest_keys_[k] = rest.vertices.at(keys.index[k]);
 }
 
@@ -64,7 +64,12 @@ std::array<Point3, 3> TongueAnimator::key_targets(const SensorFrame& f) const {
 const std::vector<Point3>& TongueAnimator::deform(const SensorFrame& sensors) {
   for (double v : sensors)
     if (!std::isfinite(v)) throw Error("sensor frame " + std::to_string(stats_.frames) + " holds a value that is not a number");
-  report_ = deformer_.deform(key_targets(sensors), vertices_);
+  const std::array<Point3, 3> targets = key_targets(sensors);
+  report_ = deformer_.deform(targets, vertices_);
+  for (int k = 0; k < 3; ++k) {
+    const Point3& p = vertices_[key_index_[k]];
+    stats_.max_key_miss = std::max(stats_.max_key_miss, std::hypot(p[0] - targets[k][0], p[1] - targets[k][1], p[2] - targets[k][2]));
+  }
   const double v0 = deformer_.rest_volume();
   stats_.max_volume_error = std::max(stats_.max_volume_error, std::abs(report_.volume - v0) / v0);
   stats_.energy_sum += report_.energy;

@@ -21,8 +21,6 @@ double mesh_volume(const std::vector<Vec>& v, const std::vector<std::array<int, 
   return volume(FaceLists(f), rows.data());
 }
 
-// The per-frame driver: the key targets, u* from the linear part, the volume correction, the
-// vertices out.
 namespace {
 
 double checked_rest_volume(const std::vector<Vec>& rest, const std::vector<std::array<int, 3>>& faces) {
@@ -36,6 +34,7 @@ double checked_rest_volume(const std::vector<Vec>& rest, const std::vector<std::
 // The per-frame driver: the key targets, u* from the linear part, the volume correction, the
 // vertices out.
 struct TongueDeformer::Impl {
+  std::vector<Vec> rest;
   std::vector<std::array<int, 3>> faces;
   DeformOptions opt;
   LinearDeformation linear;  // checks the faces before the volume is taken
@@ -44,10 +43,11 @@ struct TongueDeformer::Impl {
   Eigen::MatrixXd ustar;       // a frame's u*
   Rows star_rows, shape_rows;  // u* with the keys placed; the frame's shape
 
-  Impl(const std::vector<Vec>& rest, std::vector<std::array<int, 3>> f, const std::array<std::size_t, 3>& keys, const DeformOptions& o)
-      : faces(std::move(f)),
+  Impl(const std::vector<Vec>& r, std::vector<std::array<int, 3>> f, const std::array<std::size_t, 3>& keys, const DeformOptions& o)
+      : rest(r),
+        faces(std::move(f)),
         opt(o),
-        linear(rest, faces, keys, o.handle_radius),
+        linear(rest, faces, keys, o.handle_radius, o.bending_length),
         V0(checked_rest_volume(rest, faces)),
         newton(linear, faces, V0, o) {}
 };
@@ -68,6 +68,14 @@ TongueDeformer::~TongueDeformer() = default;
 TongueDeformer::TongueDeformer(TongueDeformer&&) noexcept = default;
 
 double TongueDeformer::rest_volume() const { return impl_->V0; }
+
+std::array<HandlePatch, 3> TongueDeformer::handles() const {
+  std::array<HandlePatch, 3> out;
+  const std::array<double, 3> area = handle_areas(impl_->rest, impl_->faces, impl_->linear.handles());
+  for (int k = 0; k < 3; ++k) out[k].area = area[k];
+  for (const Handle& h : impl_->linear.handles()) ++out[h.key].vertices;
+  return out;
+}
 
 FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t, std::vector<Vec>& out) {
   Impl& m = *impl_;

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The vertices each key carries (eq. 12, widened): the key vertex itself, and with a handle
-// radius r > 0 the vertices within r of it (mm, at rest) reachable from it along edges within
-// r — a patch of the surface the size of a sensor coil, moving with the key without rotating.
-// A single vertex pulled alone concentrates the strain in its one-ring, the more so the finer
-// the mesh.
+// radius r > 0 the patch of surface within geodesic distance r of it — the vertices nearest the
+// key along the surface (CGAL's heat method, on the intrinsic Delaunay triangulation), taken in
+// order of distance for as long as their lumped areas (a third of each face around a vertex)
+// come closer to the disk's area, pi r^2. So the patch is the same piece of tongue on a coarse
+// mesh and a fine one (its area to about half a vertex's share), moving with the key without
+// rotating, as a glued sensor coil would.
 #pragma once
 
 #include <array>
@@ -20,8 +22,21 @@ struct Handle {
   Eigen::Vector3d offset;  // rest position minus the key's rest position
 };
 
-// Throws glossa::Error if two keys' patches would share a vertex.
+// Each key's patch: its vertices, the key first. Throws glossa::Error if two keys' patches
+// would share a vertex.
+std::array<std::vector<std::size_t>, 3> geodesic_patches(const std::vector<std::array<double, 3>>& rest,
+                                                         const std::vector<std::array<int, 3>>& faces,
+                                                         const std::array<std::size_t, 3>& keys, double radius);
+
+// The patches as rigidly translated handles.
 std::vector<Handle> find_handles(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
                                  const std::array<std::size_t, 3>& keys, double radius);
+
+// Vertex v's lumped area (a third of each face around it), mm^2.
+std::vector<double> lumped_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces);
+
+// The surface area each key's patch covers (mm^2, the lumped areas of its vertices).
+std::array<double, 3> handle_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
+                                   const std::vector<Handle>& handles);
 
 }  // namespace glossa::mesh

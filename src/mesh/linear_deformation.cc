@@ -7,12 +7,13 @@
 
 #include <Eigen/Dense>
 
+#include "bending_rows.h"
 #include "glossa/util/error.h"
 
 namespace glossa::mesh {
 
 LinearDeformation::LinearDeformation(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                                     const std::array<std::size_t, 3>& keys, double handle_radius)
+                                     const std::array<std::size_t, 3>& keys, double handle_radius, double bending_length)
     : faces_(faces) {
   const std::size_t N = rest.size(), M = faces.size();
   // A (3M x N) and B (3M x 3): row 3i + j of triangle i, for each coordinate r alike.
@@ -54,8 +55,24 @@ LinearDeformation::LinearDeformation(const std::vector<std::array<double, 3>>& r
       for (int r = 0; r < 3; ++r) B_(row, r) = proj(j, r);
     }
   }
-  Eigen::SparseMatrix<double> A(3 * M, N);
+  // The smooth model's bending rows, which vanish at rest (B: the rows times the rest positions).
+  const bool smooth = bending_length > 0;
+  int rows = static_cast<int>(3 * M);
+  if (smooth) {
+    append_bending_rows(rest, faces, bending_length, rows, trip);
+    rows += static_cast<int>(N);
+  }
+  Eigen::SparseMatrix<double> A(rows, N);
   A.setFromTriplets(trip.begin(), trip.end());
+  if (smooth) {
+    const auto extra = static_cast<Eigen::Index>(rows - 3 * M);
+    B_.conservativeResize(rows, 3);
+    Eigen::MatrixXd R(N, 3);
+    for (std::size_t v = 0; v < N; ++v) R.row(v) = Eigen::Vector3d(rest[v].data()).transpose();
+    smooth_rows_ = A.bottomRows(extra);
+    smooth_rest_ = smooth_rows_ * R;
+    B_.bottomRows(extra) = smooth_rest_;
+  }
 
   handles_ = find_handles(rest, faces, keys, handle_radius);
   std::vector<char> held(N, 0);
@@ -125,6 +142,11 @@ double LinearDeformation::energy_of(const std::vector<std::array<double, 3>>& p)
       const double d = den > 0 ? -num / den : 0;
       for (int j = 0; j < 3; ++j) e += 0.5 * (alpha[j] + w[j] * d) * (alpha[j] + w[j] * d);
     }
+  }
+  if (smooth_rows_.rows() > 0) {
+    Eigen::MatrixXd P(p.size(), 3);
+    for (std::size_t v = 0; v < p.size(); ++v) P.row(v) = Eigen::Vector3d(p[v].data()).transpose();
+    e += 0.5 * (smooth_rows_ * P - smooth_rest_).squaredNorm();
   }
   return e;
 }

@@ -29,12 +29,13 @@ class LinearDeformation {
   // Throws glossa::Error on a face out of range, a degenerate rest face, overlapping handles
   // or normal equations that cannot be factored.
   LinearDeformation(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                    const std::array<std::size_t, 3>& keys, double handle_radius);
+                    const std::array<std::size_t, 3>& keys, double handle_radius, double bending_length = 0);
 
   std::size_t vertices() const { return row_of_.size(); }
   Eigen::Index free_count() const { return static_cast<Eigen::Index>(unknown_of_.size()); }
   // vertex -> row of the shape arrays (vertex_rows.h)
   const std::vector<int>& row_of() const { return row_of_; }
+  const std::vector<Handle>& handles() const { return handles_; }
 
   // u* for the key targets X: the unconstrained optimum over the free vertices (n_f x 3).
   void unconstrained(const Eigen::Matrix3d& X, Eigen::MatrixXd& u) const {
@@ -67,10 +68,12 @@ class LinearDeformation {
   std::vector<std::array<int, 3>> faces_;
   std::vector<Eigen::Matrix3d> pinv_;  // P^-1 per face (eq. 9)
   std::vector<Handle> handles_;
-  std::vector<int> unknown_of_;          // unknown -> vertex
-  std::vector<int> row_of_;              // vertex -> row: the unknowns first, then the held vertices
-  Eigen::SparseMatrix<double> Af_, Ak_;  // A's columns: the free vertices, the three keys
-  Eigen::MatrixXd B_;                    // 3M x 3, with the handles' rest offsets moved in
+  Eigen::SparseMatrix<double> smooth_rows_;  // the smooth model's rows (bending_rows.h); none in the paper's
+  Eigen::MatrixXd smooth_rest_;              // they times the rest positions
+  std::vector<int> unknown_of_;              // unknown -> vertex
+  std::vector<int> row_of_;                  // vertex -> row: the unknowns first, then the held vertices
+  Eigen::SparseMatrix<double> Af_, Ak_;      // A's columns: the free vertices, the three keys
+  Eigen::MatrixXd B_;                        // 3M x 3, with the handles' rest offsets moved in
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   LdltSweep sweep_;          // the factor, laid out for three right-hand sides
   Eigen::MatrixXd Z0_, Zk_;  // n_f x 3 each

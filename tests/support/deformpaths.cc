@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   CLI::App app{"the deformer's fast path against its plain path", "deformpaths"};
   app.add_option("--stationarity", fast_opt.stationarity_tolerance);
   app.add_option("--handle-radius", fast_opt.handle_radius);
+  app.add_option("--bending-length", fast_opt.bending_length, "the smooth model");
   app.add_flag("--no-volume", no_volume);
   app.add_option("MESH", mesh)->required();
   app.add_option("KEYS", keys)->required();

@@ -2,10 +2,12 @@
 // meshseq — checks a tdeform vertex stream frame by frame (test helper, not installed).
 //
 //   meshseq [--check] MESH KEYS REGISTRATION TRAJECTORY VERTICES
-// Prints the largest volume change (%), key-vertex miss (mm) and the count of faces whose
-// normal turned against its rest normal. With --check, exit 1 unless every vertex is finite,
-// the volume holds to 1e-6 (float32 output), keys are within 1e-3 mm of their registered
-// targets and no face is inverted.
+// Prints the largest volume change (%), key-vertex miss (mm), the count of faces whose normal
+// turned against its rest normal and the frames that have any, and the largest angle any face's
+// normal turned (90 degrees: on edge). With --check, exit 1 unless every vertex is finite, the
+// volume holds to 1e-6 (float32 output), keys are within 1e-3 mm of their registered targets
+// and no face is inverted.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -45,7 +47,8 @@ int main(int argc, char** argv) {
       return std::array<double, 3>{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
     };
     double dv = 0, miss = 0;
-    long inverted = 0, frames = 0;
+    long inverted = 0, folded = 0, frames = 0;
+    double worst_cos = 1;
     bool finite = true;
     std::vector<std::array<double, 3>> p(static_cast<std::size_t>(N));
     while (tr.next(t.data())) {
@@ -60,13 +63,20 @@ int main(int argc, char** argv) {
         const auto& q = p[k.index[j]];
         miss = std::max(miss, std::hypot(q[0] - xy[0], q[1] - xy[1], q[2] - rest[k.index[j]][2]));
       }
+      long here = 0;
       for (const auto& f : faces) {
         const auto a = normal(rest, f), b = normal(p, f);
-        inverted += a[0] * b[0] + a[1] * b[1] + a[2] * b[2] <= 0;
+        const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        here += dot <= 0;
+        worst_cos =
+            std::min(worst_cos, dot / std::sqrt((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2])));
       }
+      inverted += here;
+      folded += here > 0;
       ++frames;
     }
-    std::printf("%ld frames: max volume change %.6f%%, max key miss %.2e mm, %ld inverted faces, %s\n", frames, 100 * dv, miss, inverted,
+    std::printf("%ld frames: max volume change %.6f%%, max key miss %.2e mm, %ld inverted faces in %ld frames, largest turn %.1f deg, %s\n",
+                frames, 100 * dv, miss, inverted, folded, std::acos(std::clamp(worst_cos, -1.0, 1.0)) * 180 / M_PI,
                 finite ? "all finite" : "NOT FINITE");
     if (!check) return 0;
     return finite && dv <= 1e-6 && miss <= 1e-3 && inverted == 0 ? 0 : 1;

@@ -69,6 +69,7 @@ class FrameResampler {
 struct AnimationStats {
   long long frames = 0;
   double max_volume_error = 0;  // |V - V0| / V0
+  double max_key_miss = 0;      // mm, a key vertex from its target
   double energy_sum = 0;        // with DeformOptions::report_energy
   long long newton_steps = 0, cubic_steps = 0, solves = 0;
   double solve_seconds = 0;
@@ -99,6 +100,7 @@ class TongueAnimator {
   Registration registration_;
   std::optional<std::array<double, 3>> lateral_reference_;
   std::array<Point3, 3> rest_keys_;
+  std::array<std::size_t, 3> key_index_;
   std::vector<Point3> vertices_;
   FrameReport report_;
   AnimationStats stats_;

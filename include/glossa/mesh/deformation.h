@@ -23,6 +23,10 @@
 
 namespace glossa::mesh {
 
+// The smooth model's bending length (--model smooth), chosen on the Haskins motion over three
+// mesh resolutions (docs/tools/tdeform.md, scripts/fold-study.sh).
+inline constexpr double kSmoothBendingLength = 10;  // mm
+
 struct DeformOptions {
   bool preserve_volume = true;
   double volume_tolerance = 1e-9;  // |V - V0| / V0
@@ -33,13 +37,24 @@ struct DeformOptions {
   // tongue's coordinates (7.6e-6 mm at 100 mm). Solved directions kept from earlier steps stand
   // in for a solve when they span dV/du to half of it.
   double stationarity_tolerance = 1e-5;
-  // Each key carries the vertices within this distance (mm, at rest, connected on the surface)
-  // with it as a rigidly translated patch; 0: the key vertex alone (the paper's eq. 12).
+  // Each key carries the patch of surface within this geodesic distance of it (mm, at rest) as
+  // a rigidly translated handle; 0: the key vertex alone (the paper's eq. 12).
   double handle_radius = 0;
+  // The smooth mode: the energy gains the bending of the displacement, weighed so that this
+  // length (mm) is where it takes over from the paper's stretching term; 0: the paper's energy
+  // alone. A pulled key then spreads its strain over about this length of tongue, whatever the
+  // mesh, and no triangle turns over (docs/tools/tdeform.md).
+  double bending_length = 0;
   bool report_energy = true;  // compute E every frame (costs about a solve)
   // The plain path: every frame from scratch and every Newton step solved exactly (slow; the
   // reference the fast path is tested against).
   bool plain = false;
+};
+
+// What a key carries: its patch's vertices and surface area (mm^2, their lumped areas).
+struct HandlePatch {
+  int vertices = 0;
+  double area = 0;
 };
 
 struct FrameReport {
@@ -67,6 +82,7 @@ class TongueDeformer {
   FrameReport deform(const std::array<std::array<double, 3>, 3>& targets, std::vector<std::array<double, 3>>& out);
 
   double rest_volume() const;
+  std::array<HandlePatch, 3> handles() const;
   // E of any vertex positions (the fourth vertices chosen optimally for them).
   double energy_of(const std::vector<std::array<double, 3>>& positions) const;
 

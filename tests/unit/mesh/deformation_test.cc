@@ -60,6 +60,45 @@ TEST(Deformation, KeysOnTargetVolumeExactRestGivesRest) {
   EXPECT_LE(r2.energy, r.energy);
 }
 
+// The smooth model: rest gives rest; a translation of all three keys translates the mesh with
+// no energy (both terms see only the displacement's variation); moved keys exact, volume exact,
+// and the bending costs energy that the paper's model does not pay.
+TEST(Deformation, SmoothModelKeysExactVolumeExactTranslationFree) {
+  KeyVertices k;
+  Arrays a = default_tongue(k);
+  DeformOptions o;
+  o.bending_length = kSmoothBendingLength;
+  TongueDeformer d(a.v, a.f, k.index, o);
+  std::vector<Vec> out;
+  std::array<Vec, 3> t{a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
+  FrameReport r = d.deform(t, out);
+  double worst = 0;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(out[i][c] - a.v[i][c]));
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(r.energy, 1e-18);
+  for (auto& p : t) p = {p[0] + 2, p[1] - 1, p[2] + 0.5};
+  r = d.deform(t, out);
+  worst = 0;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    worst = std::max(worst, std::abs(out[i][0] - a.v[i][0] - 2) + std::abs(out[i][1] - a.v[i][1] + 1));
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(r.energy, 1e-12);
+  t = {a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
+  t[0][1] += 4;
+  t[2][0] -= 3;
+  r = d.deform(t, out);
+  for (int j = 0; j < 3; ++j)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(out[k.index[j]][c], t[j][c]);
+  EXPECT_LE(std::abs(r.volume - d.rest_volume()) / d.rest_volume(), 1e-9);
+  EXPECT_NEAR(d.energy_of(out), r.energy, 1e-9 * std::max(1.0, r.energy));
+  TongueDeformer paper(a.v, a.f, k.index);
+  EXPECT_GT(d.energy_of(out), paper.energy_of(out));  // the bending's share
+  std::vector<Vec> out2;
+  paper.deform(t, out2);
+  EXPECT_GT(d.energy_of(out2), r.energy);  // the paper's shape is no optimum of the smooth energy
+}
+
 // An icosahedron-like closed mesh: a dense penalty solve of the same constrained problem as a
 // reference. Ours must reach an energy no higher (to rounding).
 TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
@@ -77,65 +116,70 @@ TEST(Deformation, EnergyNoHigherThanADensePenaltySolve) {
   s.last_apex = {Vec3{8, 0, 0}};
   Arrays a = arrays_of(loft_contours(s, 6, "small"));
   const std::array<std::size_t, 3> keys{0, 9, 20};
-  TongueDeformer d(a.v, a.f, keys);
-  std::array<Vec, 3> t{a.v[0], a.v[9], a.v[20]};
-  t[0][1] += 1.5;
-  t[2][2] -= 1.0;
-  std::vector<Vec> ours;
-  FrameReport r = d.deform(t, ours);
+  for (double bending : {0.0, 2.0}) {  // the paper's model, the smooth one
+    SCOPED_TRACE(bending);
+    DeformOptions o;
+    o.bending_length = bending;
+    TongueDeformer d(a.v, a.f, keys, o);
+    std::array<Vec, 3> t{a.v[0], a.v[9], a.v[20]};
+    t[0][1] += 1.5;
+    t[2][2] -= 1.0;
+    std::vector<Vec> ours;
+    FrameReport r = d.deform(t, ours);
 
-  // Reference: minimise E(p) + mu/2 (V(p) - V0)^2 over the free vertices by Gauss-Newton with
-  // a numerical gradient of E (E's fourth vertices eliminated by energy_of).
-  const std::size_t N = a.v.size();
-  std::vector<Vec> p = a.v;
-  for (int j = 0; j < 3; ++j) p[keys[j]] = t[j];
-  const double V0 = d.rest_volume(), mu = 1e6;
-  auto objective = [&](const std::vector<Vec>& q) {
-    const double dv = mesh_volume(q, a.f) - V0;
-    return d.energy_of(q) + 0.5 * mu * dv * dv;
-  };
-  std::vector<int> free;
-  for (std::size_t i = 0; i < N; ++i)
-    if (i != keys[0] && i != keys[1] && i != keys[2]) free.push_back(static_cast<int>(i));
-  const int n = static_cast<int>(free.size()) * 3;
-  for (int it = 0; it < 60; ++it) {  // Newton with a finite-difference Hessian
-    Eigen::VectorXd g(n);
-    Eigen::MatrixXd H(n, n);
-    const double h = 1e-4;
-    auto at = [&](int i) -> double& { return p[free[i / 3]][i % 3]; };
-    const double f0 = objective(p);
-    for (int i = 0; i < n; ++i) {
-      const double x = at(i);
-      at(i) = x + h;
-      const double fp = objective(p);
-      at(i) = x - h;
-      const double fm = objective(p);
-      at(i) = x;
-      g(i) = (fp - fm) / (2 * h);
-      H(i, i) = (fp - 2 * f0 + fm) / (h * h);
-      for (int j = 0; j < i; ++j) {
-        const double y = at(j);
+    // Reference: minimise E(p) + mu/2 (V(p) - V0)^2 over the free vertices by Gauss-Newton with
+    // a numerical gradient of E (E's fourth vertices eliminated by energy_of).
+    const std::size_t N = a.v.size();
+    std::vector<Vec> p = a.v;
+    for (int j = 0; j < 3; ++j) p[keys[j]] = t[j];
+    const double V0 = d.rest_volume(), mu = 1e6;
+    auto objective = [&](const std::vector<Vec>& q) {
+      const double dv = mesh_volume(q, a.f) - V0;
+      return d.energy_of(q) + 0.5 * mu * dv * dv;
+    };
+    std::vector<int> free;
+    for (std::size_t i = 0; i < N; ++i)
+      if (i != keys[0] && i != keys[1] && i != keys[2]) free.push_back(static_cast<int>(i));
+    const int n = static_cast<int>(free.size()) * 3;
+    for (int it = 0; it < 60; ++it) {  // Newton with a finite-difference Hessian
+      Eigen::VectorXd g(n);
+      Eigen::MatrixXd H(n, n);
+      const double h = 1e-4;
+      auto at = [&](int i) -> double& { return p[free[i / 3]][i % 3]; };
+      const double f0 = objective(p);
+      for (int i = 0; i < n; ++i) {
+        const double x = at(i);
         at(i) = x + h;
-        at(j) = y + h;
-        const double fpp = objective(p);
-        at(j) = y - h;
-        const double fpm = objective(p);
+        const double fp = objective(p);
         at(i) = x - h;
-        const double fmm = objective(p);
-        at(j) = y + h;
-        const double fmp = objective(p);
+        const double fm = objective(p);
         at(i) = x;
-        at(j) = y;
-        H(i, j) = H(j, i) = (fpp - fpm - fmp + fmm) / (4 * h * h);
+        g(i) = (fp - fm) / (2 * h);
+        H(i, i) = (fp - 2 * f0 + fm) / (h * h);
+        for (int j = 0; j < i; ++j) {
+          const double y = at(j);
+          at(i) = x + h;
+          at(j) = y + h;
+          const double fpp = objective(p);
+          at(j) = y - h;
+          const double fpm = objective(p);
+          at(i) = x - h;
+          const double fmm = objective(p);
+          at(j) = y + h;
+          const double fmp = objective(p);
+          at(i) = x;
+          at(j) = y;
+          H(i, j) = H(j, i) = (fpp - fpm - fmp + fmm) / (4 * h * h);
+        }
       }
+      const Eigen::VectorXd step = H.ldlt().solve(-g);
+      for (int i = 0; i < n; ++i) at(i) += step(i);
+      if (step.norm() < 1e-10) break;
     }
-    const Eigen::VectorXd step = H.ldlt().solve(-g);
-    for (int i = 0; i < n; ++i) at(i) += step(i);
-    if (step.norm() < 1e-10) break;
+    const double ref = d.energy_of(p);
+    EXPECT_LE(r.energy, ref + 1e-6 * std::max(1.0, ref)) << "ours " << r.energy << ", reference " << ref;
+    EXPECT_LE(std::abs(r.volume - V0) / V0, 1e-9);
   }
-  const double ref = d.energy_of(p);
-  EXPECT_LE(r.energy, ref + 1e-6 * std::max(1.0, ref)) << "ours " << r.energy << ", reference " << ref;
-  EXPECT_LE(std::abs(r.volume - V0) / V0, 1e-9);
 }
 
 // Frames start from the previous ones (extrapolated gradients, kept directions): a sequence
