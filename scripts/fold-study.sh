@@ -21,9 +21,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ $# -eq 0 ]; then
   set -- "--model paper" "--model paper --handle-radius 3" "--model paper --handle-radius 4" \
-    "--model smooth --bending-length 2" "--model smooth --bending-length 5" "--model smooth --bending-length 10" \
+    "--model smooth --bending-length 2" "--model smooth --bending-length 5" "--model smooth" \
     "--model smooth --bending-length 20" "--model smooth --handle-radius 0" "--model smooth --handle-radius 2" \
-    "--model smooth --handle-radius 3" "--model smooth --handle-radius 4" "--model smooth --handle-radius 5"
+    "--model smooth --handle-radius 3"
 fi
 
 cp "$root/build/share/glossa/tongue.off" "$tmp/m0.off"
@@ -86,3 +86,4 @@ wait
 echo "| tdeform options | frames with a face turned over (faces): default / 2 mm / 1 mm | largest turn of a face | default vs 1 mm, mean / max (mm) | 2 mm vs 1 mm, mean / max (mm) | patch areas T1-T2-T3 (mm²): default / 2 mm / 1 mm |"
 echo "|---|---|---|---|---|---|"
 for ((i = 0; i < n; ++i)); do cat "$tmp/row.$i"; done
+# SPDX-License-Identifier: GPL-3.0-or-later

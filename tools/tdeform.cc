@@ -17,7 +17,8 @@
 // The key vertices then sit exactly on the registered sensors (z: the keys' rest z, moved by
 // the sensors' z from the reference frame's with --dim 9: x y z per sensor), the
 // rest of the mesh follows with the least deformation energy, and the volume stays the rest
-// volume to 1e-9 (--no-volume: unconstrained, the paper's Fig. 4 comparison).
+// volume to 1e-9 (--no-volume: unconstrained, the paper's Fig. 4 comparison). --model smooth
+// adds the bending of the displacement to the paper's energy, so that no triangle turns over.
 //
 // Example:
 //   mlpg -H tied/hmmdefs --tree tied/trees --triphones utt.lab | tdeform -m tongue.off -k tongue.keys -o frames
@@ -132,11 +133,13 @@ int main(int argc, char** argv) {
                  "strain over --bending-length mm of tongue and no triangle turns over")
       ->capture_default_str()
       ->check(CLI::IsMember({"paper", "smooth"}));
-  app.add_option("--handle-radius", handle_radius,
-                 "each key carries the surface within R mm of it along the surface, rigidly translated (0 = the key vertex alone)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1000.0))
-      ->type_name("R");
+  auto* radius_opt = app.add_option("--handle-radius", handle_radius,
+                                    "each key carries the surface within R mm of it along the surface: paper, rigidly translated; "
+                                    "smooth, as a plate that turns but does not bend (0 = the key vertex alone) (default: paper 0, "
+                                    "smooth " +
+                                        std::to_string(static_cast<int>(kSmoothHandleRadius)) + ")")
+                         ->check(CLI::Range(0.0, 1000.0))
+                         ->type_name("R");
   auto* bending_opt =
       app.add_option("--bending-length", bending_length, "--model smooth: the length, mm, over which a key spreads its strain")
           ->capture_default_str()
@@ -166,7 +169,7 @@ int main(int argc, char** argv) {
     DeformOptions opt;
     opt.preserve_volume = !no_volume;
     opt.report_energy = report_energy;
-    opt.handle_radius = handle_radius;
+    opt.handle_radius = model == "smooth" && !radius_opt->count() ? kSmoothHandleRadius : handle_radius;
     if (model == "smooth")
       opt.bending_length = bending_length;
     else if (bending_opt->count())

@@ -48,6 +48,21 @@ def test_animate_is_tdeform(tmp_path):
     np.testing.assert_allclose(tongue.registration, (s, a, tx, ty), rtol=1e-6, atol=1e-6)
 
 
+def test_smooth_model_is_tdeforms(tmp_path):
+    traj = haskins(tmp_path)
+    for extra, kw in (([], {}), (["--handle-radius", 0, "--bending-length", 5], {"handle_radius": 0, "bending_length": 5})):
+        run("tdeform", "--model", "smooth", "-m", MESH, "-k", KEYS, *extra, "--raw", tmp_path / "r.f32", tmp_path / "t.f32")
+        frames = glossa.TongueDeformer(MESH, KEYS, model="smooth", **kw).animate(traj)
+        prog = np.fromfile(tmp_path / "r.f32", dtype=np.float32).reshape(frames.shape)
+        assert (frames.astype(np.float32) == prog).all(), extra
+    paper = glossa.TongueDeformer(MESH, KEYS).animate(traj)
+    assert np.abs(paper - frames).max() > 0.1  # another model
+    with pytest.raises(ValueError, match="model must be"):
+        glossa.TongueDeformer(MESH, KEYS, model="arap")
+    with pytest.raises(ValueError, match="bending_length"):
+        glossa.TongueDeformer(MESH, KEYS, model="smooth", bending_length=0)
+
+
 def test_animate_3d_is_tdeform_dim_9(tmp_path):
     traj = haskins(tmp_path)[:120]
     t9 = np.zeros((len(traj), 9), dtype=np.float32)

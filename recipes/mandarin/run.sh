@@ -33,6 +33,8 @@
 #   --iters N        re-estimation passes per training step     [4]
 #   --anim N         test sentences to animate                  [2]
 #   --subdivide N    the animations' frames subdivided N times (smooth; tdeform --subdivide) [1]
+#   --model M        the animations' deformation model (tdeform --model): smooth, no triangle
+#                    turns over; or paper, the paper's energy alone                 [smooth]
 #   --context DIR    a folder with palate.obj and jaw.obj in the tongue's frame (mm): the mouth
 #                    around the tongue in the pictures, the video and the viewer; none: without
 #                                                   [the default tongue's: build/share/glossa]
@@ -49,9 +51,10 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 conf=$root/recipes/mandarin/conf
 steps=$root/recipes/steps
 . "$root/recipes/mandarin/cmd.sh"
-speaker=espeak exp="" corpus="" context="" limit=0 iters=4 anim=2 subdivide=1 nj=2 chunk=0 stage=0 stop_stage=7
+speaker=espeak exp="" corpus="" context="" model=smooth limit=0 iters=4 anim=2 subdivide=1 nj=2 chunk=0 stage=0 stop_stage=7
 . "$root/recipes/utils/parse_options.sh"
 [ $# -eq 0 ] || { echo "$0: unexpected argument $1 (see --help)" >&2; exit 2; }
+case "$model" in smooth|paper) ;; *) echo "$0: --model must be smooth or paper, not '$model'" >&2; exit 2 ;; esac
 case "$speaker" in espeak) : "${exp:=$root/recipes/mandarin/exp}" ;; vtl) : "${exp:=$root/recipes/mandarin/exp-vtl}" ;;
   *) echo "$0: --speaker must be espeak or vtl, not '$speaker'" >&2; exit 2 ;; esac
 for v in limit iters anim subdivide nj chunk stage stop_stage; do
@@ -304,7 +307,7 @@ if in_stage 7; then
   # one job a sentence (animate.sh renders it too): JOB is its line in anim.list
   jobstep anim "$(wc -l < "$exp/anim.list")" "$exp/log/anim.JOB.log" bash -c "id=\$(sed -n JOBp '$exp/anim.list')
     '$root/recipes/mandarin/local/animate.sh' --tongue '$tongue' --ref '${mean[*]:0:6}' --wav '$corpus/wav/'\$id.wav \
-      --reference '$exp/feats/ref/'\$id.f32 --prediction '$exp/gen/tri.aligned/'\$id.f32 --subdivide $subdivide$context_args --out '$exp/anim/'\$id"
+      --reference '$exp/feats/ref/'\$id.f32 --prediction '$exp/gen/tri.aligned/'\$id.f32 --subdivide $subdivide --model $model$context_args --out '$exp/anim/'\$id"
   echo "$0: animations in $exp/anim/ ($(cat "$exp/anim.list" | tr '\n' ' '))" >&2
   # the browser viewer's bundle of the first animated sentence
   id=$(head -1 "$exp/anim.list")
@@ -313,7 +316,7 @@ if in_stage 7; then
   step "viewer.$id" "$steps/make_viewer_bundle.sh" --mesh "$tongue/tongue.off" --keys "$tongue/tongue.keys" \
     --trajectory "$exp/gen/tri.aligned/$id.f32" --registration "$exp/anim/$id/registration" \
     --reference "$exp/feats/ref/$id.f32" --wav "$corpus/wav/$id.wav" --title "$id (triphones, aligned durations)" \
-    --subdivide "$subdivide" "${synthetic[@]}" "${context_opts[@]}" "$exp/viewer/$id"
+    --subdivide "$subdivide" --model "$model" "${synthetic[@]}" "${context_opts[@]}" "$exp/viewer/$id"
   echo "$0: to watch $id with its sound: python3 -m http.server -d $exp/viewer/$id 8000, then open http://localhost:8000/" >&2
 fi
 echo "$0: done; results in $exp/results.md" >&2

@@ -14,6 +14,7 @@
 #   --context OBJ         a context mesh (repeatable), e.g. the Badin model's badin_palate.obj
 #   --context-axes AXES --context-scale S   its frame -> the tongue's (Badin: -x,z,y and 1000)
 #   --positions RAW.f32   an existing tdeform --raw vertex stream at --fps (tdeform is not run)
+#   --model M             tdeform's deformation model: smooth (no triangle turns over) or paper [smooth]
 #   --subdivide N         show the tongue subdivided N times (tdeform --subdivide: smooth, the
 #                         deformed vertices kept)                                       [0]
 #   --title TEXT          shown by the viewer               --synthetic   mark the data synthetic
@@ -23,7 +24,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 app=${GLOSSA_VIEWER:-${GLOSSA_BUILD:-$root/build}/share/glossa/viewer}
 mesh="" keys="" trajectory="" positions="" registration="" ref_positions="" reference="" wav="" context=() context_axes="x,y,z" context_scale=1
-fps=25 rate=200 title="" synthetic=false no_app=false subdivide=0
+fps=25 rate=200 title="" synthetic=false no_app=false subdivide=0 model=smooth
 . "$root/recipes/utils/parse_options.sh"
 reg=()
 [ -n "$registration" ] && reg=(--registration "$registration")
@@ -43,7 +44,7 @@ else
     # the rest mesh as the frames are shown: its faces and rest positions go into the manifest
     shown=(--subdivide "$subdivide" --save-mesh "$tmp/rest.obj")
   fi
-  tdeform -m "$mesh" -k "$keys" "${reg[@]}" "${shown[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$trajectory"
+  tdeform --model "$model" -m "$mesh" -k "$keys" "${reg[@]}" "${shown[@]}" --rate "$rate" --fps "$fps" --raw "$tmp/positions.f32" "$trajectory"
   [ "$subdivide" = 0 ] || mesh=$tmp/rest.obj
 fi
 cp "$trajectory" "$tmp/predicted.f32"

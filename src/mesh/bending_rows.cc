@@ -10,7 +10,8 @@
 namespace glossa::mesh {
 
 void append_bending_rows(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                         double bending_length, int first_row, std::vector<Eigen::Triplet<double>>& rows) {
+                         double bending_length, const std::vector<double>& stiffness, int first_row,
+                         std::vector<Eigen::Triplet<double>>& rows) {
   const std::size_t N = rest.size();
   const std::vector<double> lumped = lumped_areas(rest, faces);
   std::vector<Eigen::Triplet<double>> lap;  // the cotangent Laplacian, positive semidefinite
@@ -33,7 +34,8 @@ void append_bending_rows(const std::vector<std::array<double, 3>>& rest, const s
   }
   const double mean_area = area_sum / static_cast<double>(faces.size());
   for (const auto& e : lap)
-    rows.emplace_back(first_row + e.row(), e.col(), e.value() * bending_length / std::sqrt(mean_area * lumped[e.row()]));
+    rows.emplace_back(first_row + e.row(), e.col(),
+                      e.value() * bending_length * std::sqrt(stiffness[e.row()] / (mean_area * lumped[e.row()])));
 }
 
 }  // namespace glossa::mesh

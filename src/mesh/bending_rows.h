@@ -17,8 +17,15 @@
 
 namespace glossa::mesh {
 
-// Appends rows first_row .. first_row + N - 1 (one per vertex, for x, y and z alike).
+// How much stiffer in bending a key's patch is than the rest of the tongue in the smooth model:
+// a plate that turns with the key but does not bend. Beyond 10 it barely matters (the largest
+// turn of a face under the Haskins motion: 76.7 degrees at 10, 78.3 at 100, 78.5 at 1000).
+inline constexpr double kPlateStiffness = 100;
+
+// Appends rows first_row .. first_row + N - 1 (one per vertex, for x, y and z alike); vertex i's
+// row weighs stiffness[i] times as much (1 but under a key's patch).
 void append_bending_rows(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                         double bending_length, int first_row, std::vector<Eigen::Triplet<double>>& rows);
+                         double bending_length, const std::vector<double>& stiffness, int first_row,
+                         std::vector<Eigen::Triplet<double>>& rows);
 
 }  // namespace glossa::mesh

@@ -71,9 +71,9 @@ double TongueDeformer::rest_volume() const { return impl_->V0; }
 
 std::array<HandlePatch, 3> TongueDeformer::handles() const {
   std::array<HandlePatch, 3> out;
-  const std::array<double, 3> area = handle_areas(impl_->rest, impl_->faces, impl_->linear.handles());
-  for (int k = 0; k < 3; ++k) out[k].area = area[k];
-  for (const Handle& h : impl_->linear.handles()) ++out[h.key].vertices;
+  const auto& patches = impl_->linear.patches();
+  const std::array<double, 3> area = patch_areas(impl_->rest, impl_->faces, patches);
+  for (int k = 0; k < 3; ++k) out[k] = {static_cast<int>(patches[k].size()), area[k]};
   return out;
 }
 

@@ -67,20 +67,20 @@ std::array<std::vector<std::size_t>, 3> geodesic_patches(const std::vector<std::
   return patches;
 }
 
-std::vector<Handle> find_handles(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                                 const std::array<std::size_t, 3>& keys, double radius) {
+std::vector<Handle> handles_of(const std::vector<std::array<double, 3>>& rest, const std::array<std::size_t, 3>& keys,
+                               const std::array<std::vector<std::size_t>, 3>& patches) {
   std::vector<Handle> handles;
-  const auto patches = geodesic_patches(rest, faces, keys, radius);
   for (int k = 0; k < 3; ++k)
     for (std::size_t v : patches[k]) handles.push_back({v, k, Eigen::Vector3d(rest[v].data()) - Eigen::Vector3d(rest[keys[k]].data())});
   return handles;
 }
 
-std::array<double, 3> handle_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                                   const std::vector<Handle>& handles) {
+std::array<double, 3> patch_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
+                                  const std::array<std::vector<std::size_t>, 3>& patches) {
   const std::vector<double> area = lumped_areas(rest, faces);
   std::array<double, 3> out{};
-  for (const Handle& h : handles) out[h.key] += area[h.vertex];
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t v : patches[k]) out[k] += area[v];
   return out;
 }
 

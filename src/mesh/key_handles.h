@@ -29,14 +29,14 @@ std::array<std::vector<std::size_t>, 3> geodesic_patches(const std::vector<std::
                                                          const std::array<std::size_t, 3>& keys, double radius);
 
 // The patches as rigidly translated handles.
-std::vector<Handle> find_handles(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                                 const std::array<std::size_t, 3>& keys, double radius);
+std::vector<Handle> handles_of(const std::vector<std::array<double, 3>>& rest, const std::array<std::size_t, 3>& keys,
+                               const std::array<std::vector<std::size_t>, 3>& patches);
 
 // Vertex v's lumped area (a third of each face around it), mm^2.
 std::vector<double> lumped_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces);
 
 // The surface area each key's patch covers (mm^2, the lumped areas of its vertices).
-std::array<double, 3> handle_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                                   const std::vector<Handle>& handles);
+std::array<double, 3> patch_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
+                                  const std::array<std::vector<std::size_t>, 3>& patches);
 
 }  // namespace glossa::mesh

@@ -58,8 +58,13 @@ LinearDeformation::LinearDeformation(const std::vector<std::array<double, 3>>& r
   // The smooth model's bending rows, which vanish at rest (B: the rows times the rest positions).
   const bool smooth = bending_length > 0;
   int rows = static_cast<int>(3 * M);
+  patches_ = geodesic_patches(rest, faces, keys, handle_radius);
   if (smooth) {
-    append_bending_rows(rest, faces, bending_length, rows, trip);
+    std::vector<double> stiffness(N, 1.0);
+    if (handle_radius > 0)  // a patch, not the key vertex alone
+      for (const auto& patch : patches_)
+        for (std::size_t v : patch) stiffness[v] = kPlateStiffness;
+    append_bending_rows(rest, faces, bending_length, stiffness, rows, trip);
     rows += static_cast<int>(N);
   }
   Eigen::SparseMatrix<double> A(rows, N);
@@ -74,7 +79,12 @@ LinearDeformation::LinearDeformation(const std::vector<std::array<double, 3>>& r
     B_.bottomRows(extra) = smooth_rest_;
   }
 
-  handles_ = find_handles(rest, faces, keys, handle_radius);
+  // The paper's model carries each patch rigidly translated; the smooth one holds the key alone,
+  // its patch a stiff plate in the bending rows.
+  if (smooth)
+    for (int k = 0; k < 3; ++k) handles_.push_back({keys[k], k, Eigen::Vector3d::Zero()});
+  else
+    handles_ = handles_of(rest, keys, patches_);
   std::vector<char> held(N, 0);
   for (const Handle& h : handles_) held[h.vertex] = 1;
   for (std::size_t u = 0; u < N; ++u)

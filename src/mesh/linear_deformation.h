@@ -36,6 +36,7 @@ class LinearDeformation {
   // vertex -> row of the shape arrays (vertex_rows.h)
   const std::vector<int>& row_of() const { return row_of_; }
   const std::vector<Handle>& handles() const { return handles_; }
+  const std::array<std::vector<std::size_t>, 3>& patches() const { return patches_; }
 
   // u* for the key targets X: the unconstrained optimum over the free vertices (n_f x 3).
   void unconstrained(const Eigen::Matrix3d& X, Eigen::MatrixXd& u) const {
@@ -67,6 +68,7 @@ class LinearDeformation {
  private:
   std::vector<std::array<int, 3>> faces_;
   std::vector<Eigen::Matrix3d> pinv_;  // P^-1 per face (eq. 9)
+  std::array<std::vector<std::size_t>, 3> patches_;  // each key's patch (key_handles.h), the key first
   std::vector<Handle> handles_;
   Eigen::SparseMatrix<double> smooth_rows_;  // the smooth model's rows (bending_rows.h); none in the paper's
   Eigen::MatrixXd smooth_rest_;              // they times the rest positions

@@ -23,9 +23,10 @@
 
 namespace glossa::mesh {
 
-// The smooth model's bending length (--model smooth), chosen on the Haskins motion over three
-// mesh resolutions (docs/tools/tdeform.md, scripts/fold-study.sh).
+// The smooth model's defaults (--model smooth), chosen on the Haskins motion over three mesh
+// resolutions (docs/tools/tdeform.md, scripts/fold-study.sh).
 inline constexpr double kSmoothBendingLength = 10;  // mm
+inline constexpr double kSmoothHandleRadius = 4;    // mm of surface
 
 struct DeformOptions {
   bool preserve_volume = true;
@@ -37,8 +38,9 @@ struct DeformOptions {
   // tongue's coordinates (7.6e-6 mm at 100 mm). Solved directions kept from earlier steps stand
   // in for a solve when they span dV/du to half of it.
   double stationarity_tolerance = 1e-5;
-  // Each key carries the patch of surface within this geodesic distance of it (mm, at rest) as
-  // a rigidly translated handle; 0: the key vertex alone (the paper's eq. 12).
+  // Each key carries the patch of surface within this geodesic distance of it (mm, at rest): in
+  // the paper's model rigidly translated; in the smooth one as a plate stiff in bending, free to
+  // turn (bending_rows.h). 0: the key vertex alone (the paper's eq. 12).
   double handle_radius = 0;
   // The smooth mode: the energy gains the bending of the displacement, weighed so that this
   // length (mm) is where it takes over from the paper's stretching term; 0: the paper's energy

@@ -4,8 +4,9 @@
 # (Fig. 4), predicted against reference tracks, and a video with the sentence's sound.
 #
 #   recipes/mandarin/local/animate.sh --tongue DIR --ref "T1x T1y T2x T2y T3x T3y" --wav WAV \
-#       --prediction PRED.f32 [--reference REF.f32] [--subdivide N] [--context OBJ]... --out DIR
+#       --prediction PRED.f32 [--reference REF.f32] [--subdivide N] [--model M] [--context OBJ]... --out DIR
 #
+# --model M: tdeform's deformation model, smooth (no triangle turns over) or paper [smooth].
 # --context OBJ: a mesh in the tongue's frame drawn around it, cut at the midsagittal plane
 # (repeatable; the recipe gives the default tongue's palate and jaw).
 #
@@ -15,14 +16,14 @@
 # tongue stands for (the training corpus' means), so tdeform can register EMA to the mesh.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
-tongue="" ref="" wav="" prediction="" reference="" out="" fps=25 subdivide=0 context=()
+tongue="" ref="" wav="" prediction="" reference="" out="" fps=25 subdivide=0 model=smooth context=()
 . "$root/recipes/utils/parse_options.sh"
 [ -n "$tongue" ] && [ -n "$ref" ] && [ -n "$prediction" ] && [ -n "$out" ] || { sed -n '5,6p' "$0" >&2; exit 2; }
 for c in "${context[@]}"; do [ -s "$c" ] || { echo "$0: --context: no $c" >&2; exit 1; }; done
 mkdir -p "$out"
 mesh=$tongue/tongue.off keys=$tongue/tongue.keys
-tdeform -m "$mesh" -k "$keys" --ref-positions "$ref" --save-registration "$out/registration" --fps "$fps" --subdivide "$subdivide" -o "$out/frames" "$prediction"
-tdeform -m "$mesh" -k "$keys" --registration "$out/registration" --no-volume --fps "$fps" --subdivide "$subdivide" -o "$out/frames-novol" "$prediction"
+tdeform --model "$model" -m "$mesh" -k "$keys" --ref-positions "$ref" --save-registration "$out/registration" --fps "$fps" --subdivide "$subdivide" -o "$out/frames" "$prediction"
+tdeform --model "$model" -m "$mesh" -k "$keys" --registration "$out/registration" --no-volume --fps "$fps" --subdivide "$subdivide" -o "$out/frames-novol" "$prediction"
 
 # OBJ -> gnuplot line segments of the profile view (x anterior, y up; z, lateral, dropped)
 profile() {
