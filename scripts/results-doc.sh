@@ -37,7 +37,9 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
   echo
   echo "## Animation of $id (triphones, durations from the alignment)"
   echo
-  echo "Profile view at four moments (the paper's Fig. 3); the black dots are the key vertices, and"
+  echo "Profile view at four moments (the paper's Fig. 3), deformed by tdeform's smooth model (no"
+  echo "triangle turns over: [tdeform.md](tools/tdeform.md#the-smooth-model-a-tongue-that-never-folds));"
+  echo "the black dots are the key vertices, and"
   echo "the grey lines the same speaker's palate (with the upper teeth and the pharyngeal wall) and"
   echo "jaw cut at the midsagittal plane. The tongue is drawn whole (every edge, seen from the side),"
   echo "the mouth only at the midline; the deformation does not know the mouth, so nothing keeps the"
@@ -45,7 +47,8 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
   echo
   echo "![profile](img/results-profile.png)"
   echo
-  echo "Without and with volume preservation, at the frame where they differ most (Fig. 4):"
+  echo "Without and with volume preservation, at the frame where they differ most (Fig. 4; the paper's"
+  echo "model against the smooth one is in [tdeform.md](tools/tdeform.md#the-smooth-model-a-tongue-that-never-folds)):"
   echo
   echo "![volume](img/results-volume.png)"
   echo
