@@ -7,15 +7,15 @@
 # Each argument is one set of tdeform options (quoted), default: the paper's model, its rigid
 # patches, and the smooth model over bending lengths and patch radii. Every set drives the
 # default tongue and its remeshes at 2 mm and 1 mm edge length (mrcontour2mesh --remesh, the same
-# key positions) with the four Haskins recordings in ../shared/data (each registered on its first
-# frame). Per set: the frames with a face turned inside out and the largest angle a face turned,
+# key positions) with the real EMA in ../shared/data: the four Haskins recordings and the MOCHA one
+# (each registered on its first frame). Per set: the frames with a face turned inside out and the largest angle a face turned,
 # on each mesh (meshseq); how far the default tongue and the 2 mm remesh are from the 1 mm
 # remesh at the same surface points, mean and largest over all frames (meshseqcmp); and each
-# key's patch area on the three meshes (mm^2). Takes about 5 minutes on 2 cores.
+# key's patch area on the three meshes (mm^2). Takes about 4 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-shared=$root/../shared/data/ema/haskins
-[ -d "$shared" ] || { echo "$0: needs the Haskins samples in $shared" >&2; exit 1; }
+shared=$root/../shared/data/ema
+[ -d "$shared/haskins" ] || { echo "$0: needs the EMA samples in $shared" >&2; exit 1; }
 PATH=$root/build:$root/build/tests:$PATH
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -33,9 +33,9 @@ for e in 2 1; do
 done
 echo "1 1.0" > "$tmp/w1"
 recs=()
-for tsv in "$shared"/*.tsv; do
-  r=$(basename "$tsv" .tsv)
-  ema2feat --corpus haskins -w "$tmp/w1" --raw "$tsv" "$tmp/$r.f32" 2>/dev/null
+for f in "$shared"/haskins/*.tsv "$shared"/mocha/*.ema; do
+  r=$(basename "${f%.*}") corpus=$(basename "$(dirname "$f")")
+  ema2feat --corpus "$corpus" -w "$tmp/w1" --raw "$f" "$tmp/$r.f32" 2>/dev/null
   recs+=("$r")
 done
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -50,7 +51,10 @@ std::array<std::vector<std::size_t>, 3> geodesic_patches(const std::vector<std::
     heat.add_source(Mesh::Vertex_index(static_cast<Mesh::size_type>(keys[k])));
     heat.estimate_geodesic_distances(distance);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    auto d = [&](std::size_t v) { return v == keys[k] ? -1.0 : distance[Mesh::Vertex_index(static_cast<Mesh::size_type>(v))]; };
+    auto d = [&](std::size_t v) {  // the key first; a part of the surface the heat never reached last
+      const double g = distance[Mesh::Vertex_index(static_cast<Mesh::size_type>(v))];
+      return v == keys[k] ? -1.0 : std::isfinite(g) ? g : std::numeric_limits<double>::infinity();
+    };
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d(a) < d(b) || (d(a) == d(b) && a < b); });
     double covered = 0;
     for (std::size_t v : order) {

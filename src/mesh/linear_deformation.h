@@ -10,6 +10,11 @@
 // move to the right-hand side (Ak), and the free ones' normal equations H = Af'Af are factored
 // once. The unconstrained solution is linear in the key targets X (3 x 3, row k: key k):
 // u* = H^-1 Af'(B - Ak X) = Z0 - Zk X, precomputed, so a frame needs no solve for it.
+//
+// The smooth model (bending_length > 0) appends one bending row per vertex (bending_rows.h),
+// for x, y and z alike: the same A, the same structure, a wider band in H. There the keys hold
+// their vertices alone and each key's patch is stiffened in those rows; in the paper's model
+// the patch vertices are held, rigidly translated with their key.
 #pragma once
 
 #include <array>
@@ -27,7 +32,7 @@ namespace glossa::mesh {
 class LinearDeformation {
  public:
   // Throws glossa::Error on a face out of range, a degenerate rest face, overlapping handles
-  // or normal equations that cannot be factored.
+  // or normal equations that cannot be factored. handle_radius: mm of surface (key_handles.h).
   LinearDeformation(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
                     const std::array<std::size_t, 3>& keys, double handle_radius, double bending_length = 0);
 
@@ -67,7 +72,7 @@ class LinearDeformation {
 
  private:
   std::vector<std::array<int, 3>> faces_;
-  std::vector<Eigen::Matrix3d> pinv_;  // P^-1 per face (eq. 9)
+  std::vector<Eigen::Matrix3d> pinv_;                // P^-1 per face (eq. 9)
   std::array<std::vector<std::size_t>, 3> patches_;  // each key's patch (key_handles.h), the key first
   std::vector<Handle> handles_;
   Eigen::SparseMatrix<double> smooth_rows_;  // the smooth model's rows (bending_rows.h); none in the paper's

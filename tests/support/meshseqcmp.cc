@@ -42,12 +42,13 @@ int main(int argc, char** argv) {
     std::vector<Site> sites;
     for (auto v : coarse.vertices()) {
       const auto loc = PMP::locate_with_AABB_tree(coarse.point(v), tree, fine);
+      // locate's coordinates are of source(h), target(h), target(next(h)), h the face's halfedge
+      const auto h = fine.halfedge(loc.first);
+      const Mesh::Vertex_index corner[3] = {fine.source(h), fine.target(h), fine.target(fine.next(h))};
       Site s;
-      int c = 0;
-      for (auto w : vertices_around_face(fine.halfedge(loc.first), fine)) {
-        s.corner[c] = static_cast<int>(w.idx());
+      for (int c = 0; c < 3; ++c) {
+        s.corner[c] = static_cast<int>(corner[c].idx());
         s.weight[c] = loc.second[c];
-        ++c;
       }
       sites.push_back(s);
     }
