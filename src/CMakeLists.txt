@@ -127,6 +127,11 @@ if(GLOSSA_WITH_MESH)
   # The volume sums and the factor's sweep give the same bits on every instruction set: no fused
   # multiply-adds (GCC contracts them in C++ even under -std=c++20). See mesh/lanes.h.
   set_source_files_properties(mesh/volume_sums.cc mesh/ldlt_sweep.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+  # CGAL 5.5's heat method swaps a sparse matrix whose default constructor leaves its bool flag
+  # unset (Eigen_sparse_matrix.h): UBSan's bool check fires inside CGAL, on a value then overwritten.
+  if(GLOSSA_SANITIZE OR GLOSSA_FUZZ)
+    set_source_files_properties(mesh/key_handles.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=bool")
+  endif()
 endif()
 
 # synth: the virtual speaker — its articulation (emasynth) and its voice (libespeak-ng)
