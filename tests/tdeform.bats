@@ -122,6 +122,12 @@ remeshes() {
   # every key's patch area within 20 % of the disk's (pi 4^2 = 50.3 mm^2) on every mesh
   perl -ne 'while (/T(\d) (\d+) vertices ([0-9.]+) mm\^2/g) { my $r = $3 / (3.14159265 * 16); print "T$1 $3 mm^2: $r\n"; exit 1 if $r < 0.8 || $r > 1.2 }' "$T/patches"
   [ "$(grep -c 'T3' "$T/patches")" -eq 3 ]
+  # a mesh too coarse for the patch (a 6 mm remesh: 491 vertices) says so
+  mrcontour2mesh --remesh 6 "$GLOSSA_SOURCE/data/tongue/badin_tongue.contours" "$T/c.off" "$T/c.keys" 2>/dev/null
+  awk '!/^#/ { printf "%s %s ", $3, $4 } END { print "" }' "$T/c.keys" | perl -e 'my @v = split " ", <STDIN>; print pack("f*", @v)' > "$T/rest.f32"
+  run --separate-stderr tdeform --model smooth -m "$T/c.off" -k "$T/c.keys" --raw /dev/null "$T/rest.f32"
+  assert_success
+  [[ "$stderr" == *"warning: T2's patch covers 37.4 mm^2 of the 50.3 asked: the mesh is too coarse for --handle-radius 4"* ]] || fail "$stderr"
 }
 
 @test "--dim 9: the keys follow the sensors' z, scaled as the midsagittal plane; a z that never moves changes nothing" {

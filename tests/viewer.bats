@@ -68,7 +68,7 @@ teardown_file() {
 }
 
 @test "any tdeform output: a vertex stream written by tdeform itself, with its OBJ rest mesh (normals), makes the same bundle" {
-  tdeform -m "$GLOSSA_TONGUE/tongue.off" -k "$GLOSSA_TONGUE/tongue.keys" --fps 25 --subdivide 1 --save-mesh "$W/rest.obj" \
+  tdeform --model smooth -m "$GLOSSA_TONGUE/tongue.off" -k "$GLOSSA_TONGUE/tongue.keys" --fps 25 --subdivide 1 --save-mesh "$W/rest.obj" \
     --raw "$W/own.f32" "$W/s.f32" 2>/dev/null
   grep -q '^vn ' "$W/rest.obj"
   "$GLOSSA_SOURCE/recipes/steps/make_viewer_bundle.sh" --mesh "$W/rest.obj" --keys "$GLOSSA_TONGUE/tongue.keys" \

@@ -235,6 +235,20 @@ int main(int argc, char** argv) {
     }
     animator->set_registration(*reg);
     if (dim == 9) animator->set_lateral_reference({reference[6], reference[7], reference[8]});
+    if (opt.handle_radius > 0) {
+      const auto patches = animator->deformer().handles();
+      const double disk = M_PI * opt.handle_radius * opt.handle_radius;
+      std::fprintf(stderr, "tdeform: handle patches (radius %g mm of surface, disk %.1f mm^2):", opt.handle_radius, disk);
+      for (int k = 0; k < 3; ++k)
+        std::fprintf(stderr, " T%d %d vertices %.1f mm^2%s", k + 1, patches[k].vertices, patches[k].area, k < 2 ? "," : "\n");
+      // a patch is resolved to about half a vertex's share of the surface: warn when the mesh is too coarse for it
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(patches[k].area - disk) > 0.2 * disk)
+          std::fprintf(stderr,
+                       "tdeform: warning: T%d's patch covers %.1f mm^2 of the %.1f asked: the mesh is too coarse for --handle-radius "
+                       "%g\n",
+                       k + 1, patches[k].area, disk, opt.handle_radius);
+    }
     if (!keys_out.empty()) write_keys(keys_out, keys);
     if (!reg_out.empty()) write_registration(reg_out, *reg);
     const ShownMesh shown{subdivide, tension};
@@ -272,13 +286,6 @@ int main(int argc, char** argv) {
       }
     }
     writer->finish();
-    if (opt.handle_radius > 0) {
-      const auto patches = animator->deformer().handles();
-      std::fprintf(stderr, "tdeform: handle patches (radius %g mm of surface, disk %.1f mm^2):", opt.handle_radius,
-                   M_PI * opt.handle_radius * opt.handle_radius);
-      for (int k = 0; k < 3; ++k)
-        std::fprintf(stderr, " T%d %d vertices %.1f mm^2%s", k + 1, patches[k].vertices, patches[k].area, k < 2 ? "," : "\n");
-    }
     const AnimationStats& st = animator->stats();
     const long long written = writer->frames();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

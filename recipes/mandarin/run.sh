@@ -234,10 +234,10 @@ if in_stage 5; then
                                         /^#!MLF|^\\.\$/ { next } { print > f }' '$exp/am/aligned.mlf'
     for id in \$(cat '$corpus/test.list'); do lab2htk '$corpus/lab/'\$id.lab '$exp/gen/labels/true/'\$id.lab || exit 1; done"
   for sys in mono tri; do
-    model=(-H "$exp/$sys/final/hmmdefs")
+    hmm_opts=(-H "$exp/$sys/final/hmmdefs")
     durs=(--dur-mmf "$exp/$sys/dur/durations.mmf")
     if [ "$sys" = tri ]; then
-      model+=(--triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist")
+      hmm_opts+=(--triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist")
       durs=(--dur-mmf "$exp/tri/dur/tied/durations.mmf" --dur-tree "$exp/tri/dur/trees" --dur-list "$exp/tri/dur/tiedlist")
     fi
     for dur in aligned true; do
@@ -248,7 +248,7 @@ if in_stage 5; then
         mkdir -p "$out"
         n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
         jobstep "gen.$sys.$dur.$split" "$n" "$exp/log/gen.$sys.$dur.$split.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
-            mlpg ${model[*]} ${durs[*]} --split $split ${windows[*]} -o '$out/'\$id.norm.f32 '$exp/gen/labels/$dur/'\$id.lab || exit 1
+            mlpg ${hmm_opts[*]} ${durs[*]} --split $split ${windows[*]} -o '$out/'\$id.norm.f32 '$exp/gen/labels/$dur/'\$id.lab || exit 1
             '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
           done"
         rm -f "$out"/test.list.[0-9]*
@@ -259,7 +259,7 @@ if in_stage 5; then
     mkdir -p "$out"
     n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
     jobstep "gen.$sys.aligned.joint" "$n" "$exp/log/gen.$sys.aligned.joint.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
-        mlpg ${model[*]} ${durs[*]} --joint '$exp/$sys/joint/joint' --acoustic '$exp/am/mfc/'\$id.mfc ${windows[*]} \
+        mlpg ${hmm_opts[*]} ${durs[*]} --joint '$exp/$sys/joint/joint' --acoustic '$exp/am/mfc/'\$id.mfc ${windows[*]} \
           -o '$out/'\$id.norm.f32 '$exp/gen/labels/aligned/'\$id.lab || exit 1
         '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
       done"
@@ -272,7 +272,7 @@ if in_stage 5; then
     n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
     jobstep "gen.$sys.text" "$n" "$exp/log/gen.$sys.text.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
         pinyin=\$(awk -F'\t' -v id=\$id '\$1 == id { print \$NF }' '$corpus/prompts.tsv')
-        mlpg ${model[*]} ${durs[*]} ${windows[*]} --pinyin \"\$pinyin\" --lexicon '$conf/lexicon' --state-labels '$out/'\$id.states \
+        mlpg ${hmm_opts[*]} ${durs[*]} ${windows[*]} --pinyin \"\$pinyin\" --lexicon '$conf/lexicon' --state-labels '$out/'\$id.states \
           -o '$out/'\$id.pred.norm.f32 || exit 1
         '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.pred.norm.f32 > '$out/'\$id.pred.f32 || exit 1
         '$root/recipes/mandarin/local/warp_to_labels.sh' 6 '$out/'\$id.pred.f32 '$out/'\$id.states '$exp/gen/labels/true/'\$id.lab \
