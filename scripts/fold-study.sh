@@ -2,8 +2,10 @@
 # Which deformation keeps every triangle the right way out, and behaves alike on coarse and fine
 # meshes? The table in docs/tools/tdeform.md ("Choosing the model").
 #
-#   scripts/fold-study.sh [MODEL-OPTIONS ...]
+#   scripts/fold-study.sh [--exaggerate S] [MODEL-OPTIONS ...]
 #
+# --exaggerate S scales every frame's sensor displacement from the recording's first frame by S
+# (1.5: half as far again as the speaker moved), to see the margin beyond real motion.
 # Each argument is one set of tdeform options (quoted), default: the paper's model, its rigid
 # patches, and the smooth model over bending lengths and patch radii. Every set drives the
 # default tongue and its remeshes at 2 mm and 1 mm edge length (mrcontour2mesh --remesh, the same
@@ -19,6 +21,8 @@ shared=$root/../shared/data/ema
 PATH=$root/build:$root/build/tests:$PATH
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+scale=1
+if [ "${1:-}" = --exaggerate ]; then scale=$2; shift 2; fi
 if [ $# -eq 0 ]; then
   set -- "--model paper" "--model paper --handle-radius 3" "--model paper --handle-radius 4" \
     "--model smooth --bending-length 2" "--model smooth --bending-length 5" "--model smooth" \
@@ -36,6 +40,11 @@ recs=()
 for f in "$shared"/haskins/*.tsv "$shared"/mocha/*.ema; do
   r=$(basename "${f%.*}") corpus=$(basename "$(dirname "$f")")
   ema2feat --corpus "$corpus" -w "$tmp/w1" --raw "$f" "$tmp/$r.f32" 2>/dev/null
+  if [ "$scale" != 1 ]; then
+    perl -e 'open F, $ARGV[0]; binmode F; local $/; my @v = unpack "f*", <F>; my @r = @v[0 .. 5];
+      $v[$_] = $r[$_ % 6] + $ARGV[1] * ($v[$_] - $r[$_ % 6]) for 0 .. $#v; open O, ">", $ARGV[0]; binmode O; print O pack "f*", @v' \
+      "$tmp/$r.f32" "$scale"
+  fi
   recs+=("$r")
 done
 

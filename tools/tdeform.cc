@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"paper", "smooth"}));
   auto* radius_opt = app.add_option("--handle-radius", handle_radius,
                                     "each key carries the surface within R mm of it along the surface: paper, rigidly translated; "
-                                    "smooth, as a plate that turns but does not bend (0 = the key vertex alone) (default: paper 0, "
+                                    "smooth, as a stiffer piece of surface (0 = the key vertex alone) (default: paper 0, "
                                     "smooth " +
                                         std::to_string(static_cast<int>(kSmoothHandleRadius)) + ")")
                          ->check(CLI::Range(0.0, 1000.0))

@@ -12,7 +12,6 @@ namespace glossa::mesh {
 void append_bending_rows(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
                          double bending_length, const std::vector<double>& stiffness, int first_row,
                          std::vector<Eigen::Triplet<double>>& rows) {
-  const std::size_t N = rest.size();
   const std::vector<double> lumped = lumped_areas(rest, faces);
   std::vector<Eigen::Triplet<double>> lap;  // the cotangent Laplacian, positive semidefinite
   double area_sum = 0;

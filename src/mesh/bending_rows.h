@@ -17,10 +17,11 @@
 
 namespace glossa::mesh {
 
-// How much stiffer in bending a key's patch is than the rest of the tongue in the smooth model:
-// a plate that turns with the key but does not bend. Beyond 10 it barely matters (the largest
-// turn of a face under the Haskins motion: 76.7 degrees at 10, 78.3 at 100, 78.5 at 1000).
-inline constexpr double kPlateStiffness = 100;
+// How much stiffer in bending a key's patch is than the rest of the tongue in the smooth model,
+// as a glued coil stiffens the surface under it. Stiffer patches turn faces further: a plate
+// that does not bend at all leaves about half the margin to folding under exaggerated motion
+// (docs/tools/tdeform.md, scripts/fold-study.sh --exaggerate).
+inline constexpr double kPlateStiffness = 2;
 
 // Appends rows first_row .. first_row + N - 1 (one per vertex, for x, y and z alike); vertex i's
 // row weighs stiffness[i] times as much (1 but under a key's patch).

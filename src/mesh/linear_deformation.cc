@@ -80,7 +80,7 @@ LinearDeformation::LinearDeformation(const std::vector<std::array<double, 3>>& r
   }
 
   // The paper's model carries each patch rigidly translated; the smooth one holds the key alone,
-  // its patch a stiff plate in the bending rows.
+  // its patch stiffer in the bending rows.
   if (smooth)
     for (int k = 0; k < 3; ++k) handles_.push_back({keys[k], k, Eigen::Vector3d::Zero()});
   else

@@ -39,7 +39,7 @@ struct DeformOptions {
   // in for a solve when they span dV/du to half of it.
   double stationarity_tolerance = 1e-5;
   // Each key carries the patch of surface within this geodesic distance of it (mm, at rest): in
-  // the paper's model rigidly translated; in the smooth one as a plate stiff in bending, free to
+  // the paper's model rigidly translated; in the smooth one as a piece stiffer in bending, free to
   // turn (bending_rows.h). 0: the key vertex alone (the paper's eq. 12).
   double handle_radius = 0;
   // The smooth mode: the energy gains the bending of the displacement, weighed so that this
