@@ -25,6 +25,14 @@ Arrays arrays_of(const Mesh& m) {
   return {x.vertices, x.faces};
 }
 
+// The largest coordinate difference between p and q moved by shift.
+double farthest(const std::vector<Vec>& p, const std::vector<Vec>& q, const Vec& shift = {0, 0, 0}) {
+  double worst = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(p[i][c] - q[i][c] - shift[c]));
+  return worst;
+}
+
 Arrays default_tongue(KeyVertices& keys) {
   Mesh m = loft_contours(read_contours(std::string(GLOSSA_SOURCE_DIR) + "/data/tongue/badin_tongue.contours"), 18, "tongue");
   keys = keys_along_midline(m, {10, 30, 50}, 3.0);
@@ -38,10 +46,7 @@ TEST(Deformation, KeysOnTargetVolumeExactRestGivesRest) {
   std::vector<Vec> out;
   std::array<Vec, 3> rest_targets{a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
   FrameReport r = d.deform(rest_targets, out);
-  double worst = 0;
-  for (std::size_t i = 0; i < out.size(); ++i)
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(out[i][c] - a.v[i][c]));
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(farthest(out, a.v), 1e-6);
   EXPECT_LT(r.energy, 1e-18);
   // Move the tip up 4 mm and the dorsum back 3 mm.
   std::array<Vec, 3> t = rest_targets;
@@ -72,17 +77,12 @@ TEST(Deformation, SmoothModelKeysExactVolumeExactTranslationFree) {
   std::vector<Vec> out;
   std::array<Vec, 3> t{a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
   FrameReport r = d.deform(t, out);
-  double worst = 0;
-  for (std::size_t i = 0; i < out.size(); ++i)
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(out[i][c] - a.v[i][c]));
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(farthest(out, a.v), 1e-6);
   EXPECT_LT(r.energy, 1e-18);
-  for (auto& p : t) p = {p[0] + 2, p[1] - 1, p[2] + 0.5};
+  const Vec shift{2, -1, 0.5};
+  for (auto& p : t) p = {p[0] + shift[0], p[1] + shift[1], p[2] + shift[2]};
   r = d.deform(t, out);
-  worst = 0;
-  for (std::size_t i = 0; i < out.size(); ++i)
-    worst = std::max(worst, std::abs(out[i][0] - a.v[i][0] - 2) + std::abs(out[i][1] - a.v[i][1] + 1));
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(farthest(out, a.v, shift), 1e-6);
   EXPECT_LT(r.energy, 1e-12);
   t = {a.v[k.index[0]], a.v[k.index[1]], a.v[k.index[2]]};
   t[0][1] += 4;
