@@ -343,6 +343,9 @@ remeshes() {
 @test "usage errors exit 2" {
   run tdeform
   assert_failure 2
+  run tdeform --bending-length 5 -m "$MESH" -k "$KEYS" --raw "$T/x.f32" /dev/null
+  assert_failure 2
+  [[ "$output" == *"a bending length needs the smooth model"* ]]
   run tdeform -m "$MESH" -k "$KEYS" x
   assert_failure 2
 }

@@ -167,13 +167,14 @@ int main(int argc, char** argv) {
     const MeshArrays rest = to_arrays(m);
     KeyVertices keys = read_keys(keys_path, rest.vertices.size());
     DeformOptions opt;
+    try {
+      opt = model_options(model, radius_opt->count() ? std::optional(handle_radius) : std::nullopt,
+                          bending_opt->count() ? std::optional(bending_length) : std::nullopt);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--model", e.what());
+    }
     opt.preserve_volume = !no_volume;
     opt.report_energy = report_energy;
-    opt.handle_radius = model == "smooth" && !radius_opt->count() ? kSmoothHandleRadius : handle_radius;
-    if (model == "smooth")
-      opt.bending_length = bending_length;
-    else if (bending_opt->count())
-      throw CLI::ValidationError("--bending-length", "needs --model smooth (the paper's energy has no bending)");
     opt.stationarity_tolerance = stationarity;
     std::optional<TongueAnimator> animator;
     auto make_animator = [&] {

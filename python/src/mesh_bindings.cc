@@ -197,25 +197,22 @@ void bind_mesh(py::module_& m) {
                        "The volume-preserving deformable tongue (eq. 5-16; tdeform): the rest mesh and its three key "
                        "vertices; each frame puts the keys on their targets with the least deformation energy and the "
                        "rest volume to 1e-9. model: 'paper' (the paper's energy) or 'smooth' (with the bending of the "
-                       "displacement over bending_length mm: no triangle turns over); handle_radius: the patch each key "
-                       "carries, mm of surface (None: the model's default, paper 0, smooth 4); as tdeform's options.")
+                       "displacement over bending_length mm, None: 10; no triangle turns over); handle_radius: the patch each "
+                       "key carries, mm of surface (None: the model's default, paper 0, smooth 4); as tdeform's options.")
       .def(py::init([](const py::object& mesh_path, const py::object& keys_path, bool preserve_volume, const std::string& model,
-                       std::optional<double> handle_radius, double bending_length, double stationarity) {
-             if (model != "paper" && model != "smooth") throw py::value_error("model must be 'paper' or 'smooth', not '" + model + "'");
-             const bool smooth = model == "smooth";
-             if (!(bending_length >= 0.1 && bending_length <= 1000)) throw py::value_error("bending_length must be in [0.1, 1000] mm");
+                       std::optional<double> handle_radius, std::optional<double> bending_length, double stationarity) {
+             if (bending_length && !(*bending_length >= 0.1 && *bending_length <= 1000))
+               throw py::value_error("bending_length must be in [0.1, 1000] mm");
              if (handle_radius && !(*handle_radius >= 0 && *handle_radius <= 1000))
                throw py::value_error("handle_radius must be in [0, 1000] mm");
-             mesh::DeformOptions o;
+             mesh::DeformOptions o = mesh::model_options(model, handle_radius, bending_length);  // std::invalid_argument: ValueError
              o.preserve_volume = preserve_volume;
-             o.handle_radius = handle_radius ? *handle_radius : (smooth ? mesh::kSmoothHandleRadius : 0.0);
-             o.bending_length = smooth ? bending_length : 0.0;
              o.stationarity_tolerance = stationarity;
              o.report_energy = false;
              return std::make_unique<PyTongue>(fspath(mesh_path), fspath(keys_path), o);
            }),
            py::arg("mesh"), py::arg("keys"), py::kw_only(), py::arg("preserve_volume") = true, py::arg("model") = "paper",
-           py::arg("handle_radius") = py::none(), py::arg("bending_length") = mesh::kSmoothBendingLength,
+           py::arg("handle_radius") = py::none(), py::arg("bending_length") = py::none(),
            py::arg("stationarity") = mesh::DeformOptions{}.stationarity_tolerance)
       .def("deform", &PyTongue::deform, py::arg("targets"),
            "Deform with the keys T1 T2 T3 at targets, shape (3, 3), mm in the mesh's frame -> vertices (N, 3). Frames are "

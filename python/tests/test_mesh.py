@@ -61,6 +61,8 @@ def test_smooth_model_is_tdeforms(tmp_path):
         glossa.TongueDeformer(MESH, KEYS, model="arap")
     with pytest.raises(ValueError, match="bending_length"):
         glossa.TongueDeformer(MESH, KEYS, model="smooth", bending_length=0)
+    with pytest.raises(ValueError, match="needs the smooth model"):
+        glossa.TongueDeformer(MESH, KEYS, bending_length=5)
 
 
 def test_animate_3d_is_tdeform_dim_9(tmp_path):

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "bending_rows.h"
 
-#include "key_handles.h"
-
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -10,16 +8,14 @@
 namespace glossa::mesh {
 
 void append_bending_rows(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                         double bending_length, const std::vector<double>& stiffness, int first_row,
+                         const std::vector<double>& lumped, double bending_length, const std::vector<double>& stiffness, int first_row,
                          std::vector<Eigen::Triplet<double>>& rows) {
-  const std::vector<double> lumped = lumped_areas(rest, faces);
   std::vector<Eigen::Triplet<double>> lap;  // the cotangent Laplacian, positive semidefinite
   double area_sum = 0;
   for (const auto& t : faces) {
     Eigen::Vector3d p[3];
     for (int s = 0; s < 3; ++s) p[s] = Eigen::Vector3d(rest[t[s]].data());
-    const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();  // > 0: checked by the caller
-    area_sum += area;
+    area_sum += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();  // > 0: checked by the caller
     for (int s = 0; s < 3; ++s) {
       // the corner at s faces the edge (s+1, s+2): its cotangent weighs that edge
       const Eigen::Vector3d e1 = p[(s + 1) % 3] - p[s], e2 = p[(s + 2) % 3] - p[s];

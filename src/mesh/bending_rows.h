@@ -18,15 +18,16 @@
 namespace glossa::mesh {
 
 // How much stiffer in bending a key's patch is than the rest of the tongue in the smooth model,
-// as a glued coil stiffens the surface under it. Stiffer patches turn faces further: a plate
-// that does not bend at all leaves about half the margin to folding under exaggerated motion
-// (docs/tools/tdeform.md, scripts/fold-study.sh --exaggerate).
+// as a glued coil stiffens the surface under it. Stiffer patches turn the faces around them
+// further: with 100 instead, the real motion exaggerated 1.3x (scripts/fold-study.sh
+// --exaggerate 1.3) folded 30 frames on the default tongue, where 2 folds none.
 inline constexpr double kPlateStiffness = 2;
 
 // Appends rows first_row .. first_row + N - 1 (one per vertex, for x, y and z alike); vertex i's
-// row weighs stiffness[i] times as much (1 but under a key's patch).
+// row weighs stiffness[i] times as much (1 but under a key's patch). lumped: the vertices'
+// lumped areas (key_handles.h).
 void append_bending_rows(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                         double bending_length, const std::vector<double>& stiffness, int first_row,
+                         const std::vector<double>& lumped, double bending_length, const std::vector<double>& stiffness, int first_row,
                          std::vector<Eigen::Triplet<double>>& rows);
 
 }  // namespace glossa::mesh

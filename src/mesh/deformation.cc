@@ -2,6 +2,7 @@
 #include "glossa/mesh/deformation.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "glossa/util/error.h"
@@ -34,7 +35,6 @@ double checked_rest_volume(const std::vector<Vec>& rest, const std::vector<std::
 // The per-frame driver: the key targets, u* from the linear part, the volume correction, the
 // vertices out.
 struct TongueDeformer::Impl {
-  std::vector<Vec> rest;
   std::vector<std::array<int, 3>> faces;
   DeformOptions opt;
   LinearDeformation linear;  // checks the faces before the volume is taken
@@ -43,9 +43,8 @@ struct TongueDeformer::Impl {
   Eigen::MatrixXd ustar;       // a frame's u*
   Rows star_rows, shape_rows;  // u* with the keys placed; the frame's shape
 
-  Impl(const std::vector<Vec>& r, std::vector<std::array<int, 3>> f, const std::array<std::size_t, 3>& keys, const DeformOptions& o)
-      : rest(r),
-        faces(std::move(f)),
+  Impl(const std::vector<Vec>& rest, std::vector<std::array<int, 3>> f, const std::array<std::size_t, 3>& keys, const DeformOptions& o)
+      : faces(std::move(f)),
         opt(o),
         linear(rest, faces, keys, o.handle_radius, o.bending_length),
         V0(checked_rest_volume(rest, faces)),
@@ -67,13 +66,25 @@ TongueDeformer::TongueDeformer(std::vector<Vec> rest, std::vector<std::array<int
 TongueDeformer::~TongueDeformer() = default;
 TongueDeformer::TongueDeformer(TongueDeformer&&) noexcept = default;
 
+DeformOptions model_options(const std::string& model, std::optional<double> handle_radius, std::optional<double> bending_length) {
+  DeformOptions o;
+  if (model == "smooth") {
+    o.bending_length = bending_length.value_or(kSmoothBendingLength);
+    o.handle_radius = handle_radius.value_or(kSmoothHandleRadius);
+  } else if (model == "paper") {
+    if (bending_length) throw std::invalid_argument("a bending length needs the smooth model (the paper's energy has no bending)");
+    o.handle_radius = handle_radius.value_or(0.0);
+  } else {
+    throw std::invalid_argument("model must be 'paper' or 'smooth', not '" + model + "'");
+  }
+  return o;
+}
+
 double TongueDeformer::rest_volume() const { return impl_->V0; }
 
 std::array<HandlePatch, 3> TongueDeformer::handles() const {
   std::array<HandlePatch, 3> out;
-  const auto& patches = impl_->linear.patches();
-  const std::array<double, 3> area = patch_areas(impl_->rest, impl_->faces, patches);
-  for (int k = 0; k < 3; ++k) out[k] = {static_cast<int>(patches[k].size()), area[k]};
+  for (int k = 0; k < 3; ++k) out[k] = {static_cast<int>(impl_->linear.patches()[k].size()), impl_->linear.patch_areas()[k]};
   return out;
 }
 

@@ -27,7 +27,7 @@ std::vector<double> lumped_areas(const std::vector<std::array<double, 3>>& rest,
 }
 
 std::array<std::vector<std::size_t>, 3> geodesic_patches(const std::vector<std::array<double, 3>>& rest,
-                                                         const std::vector<std::array<int, 3>>& faces,
+                                                         const std::vector<std::array<int, 3>>& faces, const std::vector<double>& area,
                                                          const std::array<std::size_t, 3>& keys, double radius) {
   std::array<std::vector<std::size_t>, 3> patches;
   if (!(radius > 0)) {
@@ -40,7 +40,6 @@ std::array<std::vector<std::size_t>, 3> geodesic_patches(const std::vector<std::
     if (m.add_face(Mesh::Vertex_index(static_cast<Mesh::size_type>(t[0])), Mesh::Vertex_index(static_cast<Mesh::size_type>(t[1])),
                    Mesh::Vertex_index(static_cast<Mesh::size_type>(t[2]))) == Mesh::null_face())
       throw Error("the handle patches need a manifold surface");
-  const std::vector<double> area = lumped_areas(rest, faces);
   const double disk = M_PI * radius * radius;
   CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay> heat(m);
   auto distance = m.add_property_map<Mesh::Vertex_index, double>("v:glossa_geodesic", 0.0).first;
@@ -77,15 +76,6 @@ std::vector<Handle> handles_of(const std::vector<std::array<double, 3>>& rest, c
   for (int k = 0; k < 3; ++k)
     for (std::size_t v : patches[k]) handles.push_back({v, k, Eigen::Vector3d(rest[v].data()) - Eigen::Vector3d(rest[keys[k]].data())});
   return handles;
-}
-
-std::array<double, 3> patch_areas(const std::vector<std::array<double, 3>>& rest, const std::vector<std::array<int, 3>>& faces,
-                                  const std::array<std::vector<std::size_t>, 3>& patches) {
-  const std::vector<double> area = lumped_areas(rest, faces);
-  std::array<double, 3> out{};
-  for (int k = 0; k < 3; ++k)
-    for (std::size_t v : patches[k]) out[k] += area[v];
-  return out;
 }
 
 }  // namespace glossa::mesh

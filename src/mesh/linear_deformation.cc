@@ -57,34 +57,32 @@ LinearDeformation::LinearDeformation(const std::vector<std::array<double, 3>>& r
   }
   // The smooth model's bending rows, which vanish at rest (B: the rows times the rest positions).
   const bool smooth = bending_length > 0;
-  int rows = static_cast<int>(3 * M);
-  patches_ = geodesic_patches(rest, faces, keys, handle_radius);
+  const std::vector<double> lumped = lumped_areas(rest, faces);
+  patches_ = geodesic_patches(rest, faces, lumped, keys, handle_radius);
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t v : patches_[k]) patch_area_[k] += lumped[v];
   if (smooth) {
     std::vector<double> stiffness(N, 1.0);
     if (handle_radius > 0)  // a patch, not the key vertex alone
       for (const auto& patch : patches_)
         for (std::size_t v : patch) stiffness[v] = kPlateStiffness;
-    append_bending_rows(rest, faces, bending_length, stiffness, rows, trip);
-    rows += static_cast<int>(N);
+    append_bending_rows(rest, faces, lumped, bending_length, stiffness, static_cast<int>(3 * M), trip);
   }
-  Eigen::SparseMatrix<double> A(rows, N);
+  Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(3 * M + (smooth ? N : 0)), static_cast<Eigen::Index>(N));
   A.setFromTriplets(trip.begin(), trip.end());
   if (smooth) {
-    const auto extra = static_cast<Eigen::Index>(rows - 3 * M);
-    B_.conservativeResize(rows, 3);
     Eigen::MatrixXd R(N, 3);
     for (std::size_t v = 0; v < N; ++v) R.row(v) = Eigen::Vector3d(rest[v].data()).transpose();
-    smooth_rows_ = A.bottomRows(extra);
+    smooth_rows_ = A.bottomRows(static_cast<Eigen::Index>(N));
     smooth_rest_ = smooth_rows_ * R;
-    B_.bottomRows(extra) = smooth_rest_;
+    B_.conservativeResize(A.rows(), 3);
+    B_.bottomRows(static_cast<Eigen::Index>(N)) = smooth_rest_;
   }
 
   // The paper's model carries each patch rigidly translated; the smooth one holds the key alone,
   // its patch stiffer in the bending rows.
-  if (smooth)
-    for (int k = 0; k < 3; ++k) handles_.push_back({keys[k], k, Eigen::Vector3d::Zero()});
-  else
-    handles_ = handles_of(rest, keys, patches_);
+  const std::array<std::vector<std::size_t>, 3> keys_alone{{{keys[0]}, {keys[1]}, {keys[2]}}};
+  handles_ = handles_of(rest, keys, smooth ? keys_alone : patches_);
   std::vector<char> held(N, 0);
   for (const Handle& h : handles_) held[h.vertex] = 1;
   for (std::size_t u = 0; u < N; ++u)

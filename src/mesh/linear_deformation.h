@@ -42,6 +42,7 @@ class LinearDeformation {
   const std::vector<int>& row_of() const { return row_of_; }
   const std::vector<Handle>& handles() const { return handles_; }
   const std::array<std::vector<std::size_t>, 3>& patches() const { return patches_; }
+  const std::array<double, 3>& patch_areas() const { return patch_area_; }  // mm^2, their lumped areas
 
   // u* for the key targets X: the unconstrained optimum over the free vertices (n_f x 3).
   void unconstrained(const Eigen::Matrix3d& X, Eigen::MatrixXd& u) const {
@@ -74,13 +75,14 @@ class LinearDeformation {
   std::vector<std::array<int, 3>> faces_;
   std::vector<Eigen::Matrix3d> pinv_;                // P^-1 per face (eq. 9)
   std::array<std::vector<std::size_t>, 3> patches_;  // each key's patch (key_handles.h), the key first
+  std::array<double, 3> patch_area_{};
   std::vector<Handle> handles_;
   Eigen::SparseMatrix<double> smooth_rows_;  // the smooth model's rows (bending_rows.h); none in the paper's
   Eigen::MatrixXd smooth_rest_;              // they times the rest positions
   std::vector<int> unknown_of_;              // unknown -> vertex
   std::vector<int> row_of_;                  // vertex -> row: the unknowns first, then the held vertices
   Eigen::SparseMatrix<double> Af_, Ak_;      // A's columns: the free vertices, the three keys
-  Eigen::MatrixXd B_;                        // 3M x 3, with the handles' rest offsets moved in
+  Eigen::MatrixXd B_;                        // 3M (+ N bending rows) x 3, with the handles' rest offsets moved in
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   LdltSweep sweep_;          // the factor, laid out for three right-hand sides
   Eigen::MatrixXd Z0_, Zk_;  // n_f x 3 each

@@ -19,6 +19,8 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace glossa::mesh {
@@ -52,6 +54,13 @@ struct DeformOptions {
   // reference the fast path is tested against).
   bool plain = false;
 };
+
+// The options of a named model, as tdeform's --model gives them: "paper" (the paper's energy,
+// the key vertices alone unless handle_radius is given) or "smooth" (the bending too, over
+// bending_length, default kSmoothBendingLength, and patches of kSmoothHandleRadius unless
+// handle_radius is given). Throws std::invalid_argument on another name or on a bending length
+// for the paper's model.
+DeformOptions model_options(const std::string& model, std::optional<double> handle_radius = {}, std::optional<double> bending_length = {});
 
 // What a key carries: its patch's vertices and surface area (mm^2, their lumped areas).
 struct HandlePatch {
