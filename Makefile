@@ -84,7 +84,9 @@ format-check:
 	@$(CLANG_FORMAT) --dry-run --Werror $(CXX_SOURCES) 2>&1 | grep -oE '^[^ :]+:[0-9]+:[0-9]+: (warning|error)' | cut -d: -f1,2 | sort -u -t: -k1,1 | \
 	  awk '{ print "format-check: " $$0 " is not laid out as .clang-format says (make format)"; bad = 1 } END { exit bad }'
 
-install: build
+# Only what is installed is built (not the tests, the fuzz replays or the bench helpers).
+install: $(BUILD)/build.ninja
+	@cmake --build $(BUILD) -j $(JOBS) --target installable
 	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 clean:

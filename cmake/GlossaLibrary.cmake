@@ -11,6 +11,8 @@ function(glossa_library name)
   cmake_parse_arguments(L "" "" "SOURCES;USES;PUBLIC;PRIVATE" ${ARGN})
   add_library(glossa_${name}_objects OBJECT ${L_SOURCES})
   set_target_properties(glossa_${name}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # the public headers are C++20: a consumer on an older standard is raised to it
+  target_compile_features(glossa_${name}_objects PUBLIC cxx_std_20)
   target_include_directories(glossa_${name}_objects PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set(static_uses "")
@@ -34,6 +36,7 @@ function(glossa_library name)
     target_include_directories(${t} PUBLIC
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${t} PUBLIC ${uses} ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+    target_compile_features(${t} PUBLIC cxx_std_20)
     set_target_properties(${t} PROPERTIES OUTPUT_NAME glossa_${name} EXPORT_NAME ${export})
   endforeach()
   # each installed library finds the others beside it

@@ -12,6 +12,7 @@ foreach(part palate jaw)
   configure_file(tongue/${part}.obj ${GLOSSA_SHARE_DIR}/${part}.obj COPYONLY)
 endforeach()
 add_custom_target(default_tongue ALL DEPENDS ${GLOSSA_SHARE_DIR}/tongue.off)
+set_property(GLOBAL APPEND PROPERTY GLOSSA_INSTALLED_TARGETS default_tongue)
 install(FILES ${GLOSSA_SHARE_DIR}/tongue.off ${GLOSSA_SHARE_DIR}/tongue.keys tongue/palate.obj tongue/jaw.obj
               tongue/badin_tongue.contours tongue/SOURCES.md tongue/ARTISYNTH_MODELS_LICENSE
         DESTINATION ${CMAKE_INSTALL_DATADIR}/glossa)

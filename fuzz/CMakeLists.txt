@@ -23,7 +23,7 @@ function(glossa_fuzz_target name source)
   else()
     return()
   endif()
-  target_link_libraries(${exe} PRIVATE glossa_fuzz_input glossa_feat glossa_gen glossa_mesh glossa_audio glossa_synth)
+  target_link_libraries(${exe} PRIVATE glossa_fuzz_input glossa_feat glossa_gen glossa_mesh_cgal_static glossa_audio glossa_synth)
   target_compile_definitions(${exe} PRIVATE ${ARGN})
 endfunction()
 

@@ -6,7 +6,7 @@ set(sources src/module.cc src/io_bindings.cc src/feat_bindings.cc src/hmm_bindin
 set(libraries glossa_feat glossa_gen glossa_audio)
 if(GLOSSA_WITH_MESH)
   list(APPEND sources src/mesh_bindings.cc)
-  list(APPEND libraries glossa_mesh)
+  list(APPEND libraries glossa_mesh_cgal_static)
 endif()
 # NO_EXTRAS: no link-time optimisation (the libraries have none either) and no stripping.
 pybind11_add_module(_glossa NO_EXTRAS ${sources})

@@ -97,8 +97,9 @@ glossa_library(audio SOURCES
   audio/mfcc.cc
   audio/speech_analysis.cc USES io PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::FFTW3)
 
-# mesh: contours, meshes, key vertices, the deformable tongue (CGAL and Eigen, which only this
-# library and the mesh programs see; OpenMesh for the frames' subdivision and normals)
+# mesh: contours, meshes, key vertices, the deformable tongue (CGAL and Eigen inside it; OpenMesh
+# for the frames' subdivision and normals). The headers that show CGAL's mesh type
+# (surface_mesh.h and those that include it) come with glossa_mesh_cgal, which adds CGAL.
 if(GLOSSA_WITH_MESH)
   glossa_library(mesh SOURCES
     mesh/contour_stack.cc
@@ -109,6 +110,8 @@ if(GLOSSA_WITH_MESH)
     mesh/slicing.cc
     mesh/key_fitting.cc
     mesh/key_vertices.cc
+    mesh/key_placement.cc
+    mesh/mesh_arrays.cc
     mesh/remesh.cc
     mesh/tongue_mesh.cc
     mesh/deformation.cc
@@ -121,7 +124,14 @@ if(GLOSSA_WITH_MESH)
     mesh/ldlt_sweep.cc
     mesh/registration.cc
     mesh/frame_mesh.cc
-    mesh/animation.cc USES io PUBLIC CGAL::CGAL Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools)
+    mesh/animation.cc USES io PRIVATE CGAL::CGAL Eigen3::Eigen OpenMeshCore OpenMeshTools)
+  add_library(glossa_mesh_cgal INTERFACE)
+  target_link_libraries(glossa_mesh_cgal INTERFACE glossa_mesh_shared CGAL::CGAL)
+  add_library(glossa_mesh_cgal_static INTERFACE)
+  target_link_libraries(glossa_mesh_cgal_static INTERFACE glossa_mesh CGAL::CGAL)
+  set_target_properties(glossa_mesh_cgal PROPERTIES EXPORT_NAME mesh_cgal)
+  set_target_properties(glossa_mesh_cgal_static PROPERTIES EXPORT_NAME mesh_cgal_static)
+  set_property(GLOBAL APPEND PROPERTY GLOSSA_LIBRARIES glossa_mesh_cgal glossa_mesh_cgal_static)
   # OpenMesh's headers are not written for this project's warning flags.
   set_source_files_properties(mesh/frame_mesh.cc PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
   # The volume sums and the factor's sweep give the same bits on every instruction set: no fused

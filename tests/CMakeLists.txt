@@ -5,7 +5,7 @@ include(GoogleTest)
 # Unit tests mirror include/glossa/: tests/<domain>/<header>_test.cc
 file(GLOB_RECURSE GLOSSA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
 add_executable(glossa_unit_tests ${GLOSSA_UNIT_TESTS})
-target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_gen glossa_mesh glossa_audio GTest::gtest_main)
+target_link_libraries(glossa_unit_tests PRIVATE glossa_feat glossa_gen glossa_mesh_cgal_static Eigen3::Eigen glossa_audio GTest::gtest_main)
 # the unit tests of private parts (the factor's sweep, the volume sums) include them from src/
 target_include_directories(glossa_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(glossa_unit_tests PRIVATE
@@ -18,7 +18,7 @@ add_executable(aeq support/aeq.cc)
 target_link_libraries(aeq PRIVATE glossa_util glossa_cli)
 foreach(helper meshcmp meshseq meshseqcmp deformpaths)
   add_executable(${helper} support/${helper}.cc)
-  target_link_libraries(${helper} PRIVATE glossa_mesh glossa_io glossa_cli)
+  target_link_libraries(${helper} PRIVATE glossa_mesh_cgal_static glossa_io glossa_cli)
 endforeach()
 add_executable(trackstats support/trackstats.cc)
 target_link_libraries(trackstats PRIVATE glossa_util glossa_cli PkgConfig::FFTW3)

@@ -44,10 +44,60 @@ setup_file() {
   ldd "$T/b/downstream" | grep -q "$P/lib/libglossa_mesh.so"
 }
 
+@test "a C++17 project naming no component: raised to C++20, every glossa_<c>_FOUND, glossa::glossa, no CGAL notice" {
+  cmake -S "$GLOSSA_SOURCE/tests/downstream/cxx17" -B "$T/b17" -G Ninja -DCMAKE_PREFIX_PATH="$P" -DCMAKE_CXX_FLAGS="$SAN_FLAGS" \
+    -DCMAKE_EXE_LINKER_FLAGS="$SAN_FLAGS" > "$T/configure.log" 2>&1 ||
+    fail "configure: $(tail -20 "$T/configure.log")"
+  ! grep -qi "CGAL performance notice" "$T/configure.log" || fail "$(cat "$T/configure.log")"
+  cmake --build "$T/b17" > "$T/build.log" 2>&1 || fail "build: $(tail -20 "$T/build.log")"
+  grep -q -- '-std=c++20\|-std=gnu++20' "$T/b17/compile_commands.json" 2>/dev/null || grep -rq -- '-std=c++20\|-std=gnu++20' "$T/b17/build.ninja"
+  make_wav "$T/s.wav"
+  hmmsample --truth 2 --dim 3 --states 3 --seed 1 -M "$T/m" 2>/dev/null
+  run "$T/b17/cxx17" "$T/s.wav" "$T/m/truth.mmf" "$GLOSSA_TONGUE/tongue.off" "$GLOSSA_TONGUE/tongue.keys"
+  assert_success
+  [[ "$output" =~ ^1600\ samples,\ 2\ models,\ 3\ windows,\ [0-9]+\ mm\^3$ ]] || fail "$output"
+}
+
+@test "the installed headers: only the documented ones show CGAL, and they come with glossa-mesh-cgal's flags" {
+  # the headers that include CGAL's, as docs/api.md lists them
+  cgal=$(sed -n 's/^<!-- cgal-headers: \(.*\) -->$/\1/p' "$GLOSSA_SOURCE/docs/api.md")
+  [ -n "$cgal" ]
+  cd "$P/include"
+  for h in glossa/*/*.h; do
+    deps=$(c++ -std=c++20 -I. -M "$h")
+    if [[ " $cgal " == *" ${h#glossa/} "* ]]; then
+      [[ "$deps" == *CGAL/* ]] || fail "$h is listed as needing CGAL but does not include it"
+    else
+      [[ "$deps" != *CGAL/* && "$deps" != *Eigen/* && "$deps" != *OpenMesh/* ]] || fail "$h includes CGAL, Eigen or OpenMesh"
+    fi
+  done
+  # a CGAL header alone, with the flags the package gives it
+  printf '#include "glossa/mesh/surface_mesh.h"\nint main() { glossa::mesh::Mesh m; return static_cast<int>(m.number_of_vertices()); }\n' > "$T/c.cc"
+  c++ -std=c++20 $SAN_FLAGS "$T/c.cc" $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs glossa-mesh-cgal) -o "$T/c"
+  PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --cflags glossa-mesh-cgal
+  [[ "$output" == *-frounding-math* ]]
+}
+
+@test "pkg-config: one file per component, as the CMake components; glossa has them all" {
+  for c in util io feat hmm tree gen audio mesh synth; do
+    PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --exists "glossa-$c" || fail "no glossa-$c.pc"
+  done
+  PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --libs glossa-gen
+  [[ "$output" == *-lglossa_gen* && "$output" == *-lglossa_io* && "$output" != *-lglossa_mesh* ]] || fail "$output"
+  # no requirement on a package no installed header needs
+  PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --print-requires glossa-mesh
+  [[ "$output" != *eigen3* ]] || fail "$output"
+  # the audio side links through the umbrella
+  printf '#include "glossa/audio/sound_file.h"\nint main(int, char** v) { return glossa::audio::read_sound(v[1]).rate == 16000 ? 0 : 1; }\n' > "$T/a.cc"
+  c++ -std=c++20 $SAN_FLAGS "$T/a.cc" $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs glossa) -Wl,-rpath,"$P/lib" -o "$T/a"
+  make_wav "$T/s.wav"
+  "$T/a" "$T/s.wav"
+}
+
 @test "pkg-config: the HMM side builds and reads an MMF" {
   PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --modversion glossa
   assert_success
-  c++ -std=c++20 $SAN_FLAGS "$GLOSSA_SOURCE/tests/downstream/hmm_side.cc" $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs glossa) \
+  c++ -std=c++20 $SAN_FLAGS "$GLOSSA_SOURCE/tests/downstream/hmm_side.cc" $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs glossa-hmm) \
     -Wl,-rpath,"$P/lib" -o "$T/hmm_side"
   hmmsample --truth 3 --dim 4 --states 3 --seed 1 -M "$T/m" 2>/dev/null
   run "$T/hmm_side" "$T/m/truth.mmf"
@@ -56,6 +106,12 @@ setup_file() {
   PKG_CONFIG_PATH="$P/lib/pkgconfig" run pkg-config --exists glossa-mesh
   assert_success
 }
+# make_wav FILE: 1,600 samples of silence, 16 kHz, 16-bit mono
+make_wav() {
+  /usr/bin/python3 -c 'import sys, wave
+w = wave.open(sys.argv[1], "wb"); w.setnchannels(1); w.setsampwidth(2); w.setframerate(16000); w.writeframes(bytes(3200)); w.close()' "$1"
+}
+
 # doc_block FILE MARKER LANG: the fenced LANG block that follows <!-- MARKER --> in FILE
 doc_block() {
   awk -v m="<!-- $2 -->" -v l='```'"$3" '$0 == m { want = 1; next } want && $0 == l { inside = 1; next }

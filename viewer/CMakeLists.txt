@@ -22,4 +22,5 @@ add_custom_command(
   DEPENDS ${GLOSSA_NPM_DIR}/node_modules/three/build/three.module.js ${src}/index.html ${src}/viewer.js ${src}/style.css
   COMMENT "Building the viewer")
 add_custom_target(viewer ALL DEPENDS ${GLOSSA_VIEWER_DIR}/index.html)
+set_property(GLOBAL APPEND PROPERTY GLOSSA_INSTALLED_TARGETS viewer)
 install(DIRECTORY ${GLOSSA_VIEWER_DIR} DESTINATION ${CMAKE_INSTALL_DATADIR}/glossa)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/mesh/key_fitting.h"
+#include "glossa/mesh/key_placement.h"
 
 namespace glossa::mesh {
 namespace {

@@ -69,6 +69,32 @@ Mesh read_mesh(const std::string& path) {
   return m;
 }
 
+Mesh from_arrays(const MeshArrays& a, const std::string& name) {
+  std::vector<Point> points;
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    const auto& p = a.vertices[i];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Error(name, "vertex " + std::to_string(i), "has a coordinate that is not a finite number");
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  if (a.faces.empty()) throw Error(name, "", "no faces");
+  std::vector<std::vector<std::size_t>> faces;
+  for (std::size_t f = 0; f < a.faces.size(); ++f) {
+    const auto& t = a.faces[f];
+    for (int v : t)
+      if (v < 0 || static_cast<std::size_t>(v) >= points.size())
+        throw Error(name, "face " + std::to_string(f), "names vertex " + std::to_string(v) + " of " + std::to_string(points.size()));
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) throw Error(name, "face " + std::to_string(f), "repeats a vertex");
+    faces.push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
+  }
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) throw Error(name, "", "the faces do not make an oriented manifold surface");
+  Mesh m;
+  PMP::polygon_soup_to_polygon_mesh(points, faces, m);
+  if (m.number_of_faces() == 0 || !m.is_valid(false)) throw Error(name, "", "the faces do not make a manifold surface");
+  return m;
+}
+
 void write_mesh(const std::string& path, const Mesh& mesh) {
   const std::string ext = extension_of(path);
   if (ext != "off" && ext != "obj" && ext != "ply") throw Error(path, "", "mesh files are .off, .obj or .ply");

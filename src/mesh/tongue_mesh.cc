@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/mesh/tongue_mesh.h"
 
+#include "glossa/mesh/key_placement.h"
 #include "glossa/mesh/loft.h"
 #include "glossa/mesh/remesh.h"
 #include "glossa/util/error.h"

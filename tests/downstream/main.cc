@@ -9,7 +9,7 @@
 #include "glossa/gen/mlpg.h"
 #include "glossa/mesh/deformation.h"
 #include "glossa/mesh/key_vertices.h"
-#include "glossa/mesh/surface_mesh.h"
+#include "glossa/mesh/mesh_arrays.h"
 #include "glossa/util/version.h"
 
 int main(int argc, char** argv) {
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
       for (int m = 0; m < 2; ++m) pdfs.mean_at(t, 0, m) = t < 25 ? 0.0 : 4.0;
     const std::vector<double> c = glossa::gen::mlpg(pdfs, windows);
 
-    auto [rest, faces] = glossa::mesh::to_arrays(glossa::mesh::read_mesh(argv[1]));
+    auto [rest, faces] = glossa::mesh::read_mesh_arrays(argv[1]);
     const glossa::mesh::KeyVertices keys = glossa::mesh::read_keys(argv[2], rest.size());
     glossa::mesh::TongueDeformer tongue(rest, faces, keys.index);
     double miss = 0, verr = 0;

@@ -21,8 +21,8 @@
 #include "glossa/mesh/deformation.h"
 #include "glossa/mesh/frame_mesh.h"
 #include "glossa/mesh/key_vertices.h"
+#include "glossa/mesh/mesh_arrays.h"
 #include "glossa/mesh/registration.h"
-#include "glossa/mesh/surface_mesh.h"
 
 namespace glossa::mesh {
 
@@ -85,6 +85,10 @@ class TongueAnimator {
   // Deforms for one sensor frame; the vertices (N x 3, mm) stay valid until the next call.
   // Frames are meant to come in order (each starts from the previous one).
   const std::vector<Point3>& deform(const SensorFrame& sensors);
+
+  // A new sequence: the deformer forgets the frames before (TongueDeformer::restart) and the
+  // statistics (and the frame numbers in errors) start again from 0.
+  void restart();
 
   const FrameReport& last_report() const { return report_; }
   const AnimationStats& stats() const { return stats_; }

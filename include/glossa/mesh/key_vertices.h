@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The three key vertices (T1 tip, T2 body, T3 dorsum), where the EMA sensors sit: vertices on
-// the upper midsagittal surface (|z| <= band, facing up).
+// The three key vertices (T1 tip, T2 body, T3 dorsum), where the EMA sensors sit, and their
+// file; key_placement.h finds them on a mesh.
 //
 // Keys file (docs/formats/keys.md): '#' comments, then "T1 index x y z" for T1, T2, T3 —
 // vertex index in the mesh file and its rest position in mm.
@@ -10,7 +10,6 @@
 #include <string>
 
 #include "glossa/mesh/contour_stack.h"
-#include "glossa/mesh/surface_mesh.h"
 
 namespace glossa::mesh {
 
@@ -18,12 +17,6 @@ struct KeyVertices {
   std::array<std::size_t, 3> index{};
   std::array<Vec3, 3> position{};
 };
-
-// The upper-midsagittal vertex nearest each landmark.
-KeyVertices keys_from_landmarks(const Mesh& mesh, const std::array<Vec3, 3>& landmarks, double band);
-// Along the upper midsagittal contour (the section z = 0) at these arc distances (mm) from
-// the tip (its most anterior point), snapped to the nearest upper-midsagittal vertex.
-KeyVertices keys_along_midline(const Mesh& mesh, const std::array<double, 3>& distances, double band);
 
 void write_keys(const std::string& path, const KeyVertices& keys);  // atomic
 // Throws glossa::Error on a malformed file or (with vertices > 0) an index out of range.

@@ -6,14 +6,10 @@
 
 #include <string>
 
+#include "glossa/mesh/mesh_arrays.h"
 #include "glossa/mesh/surface_mesh.h"
 
 namespace glossa::mesh {
-
-struct MeshReport {
-  std::size_t vertices = 0, faces = 0;
-  double volume = 0, area = 0;
-};
 
 // Throws glossa::Error naming `name` and what failed.
 MeshReport check_closed_mesh(const Mesh& mesh, const std::string& name);

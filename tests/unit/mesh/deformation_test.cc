@@ -7,7 +7,7 @@
 
 #include "../test_util.h"
 #include "glossa/mesh/contour_stack.h"
-#include "glossa/mesh/key_vertices.h"
+#include "glossa/mesh/key_placement.h"
 #include "glossa/mesh/loft.h"
 
 namespace glossa::mesh {

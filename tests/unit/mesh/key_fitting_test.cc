@@ -5,6 +5,7 @@
 #include "../test_util.h"
 #include "glossa/mesh/contour_stack.h"
 #include "glossa/mesh/key_fitting.h"
+#include "glossa/mesh/key_placement.h"
 #include "glossa/mesh/loft.h"
 #include "glossa/mesh/registration.h"
 #include "glossa/mesh/slicing.h"
