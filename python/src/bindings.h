@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "glossa/io/htk_param.h"
+#include "glossa/io/label.h"
 #include "glossa/io/window.h"
 
 namespace glossa::python {
@@ -48,6 +49,9 @@ std::vector<std::array<double, 3>> array_to_points(const Doubles& a, const char*
 
 // None: the paper's windows (eq. 1-2); else each a window file's path or its coefficients.
 std::vector<io::Window> windows_from(const py::object& windows);
+// A list of Label or of (start, end, name[, score]) tuples; a TypeError naming `what` and the
+// item otherwise.
+io::Labels labels_from(const py::handle& labels, const char* what);
 // An HtkFile's data as a (frames, dim) float32 array.
 py::array_t<float> param_data(const io::ParamFile& p);
 

@@ -92,16 +92,23 @@ void bind_feat(py::module_& m) {
       "bytes ema2feat writes. windows: None (eq. 1-2), or window files or coefficient arrays, static first.");
   m.def(
       "deltas",
-      [](const Floats& x, const py::object& windows) {
-        check_shape(x, {-1, -1}, "x");
-        const int dim = static_cast<int>(x.shape(1));
+      [](const py::array& x, const py::object& windows) -> py::array {
         const std::vector<io::Window> w = windows_from(windows);
-        return to_array(feat::apply_windows(to_vector(x), dim, w),
-                        {x.shape(0), static_cast<py::ssize_t>(dim * static_cast<int>(w.size()))});
+        auto run = [&](const auto& a) {
+          check_shape(a, {-1, -1}, "x");
+          const int dim = static_cast<int>(a.shape(1));
+          return py::array(to_array(feat::apply_windows(to_vector(a), dim, w),
+                                    {a.shape(0), static_cast<py::ssize_t>(dim * static_cast<int>(w.size()))}));
+        };
+        if (x.dtype().is(py::dtype::of<float>())) return run(Floats::ensure(x));
+        const Doubles d = Doubles::ensure(x);
+        if (!d) throw py::type_error("x: expected an array of numbers");
+        return run(d);
       },
       py::arg("x"), py::arg("windows") = py::none(),
-      "Statics and their dynamic features: x of shape (T, D) -> (T, D * W) float32, each window's block in turn "
-      "(edge frames repeated, as ema2feat and HTS do). windows: None for eq. 1-2.");
+      "Statics and their dynamic features: x of shape (T, D) -> (T, D * W), each window's block in turn (edge frames "
+      "repeated, as ema2feat and HTS do); float32 for float32 x (summed in double, as ema2feat does), else float64. "
+      "windows: None for eq. 1-2.");
 }
 
 }  // namespace glossa::python

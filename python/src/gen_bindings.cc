@@ -21,7 +21,7 @@ io::Labels labels_of(const py::object& labels, std::string& source) {
     return io::read_htk_labels(source);
   }
   source = "labels";
-  return py::cast<io::Labels>(labels);
+  return labels_from(labels, "labels");
 }
 
 tree::ContextOptions context_options(const std::vector<std::string>& independent, const std::vector<std::string>& skip) {
@@ -36,33 +36,57 @@ tree::ContextOptions context_options(const std::vector<std::string>& independent
 void bind_gen(py::module_& m) {
   m.def(
       "mlpg",
-      [](const Doubles& means, const Doubles& variances, const py::object& windows) {
+      [](const py::array& mean_frames, const py::array& variance_frames, const py::object& windows) -> py::array {
         const std::vector<io::Window> w = windows_from(windows);
         const auto W = static_cast<py::ssize_t>(w.size());
+        const bool single = mean_frames.dtype().is(py::dtype::of<float>());
+        const Doubles means = Doubles::ensure(mean_frames);
+        const Doubles variances = Doubles::ensure(variance_frames);
+        if (!means || !variances) throw py::type_error("means and variances: expected arrays of numbers");
         check_shape(means, {-1, -1}, "means");
-        check_shape(variances, {means.shape(0), means.shape(1)}, "variances");
-        if (means.shape(1) % W != 0)
-          throw py::value_error("means: " + std::to_string(means.shape(1)) + " values a frame is not a multiple of the " +
-                                std::to_string(W) + " windows");
-        // numpy's arrays as they are, in and out: no copies.
-        const auto T = means.shape(0), M = means.shape(1) / W;
+        const auto T = means.shape(0), width = means.shape(1);
+        if (variances.ndim() == 1)
+          check_shape(variances, {width}, "variances (global)");
+        else
+          check_shape(variances, {T, width}, "variances");
+        if (width % W != 0)
+          throw py::value_error("means: " + std::to_string(width) + " values a frame is not a multiple of the " + std::to_string(W) +
+                                " windows");
+        const auto M = width / W;
+        const double* mu = means.data();
+        for (py::ssize_t i = 0; i < means.size(); ++i)
+          if (!std::isfinite(mu[i]))
+            throw py::value_error("means: frame " + std::to_string(i / width) + ", element " + std::to_string(i % width) + " is " +
+                                  std::to_string(mu[i]) + ", not a finite number");
         const double* v = variances.data();
         for (py::ssize_t i = 0; i < variances.size(); ++i)
           if (!(v[i] > 0))
             throw py::value_error("variances: element " + std::to_string(i) + " is " + std::to_string(v[i]) + ", not positive");
+        // 1-D: global variances, the same every frame (nnmnkwii's call)
+        std::vector<double> expanded;
+        if (variances.ndim() == 1) {
+          expanded.reserve(static_cast<std::size_t>(T * width));
+          for (py::ssize_t t = 0; t < T; ++t) expanded.insert(expanded.end(), v, v + width);
+          v = expanded.data();
+        }
+        // numpy's arrays as they are, in and out: no copies of 2-D float64 pdfs.
         py::array_t<double> c({T, M});
-        const gen::PdfView p{static_cast<int>(T), static_cast<int>(M), static_cast<int>(W), means.data(), nullptr, v};
+        const gen::PdfView p{static_cast<int>(T), static_cast<int>(M), static_cast<int>(W), mu, nullptr, v};
         double* out = c.mutable_data();
         {
           py::gil_scoped_release free;
           gen::mlpg(p, w, out);
         }
+        if (single) return py::array_t<float>(c);
         return c;
       },
       py::arg("means"), py::arg("variances"), py::arg("windows") = py::none(),
       "Maximum-likelihood parameter generation (eq. 4), exactly (banded L D L'): per frame the means and variances of "
-      "[statics, each window's dynamics], both of shape (T, W * M), -> the static trajectory, shape (T, M). An infinite "
-      "variance carries no information. SPTK's `mlpg -i 0` on the same pdfs; windows: None for eq. 1-2.");
+      "[statics, each window's dynamics], both of shape (T, W * M) (variances also (W * M,): the same every frame), -> the "
+      "static trajectory, shape (T, M), float32 for float32 means, else float64. An infinite variance carries no "
+      "information. SPTK's `mlpg -i 0` on the same pdfs. windows: None for eq. 1-2, window files, coefficient arrays, "
+      "or nnmnkwii's (l, u, coefficients) triples; HTS's edge rule either way (a dynamic row whose window reaches past "
+      "an end has no information).");
 
   py::class_<gen::ModelSystem>(m, "ModelSystem",
                                "A trained system ready to generate (mlpg -H): models, a tied list or decision trees to find "
@@ -134,8 +158,8 @@ void bind_gen(py::module_& m) {
       "HTK-dictionary lexicon file, as mlpg --pinyin spells it.");
   m.def(
       "expand_triphones",
-      [](const io::Labels& l, const std::vector<std::string>& independent, const std::vector<std::string>& skip) {
-        return tree::expand_triphones(l, context_options(independent, skip));
+      [](const py::object& l, const std::vector<std::string>& independent, const std::vector<std::string>& skip) {
+        return tree::expand_triphones(labels_from(l, "labels"), context_options(independent, skip));
       },
       py::arg("labels"), py::kw_only(), py::arg("independent") = std::vector<std::string>{"sil", "sp"},
       py::arg("skip") = std::vector<std::string>{"sp"},

@@ -24,7 +24,7 @@ def test_statics_then_deltas_are_the_programs_raw_stream(tmp_path):
     prog = np.fromfile(tmp_path / "prog.f32", dtype=np.float32).reshape(-1, 18)
     statics = glossa.ema_statics(ema, corpus="haskins", rate=100)
     assert statics.shape == (prog.shape[0], 6)
-    np.testing.assert_array_equal(glossa.deltas(statics), prog)
+    np.testing.assert_array_equal(glossa.deltas(statics.astype(np.float32)), prog)  # ema2feat's float32 statics
     # the statics block is the statics; the delta is eq. 1
     np.testing.assert_array_equal(prog[:, :6], statics.astype(np.float32))
     x = statics.astype(np.float32)
@@ -49,3 +49,12 @@ def test_wrong_shapes_and_options_are_value_errors():
         glossa.deltas(np.zeros((4, 2)), windows=[[1.0], [1.0, 1.0]])
     with pytest.raises(glossa.Error, match="no channel"):
         glossa.ema_statics(np.zeros((10, 3)), source_rate=200)
+
+
+def test_deltas_keep_the_precision_they_are_given():
+    x = np.random.default_rng(3).normal(size=(40, 6))
+    d64 = glossa.deltas(x)
+    d32 = glossa.deltas(x.astype(np.float32))
+    assert d64.dtype == np.float64 and d32.dtype == np.float32 and d64.shape == (40, 18)
+    np.testing.assert_allclose(d64, d32, atol=1e-6)
+    np.testing.assert_array_equal(d64[:, :6], x)

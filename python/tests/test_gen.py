@@ -24,8 +24,10 @@ def test_pdf_mode_is_the_programs(tmp_path):
     run("mlpg", "-l", 4, "-d", -0.5, 0, 0.5, "-d", 1, -2, 1, "-o", tmp_path / "c.f32", tmp_path / "p.f32")
     prog = np.fromfile(tmp_path / "c.f32", dtype=np.float32).reshape(-1, 4)
     c = glossa.mlpg(means, variances)
-    assert c.shape == (300, 4) and c.dtype == np.float64
-    assert (c.astype(np.float32) == prog).all()
+    assert c.shape == (300, 4) and c.dtype == np.float32  # float32 in, float32 out
+    assert (c == prog).all()
+    c64 = glossa.mlpg(means.astype(np.float64), variances.astype(np.float64))
+    assert c64.dtype == np.float64 and (c64.astype(np.float32) == c).all()
     # the same pdfs with the windows as files, and with two windows only
     (tmp_path / "w1").write_text("1 1.0\n")
     (tmp_path / "w2").write_text("3 -0.5 0.0 0.5\n")
@@ -70,6 +72,62 @@ def test_wrong_shapes_are_value_errors():
         glossa.mlpg(np.zeros((10, 4)), np.ones((10, 4)))
     with pytest.raises(ValueError, match="not positive"):
         glossa.mlpg(np.zeros((10, 3)), np.zeros((10, 3)))
+
+
+def test_nnmnkwiis_call_shape():
+    means, variances = pdfs(120, 2, 3)
+    means, variances = means.astype(np.float64), variances.astype(np.float64)
+    c = glossa.mlpg(means, variances)
+    # windows as (l, u, coefficients), as nnmnkwii gives them
+    triples = [(0, 0, np.array([1.0])), (1, 1, np.array([-0.5, 0.0, 0.5])), (1, 1, np.array([1.0, -2.0, 1.0]))]
+    np.testing.assert_array_equal(glossa.mlpg(means, variances, triples), c)
+    # an asymmetric window is centred with zeros: (1, 0, [-1, 1]) is [-1, 1, 0]
+    np.testing.assert_array_equal(glossa.mlpg(means[:, :4], variances[:, :4], [(0, 0, [1.0]), (1, 0, [-1.0, 1.0])]),
+                                  glossa.mlpg(means[:, :4], variances[:, :4], [[1.0], [-1.0, 1.0, 0.0]]))
+    # global variances, 1-D: the same every frame
+    g = variances.mean(axis=0)
+    np.testing.assert_array_equal(glossa.mlpg(means, g), glossa.mlpg(means, np.tile(g, (120, 1))))
+    with pytest.raises(ValueError, match=r"variances \(global\): expected an array of shape \(6,\)"):
+        glossa.mlpg(means, g[:4])
+    with pytest.raises(ValueError, match=r"needs l, u >= 0 and l \+ u \+ 1 coefficients"):
+        glossa.mlpg(means, variances, [(0, 0, [1.0]), (1, 1, [0.5, 0.5]), (1, 1, [1.0, -2.0, 1.0])])
+
+
+def test_numbers_that_are_not_numbers_are_errors():
+    means, variances = pdfs(50, 2, 3)
+    bad = means.copy()
+    bad[10, 3] = np.nan
+    with pytest.raises(ValueError, match=r"means: frame 10, element 3 is nan, not a finite number"):
+        glossa.mlpg(bad, variances)
+    bad[10, 3] = np.inf
+    with pytest.raises(ValueError, match=r"means: frame 10, element 3 is inf"):
+        glossa.mlpg(bad, variances)
+    v = variances.copy()
+    v[7, 0] = np.nan
+    with pytest.raises(ValueError, match=r"variances: element 42 is nan, not positive"):
+        glossa.mlpg(means, v)
+    # no static information anywhere (infinite static variances), finite dynamics: singular
+    v = variances.copy()
+    v[:, :2] = np.inf
+    with pytest.raises(glossa.Error, match=r"the equations are singular at frame \d+, dimension \d \(no static information there\)"):
+        glossa.mlpg(means, v)
+    # one frame without static information, its neighbours with: well posed
+    v = variances.copy()
+    v[20, :2] = np.inf
+    assert np.isfinite(glossa.mlpg(means, v)).all()
+    assert glossa.mlpg(np.zeros((0, 6)), np.ones((0, 6))).shape == (0, 2)
+
+
+def test_labels_as_tuples(trained):
+    system = glossa.ModelSystem(trained / "hmm1" / "hmmdefs")
+    labels = [(0, 1000000, "sil"), (1000000, 1850000, "p2"), (1850000, 3000000, "sil")]
+    np.testing.assert_array_equal(system.generate(labels), system.generate([glossa.Label(*l) for l in labels]))
+    with pytest.raises(TypeError, match=r"labels: item 1 has 2 values; expected \(start, end, name\)"):
+        system.generate([(0, 1000000, "sil"), (1000000, "p2")])
+    with pytest.raises(TypeError, match=r"labels: item 0 is not \(start, end, name\[, score\]\) with integer times"):
+        system.generate([(0.5, 500000, 3)])
+    with pytest.raises(TypeError, match=r"labels: item 0 is a int; expected a Label"):
+        system.generate([5])
 
 
 def test_triphones():

@@ -96,3 +96,21 @@ def test_bad_files_raise_the_programs_messages(tmp_path, trained):
         glossa.read_mmf(tmp_path / "bad.mmf")
     assert str(e.value) == message
     assert isinstance(e.value, RuntimeError)
+
+
+def test_labels_and_files_pickle_and_hash(tmp_path):
+    import pickle
+
+    a = glossa.Label(0, 500000, "sil", -3.5, [("x", 1.0), ("y", None)])
+    b = pickle.loads(pickle.dumps(a))
+    assert b == a and hash(b) == hash(a) and b.aux == a.aux and b.score == -3.5
+    assert len({a, b, glossa.Label(0, 500000, "sil")}) == 2
+    assert a != "sil"
+    f = glossa.HtkFile(np.arange(12, dtype=np.float32).reshape(4, 3), 50000, "USER_D")
+    g = pickle.loads(pickle.dumps(f))
+    assert g.kind == "USER_D" and g.sample_period == 50000 and (g.data == f.data).all()
+
+
+def test_a_folder_is_not_a_file(tmp_path):
+    with pytest.raises(glossa.Error, match=r": cannot read: Is a directory$"):
+        glossa.read_labels(tmp_path)

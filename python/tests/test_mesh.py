@@ -118,3 +118,84 @@ def test_errors_are_tdeforms_and_shapes_are_value_errors(tmp_path):
         tongue.deform(np.zeros(9))
     with pytest.raises(ValueError, match=r"faces: row 0 names vertex 9"):
         glossa.mesh_volume(np.zeros((3, 3)), [[0, 1, 9]])
+
+
+def random_walk(tongue, frames=150, seed=1):
+    """A trajectory that starts at the rest keys (as the EMA frame) and wanders by a few mm."""
+    rest = tongue.rest_vertices[list(tongue.keys)][:, :2].reshape(-1)
+    return rest + np.cumsum(np.random.default_rng(seed).normal(0, 0.05, (frames, 6)), axis=0)
+
+
+def test_one_deformer_shared_by_threads():
+    from concurrent.futures import ThreadPoolExecutor
+
+    shared = glossa.TongueDeformer(MESH, KEYS, model="smooth")
+    trajs = [random_walk(shared, seed=s) for s in range(4)]
+    alone = [glossa.TongueDeformer(MESH, KEYS, model="smooth").animate(t) for t in trajs]
+    for _ in range(3):
+        with ThreadPoolExecutor(4) as pool:
+            got = list(pool.map(lambda k: shared.animate(trajs[k % 4]), range(8)))
+        for k, g in enumerate(got):
+            np.testing.assert_array_equal(g, alone[k % 4])  # each call a sequence of its own
+    # objects of their own, in parallel
+    own = [glossa.TongueDeformer(MESH, KEYS, model="smooth") for _ in range(4)]
+    with ThreadPoolExecutor(4) as pool:
+        got = list(pool.map(lambda k: own[k].animate(trajs[k]), range(4)))
+    for k in range(4):
+        np.testing.assert_array_equal(got[k], alone[k])
+    # deform() and the properties beside animate() on other threads
+    with ThreadPoolExecutor(3) as pool:
+        jobs = [pool.submit(shared.animate, trajs[0]) for _ in range(2)]
+        jobs += [pool.submit(lambda: (shared.deform(shared.rest_vertices[list(shared.keys)]), shared.last_volume)) for _ in range(6)]
+        for j in jobs:
+            j.result()
+
+
+def test_animate_checks_its_numbers():
+    tongue = glossa.TongueDeformer(MESH, KEYS)
+    traj = random_walk(tongue, 40)
+    first = tongue.animate(traj)
+    bad = traj.copy()
+    bad[10, 3] = np.nan
+    with pytest.raises(ValueError, match=r"^trajectory: frame 10, column 3 is nan, not a finite number$"):
+        tongue.animate(bad)  # frame 10 of this call, whatever came before
+    bad = traj.copy()
+    bad[0, 0] = np.inf
+    with pytest.raises(ValueError, match=r"^trajectory: frame 0, column 0 is inf"):
+        tongue.animate(bad)
+    with pytest.raises(ValueError, match="fps"):
+        tongue.animate(traj, fps=-5)
+    with pytest.raises(ValueError, match="rate"):
+        tongue.animate(traj, rate=0)
+    with pytest.raises(ValueError, match="registration"):
+        tongue.animate(traj, registration=(0, 0, 0, 0))
+    empty = tongue.animate(np.zeros((0, 6)))
+    assert empty.shape == (0, len(tongue.rest_vertices), 3)
+    np.testing.assert_array_equal(tongue.animate(traj), first)
+
+
+def test_a_tongue_from_arrays_and_through_pickle(tmp_path):
+    import pickle
+
+    v, f = glossa.read_mesh(MESH)
+    keys = glossa.read_keys(KEYS)
+    files = glossa.TongueDeformer(MESH, KEYS, model="smooth")
+    arrays = glossa.TongueDeformer((v, f), keys, model="smooth")
+    traj = random_walk(files, 60)
+    np.testing.assert_array_equal(arrays.animate(traj), files.animate(traj))
+    again = pickle.loads(pickle.dumps(files))
+    np.testing.assert_array_equal(again.animate(traj), files.animate(traj))
+    assert again.rest_volume == files.rest_volume and list(again.keys) == keys
+    # the arrays written are the files read
+    glossa.write_mesh(tmp_path / "t.off", v, f)
+    glossa.write_keys(tmp_path / "t.keys", keys, v)
+    v2, f2 = glossa.read_mesh(tmp_path / "t.off")
+    np.testing.assert_array_equal(f2, f)
+    np.testing.assert_allclose(v2, v, atol=1e-9)
+    assert glossa.read_keys(tmp_path / "t.keys") == keys
+    with pytest.raises(ValueError, match=r"keys: T2 is vertex 999999 of"):
+        glossa.TongueDeformer((v, f), [keys[0], 999999, keys[2]])
+    with pytest.raises(glossa.Error, match=r"^mesh: face 0: repeats a vertex$"):
+        glossa.TongueDeformer((v, np.vstack([[0, 0, 1], f[1:]])), keys)
+    with pytest.raises(TypeError, match=r"mesh: a mesh file's path or \(vertices"):
+        glossa.TongueDeformer(v, keys)

@@ -105,7 +105,13 @@ void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pd
     bool any = false;
     for (int m = 0; m < M; ++m) {
       pdf(t, k * M + m, mean[m], prec[m]);
-      if (prec[m] == 0) mean[m] = 0;  // no information, whatever the mean says
+      if (!(prec[m] >= 0) || std::isinf(prec[m]))
+        throw Error("mlpg: frame " + std::to_string(t) + ", element " + std::to_string(k * M + m) +
+                    ": the variance is not a positive number");
+      if (prec[m] == 0)
+        mean[m] = 0;  // no information, whatever the mean says
+      else if (!std::isfinite(mean[m]))
+        throw Error("mlpg: frame " + std::to_string(t) + ", element " + std::to_string(k * M + m) + ": the mean is not a finite number");
       any |= prec[m] != 0;
     }
     if (!any) return;
@@ -126,14 +132,19 @@ void solve(int T, int M, int W, const std::vector<io::Window>& windows, const Pd
     }
   };
   // L D L' of row t in place (D(t) at 0, L(t+b, t) at b), then L y = r at row t.
+  // A pivot that elimination has cancelled to rounding (dynamics alone fix no offset) is singular
+  // too: a well-posed system keeps at least its frame's static precision there.
+  constexpr double kCancelled = 1e-10;
+  std::vector<double> diagonal(S);
   auto factor_row = [&](int t) {
     double* d = R(t, 0);
+    std::copy(d, d + M, diagonal.begin());
     for (int b = 1; b <= B && t - b >= 0; ++b) {
       const double *l = R(t - b, b), *e = R(t - b, 0);
       for (int m = 0; m < M; ++m) d[m] -= l[m] * l[m] * e[m];
     }
     for (int m = 0; m < M; ++m)
-      if (!(d[m] > 0) || !std::isfinite(d[m]))
+      if (!(d[m] > kCancelled * diagonal[m]) || !std::isfinite(d[m]))
         throw Error("mlpg: the equations are singular at frame " + std::to_string(t) + ", dimension " + std::to_string(m) +
                     " (no static information there)");
     for (int b = 1; b <= B && t + b < T; ++b) {

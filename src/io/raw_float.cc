@@ -54,9 +54,9 @@ std::vector<float> read_raw_floats(const std::string& path, int dim) {
     if (n < room) break;
     data.resize(data.size() * 2);
   }
-  const bool bad = std::ferror(f);
+  const int e = std::ferror(f) ? (errno ? errno : EIO) : 0;
   if (f != stdin) std::fclose(f);
-  if (bad) throw Error(path, "", "read error");
+  if (e) throw Error(path, "", std::string("cannot read: ") + std::strerror(e));
   data.resize(bytes / 4);
   check_stream(path, data.data(), bytes, dim);
   return data;
@@ -115,7 +115,7 @@ bool RawFrameReader::next(float* frame) {
   std::size_t got = std::fread(frame, sizeof(float), want, file_);
   if (got == 0 && std::feof(file_)) return false;
   if (got != want) {
-    if (std::ferror(file_)) throw Error(path_, "", "read error");
+    if (std::ferror(file_)) throw Error(path_, "", std::string("cannot read: ") + std::strerror(errno));
     throw Error(
         path_, at_byte(frames_ * 4 * dim_),
         "stream ends inside frame " + std::to_string(frames_) + " (" + std::to_string(got) + " of " + std::to_string(dim_) + " floats)");

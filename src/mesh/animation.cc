@@ -61,6 +61,11 @@ std::array<Point3, 3> TongueAnimator::key_targets(const SensorFrame& f) const {
   return targets;
 }
 
+void TongueAnimator::restart() {
+  deformer_.restart();
+  stats_ = {};
+}
+
 const std::vector<Point3>& TongueAnimator::deform(const SensorFrame& sensors) {
   for (double v : sensors)
     if (!std::isfinite(v)) throw Error("sensor frame " + std::to_string(stats_.frames) + " holds a value that is not a number");

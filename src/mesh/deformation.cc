@@ -128,6 +128,8 @@ FrameReport TongueDeformer::deform(const std::array<std::array<double, 3>, 3>& t
   return rep;
 }
 
+void TongueDeformer::restart() { impl_->newton.restart(); }
+
 double TongueDeformer::energy_of(const std::vector<Vec>& p) const { return impl_->linear.energy_of(p); }
 
 }  // namespace glossa::mesh

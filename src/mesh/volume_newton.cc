@@ -147,6 +147,12 @@ double VolumeNewton::volume_from_gradient(const Rows& p, const Eigen::MatrixXd& 
   return ((p.topRows(nf).leftCols<3>().array() * g.array()).sum() + volume(held_corners_, p.data())) / 3;
 }
 
+void VolumeNewton::restart() {
+  last_.G.resize(0, 0);
+  before_.G.resize(0, 0);
+  nq_ = 0;
+}
+
 void VolumeNewton::correct(const Rows& p_star, const Eigen::MatrixXd& ustar, Rows& p, FrameReport& rep) {
   const Eigen::Index nf = ustar.rows();
   // The frame's pair is built in the storage of the one dropped last frame (no allocation).

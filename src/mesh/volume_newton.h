@@ -37,6 +37,9 @@ class VolumeNewton {
   // optimum's. p_star: the same with u* in the free rows. Fills the report's volume and counts.
   void correct(const Rows& p_star, const Eigen::MatrixXd& ustar, Rows& p, FrameReport& rep);
 
+  // Forgets the frames before: the next frame is solved as the first one is.
+  void restart();
+
   // V of a shape array.
   double volume_of(const Rows& p) const { return volume(lists_, p.data()); }
 

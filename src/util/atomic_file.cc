@@ -164,9 +164,9 @@ std::string read_file(const std::string& path) {
   char buf[1 << 16];
   std::size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  bool bad = std::ferror(f);
+  const int e = std::ferror(f) ? (errno ? errno : EIO) : 0;
   if (f != stdin) std::fclose(f);
-  if (bad) throw Error(path, "", "read error");
+  if (e) throw Error(path, "", std::string("cannot read: ") + std::strerror(e));
   return data;
 }
 

@@ -15,5 +15,7 @@ namespace glossa::feat {
 
 // x: frames x dim, row-major. Returns frames x (dim * windows.size()).
 std::vector<float> apply_windows(const std::vector<float>& x, int dim, const std::vector<io::Window>& windows);
+// The same sums, kept in double precision.
+std::vector<double> apply_windows(const std::vector<double>& x, int dim, const std::vector<io::Window>& windows);
 
 }  // namespace glossa::feat

@@ -91,6 +91,9 @@ class TongueDeformer {
   // meant to come in order: each starts from the previous one's volume gradient, and the
   // directions solved for earlier frames are reused (results agree to the tolerance).
   FrameReport deform(const std::array<std::array<double, 3>, 3>& targets, std::vector<std::array<double, 3>>& out);
+  // Forgets the frames before: the next frame is deformed as a new deformer's first one is, so a
+  // sequence after restart() gives the same bits whatever came before it.
+  void restart();
 
   double rest_volume() const;
   std::array<HandlePatch, 3> handles() const;

@@ -39,7 +39,7 @@ TEST(ApplyWindows, WideWindowsAndOneFrame) {
   io::Window w{{1, 2, 3, 4, 5}};
   std::vector<float> y = apply_windows(x, 1, {w});
   EXPECT_FLOAT_EQ(y[0], 75);  // every tap sees the single frame
-  EXPECT_THROW(apply_windows({1, 2, 3}, 2, {w}), Error);
+  EXPECT_THROW(apply_windows(std::vector<float>{1, 2, 3}, 2, {w}), Error);
 }
 
 }  // namespace
