@@ -64,6 +64,7 @@ glossa_library(hmm SOURCES
   hmm/accumulators.cc
   hmm/forward_backward.cc
   hmm/model_update.cc
+  hmm/convergence.cc
   hmm/initialise.cc
   hmm/reestimate.cc
   hmm/stats_file.cc

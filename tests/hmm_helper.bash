@@ -27,3 +27,22 @@ bench_corpus() {
   [ -s "$1/train.scp" ] || /usr/bin/python3 "$maker" "$1" --seed 360 --utts 40 > /dev/null
 }
 # SPDX-License-Identifier: GPL-3.0-or-later
+
+# htk_full_corpus DIR: the whole HTK interchange corpus (360 utterances), which HInit, HRest and
+# HERest were run on in $DATA/htk-written; `macros` beside it as the HTK book makes it (the
+# prototype's ~o line, then HCompV's vFloors).
+htk_full_corpus() {
+  local maker="$DATA/../tools/make_train_bench.py"
+  [ -f "$maker" ] && [ -d "$DATA/htk-written/hinit-hrest" ] || skip "no $maker or $DATA/htk-written/hinit-hrest"
+  /usr/bin/python3 -c 'import numpy' 2>/dev/null || skip "no numpy for make_train_bench.py (make deps)"
+  if ! [ -s "$1/train.scp" ]; then
+    /usr/bin/python3 "$maker" "$1" --seed 360 > /dev/null
+    { head -1 "$1/proto"; cat "$DATA/htk-written/hinit-hrest/vFloors"; } > "$1/macros"
+  fi
+}
+
+# htk_iterations COLUMN -> "phone count" lines of iterations.tsv's column, sorted
+htk_iterations() {
+  awk -F'\t' -v c="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i; next } { print $1, $k }' \
+    "$DATA/htk-written/hinit-hrest/iterations.tsv" | sort
+}

@@ -22,7 +22,11 @@ setup_file() {
   assert_success
   assert_output --partial "6 models"
   grep -q '<NUMSTATES> 7' "$T/hmm0/hmmdefs"
-  grep -q '~v "varFloor1"' "$T/hmm0/vFloors"
+  # HInit's floor: -v 0.01 and no macro; HCompV's -f makes one
+  [ ! -e "$T/hmm0/vFloors" ] && ! grep -q varFloor1 "$T/hmm0/hmmdefs"
+  hmminit --rounded-segments -f 0.01 -S "$D/train.scp" -I "$D/train.mlf" -M "$T/hmm0f" "$D/list" 2>/dev/null
+  grep -q '~v "varFloor1"' "$T/hmm0f/vFloors"
+  grep -q '~v "varFloor1"' "$T/hmm0f/hmmdefs"
 }
 
 @test "flat start: the global mean and variance everywhere, a floor at -f of it" {
@@ -127,7 +131,7 @@ P
   assert_failure 2
   run hmminit -S x -M y
   assert_failure 2
-  run hmminit -S x -M y -l a list
+  run hmminit -S x -M y -o a list
   assert_failure 2
   run hmminit --states 0 -S x -M y list
   assert_failure 2
@@ -137,7 +141,7 @@ P
   C="$T/bench"
   bench_corpus "$C"
   cd "$C"
-  hmminit -S train.scp -I mono.mlf -M "$T/a" monolist 2>/dev/null
+  hmminit -f 0.01 -S train.scp -I mono.mlf -M "$T/a" monolist 2>/dev/null
   grep -q '^<VECSIZE> 18<NULLD><USER_D_A><DIAGC>$' "$T/a/hmmdefs"
   grep -q '<USER_D_A>' "$T/a/vFloors"
   hmminit --kind USER -S train.scp -I mono.mlf -M "$T/b" monolist 2>/dev/null
@@ -151,3 +155,40 @@ P
   assert_failure 2
 }
 # SPDX-License-Identifier: GPL-3.0-or-later
+
+@test "HInit's call on HInit's corpus: its re-estimations and its models (HTK 3.4.1's files)" {
+  C="$BATS_FILE_TMPDIR/htk"
+  htk_full_corpus "$C"
+  cd "$C"
+  F="$DATA/htk-written/hinit-hrest"
+  phones=$(htk_iterations hinit_updates | cut -d' ' -f1)
+  for P in $phones; do
+    for v in "" -vf; do
+      hmminit ${v:+-H macros} -i 5 -e 0.001 -S train.scp -I mono.mlf -l $P -o $P -M "$T/i5$v" proto 2>&1 |
+        sed -n "s/^hmminit: $P: .*(\([0-9]*\) re-estimations.*/$P \1/p" >> "$T/i5$v.n"
+      hmminit ${v:+-H macros} -S train.scp -I mono.mlf -l $P -o $P -M "$T/d$v" proto 2>&1 |
+        sed -n "s/^hmminit: $P: .*(\([0-9]*\) re-estimations.*/$P \1/p" >> "$T/d$v.n"
+    done
+  done
+  # -i 5 -e 0.001: every phone stops where HInit stops
+  diff <(htk_iterations hinit-i5_updates) <(sort "$T/i5.n")
+  diff <(htk_iterations hinit-i5-vf_updates) <(sort "$T/i5-vf.n")
+  # default -e 1e-4, decided on float sums as HInit decides it: at most 2 of the 61 phones stop at
+  # another pass (HInit's float accumulators, not reproduced, move the sums by as much as -e)
+  for v in "" -vf; do
+    n=$(join <(htk_iterations hinit${v}_updates) <(sort "$T/d$v.n") | awk '$2 != $3' | wc -l)
+    echo "default HInit$v: $n of 61 phones stop at another pass" >&3
+    [ "$n" -le 2 ]
+  done
+  # the models, wherever the passes agree: within 1e-5 (x in -i5-vf: HInit's near-tie, README)
+  for d in hinit hinit-vf hinit-i5 hinit-i5-vf; do
+    case $d in hinit) o=d ;; hinit-vf) o=d-vf ;; hinit-i5) o=i5 ;; hinit-i5-vf) o=i5-vf ;; esac
+    for P in l iii sil en f x ii; do
+      tol=1e-5; [ "$d/$P" = hinit-i5-vf/x ] && tol=3e-3
+      mmfcmp --mean $tol --var $tol --trans $tol "$T/$o/$P" "$F/$d/$P" > /dev/null || fail "$d/$P: $(mmfcmp "$T/$o/$P" "$F/$d/$P" 2>&1 | tail -1)"
+    done
+  done
+  # HInit's file: the model alone, the floor not in it
+  ! grep -q varFloor1 "$T/d-vf/l"
+  grep -q '^~h "l"$' "$T/d-vf/l"
+}

@@ -229,3 +229,38 @@ htk_corpus() {
     abs($1 + $2 + $3 - 1) < 1e-9 && abs($4 + $5 + $6 - 1) < 1e-9 && abs($3 - 0.3) > 1e-3 or die "tee row: $1 $2 $3 / $4 $5 $6"' "$T/h1/tee.mmf"
 }
 # SPDX-License-Identifier: GPL-3.0-or-later
+
+@test "HRest's call on HRest's corpus: its iterations and its models (HTK 3.4.1's files)" {
+  C="$BATS_FILE_TMPDIR/htk"
+  htk_full_corpus "$C"
+  cd "$C"
+  F="$DATA/htk-written/hinit-hrest"
+  iterations() { sed -n "s/^hmmrest: $1: \([0-9]*\) iterations.*/$1 \1/p"; }
+  # from HInit's own files (the model file last, -H the macros): -i 5 -e 0.001 stops where HRest
+  # stops, and the models agree within 2e-5; default runs too wherever their iterations agree
+  for run in "hrest hinit" "hrest-vf hinit-vf" "hrest-i5 hinit" "hrest-i5-vf hinit-vf" "hrest-i5-after-i5 hinit-i5" "hrest-i5-after-i5-vf hinit-i5-vf"; do
+    set -- $run
+    opts=""; [[ $1 == *i5* ]] && opts="-i 5 -e 0.001"
+    macros=""; [[ $1 == *-vf ]] && macros="-H macros"
+    for P in l iii sil en f x ii; do
+      hmmrest --isolated $macros $opts -S train.scp -I mono.mlf -l $P -M "$T/$1" "$F/$2/$P" 2>&1 | iterations $P >> "$T/$1.n"
+    done
+    while read -r P n; do
+      want=$(htk_iterations "${1}_iterations" | awk -v p=$P '$1 == p { print $2 }')
+      if [ "$n" != "$want" ]; then
+        [[ $1 != *i5* ]] || fail "$1/$P: $n iterations, HRest $want"
+        echo "$1/$P: $n iterations, HRest $want (HRest's float accumulators are not reproduced)" >&3
+        continue
+      fi
+      mmfcmp --mean 3e-5 --var 3e-5 --trans 3e-5 "$T/$1/$P" "$F/$1/$P" > /dev/null || fail "$1/$P: $(mmfcmp "$T/$1/$P" "$F/$1/$P" 2>&1 | tail -1)"
+    done < "$T/$1.n"
+    # HRest's file: the model alone, without the -H macros
+    ! grep -q varFloor1 "$T/$1/l"
+  done
+  # all 61 phones, after hmminit -i 5 -e 0.001 (which stops where HInit does): HRest's iterations
+  for P in $(htk_iterations hrest-i5-after-i5_iterations | cut -d' ' -f1); do
+    hmminit -i 5 -e 0.001 -S train.scp -I mono.mlf -l $P -o $P -M "$T/i5" proto 2>/dev/null
+    hmmrest --isolated -i 5 -e 0.001 -S train.scp -I mono.mlf -l $P -M "$T/r5" "$T/i5/$P" 2>&1 | iterations $P >> "$T/r5.n"
+  done
+  diff <(htk_iterations hrest-i5-after-i5_iterations) <(sort "$T/r5.n")
+}

@@ -1,18 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // hmminit — initial HMMs from data: HInit's segmental k-means, or HCompV's flat start.
 //
-// In:  HTK feature files (-S), their labels (-I MLF or -L folder), a prototype (-H, an HTK
-//      definition file, whose kind the data must have) or prototype options (--states; the
-//      kind and vector size come from the data; --kind writes another), and the phones to initialise: -l PHONE, or an HMM list.
-// Out: in -M DIR an HTK text MMF: DIR/PHONE (with -l; -o renames the model) or DIR/hmmdefs
-//      (every phone of the list), and DIR/vFloors, the ~v "varFloor1" macro at -f times the
-//      global variance (HCompV's file; hmmdefs carries the same macro).
+// In:  HTK feature files (-S), their labels (-I MLF or -L folder), a prototype (an HTK
+//      definition file, whose kind the data must have: HInit's last argument with -l, or -H)
+//      or prototype options (--states; the kind and vector size come from the data; --kind
+//      writes another), macro files (-H, e.g. HCompV's vFloors after the ~o line, as HInit
+//      takes them), and the phones to initialise: -l PHONE, or an HMM list.
+// Out: in -M DIR an HTK text MMF: DIR/PHONE (with -l; -o renames the model; the model alone,
+//      as HInit writes it) or DIR/hmmdefs (every phone of the list), and with a variance
+//      floor macro DIR/vFloors (hmmdefs carries the same macro).
+//
+// The variance floor: the ~v "varFloor1" of a -H file, else with -f (or --flat) one at -f
+// times the global variance (HCompV's), else -v (HInit's 0.01).
 //
 //   default  HInit: each phone's labelled segments (HTK's frames: floor(start/period) to
 //            floor(end/period), inclusive) are cut uniformly among its emitting states, then
 //            re-aligned by Viterbi and re-estimated until the average log likelihood per
-//            segment changes by less than -e or -i iterations pass (HInit's rules; --rel-e
-//            and --rounded-segments are glossa's alternatives). A phone with fewer than -m
+//            segment changes by less than -e (summed in float, as HInit decides) or -i
+//            iterations pass (HInit's rules; --exact-convergence, --rel-e and
+//            --rounded-segments are glossa's alternatives). A phone with fewer than -m
 //            usable examples keeps the flat start, with a warning.
 //   --flat   HCompV: the global mean and variance in every state of every model.
 //
@@ -36,10 +42,12 @@ using namespace glossa::hmm;
 
 struct Options {
   DataOptions data;
-  std::string proto, out_dir, label, out_name, list, mmf_name = "hmmdefs", kind;
+  std::vector<std::string> mmfs;  // -H: a prototype and macro files
+  std::string out_dir, label, out_name, list, mmf_name = "hmmdefs", kind;
   int states = 5, max_iterations = 20, min_examples = 3, trace = 0;
-  double epsilon = 1e-4, relative_epsilon = 0, min_variance = 0, mix_floor = 0, floor_fraction = 0.01, self_loop = 0.6;
-  bool rounded_segments = false;
+  double min_variance = 0.01, mix_floor = 0, floor_fraction = 0.01, self_loop = 0.6;
+  Convergence convergence;
+  bool rounded_segments = false, floor_given = false;
   bool flat = false, echo = false;
 };
 
@@ -64,8 +72,30 @@ void add_model(ModelSet& set, const ModelSet& proto, const std::string& name) {
 int run(Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
   const auto started = std::chrono::steady_clock::now();
-  if (o.label.empty() == o.list.empty()) throw CLI::ValidationError("-l/HMMLIST", "give -l PHONE or an HMM list, not both");
+  if (o.label.empty() && o.list.empty()) throw CLI::ValidationError("-l/HMMLIST", "give -l PHONE or an HMM list");
   if (!o.out_name.empty() && o.label.empty()) throw CLI::ValidationError("-o", "-o names the model of -l");
+
+  // The -H files (and, with -l, the last argument: HInit's prototype): one model, the
+  // prototype, and macros.
+  std::vector<std::string> definitions = o.mmfs;
+  if (!o.label.empty() && !o.list.empty()) definitions.push_back(o.list);
+  ModelSet proto, macros;
+  std::string proto_path;
+  for (const auto& path : definitions) {
+    ModelSet s;
+    load_mmf(path, s);
+    for (const auto& [name, v] : s.variance_floors) macros.variance_floors[name] = v;
+    if (s.models.empty()) continue;
+    if (!proto_path.empty() || s.models.size() != 1)
+      throw Error(
+          path, "",
+          s.models.size() != 1 ? "a prototype file must define exactly one model" : "a second prototype (the first is " + proto_path + ")");
+    proto = std::move(s);
+    proto.variance_floors.clear();
+    proto_path = path;
+  }
+  if (!o.label.empty() && !o.list.empty() && proto_path != o.list)
+    throw Error(o.list, "", "with -l, the last argument is the prototype (HInit's): it defines no model");
 
   // The phones, and a prototype whose vector size the data decide if no file gives it.
   std::vector<std::string> phones;
@@ -86,11 +116,7 @@ int run(Options& o, int argc, char** argv) {
       throw CLI::ValidationError("--kind", e.what());
     }
   }
-  ModelSet proto;
-  if (!o.proto.empty()) {
-    load_mmf(o.proto, proto);
-    if (proto.models.size() != 1) throw Error(o.proto, "", "a prototype file must define exactly one model");
-  } else {
+  if (proto_path.empty()) {
     // As HInit's prototype would have to: the kind and vector size of the data.
     const io::ParamFile first = io::read_param_file(files.front(), {order});
     const std::string kind = first.kind.without(io::qual::C).without(io::qual::K).to_string();
@@ -108,15 +134,21 @@ int run(Options& o, int argc, char** argv) {
   for (const Utterance& u : data) feats.push_back(&u.feats);
   const GlobalStats g = global_stats(feats);
   flat_start(set, g, o.floor_fraction);
-  if (o.floor_fraction <= 0) set.variance_floors.erase("varFloor1");
+  // The floor: a -H file's macro (HInit's), else HCompV's -f, else none (HInit's -v)
+  if (const auto f = macros.variance_floors.find("varFloor1"); f != macros.variance_floors.end()) {
+    if (static_cast<int>(f->second.size()) != set.vecsize())
+      throw Error("varFloor1 has " + std::to_string(f->second.size()) + " values, the models " + std::to_string(set.vecsize()));
+    set.variance_floors["varFloor1"] = f->second;
+  } else if (o.floor_fraction <= 0 || !(o.floor_given || o.flat)) {
+    set.variance_floors.erase("varFloor1");
+  }
   std::cerr << "hmminit: global mean and variance from " << g.frames << " frames of " << data.size() << " files\n";
 
   int kept = 0;
   if (!o.flat) {
     InitOptions io;
     io.max_iterations = o.max_iterations;
-    io.epsilon = o.epsilon;
-    io.relative_epsilon = o.relative_epsilon;
+    io.convergence = o.convergence;
     io.min_examples = o.min_examples;
     io.min_variance = o.min_variance;
     for (std::size_t i = 0; i < set.models.size(); ++i) {
@@ -127,9 +159,10 @@ int run(Options& o, int argc, char** argv) {
         for (const auto& w : r.warnings) cli::warn("hmminit", "warning: " + w);
         if (o.trace > 0)
           for (std::size_t k = 0; k < r.history.size(); ++k)
-            std::fprintf(stderr, "hmminit: %s: iteration %zu: log likelihood per frame %.6f\n", name.c_str(), k + 1, r.history[k]);
-        std::fprintf(stderr, "hmminit: %s: %d segments, %lld frames, %d iterations, log likelihood per frame %.4f\n", name.c_str(),
-                     r.segments, r.frames, r.iterations, r.log_likelihood_per_frame);
+            std::fprintf(stderr, "hmminit: %s: iteration %zu: average log likelihood per segment %.5f, per frame %.6f\n", name.c_str(),
+                         k + 1, r.per_segment[k], r.history[k]);
+        std::fprintf(stderr, "hmminit: %s: %d segments, %lld frames, %d iterations (%d re-estimations), log likelihood per frame %.4f\n",
+                     name.c_str(), r.segments, r.frames, r.iterations, r.updates, r.log_likelihood_per_frame);
       } catch (const Error& e) {
         if (!o.label.empty()) throw;  // the one phone asked for cannot be initialised
         cli::warn("hmminit", std::string("warning: ") + e.what() + "; it keeps the flat start");
@@ -142,7 +175,13 @@ int run(Options& o, int argc, char** argv) {
   std::filesystem::create_directories(o.out_dir);
   const std::string out = (std::filesystem::path(o.out_dir) / (o.label.empty() ? o.mmf_name : set.models.front().name)).string();
   if (!declared.empty()) set.options.kind = declared;
-  write_mmf(out, set);
+  if (o.label.empty()) {
+    write_mmf(out, set);
+  } else {
+    ModelSet model = set;  // HInit's file: the model alone; its floor goes to vFloors
+    model.variance_floors.clear();
+    write_mmf(out, model);
+  }
   if (auto* f = set.variance_floor()) {
     ModelSet floors;
     floors.options = set.options;
@@ -161,11 +200,11 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{
       "Initial HMMs: HInit's segmental k-means per phone, or HCompV's flat start (--flat).\n"
-      "Usage: hmminit [options] -S train.scp -M DIR {-l PHONE | HMMLIST}",
+      "Usage: hmminit [options] -S train.scp -M DIR {HMMLIST | -l PHONE [PROTO]}",
       "hmminit"};
   o.data.add_to(app);
-  app.add_option("HMMLIST", o.list, "HMM list: initialise every model in it")->type_name("FILE");
-  app.add_option("-H", o.proto, "prototype HMM definition file")->type_name("FILE");
+  app.add_option("HMMLIST", o.list, "HMM list: initialise every model in it; with -l, the prototype (HInit's)")->type_name("FILE");
+  app.add_option("-H", o.mmfs, "prototype or macro file (e.g. vFloors), repeatable")->type_name("FILE")->allow_extra_args(false);
   app.add_option("-M", o.out_dir, "output folder")->type_name("DIR")->required();
   app.add_option("-l", o.label, "initialise only this phone (from its segments)")->type_name("PHONE");
   app.add_option("-o", o.out_name, "name of the model written with -l")->type_name("NAME");
@@ -176,22 +215,27 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
   app.add_flag("--flat", o.flat, "HCompV flat start: the global mean and variance everywhere");
-  app.add_option("-f", o.floor_fraction, "variance floor macro at this fraction of the global variance (0: none)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+  auto* f =
+      app.add_option("-f", o.floor_fraction, "variance floor macro at this fraction of the global variance (HCompV's; default with --flat)")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 1.0));
   app.add_option("-i", o.max_iterations, "maximum Viterbi iterations")->capture_default_str()->check(CLI::Range(0, 1000));
-  app.add_option("-e", o.epsilon, "convergence: absolute change of the average log likelihood per segment (HInit's)")
+  app.add_option("-e", o.convergence.epsilon, "convergence: change of the average log likelihood per segment, summed in float (HInit's)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e30));
-  app.add_option("--rel-e", o.relative_epsilon, "convergence instead: relative change of the log likelihood per frame")
+  app.add_flag("--exact-convergence", o.convergence.exact, "convergence: -e on the sum in double precision (not HInit's)");
+  app.add_option("--rel-e", o.convergence.relative_epsilon, "convergence instead: relative change of the log likelihood per frame")
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--rounded-segments", o.rounded_segments, "segments without the frame their label ends in (not HTK's)");
   app.add_option("-m", o.min_examples, "minimum examples of a phone")->capture_default_str()->check(CLI::Range(1, 1000000));
-  app.add_option("-v", o.min_variance, "minimum variance where the models have no varFloor1 (HTK's)")
+  app.add_option("-v", o.min_variance, "minimum variance where there is no varFloor1 (HInit's)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e30));
   app.add_option("-w", o.mix_floor, "mixture weight floor (HTK's; one Gaussian per state has weight 1)")->check(CLI::Range(0.0, 1e30));
   app.add_option("-T", o.trace, "trace level: 1 = each iteration of each phone")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
-  return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
+  return cli::run(app, argc, argv, [&] {
+    o.floor_given = f->count() > 0;
+    return run(o, argc, argv);
+  });
 }

@@ -10,7 +10,10 @@
 //               by forward-backward (labels' times are ignored); -t f [i l] prunes.
 //   --isolated  HRest: each listed phone re-estimated on its labelled segments alone (HTK's
 //               frames, as in hmminit), until the average log likelihood per segment
-//               changes by less than -e or -i passes (--rel-e: a relative rule per frame).
+//               (summed in float, as HRest decides) changes by less than -e or -i passes
+//               (--exact-convergence: summed in double; --rel-e: a relative rule per frame).
+//               As HRest, the last argument may be the model file itself (-H then gives
+//               macros, e.g. vFloors): its models are trained and DIR/<its name> holds them.
 //   -p N (N>0)  accumulate this job's share (its own -S list) into DIR/HERN.acc, no update;
 //   -p 0        merge the accumulator files given after the HMM list and update.
 //   -j N        threads (up to 8 are used) sharing the utterances of this job; the model is
@@ -49,10 +52,18 @@ struct Options {
   std::vector<std::string> mmfs, rest;  // rest: HMMLIST [ACC...]
   std::string out_dir, stats, label;
   int part = -1, threads = 1, max_iterations = 20, trace = 0, chunk_size = 0;
-  double epsilon = 1e-4, relative_epsilon = 0, mix_floor = 0;
+  double mix_floor = 0;
+  Convergence convergence;
   bool rounded_segments = false;
   bool isolated = false, echo = false;
 };
+
+// An HTK definition file starts with a macro (~o, ~h, ...) or <BEGINHMM>; an HMM list with a name.
+bool is_definition_file(const std::string& path) {
+  const std::string text = read_file(path);
+  const std::size_t at = text.find_first_not_of(" \t\r\n");
+  return at != std::string::npos && (text[at] == '~' || text[at] == '<');
+}
 
 void report(const UpdateReport& r) {
   for (const auto& k : r.kept) cli::warn("hmmrest", "warning: " + k);
@@ -72,14 +83,29 @@ int run(Options& o, int argc, char** argv) {
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  ModelSet set = read_mmfs(o.mmfs);
+  // HRest's call: the last argument is the model file (HTK definitions, not a list of names)
+  const bool model_file = o.isolated && o.rest.size() == 1 && is_definition_file(list_path);
+  if (!model_file && o.mmfs.empty())
+    throw CLI::ValidationError("-H", "expected the models' MMF (-H), or with --isolated the model file last");
+  std::vector<std::string> mmfs = o.mmfs;
+  if (model_file) mmfs.push_back(list_path);
+  ModelSet set = read_mmfs(mmfs);
   std::fprintf(stderr, "hmmrest: read %zu models, %zu states in %.3f s\n", set.models.size(), set.states.size(), seconds_since(started));
-  const ModelList list(set, read_hmm_list(list_path));
+  std::vector<HmmListEntry> names;
+  if (model_file) {
+    ModelSet own;
+    load_mmf(list_path, own);
+    for (const Model& m : own.models) names.push_back({m.name, m.name});
+  } else {
+    names = read_hmm_list(list_path);
+  }
+  ModelList list(set, names);
+  if (o.isolated && !o.label.empty()) list.allow_unknown();    // HRest -l reads only that phone's segments
   const auto pass_started = std::chrono::steady_clock::now();  // the pass: data and statistics
   const UpdateOptions update = o.update.options();
   const Beam beam = o.beam.beam();
   std::filesystem::create_directories(o.out_dir);
-  const std::string out = (std::filesystem::path(o.out_dir) / std::filesystem::path(o.mmfs.front()).filename()).string();
+  const std::string out = (std::filesystem::path(o.out_dir) / std::filesystem::path(mmfs.front()).filename()).string();
 
   if (o.isolated) {
     std::vector<Utterance> data = o.data.load(set, list, "hmmrest");
@@ -90,17 +116,28 @@ int run(Options& o, int argc, char** argv) {
       try {
         IsolatedReport r =
             isolated_reestimate(set, mi, segments_of(data, name, o.rounded_segments ? SegmentFrames::rounded : SegmentFrames::htk), update,
-                                o.max_iterations, o.epsilon, o.relative_epsilon, beam);
+                                o.max_iterations, o.convergence, beam);
         for (const auto& w : r.warnings) cli::warn("hmmrest", "warning: " + w);
         if (o.trace > 0)
           for (std::size_t k = 0; k < r.history.size(); ++k)
-            std::fprintf(stderr, "hmmrest: %s: iteration %zu: log likelihood per frame %.6f\n", name.c_str(), k + 1, r.history[k]);
-        std::fprintf(stderr, "hmmrest: %s: %d iterations, log likelihood per frame %.4f over %lld frames\n", name.c_str(), r.iterations,
-                     r.log_likelihood_per_frame, r.frames);
+            std::fprintf(stderr, "hmmrest: %s: iteration %zu: average log likelihood per segment %.5f, per frame %.6f\n", name.c_str(),
+                         k + 1, r.per_segment[k], r.history[k]);
+        std::fprintf(stderr, "hmmrest: %s: %d iterations (%s), log likelihood per frame %.4f over %lld frames\n", name.c_str(),
+                     r.iterations, r.converged ? "converged" : "not converged", r.log_likelihood_per_frame, r.frames);
       } catch (const Error& e) {
         cli::warn("hmmrest", std::string("warning: ") + e.what() + "; not re-estimated");
         ++failed;
       }
+    }
+    if (model_file) {
+      // HRest's output: the model file's models under its name, without the -H macros
+      const std::string own = (std::filesystem::path(o.out_dir) / std::filesystem::path(list_path).filename()).string();
+      ModelSet models = set;
+      models.variance_floors.clear();
+      write_mmf(own, models);
+      std::fprintf(stderr, "hmmrest: wrote %s (%d phones not re-estimated), %.2f s\n", own.c_str(), failed,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+      return 0;
     }
     write_mmf(out, set);
     std::fprintf(stderr, "hmmrest: wrote %s (%d phones not re-estimated), %.2f s\n", out.c_str(), failed,
@@ -169,13 +206,16 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{
       "Baum-Welch re-estimation: HERest's embedded training, or HRest's isolated (--isolated).\n"
-      "Usage: hmmrest [options] -H MMF -S train.scp -M DIR HMMLIST [ACC... with -p 0]",
+      "Usage: hmmrest [options] -H MMF -S train.scp -M DIR HMMLIST [ACC... with -p 0]\n"
+      "       hmmrest --isolated [options] [-H macros] -S train.scp -M DIR {HMMLIST | HMMFILE}",
       "hmmrest"};
   o.data.add_to(app);
   o.update.add_to(app);
   o.beam.add_to(app);
-  app.add_option("HMMLIST", o.rest, "HMM list, then with -p 0 the accumulator files")->type_name("FILE")->required();
-  app.add_option("-H", o.mmfs, "model file (MMF), repeatable")->type_name("MMF")->required()->allow_extra_args(false);
+  app.add_option("HMMLIST", o.rest, "HMM list, then with -p 0 the accumulator files; with --isolated also the model file (HRest's)")
+      ->type_name("FILE")
+      ->required();
+  app.add_option("-H", o.mmfs, "model file (MMF), repeatable")->type_name("MMF")->allow_extra_args(false);
   app.add_option("-M", o.out_dir, "output folder")->type_name("DIR")->required();
   app.add_option("-s", o.stats, "write state occupancy statistics (HERest's format)")->type_name("FILE");
   app.add_option("-p", o.part, "parallel job: N > 0 writes DIR/HERN.acc; 0 merges ACC files")->check(CLI::Range(0, 100000));
@@ -187,10 +227,12 @@ int main(int argc, char** argv) {
   app.add_flag("--isolated", o.isolated, "HRest: each phone on its own labelled segments");
   app.add_option("-l", o.label, "with --isolated: only this phone")->type_name("PHONE");
   app.add_option("-i", o.max_iterations, "with --isolated: maximum iterations")->capture_default_str()->check(CLI::Range(1, 1000));
-  app.add_option("-e", o.epsilon, "with --isolated: convergence, absolute change of the average log likelihood per segment (HRest's)")
+  app.add_option("-e", o.convergence.epsilon,
+                 "with --isolated: convergence, change of the average log likelihood per segment, summed in float (HRest's)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e30));
-  app.add_option("--rel-e", o.relative_epsilon, "with --isolated: convergence instead by the relative change per frame")
+  app.add_flag("--exact-convergence", o.convergence.exact, "with --isolated: -e on the sum in double precision (not HRest's)");
+  app.add_option("--rel-e", o.convergence.relative_epsilon, "with --isolated: convergence instead by the relative change per frame")
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--rounded-segments", o.rounded_segments, "with --isolated: segments without the frame their label ends in");
   app.add_option("-w", o.mix_floor, "mixture weight floor (HTK's; one Gaussian per state has weight 1)")->check(CLI::Range(0.0, 1e30));

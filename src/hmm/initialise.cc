@@ -61,6 +61,38 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
   return best;
 }
 
+// The score of a segment's path as HInit's single-precision Viterbi sums it: the model's values
+// as floats, DOutP's float sum (from a float gConst), each transition's log and each frame's
+// output added in float. HInit's convergence is decided on these numbers.
+float htk_path_score(const ModelSet& set, const Model& m, const Segment& seg, const std::vector<int>& path) {
+  const Transitions& tr = set.transitions[m.trans];
+  const std::size_t D = static_cast<std::size_t>(set.vecsize());
+  const int n = static_cast<int>(m.states.size());
+  std::vector<float> gconst(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    const State& s = set.states[m.states[j]];
+    float sum = static_cast<float>(static_cast<double>(D) * std::log(2 * 3.14159265358979));  // HTK's TPI
+    for (std::size_t d = 0; d < D; ++d) sum += static_cast<float>(std::log(static_cast<double>(static_cast<float>(s.var[d]))));
+    gconst[static_cast<std::size_t>(j)] = sum;
+  }
+  auto outp = [&](int j, const float* x) {
+    const State& s = set.states[m.states[j]];
+    float sum = gconst[static_cast<std::size_t>(j)];
+    for (std::size_t d = 0; d < D; ++d) {
+      const float xmm = x[d] - static_cast<float>(s.mean[d]);
+      sum += xmm * xmm / static_cast<float>(s.var[d]);
+    }
+    return static_cast<float>(-0.5 * sum);
+  };
+  auto log_a = [&](int i, int j) { return static_cast<float>(std::log(tr.at(i, j))); };
+  float p = log_a(0, path.front() + 1) + outp(path.front(), seg.feats->frame(seg.first));
+  for (std::size_t t = 1; t < path.size(); ++t) {
+    const float best = log_a(path[t - 1] + 1, path[t] + 1) + p;
+    p = best + outp(path[t], seg.feats->frame(seg.first + t));
+  }
+  return log_a(path.back() + 1, n + 1) + p;
+}
+
 // HTK's SetVFloor: the set's varFloor1 where it has one, else the minimum variance.
 double floor_of(const std::vector<double>* vfloor, double min_variance, std::size_t d) { return vfloor ? (*vfloor)[d] : min_variance; }
 
@@ -147,7 +179,7 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
     for (std::size_t t = 0; t < L; ++t) paths[k][t] = std::min(n - 1, static_cast<int>(static_cast<float>(t) / per_state));
   }
   estimate(set, m, usable, paths, o, false);
-  double previous = kNegInf, previous_per_frame = kNegInf;
+  ConvergenceTest test(o.convergence);
   for (int it = 1; it <= o.max_iterations; ++it) {
     double total = 0;
     std::vector<std::vector<int>> next(usable.size());
@@ -158,19 +190,17 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
         continue;
       }
       total += ll;
+      test.add_segment(o.convergence.exact ? ll : htk_path_score(set, m, usable[k], next[k]));
     }
     r.iterations = it;
     r.log_likelihood_per_frame = total / static_cast<double>(r.frames);
     r.history.push_back(r.log_likelihood_per_frame);
-    const double per_segment = total / static_cast<double>(usable.size());
-    const bool converged = it > 1 && (o.relative_epsilon > 0 ? std::abs(r.log_likelihood_per_frame - previous_per_frame) <=
-                                                                   o.relative_epsilon * std::abs(previous_per_frame)
-                                                             : std::abs(per_segment - previous) < o.epsilon);
+    const bool converged = test.end_pass(static_cast<long long>(usable.size()), r.log_likelihood_per_frame);
+    r.per_segment.push_back(test.average());
     if (converged) break;  // HInit keeps the models of the pass before
     paths = std::move(next);
     estimate(set, m, usable, paths, o, true);
-    previous = per_segment;
-    previous_per_frame = r.log_likelihood_per_frame;
+    ++r.updates;
   }
   return r;
 }

@@ -130,7 +130,7 @@ std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const 
 }
 
 IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments, const UpdateOptions& update,
-                                   int max_iterations, double epsilon, double relative_epsilon, const Beam& beam) {
+                                   int max_iterations, const Convergence& convergence, const Beam& beam) {
   IsolatedReport r;
   const Model& m = set.models[model];
   const int need = std::max(1, static_cast<int>(m.states.size()));  // HRest: a frame per emitting state
@@ -146,26 +146,27 @@ IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<S
     throw Error("phone " + m.name + ": " + std::to_string(usable.size()) + " usable examples, fewer than the " +
                 std::to_string(update.min_examples) + " required (-m)");
   const std::vector<int> seq{model};
-  double previous = 0, previous_per_frame = 0;
+  ConvergenceTest test(convergence);
   for (int it = 1; it <= max_iterations; ++it) {
     const ForwardBackward fb(set);
     Accumulators acc(set);
-    for (const Segment& s : usable)
-      if (!with_beam(fb, *s.feats, s.first, s.last, seq, beam, acc)) acc.failed += 1;
+    for (const Segment& s : usable) {
+      const double before = acc.log_likelihood;
+      if (with_beam(fb, *s.feats, s.first, s.last, seq, beam, acc))
+        test.add_segment(acc.log_likelihood - before);
+      else
+        acc.failed += 1;
+    }
     if (acc.frames == 0) throw Error("phone " + m.name + ": no segment aligns to the model");
     update_models(set, acc, update);
     r.iterations = it;
     r.frames = acc.frames;
     r.log_likelihood_per_frame = acc.log_likelihood / static_cast<double>(acc.frames);
     r.history.push_back(r.log_likelihood_per_frame);
-    // HRest: the average log likelihood per segment used, against -e as an absolute change.
-    const double per_segment = acc.log_likelihood / static_cast<double>(acc.utterances);
-    const bool converged = it > 1 && (relative_epsilon > 0 ? std::abs(r.log_likelihood_per_frame - previous_per_frame) <=
-                                                                 relative_epsilon * std::abs(previous_per_frame)
-                                                           : std::abs(per_segment - previous) < epsilon);
-    previous = per_segment;
-    previous_per_frame = r.log_likelihood_per_frame;
-    if (converged) break;
+    // HRest: the average log likelihood per segment used (and it updates on the converged pass too)
+    r.converged = test.end_pass(acc.utterances, r.log_likelihood_per_frame);
+    r.per_segment.push_back(test.average());
+    if (r.converged) break;
   }
   return r;
 }

@@ -4,8 +4,8 @@
 // segmental_kmeans — HInit: a phone's segments are cut uniformly among the emitting states
 // (means and variances; the prototype's transitions stay for the first alignment), then
 // re-aligned by Viterbi and re-estimated — means, variances, transitions — until the average
-// log likelihood per segment changes by less than epsilon (HTK's -e: absolute; the converged
-// pass updates nothing, as in HInit) or max_iterations pass. Segments shorter than the
+// log likelihood per segment changes by less than -e as HInit decides it (convergence.h; the
+// converged pass updates nothing, as in HInit) or max_iterations pass. Segments shorter than the
 // model's emitting states are skipped. The variance floor is the set's varFloor1 if it has
 // one, else min_variance (HTK's SetVFloor).
 //
@@ -16,25 +16,27 @@
 #include <string>
 #include <vector>
 
+#include "glossa/hmm/convergence.h"
 #include "glossa/hmm/model_set.h"
 #include "glossa/hmm/segments.h"
 
 namespace glossa::hmm {
 
 struct InitOptions {
-  int max_iterations = 20;      // HInit -i
-  double epsilon = 1e-4;        // HInit -e: absolute change of the average log likelihood per segment
-  double relative_epsilon = 0;  // > 0: stop instead when the log likelihood per frame changes by less than this, relative
-  int min_examples = 3;         // HInit -m
-  double min_variance = 0;      // -v, when the set has no varFloor1
+  int max_iterations = 20;  // HInit -i
+  Convergence convergence;  // HInit -e
+  int min_examples = 3;     // HInit -m
+  double min_variance = 0;  // -v, when the set has no varFloor1
 };
 
 struct InitReport {
-  int iterations = 0;
+  int iterations = 0;  // Viterbi passes
+  int updates = 0;     // re-estimations: the passes before the one that converged, or all of them
   double log_likelihood_per_frame = 0;
   long long frames = 0;
   int segments = 0;
   std::vector<double> history;        // log likelihood per frame of each Viterbi pass
+  std::vector<double> per_segment;    // its average log likelihood per segment, as HInit prints it
   std::vector<std::string> warnings;  // skipped segments
 };
 

@@ -8,14 +8,14 @@
 //
 // isolated_reestimate — HRest: one model re-estimated on its own segments (those with at least
 // a frame per emitting state) until the average log likelihood per segment changes by less
-// than epsilon (HRest's -e, absolute), or with relative_epsilon > 0 until the log likelihood
-// per frame changes by less than that, relative.
+// than -e as HRest decides it (convergence.h), or max_iterations pass.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "glossa/hmm/accumulators.h"
+#include "glossa/hmm/convergence.h"
 #include "glossa/hmm/model_update.h"
 #include "glossa/hmm/segments.h"
 #include "glossa/hmm/training_data.h"
@@ -39,14 +39,16 @@ std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const 
                                                      std::vector<double>* per_utterance = nullptr);
 
 struct IsolatedReport {
-  int iterations = 0;
+  int iterations = 0;  // each one an update, the one that converged too (HRest's)
+  bool converged = false;
   double log_likelihood_per_frame = 0;
   long long frames = 0;
-  std::vector<double> history;  // log likelihood per frame after each iteration
+  std::vector<double> history;      // log likelihood per frame after each iteration
+  std::vector<double> per_segment;  // its average log likelihood per segment, as HRest prints it
   std::vector<std::string> warnings;
 };
 
 IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<Segment>& segments, const UpdateOptions& update,
-                                   int max_iterations, double epsilon, double relative_epsilon, const Beam& beam);
+                                   int max_iterations, const Convergence& convergence, const Beam& beam);
 
 }  // namespace glossa::hmm
