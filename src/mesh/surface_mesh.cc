@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/mesh/surface_mesh.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
@@ -98,6 +99,11 @@ Mesh from_arrays(const MeshArrays& a, const std::string& name) {
 void write_mesh(const std::string& path, const Mesh& mesh) {
   const std::string ext = extension_of(path);
   if (ext != "off" && ext != "obj" && ext != "ply") throw Error(path, "", "mesh files are .off, .obj or .ply");
+  // A device or FIFO (/dev/null) is written in place: a rename over it would replace it.
+  if (struct stat st {}; ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    if (!CGAL::IO::write_polygon_mesh(path, mesh, CGAL::parameters::stream_precision(10))) throw Error(path, "", "cannot write the mesh");
+    return;
+  }
   std::filesystem::path target(path);
   std::string tmp = (target.parent_path() / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "." + ext)).string();
   if (target.parent_path().empty()) tmp = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "." + ext;

@@ -80,6 +80,14 @@ AtomicFile::AtomicFile(std::string path, bool binary) : path_(std::move(path)) {
     file_ = stdout;
     return;
   }
+  // A device, a FIFO or a socket (/dev/null, /dev/stdout, a named pipe) is written as it is:
+  // renaming a temporary over it would put a plain file in its place.
+  if (struct stat st {}; ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    direct_ = true;
+    file_ = std::fopen(path_.c_str(), binary ? "wb" : "w");
+    if (!file_) throw Error(path_, "", std::string("cannot open: ") + std::strerror(errno));
+    return;
+  }
   std::string dir = ".";
   std::string base = path_;
   if (auto slash = path_.rfind('/'); slash != std::string::npos) {
@@ -116,6 +124,10 @@ AtomicFile::AtomicFile(std::string path, bool binary) : path_(std::move(path)) {
 
 AtomicFile::~AtomicFile() {
   if (is_stdout_ || committed_) return;
+  if (direct_) {
+    if (file_) std::fclose(file_);
+    return;
+  }
   if (file_) std::fclose(file_);
   std::remove(temp_.c_str());
   release_temporary(temp_slot_);
@@ -132,6 +144,13 @@ void AtomicFile::commit() {
   if (is_stdout_) {
     committed_ = true;
     if (failed_) throw Error(path_, "", "write failed");
+    return;
+  }
+  if (direct_) {
+    committed_ = true;
+    const bool closed = std::fclose(file_) == 0;
+    file_ = nullptr;
+    if (failed_ || !closed) throw Error(path_, "", "write failed");
     return;
   }
   int close_status = std::fclose(file_);

@@ -4,7 +4,8 @@
 // AtomicFile writes to a temporary name beside the target and renames it over the target on
 // commit(); if it is destroyed without commit() (an exception, an early return) the temporary
 // is removed, so a failed run never leaves a half-written file. The path "-" means stdout,
-// which is written directly (a pipe cannot be taken back). SIGINT, SIGTERM, SIGHUP and SIGPIPE
+// which is written directly (a pipe cannot be taken back), as are devices and FIFOs
+// (/dev/null, /dev/stdout, a named pipe), which a rename would replace with a plain file. SIGINT, SIGTERM, SIGHUP and SIGPIPE
 // remove the temporaries of the files being written before the program dies of the signal.
 #pragma once
 
@@ -34,6 +35,7 @@ class AtomicFile {
   std::string temp_;
   std::FILE* file_ = nullptr;
   bool is_stdout_ = false;
+  bool direct_ = false;  // a device or FIFO: written in place
   bool failed_ = false;
   bool committed_ = false;
   int temp_slot_ = -1;  // in the signal handler's list of temporaries
