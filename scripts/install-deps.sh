@@ -27,17 +27,38 @@ packages=(
 # The viewer's npm packages need node and npm; Debian's unless a newer node is already there.
 command -v npm >/dev/null || packages+=(nodejs npm)
 
-missing=()
-for p in "${packages[@]}"; do
-  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
-  [ "$status" = installed ] || missing+=("$p")
-done
-[ ${#missing[@]} -eq 0 ] && exit 0
+# A one-node Grid Engine for the cluster tests. Its packages need a mailx: mailutils is installed
+# first, or apt pulls in exim4, whose set-up fails on machines without an init system; and its
+# cell is made at install from the answers preseeded here (this host as the master).
+grid_engine=(gridengine-master gridengine-exec gridengine-client)
+
+missing_of() {
+  local p status
+  for p in "$@"; do
+    status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+    [ "$status" = installed ] || echo "$p"
+  done
+}
+mapfile -t missing < <(missing_of "${packages[@]}")
+mapfile -t missing_ge < <(missing_of mailutils "${grid_engine[@]}")
+[ ${#missing[@]} -eq 0 ] && [ ${#missing_ge[@]} -eq 0 ] && exit 0
 
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
-echo "install-deps: installing ${missing[*]}" >&2
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+if [ ${#missing_ge[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing_ge[*]}" >&2
+  $sudo apt-get install -y -qq --no-install-recommends mailutils >/dev/null
+  for p in gridengine-common gridengine-client gridengine-master; do
+    printf '%s shared/gridengineconfig boolean true\n%s shared/gridenginecell string default\n%s shared/gridenginemaster string %s\n' \
+      "$p" "$p" "$p" "$(hostname)"
+  done | $sudo debconf-set-selections
+  $sudo apt-get install -y -qq --no-install-recommends "${grid_engine[@]}" >/dev/null 2>&1 ||
+    { echo "install-deps: Grid Engine did not install (apt-get install ${grid_engine[*]})" >&2; exit 1; }
+fi
 # SPDX-License-Identifier: GPL-3.0-or-later

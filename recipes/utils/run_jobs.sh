@@ -7,17 +7,23 @@
 # Runs COMMAND N times with every "JOB" in LOG and in the arguments replaced by the job
 # number; each job's stdout and stderr go to its LOG, between a header (the command, where and
 # when it started) and a footer (its exit status and when it ended), as Kaldi writes them.
-# Waits for all; if any failed, prints which and their logs and exits 1. A recipe chooses the
-# backend in its cmd.sh or with --cmd "recipes/utils/run_jobs.sh --backend slurm --mem 2G".
+# Waits for all; if any failed, prints which and their logs and exits 1. A job has succeeded
+# only if it wrote its status file (0) as its last act: a job the scheduler cancelled, killed
+# or lost has none, whatever the scheduler's own exit code says. A recipe chooses the backend
+# in its cmd.sh or with --cmd "recipes/utils/run_jobs.sh --backend slurm --mem 2G".
 #
 # Options:
-#   --backend local|slurm   local: background processes here [local]; slurm: one array job
-#                           (sbatch --array), its status polled with squeue
-#   --max-jobs-run K        at most K jobs at once (local: here; slurm: --array=...%K) [all]
-#   --num-threads T         CPUs per job (slurm: --cpus-per-task) [1]
-#   --mem SIZE              memory per job, e.g. 2G (slurm: --mem) [the cluster's default]
-#   --time LIMIT            wall time per job, e.g. 1:00:00 (slurm: --time) [the cluster's]
-#   --partition NAME        Slurm partition (-p) [the cluster's default]
+#   --backend local|slurm|sge  local: background processes here [local]; slurm: one array
+#                           job (sbatch --array), its status polled with squeue; sge: one
+#                           Grid Engine array job (qsub -t 1-N -sync y)
+#   --max-jobs-run K        at most K jobs at once (local: here; slurm: --array=...%K;
+#                           sge: -tc K) [all]
+#   --num-threads T         CPUs per job (slurm: --cpus-per-task; sge: -pe smp T) [1]
+#   --mem SIZE              memory per job, e.g. 2G (slurm: --mem; sge: -l mem_free=SIZE)
+#                           [the cluster's default]
+#   --time LIMIT            wall time per job, e.g. 1:00:00 (slurm: --time; sge: -l h_rt)
+#                           [the cluster's]
+#   --partition NAME        Slurm partition (-p) or Grid Engine queue (-q) [the cluster's default]
 #   --poll SECONDS          how often the Slurm backend looks at its jobs [1]
 set -euo pipefail
 usage() { sed -n '4,5p' "$0" | sed 's/^# *//' >&2; exit 2; }
@@ -36,7 +42,7 @@ while [ $# -gt 0 ]; do
     *) break ;;
   esac
 done
-case "$backend" in local|slurm) ;; *) echo "$0: --backend must be local or slurm, not '$backend'" >&2; exit 2 ;; esac
+case "$backend" in local|slurm|sge) ;; *) echo "$0: --backend must be local, slurm or sge, not '$backend'" >&2; exit 2 ;; esac
 [[ "$max_jobs" =~ ^[0-9]+$ ]] || { echo "$0: --max-jobs-run takes a number" >&2; exit 2; }
 [[ "$threads" =~ ^[1-9][0-9]*$ ]] || { echo "$0: --num-threads takes a positive number" >&2; exit 2; }
 n=1
@@ -66,7 +72,7 @@ rm -rf "$status_dir"
 mkdir -p "$status_dir"
 {
   echo '#!/usr/bin/env bash'
-  echo 'j=${SLURM_ARRAY_TASK_ID:-$1}'
+  echo 'j=${SLURM_ARRAY_TASK_ID:-${SGE_TASK_ID:-$1}}'
   printf 'args=('; printf ' %q' "$@"; echo ' )'
   printf 'log=%q\n' "$log"
   printf 'status=%q/$j\n' "$status_dir"
@@ -117,6 +123,29 @@ case "$backend" in
     id=${id%%;*}
     # until Slurm holds none of the array's tasks
     while [ -n "$(squeue -h -j "$id" -o %i 2>/dev/null)" ]; do sleep "$poll"; done
+    ;;
+  sge)
+    name=$(basename "$log" .log)
+    name=${name//.JOB/}
+    name=${name//JOB/}
+    # a job name must not start with a digit
+    [[ "$name" =~ ^[A-Za-z] ]] || name=j$name
+    # -V: the jobs see this environment (PATH to the programs), as sbatch's jobs do; -cwd: here
+    opts=(-t "1-$n" -sync y -V -cwd -N "$name" -o /dev/null -e /dev/null -S /bin/bash)
+    [ "$max_jobs" -eq 0 ] || opts+=(-tc "$max_jobs")
+    [ "$threads" -eq 1 ] || opts+=(-pe smp "$threads")
+    [ -n "$mem" ] && opts+=(-l "mem_free=$mem")
+    [ -n "$time_limit" ] && opts+=(-l "h_rt=$time_limit")
+    [ -n "$partition" ] && opts+=(-q "$partition")
+    # -sync y waits for every task; its exit code reflects the scheduler, not always the task
+    # (a task removed by qdel gives 0), so only the status files decide below
+    rc=0
+    qsub "${opts[@]}" "$script" > "$status_dir/qsub.out" 2> "$status_dir/qsub.err" || rc=$?
+    echo "$rc" > "$status_dir/qsub.rc"
+    if ! grep -q 'has been submitted' "$status_dir/qsub.out"; then
+      echo "$0: qsub refused the jobs of $log: $(cat "$status_dir/qsub.err" "$status_dir/qsub.out" | tr '\n' ' ')" >&2
+      exit 1
+    fi
     ;;
 esac
 # A job without a status file never finished: cancelled, killed, or its node lost.
