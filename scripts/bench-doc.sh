@@ -8,14 +8,15 @@ tsv="$root/docs/bench.tsv"
 cat <<'TEXT'
 # Benchmarks
 
-`make bench` runs `bench/*.bench` (`make bench BENCH=NAME` runs `bench/NAME.bench` alone).
-Each compares a glossa program with the reference tool Debian ships on the same input where
-there is one, first checking that both give the same numbers, and records one row in
-[bench.tsv](bench.tsv); this page's table is written from that file. Times are the best of
-several runs of whole commands. The machines are shared and noisy, so read the ratio
-(glossa / reference: below 1 is faster), not the seconds; where valgrind is installed,
-`ema2feat` also counts instructions with callgrind, which repeat exactly whatever else the
-machine is doing.
+`make bench` runs `bench/*.bench` (`make bench BENCH=NAME` runs `bench/NAME.bench` alone). Each
+compares a glossa program with the reference tool Debian ships on the same input where there is one,
+first checking that both give the same numbers, and records one row in [bench.tsv](bench.tsv); this
+page's table is written from that file.
+
+Times are the best of several runs of whole commands. The machines are shared and noisy, so read the
+ratio (glossa / reference: below 1 is faster), not the seconds; where valgrind is installed,
+`ema2feat` also counts instructions with callgrind, which repeat exactly whatever else the machine
+is doing.
 
 TEXT
 sed -n 's/^# last run \(.*\)$/Last run: \1./p' "$tsv"

@@ -43,6 +43,7 @@ out=$root/docs/emasynth-calibration.md
   echo "Made by \`scripts/emasynth-calibration.sh${vtl:+ CORPUS VTL-CORPUS}\` ($(date -u +%Y-%m-%d)). The virtual speaker is SYNTHETIC"
   echo "(emasynth, recipes/mandarin/conf/articulation.conf)${vtl:+, and so is the VocalTractLab speaker (the virtual EMA of its simulated tract, docs/corpus.md)}; the others are the real samples in"
   echo "../shared/data/ema, one to three utterances each, in glossa's frame (mm, x anterior, y up)."
+  echo
   echo "Positions: mean, sd, 5th/95th percentile. band90: the frequency below which 90 % of a"
   echo "channel's mean-removed power lies. Speed: median and 95th percentile of the sensor's 2-D"
   echo "speed (mm/s). Origins differ between corpora (each has its own reference), so compare"

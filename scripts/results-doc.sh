@@ -98,7 +98,9 @@ for f in profile volume tracks; do cp "$exp/anim/$id/$f.png" "$root/docs/img/res
     echo "On the first speaker the tongue tracks are generated from the phone labels alone (emasynth),"
     echo "and the speech (espeak-ng) is made from the same labels by another program: the speech says"
     echo "nothing about the tongue that the phones and their times do not, so what the acoustics add"
-    echo "there is what the alignment already knew. On the VocalTractLab speaker one tract makes both:"
+    echo "there is what the alignment already knew."
+    echo
+    echo "On the VocalTractLab speaker one tract makes both:"
     echo "its gestures overlap and its tongue moves by its own dynamics, and the spectrum is that"
     echo "tongue's. The triphone gain measures how much context-dependent coarticulation the tracks"
     echo "hold; the acoustic gain how much of the tongue the speech carries beyond its phones."

@@ -63,6 +63,13 @@ switches_of_page() {
   [ "$status" -eq 1 ] || fail "process words in the product: $output"
 }
 
+@test "no paragraph, list item or table cell in docs/ is over 600 characters" {
+  cd "$GLOSSA_SOURCE"
+  run /usr/bin/python3 tests/support/long_paragraphs.py 600 $(git ls-files 'docs/*.md')
+  assert_success
+  assert_output ""
+}
+
 @test "docs/bench.md is the table make bench wrote into docs/bench.tsv: one row per benchmark, each with its rerun command" {
   cd "$GLOSSA_SOURCE"
   diff <(scripts/bench-doc.sh) docs/bench.md || fail "docs/bench.md differs from scripts/bench-doc.sh's table of docs/bench.tsv"
