@@ -100,7 +100,7 @@ void write_mesh(const std::string& path, const Mesh& mesh) {
   const std::string ext = extension_of(path);
   if (ext != "off" && ext != "obj" && ext != "ply") throw Error(path, "", "mesh files are .off, .obj or .ply");
   // A device or FIFO (/dev/null) is written in place: a rename over it would replace it.
-  if (struct stat st {}; ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+  if (struct stat st{}; ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
     if (!CGAL::IO::write_polygon_mesh(path, mesh, CGAL::parameters::stream_precision(10))) throw Error(path, "", "cannot write the mesh");
     return;
   }

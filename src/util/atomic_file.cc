@@ -82,7 +82,7 @@ AtomicFile::AtomicFile(std::string path, bool binary) : path_(std::move(path)) {
   }
   // A device, a FIFO or a socket (/dev/null, /dev/stdout, a named pipe) is written as it is:
   // renaming a temporary over it would put a plain file in its place.
-  if (struct stat st {}; ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+  if (struct stat st{}; ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
     direct_ = true;
     file_ = std::fopen(path_.c_str(), binary ? "wb" : "w");
     if (!file_) throw Error(path_, "", std::string("cannot open: ") + std::strerror(errno));
