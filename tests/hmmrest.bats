@@ -116,10 +116,19 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
 
 @test "a beam too narrow skips utterances with a warning; -t f i l widens it until they fit" {
   make_hmm_data
-  run hmmrest -t 1e-9 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/b" "$D/list"
+  run hmmrest -t 1e-9 --forward-beam -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/b" "$D/list"
   assert_success
   assert_output --partial "within the beam; skipped"
-  run hmmrest -t 1e-9 20 400 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/b" "$D/list"
+  run hmmrest -t 1e-9 20 400 --forward-beam -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/b" "$D/list"
+  assert_success
+  assert_output --partial "200 utterances (0 skipped)"
+  # HERest's beam: its band closes on every utterance, and none is left to train on
+  run hmmrest -t 1e-9 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/c" "$D/list"
+  assert_failure 1
+  assert_output --partial "within the beam; skipped"
+  assert_output --partial "no utterance could be aligned"
+  [ ! -e "$T/c/hmmdefs" ]
+  run hmmrest -t 1e-9 20 400 -H "$H0" -S "$D/train.scp" -I "$D/train.mlf" -M "$T/c" "$D/list"
   assert_success
   assert_output --partial "200 utterances (0 skipped)"
 }
@@ -263,4 +272,22 @@ htk_corpus() {
     hmmrest --isolated -i 5 -e 0.001 -S train.scp -I mono.mlf -l $P -M "$T/r5" "$T/i5/$P" 2>&1 | iterations $P >> "$T/r5.n"
   done
   diff <(htk_iterations hrest-i5-after-i5_iterations) <(sort "$T/r5.n")
+}
+
+@test "HERest's beam: pruned on the backward pass, utterance 88 loses no more than HERest does" {
+  C="$BATS_FILE_TMPDIR/htk"
+  htk_full_corpus "$C"
+  cd "$C"
+  # the monophones HERest's first pass starts from: HInit, then HRest, per phone
+  hmminit -H proto -S train.scp -I mono.mlf -M "$T/h0" monolist 2>/dev/null
+  hmmrest --isolated -H "$T/h0/hmmdefs" -S train.scp -I mono.mlf -M "$T/h1" monolist 2>/dev/null
+  grep -x 'feat/utt088.htk' train.scp > "$T/u88.scp"
+  per_frame() { hmmrest -T 1 "$@" -H "$T/h1/hmmdefs" -S "$T/u88.scp" -I mono.mlf -M "$T/o" monolist 2>&1 | sed -n 's/.*utt088.htk: 672 frames, log likelihood per frame //p'; }
+  exact=$(per_frame)
+  backward=$(per_frame -t 250 150 1000)
+  forward=$(per_frame -t 250 150 1000 --forward-beam)
+  wide=$(per_frame -t 500)
+  echo "utterance 88: exact $exact, HERest's beam $backward, the forward beam $forward (HTK's files: HERest loses 0.037812 a frame)" >&3
+  # HERest on HTK's own HRest models: -7.788182 against -7.750370
+  awk -v e="$exact" -v b="$backward" -v f="$forward" -v w="$wide" 'BEGIN { exit !(e - b <= 0.037812 + 1e-4 && e - b < e - f && w == e) }'
 }

@@ -80,10 +80,11 @@ UpdateOptions UpdateSwitches::options() const {
 }
 
 void BeamSwitch::add_to(CLI::App& app) {
-  app.add_option("-t", values, "pruning beam f [increment limit], log units (0: none)")
+  app.add_option("-t", values, "pruning beam f [increment limit], log units (0: none), on the backward pass as HERest's")
       ->expected(1, 3)
       ->allow_extra_args(true)
       ->type_name("F [I L]");
+  app.add_flag("--forward-beam", forward, "-t prunes the forward pass instead (glossa's beam, not HERest's)");
 }
 
 Beam BeamSwitch::beam() const {
@@ -94,6 +95,7 @@ Beam BeamSwitch::beam() const {
     b.inc = values[1];
     b.limit = values[2];
   }
+  b.kind = forward ? BeamKind::forward : BeamKind::backward;
   for (double v : values)
     if (v < 0) throw CLI::ValidationError("-t", "beam values must not be negative");
   return b;

@@ -45,6 +45,7 @@ struct UpdateSwitches {
 // -t f [i l]
 struct BeamSwitch {
   std::vector<double> values;
+  bool forward = false;
   void add_to(CLI::App& app);
   Beam beam() const;
 };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "glossa/hmm/segments.h"
 #include "glossa/util/error.h"
 
 namespace glossa::hmm {
@@ -31,7 +32,7 @@ ForwardBackward::LogTransitions::LogTransitions(const Transitions& t) : n(t.n) {
   }
 }
 
-ForwardBackward::ForwardBackward(const ModelSet& set) : set_(set) {
+ForwardBackward::ForwardBackward(const ModelSet& set, BeamKind kind) : set_(set), kind_(kind) {
   for (const Transitions& t : set.transitions) log_trans_.emplace_back(t);
   for (const State& s : set.states) {
     gconst_.push_back(s.gconst());
@@ -44,7 +45,7 @@ ForwardBackward::ForwardBackward(const ModelSet& set) : set_(set) {
 namespace {
 
 // One model's place in the composite: its emitting states occupy [offset, offset + n).
-struct Segment {
+struct ModelSpan {
   const ForwardBackward::LogTransitions* lt;
   int trans;  // pool index of its matrix
   int n;      // emitting states
@@ -63,6 +64,113 @@ double log_sum_shares(double* x, int k, double& top, double& total) {
   return top + std::log(total);
 }
 
+// HERest's beam (HFB.c's SetBeta): a backward pass that keeps, at each frame, the run of models
+// [lo[t], hi[t]] whose best state's log beta is within `width` of the frame's best, cut from
+// the run's edges, and no later than the models' shortest durations allow from the start (the
+// taper; as HERest, the frame's best is taken before the taper cuts). The output probabilities
+// it needs are left in logb. Returns false if the band closes: no path within the beam.
+template <class Density>
+bool beta_band(const std::vector<ModelSpan>& seg, std::size_t T, std::size_t S, double width, const std::vector<int>& shortest,
+               const Density& log_density, std::vector<double>& logb, std::vector<std::size_t>& blo, std::vector<std::size_t>& bhi,
+               std::vector<double>& terms) {
+  const std::size_t Q = seg.size();
+  // HERest's taper (SetBeamTaper): at frame t, no model later than first_after[t] (the models
+  // before it have their shortest durations in t frames) and none earlier than last_before[t]
+  // (the same towards the end); tees take no frame
+  std::vector<std::size_t> latest(T), earliest(T);
+  {
+    std::size_t q = 0, i = 0;
+    long d = shortest[0];
+    for (std::size_t t = 0; t < T; ++t) {
+      while (static_cast<long>(i) == d) {
+        i = 0;
+        d = q + 1 < Q ? shortest[++q] : -1;
+      }
+      latest[t] = q;
+      ++i;
+    }
+    q = Q - 1, i = 0, d = shortest[Q - 1];
+    for (std::size_t t = T; t-- > 0;) {
+      while (static_cast<long>(i) == d) {
+        i = 0;
+        d = q > 0 ? shortest[--q] : -1;
+      }
+      earliest[t] = q;
+      ++i;
+    }
+  }
+  std::vector<double> cur(S, kNegInf), nxt(S, kNegInf), best_in(Q, kNegInf), xB(Q), eB(Q + 1);
+  double top = 0, total = 0;
+  std::size_t nlo = 0, nhi = 0;  // frame t+1's band
+  bool have_next = false;
+  for (std::size_t t = T; t-- > 0;) {
+    // the run to compute: frame t+1's band and one model earlier (its exit leads into the band),
+    // and past each model there that can be skipped (a tee) the one before it; at the last
+    // frame, every model from the taper's earliest
+    std::size_t hi = Q - 1, lo = earliest[t];
+    if (have_next) {
+      hi = nhi;
+      lo = nlo == 0 ? 0 : earliest[t] >= nlo ? earliest[t] : nlo - 1;
+      while (lo > 0 && (seg[lo].log_tee > kNegInf || shortest[lo - 1] == 0)) --lo;
+    }
+    // entries before frame t+1, from frame t+1's betas (tees straight through)
+    eB[Q] = kNegInf;
+    for (std::size_t q = Q; q-- > 0;) {
+      const ModelSpan& g = seg[q];
+      xB[q] = q + 1 < Q ? eB[q + 1] : (t + 1 == T ? 0.0 : kNegInf);
+      int k = 0;
+      terms[k++] = g.log_tee + xB[q];
+      if (have_next && q >= nlo && q <= nhi)
+        for (int j = 1; j <= g.n; ++j) {
+          const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
+          if (nxt[s] > kNegInf) terms[k++] = g.lt->at(0, j) + logb[(t + 1) * S + s] + nxt[s];
+        }
+      eB[q] = log_sum_shares(terms.data(), k, top, total);
+    }
+    double gmax = kNegInf;
+    for (std::size_t q = lo; q <= hi; ++q) {
+      const ModelSpan& g = seg[q];
+      const ForwardBackward::LogTransitions& lt = *g.lt;
+      const bool onward = have_next && q >= nlo && q <= nhi;
+      best_in[q] = kNegInf;
+      for (int i = 1; i <= g.n; ++i) {
+        const std::size_t s = g.offset + static_cast<std::size_t>(i - 1);
+        int k = 0;
+        terms[k++] = lt.at(i, lt.n - 1) + xB[q];
+        if (onward)
+          for (int p = lt.succ_at[i - 1]; p < lt.succ_at[i]; ++p) {
+            const std::size_t sj = g.offset + static_cast<std::size_t>(lt.succ[p] - 1);
+            if (nxt[sj] > kNegInf) terms[k++] = lt.at(i, lt.succ[p]) + logb[(t + 1) * S + sj] + nxt[sj];
+          }
+        cur[s] = log_sum_shares(terms.data(), k, top, total);
+        best_in[q] = std::max(best_in[q], cur[s]);
+      }
+      gmax = std::max(gmax, best_in[q]);
+    }
+    if (!(gmax > kNegInf)) return false;
+    if (have_next) {  // HERest prunes every frame but the last
+      while (hi > lo && gmax - best_in[hi] > width) --hi;
+      while (hi > lo && latest[t] < hi) --hi;
+      if (latest[t] < hi) return false;
+      while (gmax - best_in[lo] > width)
+        if (++lo > hi) return false;
+    }
+    // the frame's output probabilities, for the band (the next frame back and the forward pass)
+    for (std::size_t q = lo; q <= hi; ++q)
+      for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) logb[t * S + s] = log_density(t, s);
+    // frame t+1's betas are done with; frame t's outside the band are no paths
+    if (have_next)
+      for (std::size_t q = nlo; q <= nhi; ++q)
+        for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) nxt[s] = kNegInf;
+    for (std::size_t q = lo; q <= hi; ++q)
+      for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) nxt[s] = cur[s];
+    blo[t] = nlo = lo;
+    bhi[t] = nhi = hi;
+    have_next = true;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last,
@@ -76,10 +184,14 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   if (last <= first || models.empty()) return std::nullopt;
   const std::size_t T = last - first, Q = models.size();
   const std::size_t D = static_cast<std::size_t>(set_.vecsize());
-  const double width = beam > 0 ? std::min(beam, kDeepestPath) : kDeepestPath;
+  // With a beam, HERest's: the backward pass chooses the band, the forward runs inside it
+  // unpruned; or (BeamKind::forward) the forward pass prunes at the beam. Without one, the
+  // forward pass prunes at kDeepestPath below each frame's best.
+  const bool backward_beam = beam > 0 && kind_ == BeamKind::backward;
+  const double width = backward_beam ? std::numeric_limits<double>::infinity() : beam > 0 ? std::min(beam, kDeepestPath) : kDeepestPath;
 
   // The composite model: model q's emitting states occupy [offset, offset + n).
-  std::vector<Segment> seg(Q);
+  std::vector<ModelSpan> seg(Q);
   std::vector<int> pool_of;  // composite state -> pool state
   std::size_t S = 0, widest = 1;
   for (std::size_t q = 0; q < Q; ++q) {
@@ -110,7 +222,14 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   // nothing is computed, not even the state's output probability; LA and logb hold values
   // only inside it.
   std::vector<double> LA(T * S, kNegInf), logb(T * S), ent((T + 1) * (Q + 1), kNegInf);
-  std::vector<std::size_t> lo(T), hi(T);
+  std::vector<std::size_t> lo(T), hi(T), blo, bhi;
+  if (backward_beam) {
+    std::vector<int> shortest(Q);
+    for (std::size_t q = 0; q < Q; ++q) shortest[q] = min_duration(set_.transitions[static_cast<std::size_t>(seg[q].trans)]);
+    blo.resize(T);
+    bhi.resize(T);
+    if (!beta_band(seg, T, S, beam, shortest, log_density, logb, blo, bhi, terms)) return std::nullopt;
+  }
   ent[0] = 0.0;
   for (std::size_t q = 1; q <= Q; ++q) ent[q] = ent[q - 1] + seg[q - 1].log_tee;
   auto in_band = [&](std::size_t t, std::size_t q) { return q >= lo[t] && q <= hi[t]; };
@@ -127,10 +246,14 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
       qlo = std::min(qlo, lo[t - 1]);
       qhi = std::max(qhi, hi[t - 1]);
     }
+    if (backward_beam) {  // inside the backward pass's band only
+      qlo = std::max(qlo, blo[t]);
+      qhi = std::min(qhi, bhi[t]);
+    }
     if (qlo > qhi) return std::nullopt;
     double best = kNegInf;
     for (std::size_t q = qlo; q <= qhi; ++q) {
-      const Segment& g = seg[q];
+      const ModelSpan& g = seg[q];
       const LogTransitions& lt = *g.lt;
       const bool had = t > 0 && in_band(t - 1, q);
       const double* prev = had ? &LA[(t - 1) * S + g.offset] : nullptr;  // by state 1..n, from prev[0]
@@ -142,7 +265,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         const double pred = log_sum_shares(terms.data(), k, top, total);
         const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
         if (pred > kNegInf) {
-          logb[t * S + s] = log_density(t, s);
+          if (!backward_beam) logb[t * S + s] = log_density(t, s);  // else the band pass has it
           LA[t * S + s] = pred + logb[t * S + s];
           best = std::max(best, LA[t * S + s]);
         } else {
@@ -155,7 +278,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     for (std::size_t q = qlo; q <= qhi; ++q)
       for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) {
         double& v = LA[t * S + s];
-        if (v < best - width) v = kNegInf;
+        if (!backward_beam && v < best - width) v = kNegInf;
         if (v > kNegInf) {
           nlo = std::min(nlo, q);
           nhi = q;
@@ -167,7 +290,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     double* next = &ent[(t + 1) * (Q + 1)];
     next[0] = kNegInf;
     for (std::size_t q = 0; q < Q; ++q) {
-      const Segment& g = seg[q];
+      const ModelSpan& g = seg[q];
       const LogTransitions& lt = *g.lt;
       int k = 0;
       terms[k++] = next[q] + g.log_tee;
@@ -191,7 +314,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     // Exit and entry values around the boundary between frame t and t+1.
     eB[Q] = kNegInf;
     for (std::size_t q = Q; q-- > 0;) {
-      const Segment& g = seg[q];
+      const ModelSpan& g = seg[q];
       const LogTransitions& lt = *g.lt;
       xB[q] = q + 1 < Q ? eB[q + 1] : (t1 == T ? 0.0 : kNegInf);
       int k = 0;
@@ -203,7 +326,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     // Entries before frame t+1 and tees between t and t+1.
     const double* e = &ent[t1 * (Q + 1)];
     for (std::size_t q = 0; q < Q; ++q) {
-      const Segment& g = seg[q];
+      const ModelSpan& g = seg[q];
       if (e[q] == kNegInf) continue;
       const LogTransitions& lt = *g.lt;
       std::vector<double>& ta = acc.trans[static_cast<std::size_t>(g.trans)];
@@ -219,7 +342,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     const std::size_t t = t1 - 1;
     const float* x = feats.frame(first + t);
     for (std::size_t q = lo[t]; q <= hi[t]; ++q) {
-      const Segment& g = seg[q];
+      const ModelSpan& g = seg[q];
       const LogTransitions& lt = *g.lt;
       const int n = lt.n;
       std::vector<double>& ta = acc.trans[static_cast<std::size_t>(g.trans)];

@@ -37,7 +37,7 @@ Accumulators accumulate_embedded(const ModelSet& set, const std::vector<Utteranc
 std::vector<Accumulators> accumulate_embedded_chunks(const ModelSet& set, const std::vector<Utterance>& data, const Beam& beam, int threads,
                                                      std::size_t chunk_size, bool keep_chunks, std::vector<std::string>& warnings,
                                                      std::vector<double>* per_utterance) {
-  const ForwardBackward fb(set);
+  const ForwardBackward fb(set, beam.kind);
   // The utterances fall into a fixed number of chunks, each accumulated in order and the chunks
   // summed in order, whatever the number of threads: floating-point sums then come out the same
   // with -j 1 and -j 8, so a model does not depend on the machine it was trained on. A chunk is
@@ -148,7 +148,7 @@ IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<S
   const std::vector<int> seq{model};
   ConvergenceTest test(convergence);
   for (int it = 1; it <= max_iterations; ++it) {
-    const ForwardBackward fb(set);
+    const ForwardBackward fb(set, beam.kind);
     Accumulators acc(set);
     for (const Segment& s : usable) {
       const double before = acc.log_likelihood;

@@ -6,9 +6,14 @@
 // q+1's entry in no time, and a model with a_{1,N} > 0 (a "tee" model such as sp) can be
 // skipped. Probabilities are kept in logs, as HERest keeps them: a path far below a frame's
 // best that later becomes the only one left (a speaker at rest gives such peaked states) is
-// followed, not lost to underflow. The beam (HERest's -t) drops states whose forward
-// probability falls below the frame's best by more than `beam` in log units; without one, by
-// more than kDeepestPath.
+// followed, not lost to underflow.
+//
+// The beam (HERest's -t) is HERest's: a backward pass keeps at each frame the run of models
+// whose best state's log beta lies within `beam` of the frame's best (cut from the run's edges,
+// inside what the models' shortest durations allow), and the forward pass and the statistics
+// follow every path inside it. BeamKind::forward is glossa's other beam: states whose forward
+// probability falls more than `beam` below the frame's best are dropped. Without a beam, the
+// forward pass drops what falls more than kDeepestPath below.
 #pragma once
 
 #include <functional>
@@ -21,9 +26,11 @@
 
 namespace glossa::hmm {
 
+enum class BeamKind { backward, forward };
+
 class ForwardBackward {
  public:
-  explicit ForwardBackward(const ModelSet& set);
+  explicit ForwardBackward(const ModelSet& set, BeamKind kind = BeamKind::backward);
 
   // The beam when none is given: far below the paths that matter, and it keeps the work on
   // the likely alignments rather than on every state the label sequence could reach.
@@ -53,6 +60,7 @@ class ForwardBackward {
 
  private:
   const ModelSet& set_;
+  BeamKind kind_;
   std::vector<LogTransitions> log_trans_;
   std::vector<double> gconst_;
   std::vector<std::vector<double>> inv_var_;

@@ -16,6 +16,7 @@
 
 #include "glossa/hmm/accumulators.h"
 #include "glossa/hmm/convergence.h"
+#include "glossa/hmm/forward_backward.h"
 #include "glossa/hmm/model_update.h"
 #include "glossa/hmm/segments.h"
 #include "glossa/hmm/training_data.h"
@@ -23,9 +24,10 @@
 namespace glossa::hmm {
 
 struct Beam {
-  double width = 0;  // log units; 0 = no pruning
-  double inc = 0;    // widen by this on failure ...
-  double limit = 0;  // ... up to this
+  double width = 0;                    // log units; 0 = no pruning
+  double inc = 0;                      // widen by this on failure ...
+  double limit = 0;                    // ... up to this
+  BeamKind kind = BeamKind::backward;  // HERest's, or glossa's forward beam (forward_backward.h)
 };
 
 // per_utterance, if given, receives each utterance's log likelihood (NaN if skipped).

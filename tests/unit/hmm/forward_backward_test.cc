@@ -110,6 +110,34 @@ TEST(ForwardBackward, MatchesBruteForceWithTeeModels) {
   }
 }
 
+// HERest's beam, wide enough to keep every model it can reach: the exact sums, tees included;
+// the forward beam likewise. A narrow backward beam still sums to its frames.
+TEST(ForwardBackward, BackwardBeamWideIsExactAndNarrowStaysConsistent) {
+  ModelSet set = small_set();
+  io::ParamFile f;
+  f.dim = 1;
+  f.data = {0.3f, 1.9f, 2.2f, 1.0f, -0.8f, 2.9f, 3.1f};
+  for (std::vector<int> seq : {std::vector<int>{0, 1, 2}, std::vector<int>{0, 2}, std::vector<int>{1, 0, 1, 2, 1}}) {
+    Brute b = brute_force(set, seq, f.data);
+    for (BeamKind kind : {BeamKind::backward, BeamKind::forward}) {
+      ForwardBackward fb(set, kind);
+      Accumulators acc(set);
+      auto ll = fb.accumulate(f, 0, f.frames(), seq, 1e6, acc);
+      ASSERT_TRUE(ll);
+      EXPECT_NEAR(*ll, std::log(b.total), 1e-10);
+      for (std::size_t s = 0; s < set.states.size(); ++s) EXPECT_NEAR(acc.occ[s], b.occ[s] / b.total, 1e-10) << s;
+    }
+    ForwardBackward narrow(set, BeamKind::backward);
+    Accumulators acc(set);
+    if (auto ll = narrow.accumulate(f, 0, f.frames(), seq, 1e-9, acc)) {
+      EXPECT_LE(*ll, std::log(b.total) + 1e-10);
+      double occ = 0;
+      for (double o : acc.occ) occ += o;
+      EXPECT_NEAR(occ, static_cast<double>(f.frames()), 1e-9);
+    }
+  }
+}
+
 TEST(ForwardBackward, ImpossibleAlignmentIsReportedNotGuessed) {
   ModelSet set = small_set();
   io::ParamFile f;
