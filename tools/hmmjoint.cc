@@ -46,7 +46,7 @@ int run(const Options& o, int argc, char** argv) {
     throw Error(o.acoustic_scp, "",
                 "lists " + std::to_string(acoustic.size()) + " acoustic files for " + std::to_string(data.size()) + " feature files (-S)");
   const io::ParamReadOptions read{o.data.byte_order()};
-  const hmm::ForwardBackward fb(set);
+  const hmm::ForwardBackward fb(set, o.beam.beam().kind);
   std::optional<hmm::JointAccumulators> acc;
   io::ParamFile scratch;
   long long frames = 0, failed = 0;
