@@ -16,6 +16,8 @@
 #   make format-check  fail, naming the files, if any C++ file is not laid out so
 #   make install   install programs, libraries (static, shared), headers, the CMake and pkg-config
 #                  packages and docs under PREFIX (default /usr/local)
+#   make sdist     the Python module's source distribution (glossa-tongue) in dist/, knowing its revision
+#   make wheel     its wheel, repaired by auditwheel to carry the shared libraries it needs, in dist/
 #   make clean     remove the build trees
 
 PREFIX ?= /usr/local
@@ -26,7 +28,7 @@ CMAKE_FLAGS ?=
 # error at configure time (make deps installs them all). cmake alone turns off what it lacks.
 FULL = -DGLOSSA_MESH=ON -DGLOSSA_SPEAKER=ON -DGLOSSA_VIEWER=ON -DGLOSSA_PYTHON=ON
 
-.PHONY: all deps build test asan fuzz-build fuzz fuzz-ci bench demo format format-check install clean
+.PHONY: all deps build test asan fuzz-build fuzz fuzz-ci bench demo format format-check install sdist wheel clean
 
 all: build
 
@@ -88,6 +90,23 @@ format-check:
 install: $(BUILD)/build.ninja
 	@cmake --build $(BUILD) -j $(JOBS) --target installable
 	@cmake --install $(BUILD) --prefix $(PREFIX)
+
+# The Python packaging tools, in a venv of their own (PyPI's build, auditwheel, patchelf).
+PYPKG = $(BUILD)/pypkg
+$(PYPKG)/bin/python:
+	@python3 -m venv $(PYPKG) && $(PYPKG)/bin/pip install -q build auditwheel patchelf
+
+sdist: $(PYPKG)/bin/python
+	@git describe --always --dirty --abbrev=12 --exclude='*' > REVISION
+	@$(PYPKG)/bin/python -m build --sdist --outdir dist . > $(BUILD)/sdist.log 2>&1 || { rm -f REVISION; tail -20 $(BUILD)/sdist.log; exit 1; }
+	@rm -f REVISION
+	@ls dist/*.tar.gz
+
+wheel: $(PYPKG)/bin/python
+	@git describe --always --dirty --abbrev=12 --exclude='*' > REVISION
+	@$(PYPKG)/bin/python -m build --wheel --outdir $(BUILD)/wheel . > $(BUILD)/wheel.log 2>&1 || { rm -f REVISION; tail -20 $(BUILD)/wheel.log; exit 1; }
+	@rm -f REVISION
+	@PATH=$(PYPKG)/bin:$$PATH $(PYPKG)/bin/auditwheel repair --wheel-dir dist $$(ls -t $(BUILD)/wheel/*.whl | head -1)
 
 clean:
 	@rm -rf $(BUILD) build-asan build-fuzz

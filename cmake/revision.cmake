@@ -1,9 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Writes OUT (a C++ file defining glossa's build revision) from `git describe` of SOURCE_DIR,
 # at every build, and touches it only when the revision changed (so nothing rebuilds for
-# nothing). Outside a git checkout the revision is "unknown".
+# nothing). Outside a git checkout it is the REVISION file an sdist carries (make sdist), else
+# "unknown".
 execute_process(COMMAND git -C "${SOURCE_DIR}" describe --always --dirty --abbrev=12 --exclude=*
                 OUTPUT_VARIABLE revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE failed)
+if((failed OR revision STREQUAL "") AND EXISTS "${SOURCE_DIR}/REVISION")
+  file(STRINGS "${SOURCE_DIR}/REVISION" revision LIMIT_COUNT 1)
+  set(failed 0)
+endif()
 if(failed OR revision STREQUAL "")
   set(revision "unknown")
 endif()

@@ -41,3 +41,4 @@ for set in "HInit + HRest monophones:$w/h1/hmmdefs:mono.mlf:monolist" "HERest's 
   read -r f fu < <(per_frame "$mmf" "$mlf" "$list" -t 250 150 1000 --forward-beam)
   echo "| $name | $e | $b | $f | $eu, $bu, $fu |"
 done
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -34,6 +34,18 @@ setup_file() {
   assert_output --partial "): off (not found: OpenMesh (libopenmesh-dev))"
 }
 
+@test "libraries the HMM side needs that are missing are named, one line each with its Debian package" {
+  mkdir -p "$T/no-pc"
+  PKG_CONFIG_LIBDIR="$T/no-pc" PKG_CONFIG_PATH="" run cmake -S "$GLOSSA_SOURCE" -B "$T/b3" -DGLOSSA_TESTS=OFF -DGLOSSA_MESH=OFF \
+    -DGLOSSA_SPEAKER=OFF -DGLOSSA_PYTHON=OFF -DGLOSSA_VIEWER=OFF -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=TRUE
+  assert_failure
+  for m in "samplerate (Debian: libsamplerate0-dev)" "matio (Debian: libmatio-dev)" "sndfile (Debian: libsndfile1-dev)" \
+           "fftw3 (Debian: libfftw3-dev)" "CLI11 (Debian: libcli11-dev)"; do
+    assert_line "glossa: missing $m"
+  done
+  refute_output --partial "Call Stack"
+}
+
 @test "the HMM side's programs are built and run; nothing of the mesh side is" {
   for p in ema2feat lab2htk hmminit hmmrest hhed-cluster mono2tri mlpg hmmalign hmmdur wav2feat; do
     [ -x "$B/$p" ] || fail "no $p"

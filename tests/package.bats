@@ -144,3 +144,14 @@ doc_block() {
   awk -v w="$worst" 'BEGIN { exit !(w <= 0.001) }'
 }
 # SPDX-License-Identifier: GPL-3.0-or-later
+
+@test "outside a git checkout (an sdist) the revision is the REVISION file make sdist writes, else unknown" {
+  mkdir -p "$T/src"
+  cmake -DSOURCE_DIR="$T/src" -DOUT="$T/r.cc" -P "$GLOSSA_SOURCE/cmake/revision.cmake"
+  grep -q 'return "unknown";' "$T/r.cc"
+  echo 0123456789ab > "$T/src/REVISION"
+  cmake -DSOURCE_DIR="$T/src" -DOUT="$T/r.cc" -P "$GLOSSA_SOURCE/cmake/revision.cmake"
+  grep -q 'return "0123456789ab";' "$T/r.cc"
+  # the sdist carries that file
+  grep -q '"REVISION"' "$GLOSSA_SOURCE/pyproject.toml"
+}

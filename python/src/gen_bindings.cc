@@ -137,8 +137,9 @@ void bind_gen(py::module_& m) {
           },
           py::arg("labels"), py::kw_only(), py::arg("triphones") = false, py::arg("period") = 50000, py::arg("proportional") = false,
           py::arg("gv") = true, py::arg("state_labels") = false, py::arg("acoustic") = py::none(), py::arg("rate") = 1.0,
-          "The trajectory for timed (or untimed) phone labels, a label file or a list of Label: shape (T, M), mm for "
-          "articulatory models. triphones=True expands monophone labels first (mono2tri's convention). With "
+          "The trajectory for timed (or untimed) phone labels, a label file or a list of Label: shape (T, M), in the "
+          "units the models were trained in (mm, or normalised for models trained on ema2feat --norm-out features: "
+          "denormalise() turns it back into mm). triphones=True expands monophone labels first (mono2tri's convention). With "
           "state_labels=True, also the state durations used, as labels. period: the frame period, 100 ns. With a "
           "joint system (joint=, from hmmjoint), acoustic= is the utterance's speech features (an HtkFile or its path), "
           "as mlpg --joint --acoustic. rate: the speaking rate of untimed labels with duration models (mlpg --rate).")

@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """ema2feat's conversion and deltas against the program on the same recordings."""
+import subprocess
+
 import numpy as np
 import pytest
 
 import glossa
-from conftest import DATA, need, run
+from conftest import DATA, SOURCE, need, run
 
 
 @pytest.mark.parametrize("corpus,name", [("haskins", "haskins/F01_B01_S01_R01_N.tsv"), ("mocha", "mocha/fsew0_001.ema"),
@@ -58,3 +60,23 @@ def test_deltas_keep_the_precision_they_are_given():
     assert d64.dtype == np.float64 and d32.dtype == np.float32 and d64.shape == (40, 18)
     np.testing.assert_allclose(d64, d32, atol=1e-6)
     np.testing.assert_array_equal(d64[:, :6], x)
+
+
+def test_normalise_and_denormalise_are_the_recipes(tmp_path):
+    ema = need(DATA / "ema" / "haskins" / "F01_B01_S01_R01_N.tsv")
+    (tmp_path / "w1").write_text("1 1.0\n")
+    run("ema2feat", "--corpus", "haskins", "-w", tmp_path / "w1", "--norm-out", tmp_path / "norm.stats", "--raw", ema, tmp_path / "z.f32")
+    z = np.fromfile(tmp_path / "z.f32", dtype=np.float32).reshape(-1, 6)
+    stats = glossa.read_stats(tmp_path / "norm.stats")
+    assert stats.names == ["T1x", "T1y", "T2x", "T2y", "T3x", "T3y"] and stats.mean.shape == (6,)
+    mm = glossa.denormalise(z, tmp_path / "norm.stats")
+    script = SOURCE / "recipes" / "mandarin" / "local" / "denormalise.sh"
+    with open(tmp_path / "z.f32", "rb") as f:
+        p = subprocess.run([str(script), str(tmp_path / "norm.stats")], stdin=f, stdout=subprocess.PIPE, check=True)
+    np.testing.assert_allclose(mm, np.frombuffer(p.stdout, dtype=np.float32).reshape(-1, 6), rtol=1e-6, atol=1e-5)
+    assert mm.dtype == np.float32
+    np.testing.assert_allclose(glossa.normalise(mm.astype(np.float64), stats), z, atol=1e-5)
+    statics = glossa.ema_statics(ema, corpus="haskins")
+    np.testing.assert_allclose(glossa.normalise(statics, stats), z, atol=1e-5)  # what --norm-out wrote
+    with pytest.raises(ValueError, match=r"trajectory: expected an array of shape \(T, 6\)"):
+        glossa.denormalise(np.zeros((3, 5)), stats)

@@ -114,3 +114,24 @@ def test_labels_and_files_pickle_and_hash(tmp_path):
 def test_a_folder_is_not_a_file(tmp_path):
     with pytest.raises(glossa.Error, match=r": cannot read: Is a directory$"):
         glossa.read_labels(tmp_path)
+
+
+def test_signatures_and_stubs():
+    import ast
+    import inspect
+    import pathlib
+
+    sig = inspect.signature(glossa.mlpg)
+    assert list(sig.parameters) == ["means", "variances", "windows"] and sig.parameters["windows"].default is None
+    assert inspect.signature(glossa.read_htk).parameters["natural"].kind is inspect.Parameter.KEYWORD_ONLY
+    assert "preserve_volume" in inspect.signature(glossa.TongueDeformer).parameters
+    assert glossa.mlpg.__doc__.startswith("mlpg(") and glossa.mlpg.__name__ == "mlpg"
+    package = pathlib.Path(glossa.__file__).parent
+    assert (package / "py.typed").exists()
+    stub = ast.parse((package / "_glossa.pyi").read_text())
+    defined = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    public = {n for n in dir(glossa._glossa) if not n.startswith("_")}
+    assert public - defined <= {"has_mesh", "revision"}, public - defined
+    deformer = next(n for n in stub.body if isinstance(n, ast.ClassDef) and n.name == "TongueDeformer")
+    animate = next(n for n in deformer.body if isinstance(n, ast.FunctionDef) and n.name == "animate")
+    assert [a.arg for a in animate.args.kwonlyargs] == ["registration", "ref_frame", "rate", "fps"]

@@ -199,3 +199,13 @@ def test_a_tongue_from_arrays_and_through_pickle(tmp_path):
         glossa.TongueDeformer((v, np.vstack([[0, 0, 1], f[1:]])), keys)
     with pytest.raises(TypeError, match=r"mesh: a mesh file's path or \(vertices"):
         glossa.TongueDeformer(v, keys)
+
+
+def test_the_default_tongue_comes_with_the_package():
+    t = glossa.default_tongue()
+    assert t["mesh"].read_bytes() == MESH.read_bytes() and t["keys"].read_bytes() == KEYS.read_bytes()
+    assert t["palate"].read_bytes() == (SOURCE / "data" / "tongue" / "palate.obj").read_bytes()
+    v, f = glossa.read_mesh(t["jaw"])
+    assert len(v) > 100 and "Badin" in t["licence"].read_text()
+    tongue = glossa.TongueDeformer(t["mesh"], t["keys"])
+    assert abs(tongue.rest_volume - glossa.TongueDeformer(MESH, KEYS).rest_volume) == 0
