@@ -73,7 +73,7 @@ py::array scaled(const py::array& x, const py::object& stats, bool back) {
       o[i] =
           static_cast<std::remove_reference_t<decltype(o[i])>>(back ? in[i] * s.stddev[c] + s.mean[c] : (in[i] - s.mean[c]) / s.stddev[c]);
     }
-    return std::move(out);
+    return out;
   };
   if (x.dtype().is(py::dtype::of<float>())) return run(Floats::ensure(x));
   const Doubles d = Doubles::ensure(x);
