@@ -170,24 +170,25 @@ P
         sed -n "s/^hmminit: $P: .*(\([0-9]*\) re-estimations.*/$P \1/p" >> "$T/d$v.n"
     done
   done
-  # -i 5 -e 0.001: every phone stops where HInit stops
+  # every phone stops where HInit stops: -i 5 -e 0.001, and the default -e 1e-4, where the float
+  # sums decide the pass
   diff <(htk_iterations hinit-i5_updates) <(sort "$T/i5.n")
   diff <(htk_iterations hinit-i5-vf_updates) <(sort "$T/i5-vf.n")
-  # default -e 1e-4, decided on float sums as HInit decides it: at most 2 of the 61 phones stop at
-  # another pass (HInit's float accumulators, not reproduced, move the sums by as much as -e)
-  for v in "" -vf; do
-    n=$(join <(htk_iterations hinit${v}_updates) <(sort "$T/d$v.n") | awk '$2 != $3' | wc -l)
-    echo "default HInit$v: $n of 61 phones stop at another pass" >&3
-    [ "$n" -le 2 ]
-  done
-  # the models, wherever the passes agree: within 1e-5 (x in -i5-vf: HInit's near-tie, README)
+  diff <(htk_iterations hinit_updates) <(sort "$T/d.n")
+  diff <(htk_iterations hinit-vf_updates) <(sort "$T/d-vf.n")
+  # the models within 1e-5, HInit's near-tie of x (README) included: its single-precision path
   for d in hinit hinit-vf hinit-i5 hinit-i5-vf; do
     case $d in hinit) o=d ;; hinit-vf) o=d-vf ;; hinit-i5) o=i5 ;; hinit-i5-vf) o=i5-vf ;; esac
     for P in l iii sil en f x ii; do
-      tol=1e-5; [ "$d/$P" = hinit-i5-vf/x ] && tol=3e-3
-      mmfcmp --mean $tol --var $tol --trans $tol "$T/$o/$P" "$F/$d/$P" > /dev/null || fail "$d/$P: $(mmfcmp "$T/$o/$P" "$F/$d/$P" 2>&1 | tail -1)"
+      mmfcmp --mean 1e-5 --var 1e-5 --trans 1e-5 "$T/$o/$P" "$F/$d/$P" > /dev/null || fail "$d/$P: $(mmfcmp "$T/$o/$P" "$F/$d/$P" 2>&1 | tail -1)"
     done
   done
+  # glossa's double precision stops elsewhere on some phones
+  for P in en uai ie; do
+    hmminit --exact-convergence -S train.scp -I mono.mlf -l $P -o $P -M "$T/x" proto 2>&1 |
+      sed -n "s/^hmminit: $P: .*(\([0-9]*\) re-estimations.*/$P \1/p" >> "$T/x.n"
+  done
+  join <(htk_iterations hinit_updates) <(sort "$T/x.n") | awk '$2 != $3 { n++ } END { exit !(n > 0) }'
   # HInit's file: the model alone, the floor not in it
   ! grep -q varFloor1 "$T/d-vf/l"
   grep -q '^~h "l"$' "$T/d-vf/l"

@@ -61,13 +61,15 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
   return best;
 }
 
-// The score of a segment's path as HInit's single-precision Viterbi sums it: the model's values
-// as floats, DOutP's float sum (from a float gConst), each transition's log and each frame's
-// output added in float. HInit's convergence is decided on these numbers.
-float htk_path_score(const ModelSet& set, const Model& m, const Segment& seg, const std::vector<int>& path) {
+// HInit's arithmetic (HInit.c), single precision throughout: the model's values as floats,
+// DOutP's float sum from a float gConst, the Viterbi path scores, the accumulators. A segment's
+// score and its best path, the predecessor with the lower state winning a tie, as HInit's loop
+// finds it; -inf if no path fits.
+float float_viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vector<int>& path) {
   const Transitions& tr = set.transitions[m.trans];
   const std::size_t D = static_cast<std::size_t>(set.vecsize());
   const int n = static_cast<int>(m.states.size());
+  const float neg_inf = -std::numeric_limits<float>::infinity();
   std::vector<float> gconst(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     const State& s = set.states[m.states[j]];
@@ -84,13 +86,49 @@ float htk_path_score(const ModelSet& set, const Model& m, const Segment& seg, co
     }
     return static_cast<float>(-0.5 * sum);
   };
-  auto log_a = [&](int i, int j) { return static_cast<float>(std::log(tr.at(i, j))); };
-  float p = log_a(0, path.front() + 1) + outp(path.front(), seg.feats->frame(seg.first));
-  for (std::size_t t = 1; t < path.size(); ++t) {
-    const float best = log_a(path[t - 1] + 1, path[t] + 1) + p;
-    p = best + outp(path[t], seg.feats->frame(seg.first + t));
+  auto log_a = [&](int i, int j) { return tr.at(i, j) > 0 ? static_cast<float>(std::log(static_cast<float>(tr.at(i, j)))) : neg_inf; };
+  const std::size_t T = seg.length(), N = static_cast<std::size_t>(n);
+  std::vector<float> last(N), here(N);
+  std::vector<int> from(T * N, -1);
+  for (int j = 0; j < n; ++j) {
+    const float a = log_a(0, j + 1);
+    last[static_cast<std::size_t>(j)] = a == neg_inf ? neg_inf : a + outp(j, seg.feats->frame(seg.first));
   }
-  return log_a(path.back() + 1, n + 1) + p;
+  for (std::size_t t = 1; t < T; ++t) {
+    const float* x = seg.feats->frame(seg.first + t);
+    for (int j = 0; j < n; ++j) {
+      float best = neg_inf;
+      int arg = -1;
+      for (int i = 0; i < n; ++i) {
+        const float a = log_a(i + 1, j + 1);
+        const float v = a == neg_inf || last[static_cast<std::size_t>(i)] == neg_inf ? neg_inf : a + last[static_cast<std::size_t>(i)];
+        if (arg < 0 || v > best) {
+          best = v;
+          arg = i;
+        }
+      }
+      here[static_cast<std::size_t>(j)] = best == neg_inf ? neg_inf : best + outp(j, x);
+      from[t * N + static_cast<std::size_t>(j)] = arg;
+    }
+    std::swap(last, here);
+  }
+  float best = neg_inf;
+  int arg = -1;
+  for (int i = 0; i < n; ++i) {
+    const float a = log_a(i + 1, n + 1);
+    const float v = a == neg_inf || last[static_cast<std::size_t>(i)] == neg_inf ? neg_inf : a + last[static_cast<std::size_t>(i)];
+    if (arg < 0 || v > best) {
+      best = v;
+      arg = i;
+    }
+  }
+  if (best == neg_inf) return best;
+  path.assign(T, 0);
+  for (std::size_t t = T; t-- > 0;) {
+    path[t] = arg;
+    arg = from[t * N + static_cast<std::size_t>(arg)];
+  }
+  return best;
 }
 
 // HTK's SetVFloor: the set's varFloor1 where it has one, else the minimum variance.
@@ -146,6 +184,99 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs, c
   }
 }
 
+// HInit's estimates from hard assignments, in its float arithmetic: the uniform start a state's
+// mean as a float sum over its count and its variance the double sum of squared deviations
+// from that mean over the count; later passes accumulate deviations from the old mean in float
+// (new mean = old + sum/n, variance = sum of squares/n - (new - old)^2), and transitions are
+// the counts over each row's.
+void estimate_float(ModelSet& set, const Model& m, const std::vector<Segment>& segs, const std::vector<std::vector<int>>& paths,
+                    const InitOptions& o, bool uniform) {
+  const std::size_t D = static_cast<std::size_t>(set.vecsize());
+  const int n = static_cast<int>(m.states.size());
+  const std::size_t N = static_cast<std::size_t>(n);
+  std::vector<float> occ(N, 0), mu(N * D, 0), va(N * D, 0);
+  std::vector<double> sq(N * D, 0);
+  Transitions& tr = set.transitions[m.trans];
+  std::vector<float> count(tr.a.size(), 0), row(static_cast<std::size_t>(tr.n), 0);
+  std::vector<float> mean(N * D);
+  for (std::size_t j = 0; j < N; ++j)
+    for (std::size_t d = 0; d < D; ++d) mean[j * D + d] = static_cast<float>(set.states[m.states[j]].mean[d]);
+  auto frames = [&](auto&& visit) {
+    for (std::size_t k = 0; k < segs.size(); ++k)
+      for (std::size_t t = 0; t < paths[k].size(); ++t)
+        visit(static_cast<std::size_t>(paths[k][t]), segs[k].feats->frame(segs[k].first + t));
+  };
+  if (uniform) {
+    frames([&](std::size_t j, const float* x) {
+      occ[j] += 1;
+      for (std::size_t d = 0; d < D; ++d) mu[j * D + d] += x[d];
+    });
+    for (std::size_t j = 0; j < N; ++j)
+      if (occ[j] > 0)
+        for (std::size_t d = 0; d < D; ++d) mean[j * D + d] = mu[j * D + d] / occ[j];
+    frames([&](std::size_t j, const float* x) {
+      for (std::size_t d = 0; d < D; ++d) {
+        const double e = static_cast<double>(x[d]) - mean[j * D + d];
+        sq[j * D + d] += e * e;
+      }
+    });
+  } else {
+    frames([&](std::size_t j, const float* x) {
+      occ[j] += 1;
+      for (std::size_t d = 0; d < D; ++d) {
+        const float e = x[d] - mean[j * D + d];
+        mu[j * D + d] += e;
+        va[j * D + d] += e * e;
+      }
+    });
+    for (std::size_t k = 0; k < segs.size(); ++k) {
+      const std::vector<int>& p = paths[k];
+      if (p.empty()) continue;
+      int last = 0;
+      for (std::size_t t = 0; t < p.size(); ++t) {
+        const int s = p[t] + 1;
+        row[static_cast<std::size_t>(last)] += 1;
+        count[static_cast<std::size_t>(last * tr.n + s)] += 1;
+        last = s;
+      }
+      row[static_cast<std::size_t>(last)] += 1;
+      count[static_cast<std::size_t>(last * tr.n + tr.n - 1)] += 1;
+    }
+  }
+  const std::vector<double>* vfloor = set.variance_floor();
+  for (std::size_t j = 0; j < N; ++j) {
+    if (occ[j] == 0) continue;  // no frames: keep
+    State& s = set.states[m.states[j]];
+    for (std::size_t d = 0; d < D; ++d) {
+      const float floor = static_cast<float>(floor_of(vfloor, o.min_variance, d));
+      float mean_new = mean[j * D + d], v;
+      if (uniform) {
+        v = static_cast<float>(sq[j * D + d] / occ[j]);
+      } else {
+        mean_new = mean[j * D + d] + mu[j * D + d] / occ[j];
+        const float shift = mean_new - mean[j * D + d];
+        v = va[j * D + d] / occ[j] - shift * shift;
+      }
+      if (v < floor) v = floor;
+      if (!(v > 0)) v = static_cast<float>(std::max(s.var[d] * 1e-3, 1e-10));  // a constant dimension and no floor
+      s.mean[d] = mean_new;
+      s.var[d] = v;
+    }
+  }
+  if (uniform) return;
+  for (int i = 0; i < tr.n - 1; ++i) {
+    const float occi = row[static_cast<std::size_t>(i)];
+    if (!(occi > 0)) continue;
+    float sum = 0;
+    std::vector<float> x(static_cast<std::size_t>(tr.n), 0);
+    for (int j = 1; j < tr.n; ++j) {
+      x[static_cast<std::size_t>(j)] = count[static_cast<std::size_t>(i * tr.n + j)] / occi;
+      sum += x[static_cast<std::size_t>(j)];
+    }
+    for (int j = 1; j < tr.n; ++j) tr.at(i, j) = x[static_cast<std::size_t>(j)] / sum;
+  }
+}
+
 }  // namespace
 
 InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>& segments, const InitOptions& o) {
@@ -178,19 +309,24 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
     paths[k].resize(L);
     for (std::size_t t = 0; t < L; ++t) paths[k][t] = std::min(n - 1, static_cast<int>(static_cast<float>(t) / per_state));
   }
-  estimate(set, m, usable, paths, o, false);
+  // HInit's own arithmetic, unless glossa's double-precision alternatives are asked for
+  const bool htk = !o.convergence.exact && !(o.convergence.relative_epsilon > 0);
+  if (htk)
+    estimate_float(set, m, usable, paths, o, true);
+  else
+    estimate(set, m, usable, paths, o, false);
   ConvergenceTest test(o.convergence);
   for (int it = 1; it <= o.max_iterations; ++it) {
     double total = 0;
     std::vector<std::vector<int>> next(usable.size());
     for (std::size_t k = 0; k < usable.size(); ++k) {
-      double ll = viterbi(set, m, usable[k], next[k]);
+      double ll = htk ? static_cast<double>(float_viterbi(set, m, usable[k], next[k])) : viterbi(set, m, usable[k], next[k]);
       if (ll == kNegInf) {
         next[k] = paths[k];  // keep the old assignment for a segment that no longer aligns
         continue;
       }
       total += ll;
-      test.add_segment(o.convergence.exact ? ll : htk_path_score(set, m, usable[k], next[k]));
+      test.add_segment(ll);
     }
     r.iterations = it;
     r.log_likelihood_per_frame = total / static_cast<double>(r.frames);
@@ -199,7 +335,10 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
     r.per_segment.push_back(test.average());
     if (converged) break;  // HInit keeps the models of the pass before
     paths = std::move(next);
-    estimate(set, m, usable, paths, o, true);
+    if (htk)
+      estimate_float(set, m, usable, paths, o, false);
+    else
+      estimate(set, m, usable, paths, o, true);
     ++r.updates;
   }
   return r;
