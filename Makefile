@@ -106,7 +106,7 @@ wheel: $(PYPKG)/bin/python
 	@git describe --always --dirty --abbrev=12 --exclude='*' > REVISION
 	@$(PYPKG)/bin/python -m build --wheel --outdir $(BUILD)/wheel . > $(BUILD)/wheel.log 2>&1 || { rm -f REVISION; tail -20 $(BUILD)/wheel.log; exit 1; }
 	@rm -f REVISION
-	@PATH=$(PYPKG)/bin:$$PATH $(PYPKG)/bin/auditwheel repair --wheel-dir dist $$(ls -t $(BUILD)/wheel/*.whl | head -1)
+	@PATH=$(abspath $(PYPKG))/bin:$$PATH $(PYPKG)/bin/auditwheel repair --wheel-dir dist $$(ls -t $(BUILD)/wheel/*.whl | head -1)
 
 clean:
 	@rm -rf $(BUILD) build-asan build-fuzz
