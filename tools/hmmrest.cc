@@ -59,8 +59,7 @@ struct Options {
 };
 
 // An HTK definition file starts with a macro (~o, ~h, ...) or <BEGINHMM>; an HMM list with a name.
-bool is_definition_file(const std::string& path) {
-  const std::string text = read_file(path);
+bool is_definition(const std::string& text) {
   const std::size_t at = text.find_first_not_of(" \t\r\n");
   return at != std::string::npos && (text[at] == '~' || text[at] == '<');
 }
@@ -83,19 +82,21 @@ int run(Options& o, int argc, char** argv) {
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  // HRest's call: the last argument is the model file (HTK definitions, not a list of names)
-  const bool model_file = o.isolated && o.rest.size() == 1 && is_definition_file(list_path);
+  // HRest's call: the last argument is the model file (HTK definitions, not a list of names),
+  // read once, after the -H files
+  std::string model_text;
+  if (o.isolated && o.rest.size() == 1)
+    if (std::string text = read_file(list_path); is_definition(text)) model_text = std::move(text);
+  const bool model_file = !model_text.empty();
   if (!model_file && o.mmfs.empty())
     throw CLI::ValidationError("-H", "expected the models' MMF (-H), or with --isolated the model file last");
-  std::vector<std::string> mmfs = o.mmfs;
-  if (model_file) mmfs.push_back(list_path);
-  ModelSet set = read_mmfs(mmfs);
+  ModelSet set = read_mmfs(o.mmfs);
+  const std::size_t own_models = set.models.size();  // the model file's come after these
+  if (model_file) parse_mmf(model_text, list_path, set);
   std::fprintf(stderr, "hmmrest: read %zu models, %zu states in %.3f s\n", set.models.size(), set.states.size(), seconds_since(started));
   std::vector<HmmListEntry> names;
   if (model_file) {
-    ModelSet own;
-    load_mmf(list_path, own);
-    for (const Model& m : own.models) names.push_back({m.name, m.name});
+    for (std::size_t k = own_models; k < set.models.size(); ++k) names.push_back({set.models[k].name, set.models[k].name});
   } else {
     names = read_hmm_list(list_path);
   }
@@ -105,7 +106,8 @@ int run(Options& o, int argc, char** argv) {
   const UpdateOptions update = o.update.options();
   const Beam beam = o.beam.beam();
   std::filesystem::create_directories(o.out_dir);
-  const std::string out = (std::filesystem::path(o.out_dir) / std::filesystem::path(mmfs.front()).filename()).string();
+  const std::string out =
+      (std::filesystem::path(o.out_dir) / std::filesystem::path(o.mmfs.empty() ? list_path : o.mmfs.front()).filename()).string();
 
   if (o.isolated) {
     std::vector<Utterance> data = o.data.load(set, list, "hmmrest");

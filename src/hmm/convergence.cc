@@ -26,7 +26,6 @@ bool ConvergenceTest::end_pass(long long segments, double per_frame) {
   if (passes_ > 0)
     converged = c_.relative_epsilon > 0 ? std::abs(per_frame - per_frame_) <= c_.relative_epsilon * std::abs(per_frame_)
                                         : std::abs(change) < (c_.exact ? c_.epsilon : static_cast<double>(static_cast<float>(c_.epsilon)));
-  change_ = passes_ > 0 ? change : 0;
   average_ = average;
   per_frame_ = per_frame;
   ++passes_;

@@ -18,7 +18,7 @@ double safe_log(double p) { return p > 0 ? std::log(p) : kNegInf; }
 
 }  // namespace
 
-ForwardBackward::LogTransitions::LogTransitions(const Transitions& t) : n(t.n) {
+ForwardBackward::LogTransitions::LogTransitions(const Transitions& t) : n(t.n), shortest(min_duration(t)) {
   for (double v : t.a) la.push_back(safe_log(v));
   pred_at.push_back(0);
   succ_at.push_back(0);
@@ -70,30 +70,30 @@ double log_sum_shares(double* x, int k, double& top, double& total) {
 // taper; as HERest, the frame's best is taken before the taper cuts). The output probabilities
 // it needs are left in logb. Returns false if the band closes: no path within the beam.
 template <class Density>
-bool beta_band(const std::vector<ModelSpan>& seg, std::size_t T, std::size_t S, double width, const std::vector<int>& shortest,
-               const Density& log_density, std::vector<double>& logb, std::vector<std::size_t>& blo, std::vector<std::size_t>& bhi,
-               std::vector<double>& terms) {
+bool beta_band(const std::vector<ModelSpan>& seg, std::size_t T, std::size_t S, double width, const Density& log_density,
+               std::vector<double>& logb, std::vector<std::size_t>& blo, std::vector<std::size_t>& bhi, std::vector<double>& terms) {
   const std::size_t Q = seg.size();
-  // HERest's taper (SetBeamTaper): at frame t, no model later than first_after[t] (the models
-  // before it have their shortest durations in t frames) and none earlier than last_before[t]
-  // (the same towards the end); tees take no frame
+  auto shortest = [&](std::size_t q) { return seg[q].lt->shortest; };
+  // HERest's taper (SetBeamTaper): at frame t, no model later than latest[t] (the models before
+  // it have their shortest durations in t frames) and none earlier than earliest[t] (the same
+  // towards the end); tees take no frame
   std::vector<std::size_t> latest(T), earliest(T);
   {
     std::size_t q = 0, i = 0;
-    long d = shortest[0];
+    long d = shortest(0);
     for (std::size_t t = 0; t < T; ++t) {
       while (static_cast<long>(i) == d) {
         i = 0;
-        d = q + 1 < Q ? shortest[++q] : -1;
+        d = q + 1 < Q ? shortest(++q) : -1;
       }
       latest[t] = q;
       ++i;
     }
-    q = Q - 1, i = 0, d = shortest[Q - 1];
+    q = Q - 1, i = 0, d = shortest(Q - 1);
     for (std::size_t t = T; t-- > 0;) {
       while (static_cast<long>(i) == d) {
         i = 0;
-        d = q > 0 ? shortest[--q] : -1;
+        d = q > 0 ? shortest(--q) : -1;
       }
       earliest[t] = q;
       ++i;
@@ -111,7 +111,7 @@ bool beta_band(const std::vector<ModelSpan>& seg, std::size_t T, std::size_t S, 
     if (have_next) {
       hi = nhi;
       lo = nlo == 0 ? 0 : earliest[t] >= nlo ? earliest[t] : nlo - 1;
-      while (lo > 0 && (seg[lo].log_tee > kNegInf || shortest[lo - 1] == 0)) --lo;
+      while (lo > 0 && (seg[lo].log_tee > kNegInf || shortest(lo - 1) == 0)) --lo;
     }
     // entries before frame t+1, from frame t+1's betas (tees straight through)
     eB[Q] = kNegInf;
@@ -224,11 +224,9 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   std::vector<double> LA(T * S, kNegInf), logb(T * S), ent((T + 1) * (Q + 1), kNegInf);
   std::vector<std::size_t> lo(T), hi(T), blo, bhi;
   if (backward_beam) {
-    std::vector<int> shortest(Q);
-    for (std::size_t q = 0; q < Q; ++q) shortest[q] = min_duration(set_.transitions[static_cast<std::size_t>(seg[q].trans)]);
     blo.resize(T);
     bhi.resize(T);
-    if (!beta_band(seg, T, S, beam, shortest, log_density, logb, blo, bhi, terms)) return std::nullopt;
+    if (!beta_band(seg, T, S, beam, log_density, logb, blo, bhi, terms)) return std::nullopt;
   }
   ent[0] = 0.0;
   for (std::size_t q = 1; q <= Q; ++q) ent[q] = ent[q - 1] + seg[q - 1].log_tee;
@@ -278,7 +276,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     for (std::size_t q = qlo; q <= qhi; ++q)
       for (std::size_t s = seg[q].offset; s < seg[q].offset + static_cast<std::size_t>(seg[q].n); ++s) {
         double& v = LA[t * S + s];
-        if (!backward_beam && v < best - width) v = kNegInf;
+        if (v < best - width) v = kNegInf;  // never with the backward beam (width is infinite)
         if (v > kNegInf) {
           nlo = std::min(nlo, q);
           nhi = q;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "glossa/util/error.h"
 
@@ -61,67 +62,81 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
   return best;
 }
 
-// HInit's arithmetic (HInit.c), single precision throughout: the model's values as floats,
-// DOutP's float sum from a float gConst, the Viterbi path scores, the accumulators. A segment's
-// score and its best path, the predecessor with the lower state winning a tie, as HInit's loop
-// finds it; -inf if no path fits.
-float float_viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vector<int>& path) {
-  const Transitions& tr = set.transitions[m.trans];
-  const std::size_t D = static_cast<std::size_t>(set.vecsize());
-  const int n = static_cast<int>(m.states.size());
-  const float neg_inf = -std::numeric_limits<float>::infinity();
-  std::vector<float> gconst(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) {
-    const State& s = set.states[m.states[j]];
-    float sum = static_cast<float>(static_cast<double>(D) * std::log(2 * 3.14159265358979));  // HTK's TPI
-    for (std::size_t d = 0; d < D; ++d) sum += static_cast<float>(std::log(static_cast<double>(static_cast<float>(s.var[d]))));
-    gconst[static_cast<std::size_t>(j)] = sum;
+// HInit's arithmetic (HInit.c), single precision throughout: the model as HInit holds it, in
+// floats, with a float gConst per state and float log transitions. Made once per pass.
+struct FloatModel {
+  std::size_t D = 0;
+  int n = 0, N = 0;  // emitting states; all states (HTK's numbering less one)
+  std::vector<float> mean, var, gconst, log_a;
+
+  FloatModel(const ModelSet& set, const Model& m) : D(static_cast<std::size_t>(set.vecsize())), n(static_cast<int>(m.states.size())) {
+    const Transitions& tr = set.transitions[m.trans];
+    N = tr.n;
+    for (int j = 0; j < n; ++j) {
+      const State& s = set.states[m.states[j]];
+      float sum = static_cast<float>(static_cast<double>(D) * std::log(2 * 3.14159265358979));  // HTK's TPI
+      for (std::size_t d = 0; d < D; ++d) {
+        mean.push_back(static_cast<float>(s.mean[d]));
+        var.push_back(static_cast<float>(s.var[d]));
+        sum += static_cast<float>(std::log(static_cast<double>(var.back())));
+      }
+      gconst.push_back(sum);
+    }
+    for (double a : tr.a)
+      log_a.push_back(a > 0 ? static_cast<float>(std::log(static_cast<float>(a))) : -std::numeric_limits<float>::infinity());
   }
-  auto outp = [&](int j, const float* x) {
-    const State& s = set.states[m.states[j]];
+  float a(int i, int j) const { return log_a[static_cast<std::size_t>(i * N + j)]; }
+  // DOutP: the float sum from the float gConst
+  float outp(int j, const float* x) const {
+    const float* mu = &mean[static_cast<std::size_t>(j) * D];
+    const float* v = &var[static_cast<std::size_t>(j) * D];
     float sum = gconst[static_cast<std::size_t>(j)];
     for (std::size_t d = 0; d < D; ++d) {
-      const float xmm = x[d] - static_cast<float>(s.mean[d]);
-      sum += xmm * xmm / static_cast<float>(s.var[d]);
+      const float xmm = x[d] - mu[d];
+      sum += xmm * xmm / v[d];
     }
     return static_cast<float>(-0.5 * sum);
-  };
-  auto log_a = [&](int i, int j) { return tr.at(i, j) > 0 ? static_cast<float>(std::log(static_cast<float>(tr.at(i, j)))) : neg_inf; };
+  }
+};
+
+// A segment's score and its best path in HInit's float Viterbi, the predecessor with the lower
+// state winning a tie, as HInit's loop finds it; -inf if no path fits.
+float float_viterbi(const FloatModel& fm, const Segment& seg, std::vector<int>& path) {
+  const float neg_inf = -std::numeric_limits<float>::infinity();
+  const int n = fm.n;
   const std::size_t T = seg.length(), N = static_cast<std::size_t>(n);
   std::vector<float> last(N), here(N);
   std::vector<int> from(T * N, -1);
+  // the best emitting predecessor of `to` (HTK's state number) from the scores in `last`
+  auto best_into = [&](int to, int& arg) {
+    float best = neg_inf;
+    arg = -1;
+    for (int i = 0; i < n; ++i) {
+      const float a = fm.a(i + 1, to);
+      const float v = a == neg_inf || last[static_cast<std::size_t>(i)] == neg_inf ? neg_inf : a + last[static_cast<std::size_t>(i)];
+      if (arg < 0 || v > best) {
+        best = v;
+        arg = i;
+      }
+    }
+    return best;
+  };
   for (int j = 0; j < n; ++j) {
-    const float a = log_a(0, j + 1);
-    last[static_cast<std::size_t>(j)] = a == neg_inf ? neg_inf : a + outp(j, seg.feats->frame(seg.first));
+    const float a = fm.a(0, j + 1);
+    last[static_cast<std::size_t>(j)] = a == neg_inf ? neg_inf : a + fm.outp(j, seg.feats->frame(seg.first));
   }
   for (std::size_t t = 1; t < T; ++t) {
     const float* x = seg.feats->frame(seg.first + t);
     for (int j = 0; j < n; ++j) {
-      float best = neg_inf;
-      int arg = -1;
-      for (int i = 0; i < n; ++i) {
-        const float a = log_a(i + 1, j + 1);
-        const float v = a == neg_inf || last[static_cast<std::size_t>(i)] == neg_inf ? neg_inf : a + last[static_cast<std::size_t>(i)];
-        if (arg < 0 || v > best) {
-          best = v;
-          arg = i;
-        }
-      }
-      here[static_cast<std::size_t>(j)] = best == neg_inf ? neg_inf : best + outp(j, x);
+      int arg;
+      const float best = best_into(j + 1, arg);
+      here[static_cast<std::size_t>(j)] = best == neg_inf ? neg_inf : best + fm.outp(j, x);
       from[t * N + static_cast<std::size_t>(j)] = arg;
     }
     std::swap(last, here);
   }
-  float best = neg_inf;
-  int arg = -1;
-  for (int i = 0; i < n; ++i) {
-    const float a = log_a(i + 1, n + 1);
-    const float v = a == neg_inf || last[static_cast<std::size_t>(i)] == neg_inf ? neg_inf : a + last[static_cast<std::size_t>(i)];
-    if (arg < 0 || v > best) {
-      best = v;
-      arg = i;
-    }
-  }
+  int arg;
+  const float best = best_into(n + 1, arg);
   if (best == neg_inf) return best;
   path.assign(T, 0);
   for (std::size_t t = T; t-- > 0;) {
@@ -319,8 +334,9 @@ InitReport segmental_kmeans(ModelSet& set, int model, const std::vector<Segment>
   for (int it = 1; it <= o.max_iterations; ++it) {
     double total = 0;
     std::vector<std::vector<int>> next(usable.size());
+    const std::optional<FloatModel> fm = htk ? std::optional<FloatModel>(std::in_place, set, m) : std::nullopt;
     for (std::size_t k = 0; k < usable.size(); ++k) {
-      double ll = htk ? static_cast<double>(float_viterbi(set, m, usable[k], next[k])) : viterbi(set, m, usable[k], next[k]);
+      double ll = htk ? static_cast<double>(float_viterbi(*fm, usable[k], next[k])) : viterbi(set, m, usable[k], next[k]);
       if (ll == kNegInf) {
         next[k] = paths[k];  // keep the old assignment for a segment that no longer aligns
         continue;

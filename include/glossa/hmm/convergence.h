@@ -24,16 +24,15 @@ class ConvergenceTest {
   // Ends a pass over `segments` segments (HInit: all it aligned; HRest: those used) with this
   // log likelihood per frame; true if it has converged. Starts the next pass.
   bool end_pass(long long segments, double log_likelihood_per_frame);
-  // The last pass's average log likelihood per segment and its change (as HTK prints them).
+  // The last pass's average log likelihood per segment (as HTK prints it).
   double average() const { return average_; }
-  double change() const { return change_; }
 
  private:
   Convergence c_;
   int passes_ = 0;
   double sum_ = 0;
   float sum_float_ = 0;
-  double average_ = 0, change_ = 0, per_frame_ = 0;
+  double average_ = 0, per_frame_ = 0;
 };
 
 }  // namespace glossa::hmm

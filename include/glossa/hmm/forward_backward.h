@@ -52,6 +52,7 @@ class ForwardBackward {
   // goes to (a left-to-right model has two of each, a full matrix N-2), as CSR lists.
   struct LogTransitions {
     int n = 0;
+    int shortest = 0;        // the fewest frames from entry to exit (min_duration; -1: none)
     std::vector<double> la;  // n x n, log a_ij
     std::vector<int> pred_at, pred, succ_at, succ;
     explicit LogTransitions(const Transitions& t);

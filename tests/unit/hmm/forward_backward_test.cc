@@ -90,17 +90,23 @@ Brute brute_force(const ModelSet& set, const std::vector<int>& seq, const std::v
   return b;
 }
 
-TEST(ForwardBackward, MatchesBruteForceWithTeeModels) {
-  ModelSet set = small_set();
+// The sequences of the small set the brute-force tests run, and the frames they align.
+const std::vector<std::vector<int>> kSequences{{0, 1, 2}, {0, 2}, {1, 0, 1, 2, 1}};
+io::ParamFile small_frames() {
   io::ParamFile f;
   f.dim = 1;
   f.data = {0.3f, 1.9f, 2.2f, 1.0f, -0.8f, 2.9f, 3.1f};
-  for (std::vector<int> seq : {std::vector<int>{0, 1, 2}, std::vector<int>{0, 2}, std::vector<int>{1, 0, 1, 2, 1}}) {
+  return f;
+}
+
+// fb's statistics of every sequence at this beam against the sums over every path.
+void expect_brute_force(const ModelSet& set, const ForwardBackward& fb, double beam) {
+  const io::ParamFile f = small_frames();
+  for (const std::vector<int>& seq : kSequences) {
     Brute b = brute_force(set, seq, f.data);
     ASSERT_GT(b.total, 0);
-    ForwardBackward fb(set);
     Accumulators acc(set);
-    auto ll = fb.accumulate(f, 0, f.frames(), seq, 0, acc);
+    auto ll = fb.accumulate(f, 0, f.frames(), seq, beam, acc);
     ASSERT_TRUE(ll);
     EXPECT_NEAR(*ll, std::log(b.total), 1e-10);
     for (std::size_t s = 0; s < set.states.size(); ++s) EXPECT_NEAR(acc.occ[s], b.occ[s] / b.total, 1e-10) << s;
@@ -110,23 +116,19 @@ TEST(ForwardBackward, MatchesBruteForceWithTeeModels) {
   }
 }
 
+TEST(ForwardBackward, MatchesBruteForceWithTeeModels) {
+  const ModelSet set = small_set();
+  expect_brute_force(set, ForwardBackward(set), 0);
+}
+
 // HERest's beam, wide enough to keep every model it can reach: the exact sums, tees included;
 // the forward beam likewise. A narrow backward beam still sums to its frames.
 TEST(ForwardBackward, BackwardBeamWideIsExactAndNarrowStaysConsistent) {
-  ModelSet set = small_set();
-  io::ParamFile f;
-  f.dim = 1;
-  f.data = {0.3f, 1.9f, 2.2f, 1.0f, -0.8f, 2.9f, 3.1f};
-  for (std::vector<int> seq : {std::vector<int>{0, 1, 2}, std::vector<int>{0, 2}, std::vector<int>{1, 0, 1, 2, 1}}) {
-    Brute b = brute_force(set, seq, f.data);
-    for (BeamKind kind : {BeamKind::backward, BeamKind::forward}) {
-      ForwardBackward fb(set, kind);
-      Accumulators acc(set);
-      auto ll = fb.accumulate(f, 0, f.frames(), seq, 1e6, acc);
-      ASSERT_TRUE(ll);
-      EXPECT_NEAR(*ll, std::log(b.total), 1e-10);
-      for (std::size_t s = 0; s < set.states.size(); ++s) EXPECT_NEAR(acc.occ[s], b.occ[s] / b.total, 1e-10) << s;
-    }
+  const ModelSet set = small_set();
+  for (BeamKind kind : {BeamKind::backward, BeamKind::forward}) expect_brute_force(set, ForwardBackward(set, kind), 1e6);
+  const io::ParamFile f = small_frames();
+  for (const std::vector<int>& seq : kSequences) {
+    const Brute b = brute_force(set, seq, f.data);
     ForwardBackward narrow(set, BeamKind::backward);
     Accumulators acc(set);
     if (auto ll = narrow.accumulate(f, 0, f.frames(), seq, 1e-9, acc)) {
