@@ -5,7 +5,8 @@
 #                  VocalTractLab speaker's venv (PyPI's vocaltractlab-cython, GPL-3.0)
 #   make           build every program (Release: -O2, warnings on)
 #   make test      build, then run the C++ unit tests and the bats tests through ctest
-#   make asan      the same suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make asan      the same suite under AddressSanitizer + UndefinedBehaviorSanitizer (the
+#                  tests labelled system aside)
 #   make fuzz      every fuzz target FUZZ_SECONDS (default 180; or FUZZ_CPU_SECONDS of CPU) on its
 #                  kept corpus (clang, libFuzzer)
 #   make fuzz-ci   every fuzz target for a few seconds on a throw-away corpus: a regression shows
@@ -45,17 +46,22 @@ build: $(BUILD)/build.ninja
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Line tables only (-g1): a sanitizer's report names file and line, and the full debug
+# information of CGAL's templates would cost a fifth of the build. The tests labelled system
+# (the build and installed package, the job schedulers, the browser, the VocalTractLab venv)
+# check what a sanitizer does not change, so make test runs them and make asan does not.
+SAN_DEBUG = -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 build-asan/build.ninja:
-	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON $(FULL) >/dev/null
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON $(SAN_DEBUG) $(FULL) >/dev/null
 
 asan: build-asan/build.ninja
 	@cmake --build build-asan -j $(JOBS)
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) --label-exclude system
 
 FUZZ_SECONDS ?= 180
 build-fuzz/build.ninja:
-	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_FUZZ=ON >/dev/null
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SAN_DEBUG) -DGLOSSA_FUZZ=ON >/dev/null
 
 fuzz-build: build build-fuzz/build.ninja
 	@cmake --build build-fuzz -j $(JOBS)

@@ -54,6 +54,12 @@ foreach(b IN LISTS GLOSSA_BATS)
   set_tests_properties(bats.${name} PROPERTIES
     ENVIRONMENT "PATH=${CMAKE_BINARY_DIR}:${CMAKE_BINARY_DIR}/tests:/usr/libexec/sptk/bin:$ENV{PATH};GLOSSA_SOURCE=${CMAKE_SOURCE_DIR};GLOSSA_BUILD=${CMAKE_BINARY_DIR};GLOSSA_TONGUE=${CMAKE_BINARY_DIR}/share/glossa")
 endforeach()
+# The tests whose subject is glossa's place in the system, not its programs' memory: the build
+# and the installed package, the job schedulers, the browser, the VocalTractLab venv (make asan
+# leaves them out).
+foreach(name components package slurm sge viewer vtl_speaker)
+  set_tests_properties(bats.${name} PROPERTIES LABELS system)
+endforeach()
 # Software WebGL in the viewer's browser test keeps time only when nothing else runs beside it.
 set_tests_properties(bats.viewer PROPERTIES RUN_SERIAL TRUE)
 

@@ -23,6 +23,10 @@ ForwardBackward::LogTransitions::LogTransitions(const Transitions& t) : n(t.n), 
   pred_at.push_back(0);
   succ_at.push_back(0);
   for (int s = 1; s <= n - 2; ++s) {
+    if (t.at(0, s) > 0) entries.push_back(s);
+    if (t.at(s, n - 1) > 0) exiting.push_back(s);
+  }
+  for (int s = 1; s <= n - 2; ++s) {
     for (int i = 1; i <= n - 2; ++i)
       if (t.at(i, s) > 0) pred.push_back(i);
     for (int j = 1; j <= n - 2; ++j)
@@ -53,14 +57,21 @@ struct ModelSpan {
   double log_tee;  // log a_{1,N}: entry straight to exit
 };
 
+// Below this, exp gives exactly 0 (the smallest subnormal is exp(-744.44)): the terms of an
+// absent transition (-inf) and those too far below the largest are not worth a call.
+constexpr double kExpZero = -746;
+
 // log(sum exp(x[k])) over terms that are not -inf; the largest is factored out, so nothing
 // overflows. Also leaves each exp(x[k] - top) in x, for the callers that need the shares.
-double log_sum_shares(double* x, int k, double& top, double& total) {
+inline double log_sum_shares(double* x, int k, double& top, double& total) {
   top = kNegInf;
   for (int i = 0; i < k; ++i) top = std::max(top, x[i]);
   total = 0;
   if (top == kNegInf) return kNegInf;
-  for (int i = 0; i < k; ++i) total += (x[i] = x[i] == top ? 1.0 : std::exp(x[i] - top));
+  for (int i = 0; i < k; ++i) {
+    const double d = x[i] - top;
+    total += (x[i] = d == 0 ? 1.0 : d < kExpZero ? 0.0 : std::exp(d));
+  }
   return top + std::log(total);
 }
 
@@ -113,15 +124,18 @@ bool beta_band(const std::vector<ModelSpan>& seg, std::size_t T, std::size_t S, 
       lo = nlo == 0 ? 0 : earliest[t] >= nlo ? earliest[t] : nlo - 1;
       while (lo > 0 && (seg[lo].log_tee > kNegInf || shortest(lo - 1) == 0)) --lo;
     }
-    // entries before frame t+1, from frame t+1's betas (tees straight through)
+    // entries before frame t+1, from frame t+1's betas (tees straight through); above frame
+    // t+1's band there are none, so only the run's exits need them
     eB[Q] = kNegInf;
-    for (std::size_t q = Q; q-- > 0;) {
+    const std::size_t top_q = have_next ? hi : Q - 1;
+    if (have_next) eB[top_q + 1] = kNegInf;
+    for (std::size_t q = top_q + 1; q-- > lo;) {
       const ModelSpan& g = seg[q];
       xB[q] = q + 1 < Q ? eB[q + 1] : (t + 1 == T ? 0.0 : kNegInf);
       int k = 0;
       terms[k++] = g.log_tee + xB[q];
       if (have_next && q >= nlo && q <= nhi)
-        for (int j = 1; j <= g.n; ++j) {
+        for (int j : g.lt->entries) {
           const std::size_t s = g.offset + static_cast<std::size_t>(j - 1);
           if (nxt[s] > kNegInf) terms[k++] = g.lt->at(0, j) + logb[(t + 1) * S + s] + nxt[s];
         }
@@ -136,7 +150,7 @@ bool beta_band(const std::vector<ModelSpan>& seg, std::size_t T, std::size_t S, 
       for (int i = 1; i <= g.n; ++i) {
         const std::size_t s = g.offset + static_cast<std::size_t>(i - 1);
         int k = 0;
-        terms[k++] = lt.at(i, lt.n - 1) + xB[q];
+        if (lt.exits(i)) terms[k++] = lt.at(i, lt.n - 1) + xB[q];
         if (onward)
           for (int p = lt.succ_at[i - 1]; p < lt.succ_at[i]; ++p) {
             const std::size_t sj = g.offset + static_cast<std::size_t>(lt.succ[p] - 1);
@@ -217,26 +231,33 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   };
 
   // Forward, in logs as HERest does. LA[t*S + s] = log alpha_t(s); ent[t*(Q+1) + q] = log
-  // probability of entering model q before frame t (ent[.. + Q]: the end). Only models
-  // [lo[t], hi[t]] have forward mass at frame t: outside that band (or where the beam cut it)
-  // nothing is computed, not even the state's output probability; LA and logb hold values
-  // only inside it.
-  std::vector<double> LA(T * S, kNegInf), logb(T * S), ent((T + 1) * (Q + 1), kNegInf);
-  std::vector<std::size_t> lo(T), hi(T), blo, bhi;
+  // probability of entering model q before frame t (ent[.. + Q]: the end), for q in
+  // [elo[t], ehi[t]] (elsewhere it is 0). Only models [lo[t], hi[t]] have forward mass at frame
+  // t: outside that band (or where the beam cut it) nothing is computed, not even the state's
+  // output probability; LA and logb hold values only inside it. Every loop over models runs
+  // over these runs only: an utterance's models are many, a frame's few. The arrays are this
+  // thread's, kept from one utterance to the next, and never cleared: what is read was written.
+  thread_local std::vector<double> LA, logb, ent;
+  thread_local std::vector<std::size_t> lo, hi, blo, bhi, elo, ehi;
+  if (LA.size() < T * S) LA.resize(T * S), logb.resize(T * S);
+  if (ent.size() < (T + 1) * (Q + 1)) ent.resize((T + 1) * (Q + 1));
+  for (auto* v : {&lo, &hi, &elo, &ehi}) v->resize(T + 1);
   if (backward_beam) {
     blo.resize(T);
     bhi.resize(T);
     if (!beta_band(seg, T, S, beam, log_density, logb, blo, bhi, terms)) return std::nullopt;
   }
+  auto entry = [&](std::size_t t, std::size_t q) { return q >= elo[t] && q <= ehi[t] ? ent[t * (Q + 1) + q] : kNegInf; };
+  // before frame 0: model 0's entry, and past the tees after it
   ent[0] = 0.0;
-  for (std::size_t q = 1; q <= Q; ++q) ent[q] = ent[q - 1] + seg[q - 1].log_tee;
+  elo[0] = ehi[0] = 0;
+  while (ehi[0] < Q && seg[ehi[0]].log_tee > kNegInf) ent[ehi[0] + 1] = ent[ehi[0]] + seg[ehi[0]].log_tee, ++ehi[0];
   auto in_band = [&](std::size_t t, std::size_t q) { return q >= lo[t] && q <= hi[t]; };
   double top = 0, total = 0;
   for (std::size_t t = 0; t < T; ++t) {
-    const double* e = &ent[t * (Q + 1)];
     std::size_t qlo = Q, qhi = 0;
-    for (std::size_t q = 0; q < Q; ++q)
-      if (e[q] > kNegInf) {
+    for (std::size_t q = elo[t]; q <= std::min(ehi[t], Q - 1); ++q)
+      if (entry(t, q) > kNegInf) {
         qlo = std::min(qlo, q);
         qhi = q;
       }
@@ -257,7 +278,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
       const double* prev = had ? &LA[(t - 1) * S + g.offset] : nullptr;  // by state 1..n, from prev[0]
       for (int j = 1; j <= g.n; ++j) {
         int k = 0;
-        terms[k++] = e[q] + lt.at(0, j);
+        if (lt.enters(j)) terms[k++] = entry(t, q) + lt.at(0, j);
         if (had)
           for (int p = lt.pred_at[j - 1]; p < lt.pred_at[j]; ++p) terms[k++] = prev[lt.pred[p] - 1] + lt.at(lt.pred[p], j);
         const double pred = log_sum_shares(terms.data(), k, top, total);
@@ -284,20 +305,24 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
       }
     lo[t] = nlo;
     hi[t] = nhi;
-    // Exits after frame t become entries before frame t+1 (tees pass straight through).
+    // Exits after frame t become entries before frame t+1 (tees pass straight through): none
+    // before the band, and past it only through tees.
     double* next = &ent[(t + 1) * (Q + 1)];
-    next[0] = kNegInf;
-    for (std::size_t q = 0; q < Q; ++q) {
+    next[nlo] = kNegInf;
+    for (std::size_t q = nlo; q <= nhi; ++q) {
       const ModelSpan& g = seg[q];
       const LogTransitions& lt = *g.lt;
       int k = 0;
       terms[k++] = next[q] + g.log_tee;
-      if (in_band(t, q))
-        for (int i = 1; i <= g.n; ++i) terms[k++] = LA[t * S + g.offset + static_cast<std::size_t>(i - 1)] + lt.at(i, lt.n - 1);
+      for (int i : lt.exiting) terms[k++] = LA[t * S + g.offset + static_cast<std::size_t>(i - 1)] + lt.at(i, lt.n - 1);
       next[q + 1] = log_sum_shares(terms.data(), k, top, total);
     }
+    std::size_t end = nhi + 1;
+    while (end < Q && next[end] > kNegInf && seg[end].log_tee > kNegInf) next[end + 1] = next[end] + seg[end].log_tee, ++end;
+    elo[t + 1] = nlo;
+    ehi[t + 1] = end;
   }
-  const double log_like = ent[T * (Q + 1) + Q];
+  const double log_like = entry(T, Q);
   if (!std::isfinite(log_like)) return std::nullopt;
 
   // Backward, accumulating as we go. LB[s] = log beta_t(s); WB[s] = log b_{t+1}(s) + log
@@ -309,28 +334,32 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   for (std::size_t t1 = T + 1; t1-- > 0;) {  // t1 = t + 1 runs T .. 0; t = t1 - 1 runs T-1 .. -1
     const bool has_next = t1 < T;            // frame t+1 exists
     auto next_band = [&](std::size_t q) { return has_next && in_band(t1, q); };
-    // Exit and entry values around the boundary between frame t and t+1.
-    eB[Q] = kNegInf;
-    for (std::size_t q = Q; q-- > 0;) {
+    // Exit and entry values around the boundary between frame t and t+1, for the models with
+    // mass at frame t or entered before t+1: above frame t+1's band there are none.
+    std::size_t need_lo = std::min(elo[t1], Q - 1), need_hi = std::min(ehi[t1], Q - 1);
+    if (t1 > 0) need_lo = std::min(need_lo, lo[t1 - 1]), need_hi = std::max(need_hi, hi[t1 - 1]);
+    const std::size_t top_q = has_next ? std::max(need_hi, hi[t1]) : Q - 1;
+    eB[top_q + 1] = kNegInf;
+    for (std::size_t q = top_q + 1; q-- > need_lo;) {
       const ModelSpan& g = seg[q];
       const LogTransitions& lt = *g.lt;
       xB[q] = q + 1 < Q ? eB[q + 1] : (t1 == T ? 0.0 : kNegInf);
       int k = 0;
       terms[k++] = g.log_tee + xB[q];
       if (next_band(q))
-        for (int j = 1; j <= g.n; ++j) terms[k++] = lt.at(0, j) + WB[g.offset + static_cast<std::size_t>(j - 1)];
+        for (int j : lt.entries) terms[k++] = lt.at(0, j) + WB[g.offset + static_cast<std::size_t>(j - 1)];
       eB[q] = log_sum_shares(terms.data(), k, top, total);
     }
     // Entries before frame t+1 and tees between t and t+1.
-    const double* e = &ent[t1 * (Q + 1)];
-    for (std::size_t q = 0; q < Q; ++q) {
+    for (std::size_t q = elo[t1]; q <= std::min(ehi[t1], Q - 1); ++q) {
       const ModelSpan& g = seg[q];
-      if (e[q] == kNegInf) continue;
+      const double eq = entry(t1, q);
+      if (eq == kNegInf) continue;
       const LogTransitions& lt = *g.lt;
       std::vector<double>& ta = acc.trans[static_cast<std::size_t>(g.trans)];
-      const double from = e[q] - log_like;
+      const double from = eq - log_like;
       if (next_band(q))
-        for (int j = 1; j <= g.n; ++j) {
+        for (int j : lt.entries) {
           const double w = lt.at(0, j) + WB[g.offset + static_cast<std::size_t>(j - 1)];
           if (w > kNegInf) ta[static_cast<std::size_t>(j)] += std::exp(from + w);
         }
@@ -352,7 +381,8 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         LB[si] = kNegInf;
         if (a == kNegInf) continue;
         int k = 0;
-        terms[k++] = lt.at(i, n - 1) + xB[q];  // exit
+        const bool exits = lt.exits(i);
+        if (exits) terms[k++] = lt.at(i, n - 1) + xB[q];
         if (onward)
           for (int p = lt.succ_at[i - 1]; p < lt.succ_at[i]; ++p) terms[k++] = lt.at(i, lt.succ[p]) + wb[lt.succ[p] - 1];
         LB[si] = log_sum_shares(terms.data(), k, top, total);
@@ -361,7 +391,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         const double share = gamma / total;  // the occupancy of a term whose exp(x - top) is 1
         const std::size_t row = static_cast<std::size_t>(i * n);
         k = 0;
-        ta[row + static_cast<std::size_t>(n - 1)] += share * terms[k++];
+        if (exits) ta[row + static_cast<std::size_t>(n - 1)] += share * terms[k++];
         if (onward)
           for (int p = lt.succ_at[i - 1]; p < lt.succ_at[i]; ++p) ta[row + static_cast<std::size_t>(lt.succ[p])] += share * terms[k++];
         occupancy += gamma;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <unordered_set>
 
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
@@ -19,6 +20,9 @@ struct Token {
   std::string text;  // tags upper-cased without <>, macro letter, word/quoted string
   long line;
 };
+
+// The blanks of the C locale, without a call per character.
+constexpr bool blank(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 // Tokens one at a time, so a large MMF is never held as a token list beside its text.
 class Lexer {
@@ -41,7 +45,8 @@ class Lexer {
     long& line = line_;
     std::size_t& i = i_;
     for (;;) {
-      skip_space(s, i, line);
+      for (; i < s.size() && blank(s[i]); ++i)
+        if (s[i] == '\n') ++line;
       if (i >= s.size()) break;
       const char c = s[i];
       if (c == '<') {
@@ -54,8 +59,7 @@ class Lexer {
         return;
       }
       if (c == '~') {
-        if (i + 1 >= s.size() || std::isspace(static_cast<unsigned char>(s[i + 1])))
-          throw Error(name, at_line(line), "'~' without its macro type letter");
+        if (i + 1 >= s.size() || blank(s[i + 1])) throw Error(name, at_line(line), "'~' without its macro type letter");
         next_ = {Token::macro, std::string(1, static_cast<char>(std::tolower(static_cast<unsigned char>(s[i + 1])))), line};
         i += 2;
         return;
@@ -74,7 +78,7 @@ class Lexer {
         return;
       }
       std::size_t j = i;
-      while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '<' && s[j] != '~' && s[j] != '"') ++j;
+      while (j < s.size() && !blank(s[j]) && s[j] != '<' && s[j] != '~' && s[j] != '"') ++j;
       next_ = {Token::word, std::string(s.substr(i, j - i)), line};
       i = j;
       return;
@@ -96,6 +100,7 @@ class Parser {
       if (!set_.states[i].macro.empty()) state_macros_[set_.states[i].macro] = static_cast<int>(i);
     for (std::size_t i = 0; i < set_.transitions.size(); ++i)
       if (!set_.transitions[i].macro.empty()) trans_macros_[set_.transitions[i].macro] = static_cast<int>(i);
+    for (const Model& m : set_.models) model_names_.insert(m.name);
   }
 
   void run() {
@@ -309,7 +314,7 @@ class Parser {
     if (n < 3) fail(nt, "a model needs at least 3 states (entry, one emitting, exit)");
     Model m;
     m.name = macro.empty() ? name_.substr(name_.rfind('/') + 1) : macro;
-    if (set_.find(m.name)) fail(begin, "model \"" + m.name + "\" is defined twice");
+    if (!model_names_.insert(m.name).second) fail(begin, "model \"" + m.name + "\" is defined twice");
     m.states.assign(static_cast<std::size_t>(n - 2), -1);
     while (peek_tag("STATE")) {
       const Token& st = take();
@@ -353,6 +358,7 @@ class Parser {
   const std::string& name_;
   ModelSet& set_;
   std::map<std::string, int> state_macros_, trans_macros_;
+  std::unordered_set<std::string> model_names_;
   std::map<std::string, std::vector<double>> means_;
 };
 

@@ -4,13 +4,67 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace glossa {
 
+namespace {
+
+// Clinger's fast path: a decimal of at most 15 digits is exact in a double, and so is a power
+// of ten up to 1e22, so their product or quotient is one correctly rounded operation, the
+// value from_chars gives. HTK's "%e" numbers (7 digits) all take it. Anything else (more
+// digits, a far exponent, inf, a stray character) is left to from_chars.
+std::optional<double> fast_decimal(std::string_view t) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  std::size_t i = 0;
+  const bool negative = i < t.size() && t[i] == '-';
+  if (negative) ++i;
+  auto digit = [&](std::size_t k) { return k < t.size() && t[k] >= '0' && t[k] <= '9'; };
+  if (!digit(i)) return std::nullopt;
+  std::uint64_t m = 0;
+  int digits = 0, scale = 0;  // significant digits taken; digits after the point
+  for (; digit(i); ++i)
+    if (digits > 0 || t[i] != '0') m = m * 10 + static_cast<std::uint64_t>(t[i] - '0'), ++digits;
+  if (i < t.size() && t[i] == '.') {
+    if (!digit(++i)) return std::nullopt;
+    for (; digit(i); ++i, ++scale)
+      if (digits > 0 || t[i] != '0') m = m * 10 + static_cast<std::uint64_t>(t[i] - '0'), ++digits;
+  }
+  if (digits > 15) return std::nullopt;
+  int e = 0;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    const bool eneg = i < t.size() && t[i] == '-';
+    if (i < t.size() && (t[i] == '-' || t[i] == '+')) ++i;
+    if (!digit(i)) return std::nullopt;
+    for (int n = 0; digit(i); ++i, ++n) {
+      if (n == 4) return std::nullopt;
+      e = e * 10 + (t[i] - '0');
+    }
+    if (eneg) e = -e;
+  }
+  if (i != t.size()) return std::nullopt;
+  const int p = e - scale;
+  double v = static_cast<double>(m);
+  if (m == 0)
+    v = 0;
+  else if (p >= 0 && p <= 22)
+    v *= kPow10[p];
+  else if (p < 0 && p >= -22)
+    v /= kPow10[-p];
+  else
+    return std::nullopt;
+  return negative ? -v : v;
+}
+
+}  // namespace
+
 std::optional<double> parse_double(std::string_view token) {
   if (token.empty()) return std::nullopt;
   if (token.front() == '+') token.remove_prefix(1);
+  if (auto v = fast_decimal(token)) return v;
   double v = 0;
   auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
   if (ec != std::errc() || p != token.data() + token.size() || !std::isfinite(v)) return std::nullopt;

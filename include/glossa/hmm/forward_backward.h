@@ -17,6 +17,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -49,14 +50,19 @@ class ForwardBackward {
                                    double beam, Accumulators& acc, const OccupancyObserver& observe) const;
 
   // A transition matrix in logs, with the emitting states each emitting state comes from and
-  // goes to (a left-to-right model has two of each, a full matrix N-2), as CSR lists.
+  // goes to (a left-to-right model has two of each, a full matrix N-2), as CSR lists, and the
+  // states the model is entered by and left from (a left-to-right model: one of each). A sum
+  // over transitions runs over the ones there are: a term of log 0 adds nothing.
   struct LogTransitions {
     int n = 0;
     int shortest = 0;        // the fewest frames from entry to exit (min_duration; -1: none)
     std::vector<double> la;  // n x n, log a_ij
     std::vector<int> pred_at, pred, succ_at, succ;
+    std::vector<int> entries, exiting;  // emitting states j with a_1j > 0, i with a_iN > 0
     explicit LogTransitions(const Transitions& t);
     double at(int i, int j) const { return la[static_cast<std::size_t>(i * n + j)]; }
+    bool enters(int j) const { return at(0, j) > -std::numeric_limits<double>::infinity(); }
+    bool exits(int i) const { return at(i, n - 1) > -std::numeric_limits<double>::infinity(); }
   };
 
  private:
