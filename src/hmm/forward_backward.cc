@@ -72,7 +72,7 @@ inline double log_sum_shares(double* x, int k, double& top, double& total) {
     const double d = x[i] - top;
     total += (x[i] = d == 0 ? 1.0 : d < kExpZero ? 0.0 : std::exp(d));
   }
-  return top + std::log(total);
+  return total == 1.0 ? top : top + std::log(total);  // log 1 is exactly 0
 }
 
 // HERest's beam (HFB.c's SetBeta): a backward pass that keeps, at each frame, the run of models

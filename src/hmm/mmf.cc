@@ -30,12 +30,13 @@ class Lexer {
   Lexer(std::string_view s, const std::string& name) : s_(s), name_(name) { advance(); }
   const Token& peek() const { return next_; }
   Token take() {
-    Token t = std::move(next_);
-    if (t.kind != Token::end)
-      advance();
-    else
-      next_ = t;
+    Token t = next_;
+    skip();
     return t;
+  }
+  // past the token peek() shows, copying nothing
+  void skip() {
+    if (next_.kind != Token::end) advance();
   }
 
  private:
@@ -52,15 +53,15 @@ class Lexer {
       if (c == '<') {
         std::size_t j = s.find('>', i);
         if (j == std::string_view::npos) throw Error(name, at_line(line), "tag has no closing '>'");
-        std::string t(s.substr(i + 1, j - i - 1));
-        for (char& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-        next_ = {Token::tag, std::move(t), line};
+        set(Token::tag, s.substr(i + 1, j - i - 1), line);
+        for (char& ch : next_.text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
         i = j + 1;
         return;
       }
       if (c == '~') {
         if (i + 1 >= s.size() || blank(s[i + 1])) throw Error(name, at_line(line), "'~' without its macro type letter");
-        next_ = {Token::macro, std::string(1, static_cast<char>(std::tolower(static_cast<unsigned char>(s[i + 1])))), line};
+        const char letter = static_cast<char>(std::tolower(static_cast<unsigned char>(s[i + 1])));
+        set(Token::macro, std::string_view(&letter, 1), line);
         i += 2;
         return;
       }
@@ -79,11 +80,17 @@ class Lexer {
       }
       std::size_t j = i;
       while (j < s.size() && !blank(s[j]) && s[j] != '<' && s[j] != '~' && s[j] != '"') ++j;
-      next_ = {Token::word, std::string(s.substr(i, j - i)), line};
+      set(Token::word, s.substr(i, j - i), line);
       i = j;
       return;
     }
-    next_ = {Token::end, "", line};
+    set(Token::end, {}, line);
+  }
+  // the next token, in place: its text reuses the buffer of the one before
+  void set(Token::Kind kind, std::string_view text, long line) {
+    next_.kind = kind;
+    next_.text.assign(text);
+    next_.line = line;
   }
 
   std::string_view s_;
@@ -149,9 +156,10 @@ class Parser {
     return t.text;
   }
   double number() {
-    const Token& t = take();
+    const Token& t = peek();
     auto v = t.kind == Token::word ? parse_double(t.text) : std::nullopt;
     if (!v) fail(t, "expected a number, found '" + t.text + "'");
+    lex_.skip();
     return *v;
   }
   int count(const char* what) {
