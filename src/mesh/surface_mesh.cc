@@ -33,67 +33,70 @@ MeshArrays to_arrays(const Mesh& m) {
   return a;
 }
 
+namespace {
+
+using Faces = std::vector<std::vector<std::size_t>>;
+
+// What CGAL's mesh builders take on trust: faces, finite coordinates, triangles, vertex
+// numbers in range and no vertex twice in a face. Then the mesh; orient: a soup that is not an
+// oriented manifold is oriented by CGAL (duplicating vertices where it must), as its own reader
+// does, else refused.
+Mesh mesh_of_soup(std::vector<Point>& points, Faces& faces, const std::string& name, bool orient) {
+  if (faces.empty()) throw Error(name, "", "no faces");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !std::isfinite(points[i].z()))
+      throw Error(name, "vertex " + std::to_string(i), "has a coordinate that is not a finite number");
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f].size() != 3) throw Error(name, "face " + std::to_string(f), "is not a triangle");
+    for (std::size_t v : faces[f])
+      if (v >= points.size())
+        throw Error(name, "face " + std::to_string(f), "names vertex " + std::to_string(v) + " of " + std::to_string(points.size()));
+    if (faces[f][0] == faces[f][1] || faces[f][1] == faces[f][2] || faces[f][0] == faces[f][2])
+      throw Error(name, "face " + std::to_string(f), "repeats a vertex");
+  }
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) {
+    if (!orient) throw Error(name, "", "the faces do not make an oriented manifold surface");
+    PMP::orient_polygon_soup(points, faces);
+    if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) throw Error(name, "", "the faces do not make a manifold surface");
+  }
+  Mesh m;
+  PMP::polygon_soup_to_polygon_mesh(points, faces, m);
+  if (m.number_of_faces() == 0 || !m.is_valid(false)) throw Error(name, "", "the faces do not make a manifold surface");
+  return m;
+}
+
+}  // namespace
+
 // The file is read as a polygon soup (polygon_soup.h) and checked before a mesh is built from
-// it: CGAL's readers and direct mesh builders trust the file's numbers.
-// A soup that is already an oriented manifold keeps the file's vertex order; otherwise CGAL
-// orients it (duplicating vertices where it must), as its own reader does.
+// it; a soup that is already an oriented manifold keeps the file's vertex order.
 Mesh read_mesh(const std::string& path) {
   const std::string ext = extension_of(path);
   if (ext != "off" && ext != "obj" && ext != "ply") throw Error(path, "", "mesh files are .off, .obj or .ply");
   if (!std::filesystem::exists(path)) throw Error(path, "", "cannot open: no such file");
   std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> faces;
+  Faces faces;
   {
     const std::string bytes = read_file(path);
     PolygonSoup soup = ext == "off" ? parse_off(bytes, path) : ext == "obj" ? parse_obj(bytes, path) : parse_ply(bytes, path);
     for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
     faces = std::move(soup.faces);
   }
-  if (faces.empty()) throw Error(path, "", "no faces");
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !std::isfinite(points[i].z()))
-      throw Error(path, "vertex " + std::to_string(i), "has a coordinate that is not a finite number");
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    if (faces[f].size() != 3) throw Error(path, "face " + std::to_string(f), "is not a triangle");
-    for (std::size_t v : faces[f])
-      if (v >= points.size())
-        throw Error(path, "face " + std::to_string(f), "names vertex " + std::to_string(v) + " of " + std::to_string(points.size()));
-    if (faces[f][0] == faces[f][1] || faces[f][1] == faces[f][2] || faces[f][0] == faces[f][2])
-      throw Error(path, "face " + std::to_string(f), "repeats a vertex");
-  }
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) PMP::orient_polygon_soup(points, faces);
-  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) throw Error(path, "", "the faces do not make a manifold surface");
-  Mesh m;
-  PMP::polygon_soup_to_polygon_mesh(points, faces, m);
-  if (m.number_of_faces() == 0 || !m.is_valid(false)) throw Error(path, "", "the faces do not make a manifold surface");
-  return m;
+  return mesh_of_soup(points, faces, path, true);
 }
 
 Mesh from_arrays(const MeshArrays& a, const std::string& name) {
   std::vector<Point> points;
-  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
-    const auto& p = a.vertices[i];
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw Error(name, "vertex " + std::to_string(i), "has a coordinate that is not a finite number");
-    points.emplace_back(p[0], p[1], p[2]);
-  }
-  if (a.faces.empty()) throw Error(name, "", "no faces");
-  std::vector<std::vector<std::size_t>> faces;
+  for (const auto& p : a.vertices) points.emplace_back(p[0], p[1], p[2]);
+  Faces faces;
   for (std::size_t f = 0; f < a.faces.size(); ++f) {
-    const auto& t = a.faces[f];
-    for (int v : t)
-      if (v < 0 || static_cast<std::size_t>(v) >= points.size())
+    for (int v : a.faces[f])
+      if (v < 0)
         throw Error(name, "face " + std::to_string(f), "names vertex " + std::to_string(v) + " of " + std::to_string(points.size()));
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) throw Error(name, "face " + std::to_string(f), "repeats a vertex");
-    faces.push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
+    faces.push_back(
+        {static_cast<std::size_t>(a.faces[f][0]), static_cast<std::size_t>(a.faces[f][1]), static_cast<std::size_t>(a.faces[f][2])});
   }
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) throw Error(name, "", "the faces do not make an oriented manifold surface");
-  Mesh m;
-  PMP::polygon_soup_to_polygon_mesh(points, faces, m);
-  if (m.number_of_faces() == 0 || !m.is_valid(false)) throw Error(name, "", "the faces do not make a manifold surface");
-  return m;
+  return mesh_of_soup(points, faces, name, false);
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh) {
