@@ -63,14 +63,26 @@ constexpr double kExpZero = -746;
 
 // log(sum exp(x[k])) over terms that are not -inf; the largest is factored out, so nothing
 // overflows. Also leaves each exp(x[k] - top) in x, for the callers that need the shares.
+inline double share_of(double d) { return d == 0 ? 1.0 : d < kExpZero ? 0.0 : std::exp(d); }
+
 inline double log_sum_shares(double* x, int k, double& top, double& total) {
+  if (k == 2) {  // a left-to-right state's two ways in or out: the same sums, unrolled
+    top = std::max(x[0], x[1]);
+    if (top == kNegInf) {
+      total = 0;
+      return kNegInf;
+    }
+    x[0] = share_of(x[0] - top);
+    x[1] = share_of(x[1] - top);
+    total = x[0] + x[1];
+    return total == 1.0 ? top : top + std::log(total);
+  }
   top = kNegInf;
   for (int i = 0; i < k; ++i) top = std::max(top, x[i]);
   total = 0;
   if (top == kNegInf) return kNegInf;
   for (int i = 0; i < k; ++i) {
-    const double d = x[i] - top;
-    total += (x[i] = d == 0 ? 1.0 : d < kExpZero ? 0.0 : std::exp(d));
+    total += (x[i] = share_of(x[i] - top));
   }
   return total == 1.0 ? top : top + std::log(total);  // log 1 is exactly 0
 }
