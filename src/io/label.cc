@@ -44,7 +44,7 @@ Labels parse_htk_labels(std::string_view text, const std::string& name, long fir
   while (lines.next()) {
     const std::string place = at_line(lines.number());
     const auto& tok = lines.fields();
-    if (tok[0] == "///") throw Error(name, place, "alternative transcriptions (///) are not supported");
+    if (tok[0] == "///") throw Error(name, place, "'///' (alternative transcriptions) where one transcription is read");
     Label lab;
     std::size_t i = 0;
     long long t = 0;
@@ -79,6 +79,28 @@ Labels parse_htk_labels(std::string_view text, const std::string& name, long fir
     }
     out.push_back(std::move(lab));
   }
+  return out;
+}
+
+std::vector<Labels> parse_htk_label_alternatives(std::string_view text, const std::string& name, long first_line) {
+  std::vector<Labels> out;
+  TextLines lines(text, name, kNoComments, first_line);
+  std::size_t start = 0;
+  long start_line = first_line;
+  auto take = [&](std::size_t end) { out.push_back(parse_htk_labels(text.substr(start, end - start), name, start_line)); };
+  while (lines.next())
+    if (lines.line() == "///") {
+      take(lines.line_start());
+      start = lines.line_end();
+      start_line = lines.number() + 1;
+    }
+  take(text.size());
+  return out;
+}
+
+std::string format_htk_label_alternatives(const std::vector<Labels>& alternatives) {
+  std::string out;
+  for (std::size_t i = 0; i < alternatives.size(); ++i) out += (i ? "///\n" : "") + format_htk_labels(alternatives[i]);
   return out;
 }
 

@@ -59,7 +59,9 @@ Mlf parse_mlf(std::string_view text, const std::string& name) {
       }
     const std::string_view body = text.substr(body_start, lines.line_start() - body_start);
     if (!ended) throw Error(name, at_line(lines.number()), "transcription for \"" + entry.pattern + "\" is not ended by a '.' line");
-    entry.labels = parse_htk_labels(body, name, header_line + 1);
+    auto alternatives = parse_htk_label_alternatives(body, name, header_line + 1);
+    entry.labels = std::move(alternatives.front());
+    entry.alternatives.assign(std::make_move_iterator(alternatives.begin() + 1), std::make_move_iterator(alternatives.end()));
     mlf.entries.push_back(std::move(entry));
   }
   return mlf;
@@ -72,6 +74,7 @@ std::string format_mlf(const Mlf& mlf) {
   for (const MlfEntry& e : mlf.entries) {
     out += "\"" + e.pattern + "\"\n";
     out += format_htk_labels(e.labels);
+    for (const Labels& a : e.alternatives) out += "///\n" + format_htk_labels(a);
     out += ".\n";
   }
   return out;

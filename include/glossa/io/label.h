@@ -39,6 +39,10 @@ struct StateName {
   int state;
 };
 std::optional<StateName> parse_state_name(std::string_view name);
+// A transcription with alternatives (HVite -n: the N best), each after a line "///": one
+// Labels per alternative, in order.
+std::vector<Labels> parse_htk_label_alternatives(std::string_view text, const std::string& name, long first_line = 1);
+std::string format_htk_label_alternatives(const std::vector<Labels>& alternatives);
 Labels read_htk_labels(const std::string& path);
 
 std::string format_htk_labels(const Labels& labels);

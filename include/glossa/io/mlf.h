@@ -17,6 +17,9 @@ namespace glossa::io {
 struct MlfEntry {
   std::string pattern;
   Labels labels;
+  // HVite -n's N best: the second and later transcriptions, each after a line "///" (the
+  // programs that take one transcription take `labels`, as HTK's take the first)
+  std::vector<Labels> alternatives;
 };
 
 struct Mlf {

@@ -70,6 +70,24 @@ TEST(Mlf, ErrorsNameTheLine) {
   EXPECT_GLOSSA_ERROR(parse_mlf("#!MLF!#\n\"*.lab\" -> dir\n", "m.mlf"), "not supported");
 }
 
+TEST(Mlf, AlternativesAfterEachTripleSlashRoundTrip) {
+  const std::string text = "#!MLF!#\n\"*/u.rec\"\n0 1 a -3.5\n1 2 b\n///\n0 2 c\n///\n0 1 a\n.\n";
+  Mlf m = parse_mlf(text, "n.mlf");
+  ASSERT_EQ(m.entries.size(), 1u);
+  EXPECT_EQ(m.entries[0].labels.size(), 2u);
+  ASSERT_EQ(m.entries[0].alternatives.size(), 2u);
+  EXPECT_EQ(m.entries[0].alternatives[0][0].name, "c");
+  EXPECT_EQ(m.entries[0].alternatives[1][0].name, "a");
+  EXPECT_EQ(format_mlf(m), text);
+  // a label file too; a bad line is placed in the file, not in its alternative
+  auto alts = parse_htk_label_alternatives("a\n///\nb\nc\n", "u.rec");
+  ASSERT_EQ(alts.size(), 2u);
+  EXPECT_EQ(alts[1].size(), 2u);
+  EXPECT_EQ(format_htk_label_alternatives(alts), "a\n///\nb\nc\n");
+  EXPECT_GLOSSA_ERROR(parse_htk_label_alternatives("a\n///\nb\n5 1 c\n", "u.rec"), "u.rec: line 4");
+  EXPECT_GLOSSA_ERROR(parse_htk_labels("a\n///\nb\n", "u.lab"), "u.lab: line 2");
+}
+
 TEST(Mlf, PatternsFollowHtk) {
   EXPECT_TRUE(mlf_pattern_matches("*/a.lab", "x/y/a.lab"));
   EXPECT_TRUE(mlf_pattern_matches("*", "anything"));
