@@ -71,6 +71,7 @@ glossa_library(hmm SOURCES
   hmm/state_durations.cc
   hmm/joint_model.cc
   hmm/viterbi_align.cc
+  hmm/transcription_alignment.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 
 # tree: decision trees, state clustering and the HHEd edit commands
