@@ -156,3 +156,4 @@ small() {  # NAME REF... -- REC... : writes $T/ref.mlf (appending) and $T/rec.ml
   run --separate-stderr hmmscore -d 0 -I ref.mlf list rec.mlf
   assert_failure 2
 }
+# SPDX-License-Identifier: GPL-3.0-or-later
