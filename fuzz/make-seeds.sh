@@ -58,6 +58,8 @@ seed htk_param $(head -3 "$D/train.scp")
 awk '/^"/ { f = 1; next } /^\.$/ { exit } f' "$D/train.mlf" > "$D/one.lab"
 seed htk_label "$D/one.lab" "$shared"/ema/haskins/*.lab
 seed mlf "$D/train.mlf" "$D/tri.mlf"
+lab2bigram -b "$D/bigram" "$D/list" "$D/train.mlf" 2>/dev/null
+seed arpa_bigram "$D/bigram" "$shared/htk-written/recognition/bigram"
 seed script "$D/short.scp"
 seed window "$src"/recipes/mandarin/conf/win/*
 seed mmf "$D/truth.mmf" "$D/mono1/hmmdefs" "$D/tied/hmmdefs"

@@ -72,6 +72,8 @@ glossa_library(hmm SOURCES
   hmm/joint_model.cc
   hmm/viterbi_align.cc
   hmm/transcription_alignment.cc
+  hmm/backoff_bigram.cc
+  hmm/word_network.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 
 # tree: decision trees, state clustering and the HHEd edit commands

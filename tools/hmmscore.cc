@@ -146,9 +146,7 @@ class Scorer {
     }
     return true;
   }
-  bool score_label_file(const std::string& path) {
-    return score_file(path, io::parse_htk_label_alternatives(read_file(path), path));
-  }
+  bool score_label_file(const std::string& path) { return score_file(path, io::parse_htk_label_alternatives(read_file(path), path)); }
   void name_recognised(const std::string& arg) {
     if (rec_ids_.size() < 5) rec_ids_.push_back(arg);
   }

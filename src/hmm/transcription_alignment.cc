@@ -51,9 +51,9 @@ TranscriptionAlignment align_transcriptions(const std::vector<std::string>& refe
       if (null_ref(j) && null_test(i)) {
         const int h = test_only.score, d = diag.score, v = ref_only.score;
         if (nist)
-          v <= d && v <= h ? take(ref_only, Came::ref_only) : d <= h ? take(diag, Came::diagonal) : take(test_only, Came::test_only);
+          v <= d&& v <= h ? take(ref_only, Came::ref_only) : d <= h ? take(diag, Came::diagonal) : take(test_only, Came::test_only);
         else
-          d <= v && d <= h ? take(diag, Came::diagonal) : h < v ? take(test_only, Came::test_only) : take(ref_only, Came::ref_only);
+          d <= v&& d <= h ? take(diag, Came::diagonal) : h < v ? take(test_only, Came::test_only) : take(ref_only, Came::ref_only);
         continue;
       }
       if (null_ref(j)) {
