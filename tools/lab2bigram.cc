@@ -32,7 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("LABELS", inputs, "transcriptions: MLFs or label files")->required()->type_name("FILE");
   app.add_option("-b", out, "the ARPA bigram to write")->required()->type_name("FILE");
   app.add_option("-s", ends, "the start and end labels (default !ENTER !EXIT)")->expected(2)->type_name("ENTER EXIT");
-  app.add_option("-t", o.threshold, "bigrams seen this often or less are left to the back-off")->capture_default_str()->check(CLI::Range(0, 100));
+  app.add_option("-t", o.threshold, "bigrams seen this often or less are left to the back-off")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100));
   app.add_option("-u", o.unigram_floor, "the least count of a unigram")->capture_default_str()->check(CLI::Range(0.0f, 1000.0f));
   app.add_option("--discount", o.discount, "subtracted from each bigram's count (HLStats' DISCOUNT)")
       ->capture_default_str()
@@ -56,7 +58,8 @@ int main(int argc, char** argv) {
       if (transcriptions[i].empty()) cli::warn("lab2bigram", "transcription " + std::to_string(i + 1) + " is empty; not counted");
     const hmm::BackoffBigram lm = hmm::estimate_backoff_bigram(vocabulary, transcriptions, o);
     write_file(out, hmm::format_arpa_bigram(lm));
-    std::fprintf(stderr, "lab2bigram: %zu transcriptions, %zu words, %zu bigrams\n", transcriptions.size(), lm.words.size(), lm.bigram_count());
+    std::fprintf(stderr, "lab2bigram: %zu transcriptions, %zu words, %zu bigrams\n", transcriptions.size(), lm.words.size(),
+                 lm.bigram_count());
     return 0;
   });
 }

@@ -69,7 +69,7 @@ BackoffBigram estimate_backoff_bigram(const std::vector<std::string>& vocabulary
       auto it = id.find(t[i].name);
       const int w = it == id.end() ? -1 : it->second;
       if (w >= 0) ++count[static_cast<std::size_t>(w)];
-      if (w == enter || w == exit) continue;  // counted, but no bigram into them
+      if (w == enter || w == exit) continue;                      // counted, but no bigram into them
       if (prev >= 0) ++pairs[static_cast<std::size_t>(prev)][w];  // an unknown second word (-1) counts in the total only
       prev = w;
     }
@@ -134,7 +134,8 @@ std::string format_arpa_bigram(const BackoffBigram& lm) {
   }
   out += "\n\\2-grams:\n";
   for (std::size_t h = 0; h < lm.words.size(); ++h)
-    for (const auto& n : lm.next[h]) out += value(n.log_prob) + "\t" + lm.words[h] + " " + lm.words[static_cast<std::size_t>(n.word)] + "\n";
+    for (const auto& n : lm.next[h])
+      out += value(n.log_prob) + "\t" + lm.words[h] + " " + lm.words[static_cast<std::size_t>(n.word)] + "\n";
   out += "\n\\end\\\n";
   return out;
 }
@@ -145,7 +146,8 @@ BackoffBigram parse_arpa_bigram(std::string_view text, const std::string& name) 
   // (within +-100: the writer's four decimals of a single-precision value read back the same)
   auto log_e = [&](std::string_view field) {
     const auto v = parse_double(field);
-    if (!v || !(std::abs(*v) <= 100)) lines.fail("expected a log10 probability or weight (-100 to 100), found '" + std::string(field) + "'");
+    if (!v || !(std::abs(*v) <= 100))
+      lines.fail("expected a log10 probability or weight (-100 to 100), found '" + std::string(field) + "'");
     return static_cast<float>(static_cast<double>(static_cast<float>(*v)) * kLn10);
   };
   if (!lines.next() || lines.line() != "\\data\\") lines.fail("expected '\\data\\' at the start of an ARPA language model");
@@ -170,7 +172,8 @@ BackoffBigram parse_arpa_bigram(std::string_view text, const std::string& name) 
     if (lines.line() != header) lines.fail("expected '" + header + "'");
     int last_history = -1;
     for (long k = 0; k < counts[n]; ++k) {
-      if (!lines.next()) lines.fail("the file ends inside the " + std::to_string(n) + "-grams (" + std::to_string(counts[n]) + " expected)");
+      if (!lines.next())
+        lines.fail("the file ends inside the " + std::to_string(n) + "-grams (" + std::to_string(counts[n]) + " expected)");
       const std::size_t fields = lines.size();
       if (n == 1) {
         if (fields != 2 && fields != 3) lines.fail("expected 'log10-prob word [log10-backoff]'");
@@ -185,8 +188,7 @@ BackoffBigram parse_arpa_bigram(std::string_view text, const std::string& name) 
         auto h = id.find(lines[1]), w = id.find(lines[2]);
         if (h == id.end() || w == id.end())
           lines.fail("'" + std::string(h == id.end() ? lines[1] : lines[2]) + "' is not among the 1-grams");
-        if (!lm.backoff[static_cast<std::size_t>(h->second)])
-          lines.fail("bigram after '" + h->first + "', which has no back-off weight");
+        if (!lm.backoff[static_cast<std::size_t>(h->second)]) lines.fail("bigram after '" + h->first + "', which has no back-off weight");
         if (h->second != last_history && !lm.next[static_cast<std::size_t>(h->second)].empty())
           lines.fail("the bigrams after '" + h->first + "' are not together");
         last_history = h->second;

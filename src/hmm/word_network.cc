@@ -31,7 +31,8 @@ WordNetwork network_from_bigram(const BackoffBigram& lm, const std::vector<std::
     if (dropped(w) || static_cast<int>(w) == exit) continue;
     net.arcs.push_back({node[w], 0, lm.backoff[w].value_or(0.0f)});
     for (const auto& n : lm.next[w])
-      if (n.word != enter && !dropped(static_cast<std::size_t>(n.word))) net.arcs.push_back({node[w], node[static_cast<std::size_t>(n.word)], n.log_prob});
+      if (n.word != enter && !dropped(static_cast<std::size_t>(n.word)))
+        net.arcs.push_back({node[w], node[static_cast<std::size_t>(n.word)], n.log_prob});
   }
   return net;
 }

@@ -24,10 +24,10 @@ struct BackoffBigram {
     int word;
     float log_prob;  // natural log
   };
-  std::vector<std::string> words;         // the vocabulary, in the file's order
-  std::vector<float> log_unigram;         // natural log; HTK's LZERO (-1e10) for 0
+  std::vector<std::string> words;             // the vocabulary, in the file's order
+  std::vector<float> log_unigram;             // natural log; HTK's LZERO (-1e10) for 0
   std::vector<std::optional<float>> backoff;  // the word's back-off weight (natural log), if the file gives one
-  std::vector<std::vector<Next>> next;    // per first word, the second words, by their index
+  std::vector<std::vector<Next>> next;        // per first word, the second words, by their index
   int index_of(std::string_view word) const;  // -1 if not in the vocabulary
   std::size_t bigram_count() const;
 };
