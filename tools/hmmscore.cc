@@ -132,12 +132,14 @@ class Scorer {
     if (o.full) out_ += bar('-', "Sentence Scores");
   }
 
-  void add_mlf(const std::string& path, bool recognised) {
+  void add_reference_mlf(const std::string& path) {
     mlfs_.push_back(io::read_mlf(path));
-    if (!recognised) ref_id_ = path;
+    ref_id_ = path;
   }
-  // The recognised MLF just added, entry by entry; false once -m files are done.
-  bool score_last_mlf() {
+  // A recognised MLF, entry by entry (its entries are also where references are looked for, as
+  // HTK's MLFs are one table); false once -m files are done.
+  bool score_mlf(const std::string& path, const std::string& text) {
+    mlfs_.push_back(io::parse_mlf(text, path));
     const io::Mlf& m = mlfs_.back();
     for (const io::MlfEntry& e : m.entries) {
       std::vector<io::Labels> alternatives{e.labels};
@@ -146,7 +148,9 @@ class Scorer {
     }
     return true;
   }
-  bool score_label_file(const std::string& path) { return score_file(path, io::parse_htk_label_alternatives(read_file(path), path)); }
+  bool score_label_file(const std::string& path, const std::string& text) {
+    return score_file(path, io::parse_htk_label_alternatives(text, path));
+  }
   void name_recognised(const std::string& arg) {
     if (rec_ids_.size() < 5) rec_ids_.push_back(arg);
   }
@@ -345,15 +349,6 @@ class Scorer {
   std::vector<long> matrix_, deleted_, inserted_;
 };
 
-bool is_mlf(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw Error(path, "", "cannot open");
-  char head[8] = {};
-  const std::size_t n = std::fread(head, 1, 7, f);
-  std::fclose(f);
-  return n == 7 && std::string_view(head, 7) == "#!MLF!#";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -388,16 +383,11 @@ int main(int argc, char** argv) {
   return cli::run(app, argc, argv, [&] {
     if (o.echo) cli::echo_command_line(argc, argv);
     Scorer s(o);
-    for (const auto& m : o.mlfs) s.add_mlf(m, false);
+    for (const auto& m : o.mlfs) s.add_reference_mlf(m);
     for (const auto& r : o.recognised) {
       s.name_recognised(r);
-      bool more = true;
-      if (is_mlf(r)) {
-        s.add_mlf(r, true);
-        more = s.score_last_mlf();
-      } else {
-        more = s.score_label_file(r);
-      }
+      const std::string text = read_file(r);
+      const bool more = io::is_mlf_text(text) ? s.score_mlf(r, text) : s.score_label_file(r, text);
       if (!more) break;
     }
     const std::string report = s.report();

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     std::vector<io::Labels> transcriptions;
     for (const auto& f : inputs) {
       const std::string text = read_file(f);
-      if (text.rfind("#!MLF!#", 0) == 0) {
+      if (io::is_mlf_text(text)) {
         for (auto& e : io::parse_mlf(text, f).entries) transcriptions.push_back(std::move(e.labels));
       } else {
         transcriptions.push_back(io::parse_htk_labels(text, f));

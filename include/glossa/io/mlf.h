@@ -30,6 +30,8 @@ struct Mlf {
   const Labels* find(const std::string& path, const std::string& label_ext = "lab") const;
 };
 
+// Whether a file's text is an MLF (it starts "#!MLF!#"), as HTK tells an MLF from a label file.
+inline bool is_mlf_text(std::string_view text) { return text.substr(0, 7) == "#!MLF!#"; }
 Mlf parse_mlf(std::string_view text, const std::string& name);
 Mlf read_mlf(const std::string& path);
 std::string format_mlf(const Mlf& mlf);
