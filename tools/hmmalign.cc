@@ -112,7 +112,7 @@ int run(const Options& o, int argc, char** argv) {
       frames += static_cast<double>(p.frames());
       seconds += static_cast<double>(p.frames()) * p.sample_period * 1e-7;
       if (!o.out_mlf.empty())
-        mlf.entries.push_back({"*/" + stem_of(f) + "." + o.out_ext, std::move(labels)});
+        mlf.entries.push_back({"*/" + stem_of(f) + "." + o.out_ext, std::move(labels), {}});
       else
         io::write_htk_labels(o.out_dir + "/" + stem_of(f) + "." + o.out_ext, labels);
     });

@@ -133,7 +133,7 @@ int run(const Options& o, int argc, char** argv) {
   Converter conv(o);
   cli::Batch batch("lab2htk");
   io::Mlf mlf;
-  for (const std::string& in : ins) batch.item([&] { mlf.entries.push_back({"*/" + stem_of(in) + ".lab", conv.convert(in)}); });
+  for (const std::string& in : ins) batch.item([&] { mlf.entries.push_back({"*/" + stem_of(in) + ".lab", conv.convert(in), {}}); });
   if (batch.done() > 0) io::write_mlf(o.mlf, mlf);
   return ins.size() == 1 && batch.errors() ? 1 : batch.finish();
 }

@@ -212,7 +212,7 @@ void bind_io(py::module_& m) {
         io::Mlf mlf;
         for (const auto& [k, v] : entries) {
           const std::string pattern = py::cast<std::string>(k);
-          mlf.entries.push_back({pattern, labels_from(v, ("entries['" + pattern + "']").c_str())});
+          mlf.entries.push_back({pattern, labels_from(v, ("entries['" + pattern + "']").c_str()), {}});
         }
         io::write_mlf(p.string(), mlf);
       },

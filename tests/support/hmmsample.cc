@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
       std::snprintf(name, sizeof name, "u%04d", u);
       io::write_param_file(dir + "/" + name + ".htk", f);
       scp += dir + "/" + name + ".htk\n";
-      mlf.entries.push_back({std::string("*/") + name + ".lab", labels});
+      mlf.entries.push_back({std::string("*/") + name + ".lab", labels, {}});
     }
     write_file(dir + "/train.scp", scp);
     io::write_mlf(dir + "/train.mlf", mlf);
