@@ -53,3 +53,4 @@ v, faces, keys = glossa.loft(**glossa.read_contours("/work/data/badin_tongue.con
 print("loft:", v.shape, faces.shape, "volume", round(glossa.mesh_volume(v, faces), 1))
 PY
 echo "wheel-check: $(basename "$wheel") installs and runs in $root"
+# SPDX-License-Identifier: GPL-3.0-or-later
