@@ -370,28 +370,32 @@ class Parser {
   std::map<std::string, std::vector<double>> means_;
 };
 
-std::string num(double v) {
+// A number as the shortest text that reads back as it (so a model survives write and read bit
+// for bit), after a space.
+void put_number(std::string& out, double v) {
   char buf[40];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
-  return std::string(buf, r.ptr);
+  buf[0] = ' ';
+  out.append(buf, to_chars_scientific(buf + 1, buf + sizeof buf, v));
 }
 
 void put_vector(std::string& out, const char* tag, const std::vector<double>& v) {
   out += "<" + std::string(tag) + "> " + std::to_string(v.size()) + "\n";
-  for (double x : v) out += " " + num(x);
+  for (double x : v) put_number(out, x);
   out += "\n";
 }
 
 void put_state(std::string& out, const State& s) {
   put_vector(out, "MEAN", s.mean);
   put_vector(out, "VARIANCE", s.var);
-  out += "<GCONST> " + num(s.gconst()) + "\n";
+  out += "<GCONST>";
+  put_number(out, s.gconst());
+  out += "\n";
 }
 
 void put_trans(std::string& out, const Transitions& t) {
   out += "<TRANSP> " + std::to_string(t.n) + "\n";
   for (int i = 0; i < t.n; ++i) {
-    for (int j = 0; j < t.n; ++j) out += " " + num(t.at(i, j));
+    for (int j = 0; j < t.n; ++j) put_number(out, t.at(i, j));
     out += "\n";
   }
 }

@@ -11,13 +11,17 @@ namespace glossa {
 
 namespace {
 
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// n * 10^p as one correctly rounded operation (|p| <= 22, n < 2^53: both exact)
+double scaled(double n, int p) { return p >= 0 ? n * kPow10[p] : n / kPow10[-p]; }
+
 // Clinger's fast path: a decimal of at most 15 digits is exact in a double, and so is a power
 // of ten up to 1e22, so their product or quotient is one correctly rounded operation, the
 // value from_chars gives. HTK's "%e" numbers (7 digits) all take it. Anything else (more
 // digits, a far exponent, inf, a stray character) is left to from_chars.
 std::optional<double> fast_decimal(std::string_view t) {
-  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   std::size_t i = 0;
   const bool negative = i < t.size() && t[i] == '-';
   if (negative) ++i;
@@ -60,6 +64,44 @@ std::optional<double> fast_decimal(std::string_view t) {
 }
 
 }  // namespace
+
+// Two decimals of at most 15 digits lie further apart than a double's rounding interval, so at
+// most one of them reads as v: if the 15-digit rounding of v reads back as v, it is that one,
+// and its digits without the trailing zeros are the shortest text (to_chars has no other to
+// choose). The scaled product is within an eighth of a unit of the exact one, so its rounding is
+// the 15-digit rounding whenever that reads back.
+char* to_chars_scientific(char* first, char* last, double v) {
+  const double a = std::abs(v);
+  if (std::isfinite(v) && a >= 1e-8 && a < 1e36) {
+    int e = static_cast<int>(std::floor(std::log10(a)));
+    double m = scaled(a, 14 - e);
+    if (m >= 1e15) m = scaled(a, 14 - ++e);
+    if (m < 1e14) m = scaled(a, 14 - --e);
+    const long long n = std::llround(m);
+    if (n >= 100000000000000LL && n < 1000000000000000LL && e - 14 >= -22 && e - 14 <= 22 && scaled(static_cast<double>(n), e - 14) == a) {
+      char digits[16];
+      long long r = n;
+      for (int i = 14; i >= 0; --i, r /= 10) digits[i] = static_cast<char>('0' + r % 10);
+      int k = 15;
+      while (k > 1 && digits[k - 1] == '0') --k;
+      char* p = first;
+      if (v < 0) *p++ = '-';
+      *p++ = digits[0];
+      if (k > 1) {
+        *p++ = '.';
+        for (int i = 1; i < k; ++i) *p++ = digits[i];
+      }
+      *p++ = 'e';
+      *p++ = e < 0 ? '-' : '+';
+      const int x = e < 0 ? -e : e;
+      if (x >= 100) *p++ = static_cast<char>('0' + x / 100);
+      *p++ = static_cast<char>('0' + x / 10 % 10);
+      *p++ = static_cast<char>('0' + x % 10);
+      return p;
+    }
+  }
+  return std::to_chars(first, last, v, std::chars_format::scientific).ptr;
+}
 
 std::optional<double> parse_double(std::string_view token) {
   if (token.empty()) return std::nullopt;

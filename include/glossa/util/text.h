@@ -16,6 +16,10 @@ namespace glossa {
 // Whole-token parses: nullopt unless the entire token is a finite number in range.
 std::optional<double> parse_double(std::string_view token);
 std::optional<long long> parse_int(std::string_view token);
+// The shortest text that reads back as v, in scientific notation ("1.25e-01", "1e+00"): the
+// bytes of std::to_chars(first, last, v, std::chars_format::scientific), found faster where
+// the number has at most 15 digits. last - first must be at least 32.
+char* to_chars_scientific(char* first, char* last, double v);
 // As parse_double, but "nan", "NaN", "NA" and "" also give NaN (for tracks with dropouts).
 std::optional<double> parse_double_or_nan(std::string_view token);
 

@@ -100,5 +100,57 @@ TEST(ParseDouble, EdgesAndNonNumbers) {
     expect_same(t);
 }
 
+void expect_shortest(double v) {
+  char want[64], got[64];
+  const auto w = std::to_chars(want, want + sizeof want, v, std::chars_format::scientific).ptr;
+  const auto g = to_chars_scientific(got, got + sizeof got, v);
+  ASSERT_EQ(std::string(got, g), std::string(want, w)) << "bits of " << want;
+}
+
+TEST(ToCharsScientific, GivesToCharsBytesForEveryKindOfNumber) {
+  std::mt19937_64 rng(11);
+  // any double at all (most need 16 or 17 digits)
+  for (int n = 0; n < 300000; ++n) {
+    std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, 8);
+    if (std::isfinite(v)) expect_shortest(v);
+  }
+  // numbers of few digits (HTK's 7, and every length up to 17), across the fast path's range
+  std::uniform_real_distribution<double> mantissa(1, 10);
+  std::uniform_int_distribution<int> exponent(-12, 40), digits(1, 17);
+  char buf[64];
+  for (int n = 0; n < 400000; ++n) {
+    std::snprintf(buf, sizeof buf, "%.*e", digits(rng) - 1, (n % 2 ? -1 : 1) * mantissa(rng) * std::pow(10.0, exponent(rng)));
+    expect_shortest(std::strtod(buf, nullptr));
+  }
+  // the results of arithmetic, as re-estimation makes them
+  for (int n = 1; n < 100000; ++n) expect_shortest(static_cast<double>(n) / 7.0 * 1e-3);
+  for (double v : {0.0,
+                   -0.0,
+                   1.0,
+                   -1.0,
+                   10.0,
+                   0.1,
+                   1e-8,
+                   9.99999999999999e-9,
+                   1e36,
+                   9.99999999999999e35,
+                   1e22,
+                   1e23,
+                   123456789012345.0,
+                   1234567890123456.0,
+                   0.3,
+                   0.30000000000000004,
+                   2.5e-7,
+                   5e-324,
+                   1.7976931348623157e308,
+                   999999999999999.9,
+                   9.999999999999999e14,
+                   1e15,
+                   1e14})
+    expect_shortest(v);
+}
+
 }  // namespace
 }  // namespace glossa
