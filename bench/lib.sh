@@ -41,6 +41,20 @@ record() {
   printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$1" "$2" "$3" "$4" "make bench BENCH=$BENCH_NAME" >> "$BENCH_RESULTS"
 }
 
+# The HTK interchange corpus (../shared/tools/make_train_bench.py, seed 360: 360 utterances,
+# 213,435 frames) with HERest's own 4,332-triphone MMF, for the benchmarks of the triphone pass.
+# have_interchange_corpus: whether its maker, the MMF and numpy are here (else the benchmark
+# says it is skipped); make_interchange_corpus DIR: the corpus in DIR, the MMF as DIR/tri2.hmmdefs.
+shared_dir="$(dirname "${BASH_SOURCE[0]}")/../../shared"
+have_interchange_corpus() {
+  [ -f "$shared_dir/tools/make_train_bench.py" ] && [ -f "$shared_dir/data/htk-written/tri2.hmmdefs.gz" ] &&
+    /usr/bin/python3 -c 'import numpy' 2>/dev/null
+}
+make_interchange_corpus() {
+  /usr/bin/python3 "$shared_dir/tools/make_train_bench.py" "$1" --seed 360 > /dev/null
+  zcat "$shared_dir/data/htk-written/tri2.hmmdefs.gz" > "$1/tri2.hmmdefs"
+}
+
 # ratio A B -> A / B to 3 significant digits
 ratio() { printf '%.3g' "$(echo "$1 / $2" | bc -l)"; }
 # SPDX-License-Identifier: GPL-3.0-or-later

@@ -106,7 +106,8 @@ bool htk_mlf_matches(const std::string& pattern, const std::string& fname) {
 // The name HTK gives an MLF entry's file: its pattern, without a leading "*/".
 std::string entry_name(const std::string& pattern) { return any_path(pattern) ? pattern.substr(2) : pattern; }
 
-// HTK's TriStrip: "a-b+c" -> "b".
+// HTK's TriStrip: "a-b+c" -> "b" (cut at the last '+', where tree::centre_phone cuts at the
+// first after the '-': "a-b+c+d" is "b+c" here, as HResults -s has it).
 std::string strip_contexts(const std::string& s) {
   const auto minus = s.find('-');
   std::string t = minus == std::string::npos ? s : s.substr(minus + 1);

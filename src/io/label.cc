@@ -98,9 +98,9 @@ std::vector<Labels> parse_htk_label_alternatives(std::string_view text, const st
   return out;
 }
 
-std::string format_htk_label_alternatives(const std::vector<Labels>& alternatives) {
-  std::string out;
-  for (std::size_t i = 0; i < alternatives.size(); ++i) out += (i ? "///\n" : "") + format_htk_labels(alternatives[i]);
+std::string format_htk_label_alternatives(const Labels& first, const std::vector<Labels>& more) {
+  std::string out = format_htk_labels(first);
+  for (const Labels& a : more) out += "///\n" + format_htk_labels(a);
   return out;
 }
 

@@ -73,8 +73,7 @@ std::string format_mlf(const Mlf& mlf) {
   std::string out = "#!MLF!#\n";
   for (const MlfEntry& e : mlf.entries) {
     out += "\"" + e.pattern + "\"\n";
-    out += format_htk_labels(e.labels);
-    for (const Labels& a : e.alternatives) out += "///\n" + format_htk_labels(a);
+    out += format_htk_label_alternatives(e.labels, e.alternatives);
     out += ".\n";
   }
   return out;

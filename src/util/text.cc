@@ -51,15 +51,8 @@ std::optional<double> fast_decimal(std::string_view t) {
   }
   if (i != t.size()) return std::nullopt;
   const int p = e - scale;
-  double v = static_cast<double>(m);
-  if (m == 0)
-    v = 0;
-  else if (p >= 0 && p <= 22)
-    v *= kPow10[p];
-  else if (p < 0 && p >= -22)
-    v /= kPow10[-p];
-  else
-    return std::nullopt;
+  if (m != 0 && (p < -22 || p > 22)) return std::nullopt;
+  const double v = m == 0 ? 0.0 : scaled(static_cast<double>(m), p);
   return negative ? -v : v;
 }
 
@@ -71,14 +64,16 @@ std::optional<double> fast_decimal(std::string_view t) {
 // choose). The scaled product is within an eighth of a unit of the exact one, so its rounding is
 // the 15-digit rounding whenever that reads back.
 char* to_chars_scientific(char* first, char* last, double v) {
+  // within [1e-7, 1e35) the exponent e, off by one at most from log10's rounding, keeps both
+  // 10^(14 - e) and 10^(e - 14) within the exact powers (1e22)
   const double a = std::abs(v);
-  if (std::isfinite(v) && a >= 1e-8 && a < 1e36) {
+  if (std::isfinite(v) && a >= 1e-7 && a < 1e35) {
     int e = static_cast<int>(std::floor(std::log10(a)));
     double m = scaled(a, 14 - e);
     if (m >= 1e15) m = scaled(a, 14 - ++e);
     if (m < 1e14) m = scaled(a, 14 - --e);
     const long long n = std::llround(m);
-    if (n >= 100000000000000LL && n < 1000000000000000LL && e - 14 >= -22 && e - 14 <= 22 && scaled(static_cast<double>(n), e - 14) == a) {
+    if (n >= 100000000000000LL && n < 1000000000000000LL && scaled(static_cast<double>(n), e - 14) == a) {
       char digits[16];
       long long r = n;
       for (int i = 14; i >= 0; --i, r /= 10) digits[i] = static_cast<char>('0' + r % 10);

@@ -40,9 +40,9 @@ struct StateName {
 };
 std::optional<StateName> parse_state_name(std::string_view name);
 // A transcription with alternatives (HVite -n: the N best), each after a line "///": one
-// Labels per alternative, in order.
+// Labels per alternative, in order; written from the first and the rest.
 std::vector<Labels> parse_htk_label_alternatives(std::string_view text, const std::string& name, long first_line = 1);
-std::string format_htk_label_alternatives(const std::vector<Labels>& alternatives);
+std::string format_htk_label_alternatives(const Labels& first, const std::vector<Labels>& more);
 Labels read_htk_labels(const std::string& path);
 
 std::string format_htk_labels(const Labels& labels);

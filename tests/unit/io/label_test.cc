@@ -83,7 +83,7 @@ TEST(Mlf, AlternativesAfterEachTripleSlashRoundTrip) {
   auto alts = parse_htk_label_alternatives("a\n///\nb\nc\n", "u.rec");
   ASSERT_EQ(alts.size(), 2u);
   EXPECT_EQ(alts[1].size(), 2u);
-  EXPECT_EQ(format_htk_label_alternatives(alts), "a\n///\nb\nc\n");
+  EXPECT_EQ(format_htk_label_alternatives(alts[0], {alts.begin() + 1, alts.end()}), "a\n///\nb\nc\n");
   EXPECT_GLOSSA_ERROR(parse_htk_label_alternatives("a\n///\nb\n5 1 c\n", "u.rec"), "u.rec: line 4");
   EXPECT_GLOSSA_ERROR(parse_htk_labels("a\n///\nb\n", "u.lab"), "u.lab: line 2");
 }
