@@ -67,6 +67,7 @@ glossa_library(hmm SOURCES
   hmm/convergence.cc
   hmm/initialise.cc
   hmm/reestimate.cc
+  hmm/hrest_arithmetic.cc
   hmm/stats_file.cc
   hmm/state_durations.cc
   hmm/joint_model.cc

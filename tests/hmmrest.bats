@@ -245,33 +245,50 @@ htk_corpus() {
   cd "$C"
   F="$DATA/htk-written/hinit-hrest"
   iterations() { sed -n "s/^hmmrest: $1: \([0-9]*\) iterations.*/$1 \1/p"; }
-  # from HInit's own files (the model file last, -H the macros): -i 5 -e 0.001 stops where HRest
-  # stops, and the models agree within 2e-5; default runs too wherever their iterations agree
-  for run in "hrest hinit" "hrest-vf hinit-vf" "hrest-i5 hinit" "hrest-i5-vf hinit-vf" "hrest-i5-after-i5 hinit-i5" "hrest-i5-after-i5-vf hinit-i5-vf"; do
+  runs=("hrest hinit" "hrest-vf hinit-vf" "hrest-i5 hinit" "hrest-i5-vf hinit-vf" "hrest-i5-after-i5 hinit-i5" "hrest-i5-after-i5-vf hinit-i5-vf")
+  # from HInit's own files (the model file last, -H the macros): every run stops where HRest
+  # stops, and the models agree within the 7 digits HTK writes (1e-5)
+  for run in "${runs[@]}"; do
     set -- $run
     opts=""; [[ $1 == *i5* ]] && opts="-i 5 -e 0.001"
     macros=""; [[ $1 == *-vf ]] && macros="-H macros"
     for P in l iii sil en f x ii; do
       hmmrest --isolated $macros $opts -S train.scp -I mono.mlf -l $P -M "$T/$1" "$F/$2/$P" 2>&1 | iterations $P >> "$T/$1.n"
     done
-    while read -r P n; do
-      want=$(htk_iterations "${1}_iterations" | awk -v p=$P '$1 == p { print $2 }')
-      if [ "$n" != "$want" ]; then
-        [[ $1 != *i5* ]] || fail "$1/$P: $n iterations, HRest $want"
-        echo "$1/$P: $n iterations, HRest $want (HRest's float accumulators are not reproduced)" >&3
-        continue
-      fi
-      mmfcmp --mean 3e-5 --var 3e-5 --trans 3e-5 "$T/$1/$P" "$F/$1/$P" > /dev/null || fail "$1/$P: $(mmfcmp "$T/$1/$P" "$F/$1/$P" 2>&1 | tail -1)"
-    done < "$T/$1.n"
+    diff <(htk_iterations "${1}_iterations" | grep -E '^(l|iii|sil|en|f|x|ii) ') <(sort "$T/$1.n")
+    for P in l iii sil en f x ii; do
+      mmfcmp --mean 1e-5 --var 1e-5 --trans 1e-5 "$T/$1/$P" "$F/$1/$P" > /dev/null || fail "$1/$P: $(mmfcmp "$T/$1/$P" "$F/$1/$P" 2>&1 | tail -1)"
+    done
     # HRest's file: the model alone, without the -H macros
     ! grep -q varFloor1 "$T/$1/l"
   done
-  # all 61 phones, after hmminit -i 5 -e 0.001 (which stops where HInit does): HRest's iterations
-  for P in $(htk_iterations hrest-i5-after-i5_iterations | cut -d' ' -f1); do
-    hmminit -i 5 -e 0.001 -S train.scp -I mono.mlf -l $P -o $P -M "$T/i5" proto 2>/dev/null
-    hmmrest --isolated -i 5 -e 0.001 -S train.scp -I mono.mlf -l $P -M "$T/r5" "$T/i5/$P" 2>&1 | iterations $P >> "$T/r5.n"
+  # all 61 phones, from hmminit's models as HInit's own calls make them: HRest's iterations in
+  # every run
+  phones=$(htk_iterations hrest_iterations | cut -d' ' -f1)
+  init() {  # DIR OPTIONS...
+    local d=$1; shift
+    for P in $phones; do hmminit "$@" -S train.scp -I mono.mlf -l $P -o $P -M "$T/g/$d" proto 2> /dev/null; done
+  }
+  init hinit & init hinit-vf -H macros & init hinit-i5 -i 5 -e 0.001 & init hinit-i5-vf -i 5 -e 0.001 -H macros
+  wait
+  for run in "${runs[@]}"; do
+    set -- $run
+    opts=""; [[ $1 == *i5* ]] && opts="-i 5 -e 0.001"
+    macros=""; [[ $1 == *-vf ]] && macros="-H macros"
+    for P in $phones; do
+      hmmrest --isolated $macros $opts -S train.scp -I mono.mlf -l $P -M "$T/g/$1" "$T/g/$2/$P" 2>&1 | iterations $P >> "$T/g/$1.n"
+    done &
   done
-  diff <(htk_iterations hrest-i5-after-i5_iterations) <(sort "$T/r5.n")
+  wait
+  for run in "${runs[@]}"; do
+    set -- $run
+    diff <(htk_iterations "${1}_iterations") <(sort "$T/g/$1.n") || fail "$1: iterations differ from HRest's"
+  done
+  # glossa's double-precision test stays as its own switch, and stops elsewhere for some phones
+  for P in $phones; do
+    hmmrest --isolated --exact-convergence -S train.scp -I mono.mlf -l $P -M "$T/g/x" "$T/g/hinit/$P" 2>&1 | iterations $P >> "$T/g/x.n"
+  done
+  join <(htk_iterations hrest_iterations) <(sort "$T/g/x.n") | awk '$2 != $3 { n++ } END { exit !(n > 0) }'
 }
 
 @test "HERest's beam: pruned on the backward pass, utterance 88 loses no more than HERest does" {

@@ -9,9 +9,10 @@
 //   default     HERest: one pass over whole utterances, each aligned to its label sequence
 //               by forward-backward (labels' times are ignored); -t f [i l] prunes.
 //   --isolated  HRest: each listed phone re-estimated on its labelled segments alone (HTK's
-//               frames, as in hmminit), until the average log likelihood per segment
-//               (summed in float, as HRest decides) changes by less than -e or -i passes
-//               (--exact-convergence: summed in double; --rel-e: a relative rule per frame).
+//               frames, as in hmminit), in HRest's float arithmetic, until the average log
+//               likelihood per segment (summed in float, as HRest decides) changes by less
+//               than -e or -i passes (--exact-convergence: glossa's double precision
+//               throughout; --rel-e: a relative rule per frame).
 //               As HRest, the last argument may be the model file itself (-H then gives
 //               macros, e.g. vFloors): its models are trained and DIR/<its name> holds them.
 //   -p N (N>0)  accumulate this job's share (its own -S list) into DIR/HERN.acc, no update;
@@ -233,7 +234,7 @@ int main(int argc, char** argv) {
                  "with --isolated: convergence, change of the average log likelihood per segment, summed in float (HRest's)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e30));
-  app.add_flag("--exact-convergence", o.convergence.exact, "with --isolated: -e on the sum in double precision (not HRest's)");
+  app.add_flag("--exact-convergence", o.convergence.exact, "with --isolated: re-estimate and sum in double precision (not HRest's float)");
   app.add_option("--rel-e", o.convergence.relative_epsilon, "with --isolated: convergence instead by the relative change per frame")
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--rounded-segments", o.rounded_segments, "with --isolated: segments without the frame their label ends in");

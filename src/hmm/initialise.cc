@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "glossa/util/error.h"
+#include "htk_float.h"
 
 namespace glossa::hmm {
 namespace {
@@ -74,28 +75,20 @@ struct FloatModel {
     N = tr.n;
     for (int j = 0; j < n; ++j) {
       const State& s = set.states[m.states[j]];
-      float sum = static_cast<float>(static_cast<double>(D) * std::log(2 * 3.14159265358979));  // HTK's TPI
       for (std::size_t d = 0; d < D; ++d) {
         mean.push_back(static_cast<float>(s.mean[d]));
         var.push_back(static_cast<float>(s.var[d]));
-        sum += static_cast<float>(std::log(static_cast<double>(var.back())));
       }
-      gconst.push_back(sum);
+      gconst.push_back(htk::diag_gconst(&var[var.size() - D], D));
     }
     for (double a : tr.a)
-      log_a.push_back(a > 0 ? static_cast<float>(std::log(static_cast<float>(a))) : -std::numeric_limits<float>::infinity());
+      log_a.push_back(a > 0 ? static_cast<float>(std::log(static_cast<double>(static_cast<float>(a))))
+                            : -std::numeric_limits<float>::infinity());
   }
   float a(int i, int j) const { return log_a[static_cast<std::size_t>(i * N + j)]; }
-  // DOutP: the float sum from the float gConst
   float outp(int j, const float* x) const {
-    const float* mu = &mean[static_cast<std::size_t>(j) * D];
-    const float* v = &var[static_cast<std::size_t>(j) * D];
-    float sum = gconst[static_cast<std::size_t>(j)];
-    for (std::size_t d = 0; d < D; ++d) {
-      const float xmm = x[d] - mu[d];
-      sum += xmm * xmm / v[d];
-    }
-    return static_cast<float>(-0.5 * sum);
+    const std::size_t k = static_cast<std::size_t>(j) * D;
+    return htk::diag_outp(gconst[static_cast<std::size_t>(j)], &mean[k], &var[k], x, D);
   }
 };
 

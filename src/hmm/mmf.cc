@@ -273,7 +273,7 @@ class Parser {
       if (!(v > 0)) fail(peek(), "variance must be positive, found " + std::to_string(v));
     if (peek_tag("GCONST")) {
       take();
-      number();  // recomputed from the variances
+      s.written_gconst = number();  // written again from the variances
     }
     return s;
   }

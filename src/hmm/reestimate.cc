@@ -12,6 +12,7 @@
 
 #include "glossa/hmm/forward_backward.h"
 #include "glossa/util/error.h"
+#include "hrest_arithmetic.h"
 
 namespace glossa::hmm {
 namespace {
@@ -145,6 +146,13 @@ IsolatedReport isolated_reestimate(ModelSet& set, int model, const std::vector<S
   if (static_cast<int>(usable.size()) < update.min_examples)
     throw Error("phone " + m.name + ": " + std::to_string(usable.size()) + " usable examples, fewer than the " +
                 std::to_string(update.min_examples) + " required (-m)");
+  // HRest's own arithmetic where a run is HRest's: its convergence test, no beam, no floors HRest lacks
+  if (!convergence.exact && !(convergence.relative_epsilon > 0) && !(beam.width > 0) && update.trans_floor == 0 &&
+      update.min_occupancy == 0) {
+    IsolatedReport h = hrest_reestimate(set, model, usable, update, max_iterations, convergence);
+    h.warnings.insert(h.warnings.begin(), r.warnings.begin(), r.warnings.end());
+    return h;
+  }
   const std::vector<int> seq{model};
   ConvergenceTest test(convergence);
   for (int it = 1; it <= max_iterations; ++it) {

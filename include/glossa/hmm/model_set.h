@@ -8,6 +8,7 @@
 // simply the same index. A pooled item with a macro name is written as ~s / ~t.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,7 +19,10 @@ namespace glossa::hmm {
 struct State {
   std::vector<double> mean, var;  // vecsize each
   std::string macro;              // "" unless shared by name (~s)
-  double gconst() const;          // D ln(2 pi) + sum ln var
+  // The <GCONST> its MMF gave, or NaN: HTK computes with the file's value until it re-estimates
+  // the state, so HTK's arithmetic (HRest's) starts from it where it still fits the variances.
+  double written_gconst = std::numeric_limits<double>::quiet_NaN();
+  double gconst() const;  // D ln(2 pi) + sum ln var
   // log N(x; mean, diag(var)), x of vecsize floats.
   double log_density(const float* x) const;
 };
