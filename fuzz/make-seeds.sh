@@ -60,6 +60,7 @@ seed htk_label "$D/one.lab" "$shared"/ema/haskins/*.lab
 seed mlf "$D/train.mlf" "$D/tri.mlf"
 lab2bigram -b "$D/bigram" "$D/list" "$D/train.mlf" 2>/dev/null
 seed arpa_bigram "$D/bigram" "$shared/htk-written/recognition/bigram"
+seed grammar "$src"/tests/data/hparse/*.gram "$shared/htk-written/recognition/gram"
 seed script "$D/short.scp"
 seed window "$src"/recipes/mandarin/conf/win/*
 seed mmf "$D/truth.mmf" "$D/mono1/hmmdefs" "$D/tied/hmmdefs"

@@ -75,6 +75,7 @@ glossa_library(hmm SOURCES
   hmm/transcription_alignment.cc
   hmm/backoff_bigram.cc
   hmm/word_network.cc
+  hmm/grammar_network.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 
 # tree: decision trees, state clustering and the HHEd edit commands

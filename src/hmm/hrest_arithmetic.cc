@@ -86,13 +86,14 @@ FloatHmm float_hmm(const ModelSet& set, const Model& m) {
     // which HTK's float one is taken, as HInit would have written it. A value that fits neither
     // (the model changed since it was read) is recomputed.
     const float fixed = htk::diag_gconst(h.v(j), h.D);
-    const bool fits = s.written_gconst != s.gconst() &&
-                      std::abs(s.written_gconst - fixed) <= 1e-4 * std::max(1.0, std::abs(static_cast<double>(fixed)));
+    const bool fits =
+        s.written_gconst != s.gconst() && std::abs(s.written_gconst - fixed) <= 1e-4 * std::max(1.0, std::abs(static_cast<double>(fixed)));
     h.gconst.push_back(as_written(fits ? s.written_gconst : htk_gconst(s)));
   }
   for (int i = 0; i < h.N; ++i) {
     std::vector<float> row = written_row(&tr.a[static_cast<std::size_t>(i * h.N)], h.N);
-    for (float x : row) h.a.push_back(x <= htk::kMinLArg ? static_cast<float>(kLZero) : static_cast<float>(std::log(static_cast<double>(x))));
+    for (float x : row)
+      h.a.push_back(x <= htk::kMinLArg ? static_cast<float>(kLZero) : static_cast<float>(std::log(static_cast<double>(x))));
   }
   return h;
 }
@@ -278,11 +279,13 @@ void update(FloatHmm& h, const FloatAccumulators& acc, const UpdateOptions& u, c
     float* var = &h.var[k * D];
     for (std::size_t d = 0; d < D; ++d) old[d] = mean[d];
     if (u.means) {
-      if (acc.mean_occ[k] == 0.0f) throw Error("phone " + name + ": state " + std::to_string(j + 2) + " has no mean occupation (HRest's RestMean)");
+      if (acc.mean_occ[k] == 0.0f)
+        throw Error("phone " + name + ": state " + std::to_string(j + 2) + " has no mean occupation (HRest's RestMean)");
       for (std::size_t d = 0; d < D; ++d) mean[d] = mean[d] + acc.mu[k * D + d] / acc.mean_occ[k];
     }
     if (u.variances) {
-      if (acc.var_occ[k] == 0.0f) throw Error("phone " + name + ": state " + std::to_string(j + 2) + " has no variance occupation (HRest's RestCoVar)");
+      if (acc.var_occ[k] == 0.0f)
+        throw Error("phone " + name + ": state " + std::to_string(j + 2) + " has no variance occupation (HRest's RestCoVar)");
       for (std::size_t d = 0; d < D; ++d) {
         const float shift = mean[d] - old[d];
         float x = acc.va[k * D + d] / acc.var_occ[k] - shift * shift;

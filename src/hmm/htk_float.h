@@ -9,10 +9,10 @@
 
 namespace glossa::hmm::htk {
 
-constexpr double kLZero = -1.0e10;         // LZERO: ~log(0)
-constexpr double kLSmall = -0.5e10;        // LSMALL: log values below are taken as log(0)
-constexpr double kMinEArg = -708.3;        // MINEARG: the lowest argument of exp()
-constexpr double kMinLArg = 2.45e-308;     // MINLARG: the lowest argument of log()
+constexpr double kLZero = -1.0e10;           // LZERO: ~log(0)
+constexpr double kLSmall = -0.5e10;          // LSMALL: log values below are taken as log(0)
+constexpr double kMinEArg = -708.3;          // MINEARG: the lowest argument of exp()
+constexpr double kMinLArg = 2.45e-308;       // MINLARG: the lowest argument of log()
 constexpr double kTwoPi = 6.28318530717959;  // TPI
 
 // LAdd: log(e^x + e^y), a term more than log(-LZERO) below the other dropped

@@ -50,7 +50,7 @@ WordNetwork word_loop(const std::vector<std::string>& word_list, const std::stri
   return net;
 }
 
-std::string format_slf(const WordNetwork& net) {
+std::string format_slf(const WordNetwork& net, bool without_lm) {
   char buf[256];
   std::string out = "VERSION=1.0\n";
   std::snprintf(buf, sizeof buf, "N=%-4zu L=%-5zu\n", net.nodes.size(), net.arcs.size());
@@ -68,7 +68,10 @@ std::string format_slf(const WordNetwork& net) {
   for (std::size_t j = 0; j < order.size(); ++j) {
     const auto& a = net.arcs[order[j]];
     const float l = a.lm * 1.0f + 0.0f;  // HBuild writes lm * scale + penalty: a -0 shows as 0.00
-    std::snprintf(buf, sizeof buf, "J=%-5zu S=%-4d E=%-4d l=%-8.2f \n", j, a.start, a.end, static_cast<double>(l));
+    if (without_lm)
+      std::snprintf(buf, sizeof buf, "J=%-5zu S=%-4d E=%-4d \n", j, a.start, a.end);
+    else
+      std::snprintf(buf, sizeof buf, "J=%-5zu S=%-4d E=%-4d l=%-8.2f \n", j, a.start, a.end, static_cast<double>(l));
     out += buf;
   }
   return out;

@@ -40,8 +40,8 @@ WordNetwork network_from_bigram(const BackoffBigram& lm, const std::vector<std::
 WordNetwork word_loop(const std::vector<std::string>& word_list, const std::string& bracket_start = "",
                       const std::string& bracket_end = "");
 
-// SLF text: VERSION=1.0, N= L=, the nodes (I= W=), the arcs (J= S= E= l=), sorted by end node,
-// then start node.
-std::string format_slf(const WordNetwork& net);
+// SLF text: VERSION=1.0, N= L=, the nodes (I= W=), the arcs (J= S= E=, and l= unless
+// without_lm), sorted by end node, then start node.
+std::string format_slf(const WordNetwork& net, bool without_lm = false);
 
 }  // namespace glossa::hmm
