@@ -19,7 +19,7 @@ sge_up() {
   # the clients are refused unless the host's name maps to the address they come from
   echo "$host localhost" > "$SGE_ROOT/$SGE_CELL/common/host_aliases"
   pgrep -x sge_qmaster > /dev/null || /usr/sbin/sge_qmaster
-  for _ in $(seq 100); do qconf -sh > /dev/null 2>&1 && break; sleep 0.1; done
+  for _ in $(seq 300); do qconf -sh > /dev/null 2>&1 && break; sleep 0.1; done
   qconf -sh > /dev/null 2>&1 || { echo "sge_qmaster did not come up: $(tail -3 /var/spool/gridengine/qmaster/messages)" >&2; return 1; }
   (
     cd "$d"
@@ -39,6 +39,8 @@ sge_up() {
         -e 's/^pe_list .*/pe_list NONE/' -e 's|^shell .*|shell /bin/bash|' -e 's/^shell_start_mode .*/shell_start_mode unix_behavior/' > glossa.q
       qconf -Aq glossa.q >> log 2>&1
     }
+    # a loaded machine (the tests beside this one) must not put the queue in alarm and stop it
+    qconf -rattr queue load_thresholds NONE glossa.q >> log 2>&1
   )
   mkdir -p /var/spool/gridengine/execd
   chown sgeadmin /var/spool/gridengine/execd 2>/dev/null || true
