@@ -61,6 +61,8 @@ seed mlf "$D/train.mlf" "$D/tri.mlf"
 lab2bigram -b "$D/bigram" "$D/list" "$D/train.mlf" 2>/dev/null
 seed arpa_bigram "$D/bigram" "$shared/htk-written/recognition/bigram"
 seed grammar "$src"/tests/data/hparse/*.gram "$shared/htk-written/recognition/gram"
+seed slf "$src"/tests/data/hparse/*.slf "$shared/htk-written/recognition/bgnet" "$shared/htk-written/recognition/wdnet"
+seed dictionary "$shared/htk-written/recognition/dict"
 seed script "$D/short.scp"
 seed window "$src"/recipes/mandarin/conf/win/*
 seed mmf "$D/truth.mmf" "$D/mono1/hmmdefs" "$D/tied/hmmdefs"

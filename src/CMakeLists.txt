@@ -76,6 +76,7 @@ glossa_library(hmm SOURCES
   hmm/backoff_bigram.cc
   hmm/word_network.cc
   hmm/grammar_network.cc
+  hmm/dictionary.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 
 # tree: decision trees, state clustering and the HHEd edit commands

@@ -72,8 +72,8 @@ class Builder {
   }
   char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
   static bool ends_word(char c) {
-    return std::isspace(static_cast<unsigned char>(c)) || c == '{' || c == '}' || c == '[' || c == ']' || c == '<' || c == '>' || c == '(' ||
-           c == ')' || c == '=' || c == ';' || c == '|' || c == '/' || c == '%' || c == '\0';
+    return std::isspace(static_cast<unsigned char>(c)) || c == '{' || c == '}' || c == '[' || c == ']' || c == '<' || c == '>' ||
+           c == '(' || c == ')' || c == '=' || c == ';' || c == '|' || c == '/' || c == '%' || c == '\0';
   }
   void get_word() {
     word_.clear();
@@ -145,9 +145,7 @@ class Builder {
     get_char();
   }
 
-  [[noreturn]] void fail(long line, long column, const std::string& what) const {
-    throw Error(where_, at_line_column(line, column), what);
-  }
+  [[noreturn]] void fail(long line, long column, const std::string& what) const { throw Error(where_, at_line_column(line, column), what); }
   [[noreturn]] void fail(const std::string& what) const { fail(sym_line_, sym_column_, what); }
   void expect(Symbol s, const char* what) {
     if (symbol_ == kEof) fail(std::string("unexpected end of the grammar (") + what + " expected)");
@@ -319,7 +317,8 @@ class Builder {
     --depth_;
   }
   void definition() {
-    if (symbol_ != kVar) fail(symbol_ == kEof ? "no main expression (an expression in parentheses)" : "a $variable definition or ( expected");
+    if (symbol_ != kVar)
+      fail(symbol_ == kEof ? "no main expression (an expression in parentheses)" : "a $variable definition or ( expected");
     const std::string name = word_;
     get_symbol();
     expect(kEq, "=");

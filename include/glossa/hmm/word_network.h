@@ -8,6 +8,7 @@
 // precision, as HBuild keeps them, and the file lists nodes and arcs as HBuild lists them.
 #pragma once
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "glossa/hmm/backoff_bigram.h"
@@ -39,6 +40,21 @@ WordNetwork network_from_bigram(const BackoffBigram& lm, const std::vector<std::
 // 1 / (number of words); with brackets (HBuild -t), the start and end nodes are those words.
 WordNetwork word_loop(const std::vector<std::string>& word_list, const std::string& bracket_start = "",
                       const std::string& bracket_end = "");
+
+// A network from SLF text, as HTK's ReadLattice takes it: the header (VERSION, UTTERANCE,
+// base, lmscale, wdpenalty and the like; base= rescales l= to natural logs, base=0 makes it a
+// probability), N= and L=, then a line per node (I= and W=; no W= or W=!NULL is a null node)
+// and per arc (J=, S=, E=, l=). Times, acoustic scores and pronunciation variants (t=, a=, v=,
+// r=, d=, s=) are read and not kept. Throws glossa::Error naming the line: a field the format
+// does not have, words on arcs, sub-lattices, a node or arc number out of range or given
+// twice, counts that do not match N= and L=, an arc to a node that is not there.
+WordNetwork parse_slf(std::string_view text, const std::string& where);
+WordNetwork read_slf(const std::string& path);
+
+// What a recogniser needs of a network (HVite's checks): one start node (no arcs in) and one
+// end node (no arcs out), every node on a path from the start to the end, and no loop made of
+// null nodes only. Throws glossa::Error, `where` naming the network.
+void check_recognition_network(const WordNetwork& net, const std::string& where);
 
 // SLF text: VERSION=1.0, N= L=, the nodes (I= W=), the arcs (J= S= E=, and l= unless
 // without_lm), sorted by end node, then start node.
