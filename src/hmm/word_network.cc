@@ -223,6 +223,10 @@ WordNetwork parse_slf(std::string_view text, const std::string& where) {
         case Field::unknown: lines.fail_at(i, "'" + std::string(k) + "' is not an SLF field");
       }
     }
+    // every node and arc has a line of its own (at least "I=0"), so the counts cannot exceed
+    // what the text could hold: a count past that is refused before anything is made of it
+    if ((N > 0 && static_cast<std::size_t>(N) > text.size() / 3) || (L > 0 && static_cast<std::size_t>(L) > text.size() / 3))
+      lines.fail("N= or L= larger than the file could hold");
     if (N >= 0 && net.nodes.empty() && node_seen.empty()) {
       net.nodes.assign(static_cast<std::size_t>(N), WordNetwork::kNull);
       node_seen.assign(static_cast<std::size_t>(N), false);

@@ -23,8 +23,8 @@ TEST(Slf, ReadsWhatHBuildAndHParseWriteBackToTheSameText) {
 }
 
 TEST(Slf, HeaderFieldsBaseAndIgnoredScores) {
-  const WordNetwork net = parse_slf(
-      "# a comment\nVERSION=1.0\nUTTERANCE=x\nbase=10\nN=2 L=1\nI=0 t=0.00 W=a\nI=1 W=!NULL v=1\nJ=0 S=0 E=1 a=-3.5 l=-1\n", "n");
+  const WordNetwork net =
+      parse_slf("# a comment\nVERSION=1.0\nUTTERANCE=x\nbase=10\nN=2 L=1\nI=0 t=0.00 W=a\nI=1 W=!NULL v=1\nJ=0 S=0 E=1 a=-3.5 l=-1\n", "n");
   ASSERT_EQ(net.nodes.size(), 2u);
   EXPECT_EQ(net.nodes[0], "a");
   EXPECT_EQ(net.nodes[1], WordNetwork::kNull);
