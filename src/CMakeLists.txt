@@ -77,6 +77,7 @@ glossa_library(hmm SOURCES
   hmm/word_network.cc
   hmm/grammar_network.cc
   hmm/dictionary.cc
+  hmm/recogniser.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 
 # tree: decision trees, state clustering and the HHEd edit commands

@@ -13,7 +13,7 @@ function(glossa_programs library)
 endfunction()
 
 glossa_programs(glossa_feat ema2feat lab2htk)
-glossa_programs(glossa_gen hmminit hmmrest hhed-cluster mono2tri mlpg hmmalign hmmdur hmmjoint htsvoice hmmscore lab2bigram bigram2net gram2net)
+glossa_programs(glossa_gen hmminit hmmrest hhed-cluster mono2tri mlpg hmmalign hmmdur hmmjoint htsvoice hmmscore lab2bigram bigram2net gram2net hmmdecode)
 glossa_programs(glossa_audio wav2feat)
 if(GLOSSA_WITH_MESH)
   glossa_programs(glossa_mesh_cgal_static mrcontour2mesh mesh2contours tdeform)

@@ -1,0 +1,334 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "glossa/hmm/recogniser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "glossa/util/error.h"
+
+namespace glossa::hmm {
+namespace {
+
+constexpr double kLZero = -1.0e10;   // HTK's log zero
+constexpr double kLSmall = -0.5e10;  // below it, a token is none
+
+struct Token {
+  double like = kLZero;
+  float lm = 0;   // language model log probability since the last word end, unscaled
+  int path = -1;  // the last word end's record
+};
+
+struct Path {
+  int node;
+  std::size_t frame;
+  double like;
+  float lm;
+  int prev;
+};
+
+}  // namespace
+
+Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where)
+    : set_(set) {
+  check_recognition_network(net, where);
+  for (const Transitions& t : set.transitions) {
+    std::vector<double> la(t.a.size());
+    for (std::size_t k = 0; k < la.size(); ++k) la[k] = t.a[k] > 0 ? std::log(t.a[k]) : kLZero;
+    log_a_.push_back(std::move(la));
+  }
+  // each network node: its entries (where tokens come in) and its word ends (where they leave)
+  std::vector<std::vector<int>> entries(net.nodes.size()), ends(net.nodes.size());
+  std::vector<bool> has_in(net.nodes.size(), false), has_out(net.nodes.size(), false);
+  for (const auto& a : net.arcs) has_out[static_cast<std::size_t>(a.start)] = has_in[static_cast<std::size_t>(a.end)] = true;
+  auto add = [&](Node n) {
+    nodes_.push_back(std::move(n));
+    return static_cast<int>(nodes_.size()) - 1;
+  };
+  for (std::size_t i = 0; i < net.nodes.size(); ++i) {
+    const std::string& w = net.nodes[i];
+    if (w == WordNetwork::kNull) {
+      Node n;
+      n.word = w;
+      n.ends = !has_out[i];
+      const int k = add(n);
+      entries[i].push_back(k);
+      ends[i].push_back(k);
+      continue;
+    }
+    const std::vector<Pronunciation>* prons = dict.find(w);
+    if (!prons) throw Error(where, "", "node " + std::to_string(i) + ": the word '" + w + "' is not in the dictionary");
+    for (const Pronunciation& p : *prons) {
+      Node end;
+      end.word = w;
+      end.pron = &p;
+      end.ends = !has_out[i];
+      int first = -1, last = -1;
+      for (const std::string& ph : p.phones) {
+        const int m = list.find(ph);
+        if (m < 0) throw Error(where, "", "the word '" + w + "' has the phone '" + ph + "', which the HMM list does not have");
+        if (set.models[static_cast<std::size_t>(m)].states.size() > 60)
+          throw Error(where, "", "the model of '" + ph + "' has more than 60 emitting states");
+        Node h;
+        h.model = m;
+        const Transitions& tr = set.transitions[static_cast<std::size_t>(set.models[static_cast<std::size_t>(m)].trans)];
+        h.tee = tr.at(0, tr.n - 1) > 0;
+        const int k = add(h);
+        if (last >= 0) nodes_[static_cast<std::size_t>(last)].links.push_back({k, 0.0f});
+        if (first < 0) first = k;
+        last = k;
+      }
+      const int e = add(end);
+      if (last >= 0) nodes_[static_cast<std::size_t>(last)].links.push_back({e, 0.0f});
+      entries[i].push_back(first >= 0 ? first : e);
+      ends[i].push_back(e);
+    }
+  }
+  for (const auto& a : net.arcs)
+    for (int from : ends[static_cast<std::size_t>(a.start)])
+      for (int to : entries[static_cast<std::size_t>(a.end)]) nodes_[static_cast<std::size_t>(from)].links.push_back({to, a.lm});
+  for (std::size_t i = 0; i < net.nodes.size(); ++i)
+    if (!has_in[i]) starts_ = entries[i];
+  // token slots: a model's entry state and its emitting states
+  int slots = 0;
+  for (const Node& n : nodes_) {
+    offset_.push_back(slots);
+    if (n.model >= 0) slots += static_cast<int>(set.models[static_cast<std::size_t>(n.model)].states.size()) + 1;
+  }
+  // word ends and tee models pass tokens on in the frame they arrive: an order in which each
+  // comes after those that lead into it (a loop among them, an arc back, is taken next frame)
+  auto tr0 = [&](int k) { return nodes_[static_cast<std::size_t>(k)].model < 0 || nodes_[static_cast<std::size_t>(k)].tee; };
+  std::vector<int> state(nodes_.size(), 0), post;
+  std::function<void(int)> visit = [&](int k) {
+    state[static_cast<std::size_t>(k)] = 1;
+    for (const Link& l : nodes_[static_cast<std::size_t>(k)].links)
+      if (tr0(l.to) && state[static_cast<std::size_t>(l.to)] == 0) visit(l.to);
+    state[static_cast<std::size_t>(k)] = 2;
+    post.push_back(k);
+  };
+  for (std::size_t k = 0; k < nodes_.size(); ++k)
+    if (tr0(static_cast<int>(k)) && state[k] == 0) visit(static_cast<int>(k));
+  tr0_.assign(post.rbegin(), post.rend());
+}
+
+std::size_t Recogniser::links() const {
+  std::size_t n = 0;
+  for (const Node& k : nodes_) n += k.links.size();
+  return n;
+}
+
+std::optional<Recognition> Recogniser::recognise(const io::ParamFile& feats, const RecogniserOptions& o) const {
+  for (double beam = o.beam;;) {
+    if (auto r = pass(feats, o, beam)) return r;
+    if (!(o.beam > 0) || !(o.beam_inc > 0) || beam + o.beam_inc > o.beam_limit) return std::nullopt;
+    beam += o.beam_inc;
+  }
+}
+
+std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const RecogniserOptions& o, double beam) const {
+  const std::size_t T = feats.frames(), K = nodes_.size();
+  const double gen_beam = beam > 0 ? beam : -kLZero, word_beam = o.word_beam > 0 ? o.word_beam : -kLZero;
+  std::vector<Token> tok(static_cast<std::size_t>(offset_.empty() ? 0 : offset_.back()) + 64);
+  {
+    std::size_t slots = 0;
+    for (std::size_t k = 0; k < K; ++k)
+      if (nodes_[k].model >= 0)
+        slots = static_cast<std::size_t>(offset_[k]) + set_.models[static_cast<std::size_t>(nodes_[k].model)].states.size() + 1;
+    tok.assign(slots, Token{});
+  }
+  std::vector<Token> exit(K), entry(K);  // a word end's entry; a model's exit (its entry is its slot 0)
+  std::vector<double> max(K, kLZero);
+  std::vector<char> active(K, 0);
+  std::vector<int> models;  // the active models
+  std::vector<Path> paths;
+  // HRec's LikeToWord: a model's best scaled way straight into a word end, for the word-end beam
+  std::vector<double> wdlk(K, kLZero);
+  std::function<double(int)> to_word = [&](int k) {
+    double best = kLZero;
+    for (const Link& l : nodes_[static_cast<std::size_t>(k)].links) {
+      const Node& d = nodes_[static_cast<std::size_t>(l.to)];
+      double like = l.lm * o.lm_scale;
+      if (like <= best) continue;
+      if (d.model < 0) {
+        best = like;
+      } else if (d.tee) {
+        const Model& m = set_.models[static_cast<std::size_t>(d.model)];
+        const int N = static_cast<int>(m.states.size()) + 2;
+        like += log_a_[static_cast<std::size_t>(m.trans)][static_cast<std::size_t>(N - 1)] + to_word(l.to);
+        best = std::max(best, like);
+      }
+    }
+    return best;
+  };
+  for (std::size_t k = 0; k < K; ++k)
+    if (nodes_[k].model >= 0) wdlk[k] = to_word(static_cast<int>(k));
+
+  double gen_thresh = kLSmall, word_thresh = kLSmall;
+  Token final_tok;
+  auto activate = [&](int k) {
+    if (active[static_cast<std::size_t>(k)]) return;
+    active[static_cast<std::size_t>(k)] = 1;
+    if (nodes_[static_cast<std::size_t>(k)].model >= 0) {
+      const std::size_t n = set_.models[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(k)].model)].states.size() + 1;
+      std::fill_n(tok.begin() + offset_[static_cast<std::size_t>(k)], n, Token{});
+      exit[static_cast<std::size_t>(k)] = Token{};
+      models.push_back(k);
+    }
+    max[static_cast<std::size_t>(k)] = kLZero;
+  };
+  auto enter = [&](int k, const Token& t) {  // SetEntryState
+    activate(k);
+    Token& e = nodes_[static_cast<std::size_t>(k)].model >= 0 ? tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])]
+                                                              : entry[static_cast<std::size_t>(k)];
+    if (t.like > e.like) e = t;
+    max[static_cast<std::size_t>(k)] = std::max(max[static_cast<std::size_t>(k)], e.like);
+  };
+  auto propagate = [&](int k, Token t) {  // a token leaving node k along its arcs
+    if (!(t.like > gen_thresh)) return;
+    for (const Link& l : nodes_[static_cast<std::size_t>(k)].links) {
+      Token x = t;
+      x.like = t.like + l.lm * o.lm_scale;
+      x.lm = t.lm + l.lm;
+      if (x.like > gen_thresh) enter(l.to, x);
+    }
+  };
+  // the external pass: word ends record and pass on, tee models pass their entries through,
+  // in the network's order; frame is the number of frames done
+  auto external = [&](std::size_t frame) {
+    for (int k : tr0_) {
+      const Node& n = nodes_[static_cast<std::size_t>(k)];
+      if (!active[static_cast<std::size_t>(k)]) continue;
+      if (max[static_cast<std::size_t>(k)] < gen_thresh && n.model >= 0) continue;  // pruned with the models
+      Token t;
+      if (n.model < 0) {
+        t = entry[static_cast<std::size_t>(k)];
+        if (!(t.like > kLSmall)) continue;
+        if (n.pron) {
+          t.like += o.penalty + n.pron->log_prob() * o.pron_scale;
+          paths.push_back({k, frame, t.like, t.lm, t.path});
+          t.path = static_cast<int>(paths.size()) - 1;
+          t.lm = 0;
+        }
+        if (t.like < word_thresh) continue;
+        if (n.ends && t.like > gen_thresh && t.like > final_tok.like) final_tok = t;
+      } else {  // a tee model: its exit, or its entry straight through
+        const Model& m = set_.models[static_cast<std::size_t>(n.model)];
+        const std::size_t N = m.states.size() + 2;
+        Token through = tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])];
+        through.like += log_a_[static_cast<std::size_t>(m.trans)][N - 1];
+        t = exit[static_cast<std::size_t>(k)];
+        if (through.like > t.like) t = through;
+        exit[static_cast<std::size_t>(k)] = t;
+      }
+      propagate(k, t);
+    }
+  };
+
+  for (int k : starts_) enter(k, Token{0.0, 0.0f, -1});
+  external(0);
+  double actives = 0;
+  for (std::size_t t = 0; t < T; ++t) {
+    const float* x = feats.frame(t);
+    // HVite -u: only the most likely models go on
+    if (o.max_models > 0 && static_cast<int>(models.size()) > o.max_models) {
+      std::vector<double> m;
+      for (int k : models) m.push_back(max[static_cast<std::size_t>(k)]);
+      std::nth_element(m.begin(), m.begin() + o.max_models, m.end(), std::greater<>());
+      const double thresh = m[static_cast<std::size_t>(o.max_models)];
+      if (thresh > kLSmall)
+        for (int k : models)
+          if (max[static_cast<std::size_t>(k)] < thresh) active[static_cast<std::size_t>(k)] = 0;
+    }
+    // pass 1: inside the models
+    double gen_max = kLZero, word_max = kLZero;
+    for (int k : models) {
+      if (!active[static_cast<std::size_t>(k)]) continue;
+      const Node& n = nodes_[static_cast<std::size_t>(k)];
+      const Model& m = set_.models[static_cast<std::size_t>(n.model)];
+      const int S = static_cast<int>(m.states.size()), N = S + 2;
+      const std::vector<double>& la = log_a_[static_cast<std::size_t>(m.trans)];
+      Token* s = &tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])];  // s[0] HTK's state 1, s[i - 1] state i
+      Token fresh[64];
+      double best = kLZero;
+      for (int j = 2; j < N; ++j) {
+        Token r;
+        bool any = false;
+        for (int i = 1; i < N; ++i) {  // the entry and every emitting state
+          const double a = la[static_cast<std::size_t>((i - 1) * N + (j - 1))];
+          if (!(a > kLSmall)) continue;
+          const double v = s[i - 1].like + a;
+          if (!any || v > r.like) r = s[i - 1], r.like = v, any = true;
+        }
+        if (any && r.like > gen_thresh) {
+          r.like += m.states.empty() ? 0 : set_.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(j - 2)])].log_density(x);
+          best = std::max(best, r.like);
+        } else {
+          r = Token{};
+        }
+        fresh[j - 1] = r;
+      }
+      s[0] = Token{};
+      for (int j = 2; j < N; ++j) s[j - 1] = fresh[j - 1];
+      max[static_cast<std::size_t>(k)] = best;
+      gen_max = std::max(gen_max, best);
+      Token e;
+      bool any = false;
+      for (int i = 2; i < N; ++i) {
+        const double a = la[static_cast<std::size_t>((i - 1) * N + (N - 1))];
+        if (!(a > kLSmall)) continue;
+        const double v = s[i - 1].like + a;
+        if (!any || v > e.like) e = s[i - 1], e.like = v, any = true;
+      }
+      if (!(e.like > kLSmall)) e = Token{};
+      exit[static_cast<std::size_t>(k)] = e;
+      if (e.like > kLSmall) word_max = std::max(word_max, e.like + wdlk[static_cast<std::size_t>(k)]);
+    }
+    // word ends start the frame empty
+    for (int k : tr0_)
+      if (nodes_[static_cast<std::size_t>(k)].model < 0) {
+        entry[static_cast<std::size_t>(k)] = Token{};
+        active[static_cast<std::size_t>(k)] = 0;
+        max[static_cast<std::size_t>(k)] = kLZero;
+      }
+    word_thresh = std::max(word_max - word_beam, kLSmall);
+    gen_thresh = std::max(gen_max - gen_beam, kLSmall);
+    final_tok = Token{};
+    // pass 2: models below the beam dropped, the others' tokens out
+    std::vector<int> kept;
+    for (int k : models) {
+      if (!active[static_cast<std::size_t>(k)] || max[static_cast<std::size_t>(k)] < gen_thresh) {
+        active[static_cast<std::size_t>(k)] = 0;
+        continue;
+      }
+      kept.push_back(k);
+    }
+    models = std::move(kept);
+    for (std::size_t q = 0, n = models.size(); q < n; ++q) {
+      const int k = models[q];
+      if (!nodes_[static_cast<std::size_t>(k)].tee) propagate(k, exit[static_cast<std::size_t>(k)]);
+    }
+    external(t + 1);
+    actives += static_cast<double>(models.size());
+  }
+  if (!(final_tok.like > kLSmall)) return std::nullopt;
+  Recognition r;
+  r.log_likelihood = final_tok.like;
+  r.beam = beam;
+  r.active = T > 0 ? actives / static_cast<double>(T) : 0;
+  std::vector<const Path*> chain;
+  for (int p = final_tok.path; p >= 0; p = paths[static_cast<std::size_t>(p)].prev) chain.push_back(&paths[static_cast<std::size_t>(p)]);
+  std::reverse(chain.begin(), chain.end());
+  double before = 0;
+  std::size_t from = 0;
+  for (const Path* p : chain) {
+    const Node& n = nodes_[static_cast<std::size_t>(p->node)];
+    r.words.push_back({n.word, n.pron->output, from, p->frame, p->like - before});
+    r.lm += p->lm;
+    before = p->like;
+    from = p->frame;
+  }
+  r.lm += final_tok.lm;
+  return r;
+}
+
+}  // namespace glossa::hmm

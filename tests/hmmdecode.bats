@@ -1,0 +1,100 @@
+#!/usr/bin/env bats
+# hmmdecode against HTK 3.4.1's HVite on the HTK interchange corpus's first 40 utterances
+# ($DATA/htk-written/recognition): the monophones on HBuild's bigram network at -t 150 and -t 80
+# and on HParse's grammar network give HVite's words and times, and its scores within 1e-3 a
+# frame; -o ST its very bytes. Then the beam's relaxed form, and bad input.
+
+load test_helper
+load hmm_helper
+
+setup_file() {
+  export REC="$DATA/htk-written/recognition"
+  export W="$BATS_FILE_TMPDIR/rec"
+}
+
+recognition_folder() {
+  [ -d "$REC" ] || skip "no $REC"
+  if ! [ -s "$W/test40.scp" ]; then
+    htk_full_corpus "$W"
+    zcat "$DATA/htk-written/mono/hmmdefs.HERest.gz" > "$W/hmmdefs"
+    head -40 "$W/train.scp" > "$W/test40.scp"
+  fi
+  cd "$W"
+}
+
+# hmmdecode's MLF against HVite's: the same names, words and times; each score within 1e-3 a frame
+same_as_hvite() {  # OURS HVITE
+  diff <(awk '!/^[0-9]/ || NF < 3 { print; next } { print $1, $2, $3 }' "$1") <(awk '!/^[0-9]/ || NF < 3 { print; next } { print $1, $2, $3 }' "$2")
+  paste -d' ' <(awk '/^[0-9]/ && NF == 4' "$1") <(awk '/^[0-9]/ && NF == 4' "$2") |
+    awk '{ frames = ($2 - $1) / 50000; d = $4 - $8; if (d < 0) d = -d; if (d / frames > worst) worst = d / frames; n++ }
+         END { printf "%d labels, worst %.2e a frame\n", n, worst; exit !(n > 0 && worst <= 1e-3) }'
+}
+
+@test "the bigram network at -t 150: HVite's words, times and scores" {
+  recognition_folder
+  run --separate-stderr hmmdecode -T 1 -l '*' -H hmmdefs -S test40.scp -i "$T/rec.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist
+  assert_success
+  [[ "$stderr" == *"Done 40 files, 0 with errors"* ]]
+  [[ "$stderr" == *"feat/utt001.htk: !ENTER sil p o l en x ie m uai l ua t ing d ang x ia l en sil !EXIT"* ]]
+  same_as_hvite "$T/rec.mlf" "$REC/rec.bg.mlf"
+}
+
+@test "-t 80 prunes as HVite does; -o ST writes HVite's bytes" {
+  recognition_folder
+  hmmdecode -l '*' -H hmmdefs -S test40.scp -i "$T/t80.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 80 "$REC/dict" monolist 2> /dev/null
+  same_as_hvite "$T/t80.mlf" "$REC/rec.bg.t80.mlf"
+  hmmdecode -l '*' -o ST -H hmmdefs -S test40.scp -i "$T/st.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
+  cmp "$T/st.mlf" "$REC/rec.bg.ST.mlf"
+}
+
+@test "HParse's grammar network (a phone loop between silences)" {
+  recognition_folder
+  hmmdecode -l '*' -H hmmdefs -S test40.scp -i "$T/gram.mlf" -w "$REC/wdnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
+  same_as_hvite "$T/gram.mlf" "$REC/rec.gram.mlf"
+  # gram2net's network of the same grammar is HParse's, so it recognises the same
+  gram2net "$REC/gram" "$T/wdnet"
+  hmmdecode -l '*' -H hmmdefs -S test40.scp -i "$T/gram2.mlf" -w "$T/wdnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
+  cmp "$T/gram.mlf" "$T/gram2.mlf"
+}
+
+@test "-t f i l: a beam too narrow for any token to reach the end is widened; without i l it is an error" {
+  recognition_folder
+  head -1 test40.scp > one.scp
+  run --separate-stderr hmmdecode -l '*' -H hmmdefs -S one.scp -i "$T/narrow.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 1 "$REC/dict" monolist
+  assert_failure 1
+  [[ "$stderr" == *"feat/utt001.htk: no token reached the end of the network within the beam"* ]]
+  [ ! -e "$T/narrow.mlf" ]
+  run --separate-stderr hmmdecode -l '*' -H hmmdefs -S one.scp -i "$T/wide.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 1 100 1000 "$REC/dict" monolist
+  assert_success
+  grep -q '^"\*/utt001.rec"$' "$T/wide.mlf"
+}
+
+@test "bad input: a loop of null nodes, a word the dictionary lacks, an empty network, triphones; one line, nothing written" {
+  recognition_folder
+  head -1 test40.scp > one.scp
+  printf 'N=3 L=3\nI=0 W=!NULL\nI=1 W=!NULL\nI=2 W=sil\nJ=0 S=0 E=1\nJ=1 S=1 E=0\nJ=2 S=1 E=2\n' > "$T/loop"
+  printf 'N=0 L=0\n' > "$T/empty"
+  printf 'N=2 L=1\nI=0 W=sil\nI=1 W=nosuchword\nJ=0 S=0 E=1\n' > "$T/unknown"
+  for net in loop empty unknown; do
+    run --separate-stderr hmmdecode -l '*' -H hmmdefs -S one.scp -i "$T/out.mlf" -w "$T/$net" "$REC/dict" monolist
+    assert_failure 1
+    [ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ] || fail "$net: $stderr"
+    [[ "$stderr" == "hmmdecode: $T/$net: "* ]] || fail "$net: $stderr"
+    [ ! -e "$T/out.mlf" ]
+  done
+  [[ "$stderr" == *"'nosuchword' is not in the dictionary"* ]]
+  printf 'sil\na-b+c\n' > "$T/tri.list"
+  run --separate-stderr hmmdecode -l '*' -H hmmdefs -S one.scp -i "$T/out.mlf" -w "$REC/bgnet" "$REC/dict" "$T/tri.list"
+  assert_failure 1
+  [[ "$stderr" == *"context-dependent"* ]]
+}
+
+@test "usage errors exit 2" {
+  run hmmdecode
+  assert_failure 2
+  run hmmdecode -H x -w y -o Q d l
+  assert_failure 2
+  run hmmdecode -H x -w y -t 1 2 d l
+  assert_failure 2
+}
+# SPDX-License-Identifier: GPL-3.0-or-later

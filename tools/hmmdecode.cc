@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// hmmdecode — recognition (HVite): each utterance's best word sequence through a word network.
+//
+// In:  acoustic models (-H), a word network (-w, SLF: bigram2net, gram2net, HBuild, HParse),
+//      a dictionary (DICT) spelling its words in the models of the HMM list (HMMLIST), and
+//      feature files (-S or after the list).
+// Out: the recognised words, one MLF (-i) or a label file per utterance (-l DIR), with times
+//      and scores as HVite writes them (-o to leave some out).
+//
+// Example:
+//   hmmdecode -H hmmdefs -S test.scp -i rec.mlf -w bgnet -p -10 -s 5 -t 150 dict monolist
+#include <chrono>
+#include <cmath>
+
+#include "cli/cli.h"
+#include "glossa/hmm/dictionary.h"
+#include "glossa/hmm/mmf.h"
+#include "glossa/hmm/recogniser.h"
+#include "glossa/io/htk_config.h"
+#include "glossa/io/script.h"
+#include "glossa/util/atomic_file.h"
+#include "glossa/util/error.h"
+#include "glossa/util/text.h"
+
+namespace {
+
+using namespace glossa;
+using namespace glossa::hmm;
+
+struct Options {
+  std::vector<std::string> mmfs, configs, feats, beam;
+  std::string dict, hmmlist, script, net, out_mlf, out_dir, out_ext = "rec", output;
+  hmm::RecogniserOptions rec;
+  bool echo = false;
+  int trace = 0;
+};
+
+// HVite's label line: start and end in 100 ns, the word, the score (%f)
+std::string label_line(long long start, long long end, const std::string& word, double score, bool times, bool scores) {
+  char buf[64];
+  std::string out;
+  if (times) out += std::to_string(start) + " " + std::to_string(end) + " ";
+  out += word;
+  if (scores) {
+    std::snprintf(buf, sizeof buf, " %f", score);
+    out += buf;
+  }
+  return out + "\n";
+}
+
+int run(Options& o, int argc, char** argv) {
+  if (o.echo) cli::echo_command_line(argc, argv);
+  if (o.net.empty()) throw CLI::ValidationError("-w", "give the word network (-w NET)");
+  if (!o.beam.empty()) {
+    if (o.beam.size() != 1 && o.beam.size() != 3) throw CLI::ValidationError("-t", "-t f or -t f i l");
+    o.rec.beam = std::stod(o.beam[0]);
+    if (o.beam.size() == 3) o.rec.beam_inc = std::stod(o.beam[1]), o.rec.beam_limit = std::stod(o.beam[2]);
+  }
+  bool times = true, scores = true;
+  for (char c : o.output) {
+    if (c == 'S')
+      scores = false;
+    else if (c == 'T')
+      times = false;
+    else if (c != 'N')
+      throw CLI::ValidationError("-o", std::string("'") + c + "' is not an output option HVite's recogniser takes here (S, T, N)");
+  }
+  const auto cfg = io::read_htk_configs(o.configs);
+  const auto natural = cfg.get_bool("NATURALREADORDER");
+  const io::ByteOrder order = natural && *natural ? io::native_order() : io::ByteOrder::big;
+  for (const char* key : {"FORCECXTEXP", "ALLOWXWRDEXP"})
+    if (cfg.get_bool(key).value_or(false))
+      throw Error(o.configs.back(), "", std::string(key) + " = T: context expansion is not taken; give context-free models (monophones)");
+  ModelSet set = read_mmfs(o.mmfs);
+  const std::vector<HmmListEntry> names = read_hmm_list(o.hmmlist);
+  for (const HmmListEntry& e : names)
+    if (e.logical.find_first_of("-+") != std::string::npos)
+      throw Error(o.hmmlist, "",
+                  "'" + e.logical +
+                      "' is context-dependent: HVite would expand the network into contexts, which hmmdecode does not; give context-free "
+                      "models (monophones)");
+  ModelList list(set, names);
+  const Dictionary dict = read_dictionary(o.dict);
+  const WordNetwork net = read_slf(o.net);
+  const Recogniser recogniser(set, list, net, dict, o.net);
+  if (o.trace > 0)
+    std::fprintf(stderr, "hmmdecode: network of %zu nodes, %zu arcs: %zu nodes, %zu links\n", net.nodes.size(), net.arcs.size(),
+                 recogniser.nodes(), recogniser.links());
+  std::vector<std::string> feats = o.feats;
+  if (!o.script.empty())
+    for (const auto& e : io::read_script(o.script, io::ScriptColumns::one)) feats.push_back(e.in);
+  if (feats.empty()) throw CLI::ValidationError("-S", "no feature files: give -S or files after the HMM list");
+
+  cli::Batch batch("hmmdecode");
+  std::string mlf = "#!MLF!#\n";
+  double seconds = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const std::string& f : feats)
+    batch.item([&] {
+      io::ParamFile p = io::read_param_file(f, {order});
+      check_features(p, set, f);
+      const std::optional<Recognition> r = recogniser.recognise(p, o.rec);
+      if (!r) throw Error(f, "", "no token reached the end of the network" + std::string(o.rec.beam > 0 ? " within the beam" : ""));
+      std::string labels;
+      for (const RecognisedWord& w : r->words)
+        if (w.output && !w.output->empty())
+          labels += label_line(static_cast<long long>(w.start) * p.sample_period, static_cast<long long>(w.end) * p.sample_period,
+                               *w.output, w.score, times, scores);
+      if (o.trace > 0) {
+        std::string words;
+        for (const RecognisedWord& w : r->words) words += w.word + " ";
+        std::fprintf(stderr, "hmmdecode: %s: %s ==  [%zu frames] %.4f [LM=%.1f] (Act=%.1f)\n", f.c_str(), words.c_str(), p.frames(),
+                     r->log_likelihood / static_cast<double>(p.frames()), r->lm * o.rec.lm_scale, r->active);
+      }
+      seconds += static_cast<double>(p.frames()) * p.sample_period * 1e-7;
+      const std::string name = stem_of(f) + "." + o.out_ext;
+      if (!o.out_mlf.empty()) {
+        mlf += "\"" + (o.out_dir.empty() ? name : o.out_dir + "/" + name) + "\"\n" + labels + ".\n";
+      } else {
+        write_file((o.out_dir.empty() ? std::string(".") : o.out_dir) + "/" + name, labels);
+      }
+    });
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.out_mlf.empty() && batch.done() > 0) write_file(o.out_mlf, mlf);
+  if (batch.done() > 0)
+    cli::warn("hmmdecode", "recognised " + std::to_string(static_cast<long>(seconds)) + " s of speech at " +
+                               std::to_string(static_cast<long>(seconds / std::max(elapsed, 1e-9))) + "x real time");
+  return feats.size() == 1 && batch.errors() ? 1 : batch.finish();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{
+      "Recognition (HVite): the best word sequence through a word network.\n"
+      "Usage: hmmdecode -H MMF -w NET (-i MLF | -l DIR) [options] -S list DICT HMMLIST",
+      "hmmdecode"};
+  app.add_option("DICT", o.dict, "dictionary (HTK's)")->required()->type_name("FILE");
+  app.add_option("HMMLIST", o.hmmlist, "HMM list")->required()->type_name("FILE");
+  app.add_option("FEATS", o.feats, "feature files (or -S)")->type_name("FILE");
+  app.add_option("-H", o.mmfs, "model file (MMF), repeatable")->required()->type_name("MMF")->allow_extra_args(false);
+  app.add_option("-C", o.configs, "HTK configuration file (NATURALREADORDER)")->type_name("FILE")->allow_extra_args(false);
+  app.add_option("-S", o.script, "script file of feature files")->type_name("FILE");
+  app.add_option("-w", o.net, "word network (SLF)")->type_name("NET");
+  app.add_option("-t", o.beam, "beam, and with i l: widened by i up to l when nothing reaches the end")
+      ->expected(1, 3)
+      ->type_name("f [i l]");
+  app.add_option("-v", o.rec.word_beam, "word-end beam (0: none)")->capture_default_str()->check(CLI::Range(0.0, 1e10));
+  app.add_option("-u", o.rec.max_models, "most active models (0: no limit)")->capture_default_str()->check(CLI::Range(0, 100000000));
+  app.add_option("-p", o.rec.penalty, "word insertion log penalty")->capture_default_str();
+  app.add_option("-s", o.rec.lm_scale, "grammar scale")->capture_default_str();
+  app.add_option("-r", o.rec.pron_scale, "pronunciation probability scale")->capture_default_str();
+  app.add_option("-o", o.output, "output options: S no scores, T no times, N (scores as they are)")->type_name("STN");
+  app.add_option("-i", o.out_mlf, "output MLF")->type_name("MLF");
+  app.add_option("-l", o.out_dir, "output label folder (in an MLF: the names' folder, '*' any)")->type_name("DIR");
+  app.add_option("-y", o.out_ext, "output label extension")->capture_default_str();
+  app.add_option("-T", o.trace, "trace: 1 = each utterance")->capture_default_str();
+  app.add_flag("-A", o.echo, "echo the command line to stderr");
+  return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });
+}
