@@ -123,12 +123,19 @@ setup_file() {
   assert_failure 2
 }
 
-@test "speech to tongue in one command: new speech and its pinyin to an animation; bad audio is refused" {
+@test "speech to tongue in one command: new speech, with its pinyin or alone, to an animation; bad audio is refused" {
   pinyin2wav -l "$GLOSSA_SOURCE/recipes/mandarin/conf/lexicon" "ni3 hao3 , shi4 jie4 ." "$T/hello.wav" "$T/hello.true.lab"
   "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" "$T/hello.wav" "ni3 hao3 , shi4 jie4 ." "$T/out"
   run awk '{ print $3 }' "$T/out/hello.lab"
   assert_output --partial $'n\ni\nh\nao'
   [ "$(ls "$T/out/anim/frames" | wc -l)" -gt 10 ]
+  # the speech alone: its syllables recognised (a syllable bigram of the training prompts), then
+  # aligned; no label file goes in
+  "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" "$T/hello.wav" "$T/alone" 2> "$T/alone.err"
+  [ -s "$E/am/syllables/bgnet" ]
+  grep -q "recognised: " "$T/alone.err"
+  [ -s "$T/alone/hello.syllables" ] && [ -s "$T/alone/hello.f32" ]
+  [ "$(ls "$T/alone/anim/frames" | wc -l)" -gt 10 ]
   # 22.05 kHz speech for 16 kHz models: refused without --resample
   perl -e 'print "RIFF", pack("V", 36 + 44100), "WAVEfmt ", pack("VvvVVvv", 16, 1, 1, 22050, 44100, 2, 16), "data", pack("V", 44100), pack("s*", map { int(3000 * sin($_ / 7)) } 1 .. 22050)' > "$T/fast.wav"
   run --separate-stderr "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" "$T/fast.wav" "ni3 hao3 ." "$T/out2"

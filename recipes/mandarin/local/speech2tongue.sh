@@ -1,18 +1,25 @@
 #!/usr/bin/env bash
-# Speech to tongue in one command: speech and its pinyin -> forced alignment (acoustic models)
-# -> trajectory (mlpg, triphones) -> tongue animation (tdeform: OBJ sequence, pictures, video
-# with the input sound). Needs a trained run of recipes/mandarin/run.sh (stages 0-4).
+# Speech to tongue in one command: speech (and its pinyin, if known) -> the phones and their times
+# -> trajectory (mlpg, triphones) -> tongue animation (tdeform: OBJ sequence, pictures, video with
+# the input sound). Needs a trained run of recipes/mandarin/run.sh (stages 0-4).
 #
-#   recipes/mandarin/local/speech2tongue.sh [--exp DIR] [--resample] WAV "PINYIN" OUT
+#   recipes/mandarin/local/speech2tongue.sh [--exp DIR] [--resample] WAV ["PINYIN"] OUT
 #
-# WAV must be 16 kHz mono (the acoustic models' rate) unless --resample converts it.
+# With PINYIN, its syllables are aligned to the speech (hmmalign). Without, the speech alone: the
+# syllables are recognised (hmmdecode, the acoustic models on a syllable loop weighted by a
+# syllable bigram of the training prompts, made once in EXP/am/syllables), written to
+# OUT/ID.syllables, and then aligned. WAV must be 16 kHz mono (the acoustic models' rate) unless
+# --resample converts it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 conf=$root/recipes/mandarin/conf
 exp=$root/recipes/mandarin/exp resample=false
 . "$root/recipes/utils/parse_options.sh"
-[ $# -eq 3 ] || { sed -n '6p' "$0" >&2; exit 2; }
-wav=$1 pinyin=$2 out=$3
+case $# in
+  2) wav=$1 pinyin="" out=$2 ;;
+  3) wav=$1 pinyin=$2 out=$3 ;;
+  *) sed -n '6p' "$0" >&2; exit 2 ;;
+esac
 build=${GLOSSA_BUILD:-$root/build}
 export PATH=$build:$PATH
 for f in "$exp/am/final/hmmdefs" "$exp/tri/final/hmmdefs" "$exp/feats/norm.stats" "$exp/phones"; do
@@ -23,6 +30,35 @@ id=$(basename "$wav" .wav)
 resample_opt=()
 $resample && resample_opt=(--resample)
 wav2feat -C "$conf/mfcc.conf" "${resample_opt[@]}" "$wav" "$out/$id.mfc"
+if [ -z "$pinyin" ]; then
+  net=$exp/am/syllables corpus=$exp/corpus
+  if ! [ -s "$net/bgnet" ]; then
+    for f in "$corpus/prompts.tsv" "$corpus/train.list"; do
+      [ -s "$f" ] || { echo "$0: $f: missing; the syllable bigram is made from the training prompts" >&2; exit 1; }
+    done
+    mkdir -p "$net"
+    # the words: the lexicon's syllables whose phones the models have, and silence; the
+    # network's ends write nothing
+    awk 'NR == FNR { have[$1] = 1; next } /^#/ || !NF { next } { for (i = 2; i <= NF; i++) if (!($i in have)) next; print }' \
+      "$exp/phones" "$conf/lexicon" > "$net/lexicon"
+    awk '{ print $1 }' "$net/lexicon" > "$net/words"
+    echo sil >> "$net/words"
+    { cat "$net/lexicon"; echo "sil sil"; echo "!ENTER []"; echo "!EXIT []"; } > "$net/dict"
+    # the training prompts as syllables between silences, tones and pauses dropped
+    awk -F'\t' 'NR == FNR { train[$1] = 1; next }
+      FILENAME == ARGV[2] { known[$1] = 1; next }
+      ($1 in train) { n = split($NF, s, " "); printf "\"*/%s.lab\"\nsil\n", $1
+        for (i = 1; i <= n; i++) { x = s[i]; gsub(/[0-9,.?!;]/, "", x); if (x in known) print x }
+        print "sil"; print "." }' "$corpus/train.list" "$net/words" "$corpus/prompts.tsv" | { echo '#!MLF!#'; cat; } > "$net/train.mlf"
+    lab2bigram -b "$net/bigram" "$net/words" "$net/train.mlf" 2> /dev/null
+    { cat "$net/words"; echo '!ENTER'; echo '!EXIT'; } > "$net/wordlist"
+    bigram2net -n "$net/bigram" "$net/wordlist" "$net/bgnet" 2> /dev/null
+  fi
+  hmmdecode -H "$exp/am/final/hmmdefs" -w "$net/bgnet" -s 5 -p -10 -t 200 -l '*' -i "$out/$id.rec.mlf" "$net/dict" "$exp/phones" "$out/$id.mfc" 2> /dev/null
+  pinyin=$(awk '/^[0-9]/ && $3 != "sil" { printf "%s%s", sep, $3; sep = " " }' "$out/$id.rec.mlf")
+  [ -n "$pinyin" ] || { echo "$0: $wav: no syllable recognised, only silence" >&2; exit 1; }
+  echo "$pinyin" > "$out/$id.syllables"
+fi
 printf '%s\t%s\n' "$id" "$pinyin" > "$out/prompt.tsv"
 hmmalign -H "$exp/am/final/hmmdefs" --pinyin "$out/prompt.tsv" --lexicon "$conf/lexicon" --sp sp -l "$out" "$exp/phones" "$out/$id.mfc" 2>/dev/null
 mlpg -H "$exp/tri/final/hmmdefs" --triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist" \
@@ -31,5 +67,6 @@ mlpg -H "$exp/tri/final/hmmdefs" --triphones --tree "$exp/tri/trees" --list "$ex
 read -r -a mean < <(awk '!/^#/ && NF == 3 { printf "%s ", $2 } END { print "" }' "$exp/feats/norm.stats")
 "$root/recipes/mandarin/local/animate.sh" --tongue "$build/share/glossa" --ref "${mean[*]:0:6}" \
   --wav "$wav" --prediction "$out/$id.f32" --out "$out/anim"
+[ -s "$out/$id.syllables" ] && echo "$0: recognised: $(cat "$out/$id.syllables")" >&2
 echo "$0: $out/$id.lab (alignment), $out/$id.f32 (T1x..T3y, mm, 200 Hz), $out/anim/ (frames, pictures, video)" >&2
 # SPDX-License-Identifier: GPL-3.0-or-later
