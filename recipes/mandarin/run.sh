@@ -13,12 +13,14 @@
 #   3  triphones: clone, re-estimate, cluster by decision trees (questions.hed), re-estimate;
 #      state-duration models per triphone, clustered by trees of their own
 #   4  acoustic models on wav2feat MFCCs, forced alignment of the test speech (hmmalign); the
-#      acoustic side of joint acoustic-articulatory Gaussians per state (hmmjoint)
+#      speech alone: its syllables recognised (hmmdecode, a syllable loop and bigram) and then
+#      aligned, with their accuracies (hmmscore); the acoustic side of joint acoustic-articulatory
+#      Gaussians per state (hmmjoint)
 #   5  generation (mlpg) for the test sentences, phone durations from the alignment and, to
-#      compare, from the true labels, with monophones and triphones; each phone's frames shared
-#      among its states by the duration models and, to compare, in proportion (1/(1 - a_ii));
-#      and, beyond the paper, with each state's Gaussian conditioned on the test speech's MFCCs,
-#      and from the prompt's text alone (durations predicted by the duration models)
+#      compare, from the true labels and from the speech alone, with monophones and triphones;
+#      each phone's frames shared among its states by the duration models and, to compare, in
+#      proportion (1/(1 - a_ii)); and, beyond the paper, with each state's Gaussian conditioned
+#      on the test speech's MFCCs, and from the prompt's text alone (durations predicted)
 #   6  evaluation: Table 1 (RMS in mm and correlation per channel) -> EXP/results.{md,tsv}
 #   7  animation: tdeform on the default tongue for --anim test sentences (OBJ sequences, with
 #      and without volume preservation), pictures, track plots, a video with the sound, and a
@@ -215,6 +217,22 @@ if in_stage 4; then
   rm -f "$d"/aligned.[0-9]*.mlf "$d"/test.scp.[0-9]*
   step am.accuracy "$steps/align_accuracy.sh" "$d/test.mlf" "$d/aligned.mlf"
   cat "$exp/log/am.accuracy.log" >&2
+  # the speech alone: the test speech's syllables recognised (hmmdecode on the syllable loop of
+  # local/syllable_network.sh), then aligned as a given pinyin would be; the syllables' and the
+  # phones' accuracies (hmmscore) against the prompts and the true labels
+  step am.syllables "$root/recipes/mandarin/local/syllable_network.sh" --corpus "$corpus" "$exp/phones" "$d/syllables"
+  n=$(parts "$nj" "$d/test.scp" "$d/test.scp")
+  jobstep am.recognise "$n" "$exp/log/am.recognise.JOB.log" hmmdecode -A -T 1 -H "$d/final/hmmdefs" -S "$d/test.scp.JOB" \
+    -w "$d/syllables/bgnet" -s 5 -p -10 -t 200 -l '*' -i "$d/recognised.JOB.syl.mlf" "$d/syllables/dict" "$exp/phones"
+  { echo '#!MLF!#'; for j in $(seq "$n"); do tail -n +2 "$d/recognised.$j.syl.mlf"; done; } > "$d/recognised.syl.mlf"
+  awk '/^"/ { if (id != "") print id "\t" s; id = $0; gsub(/"|.*\/|\.rec/, "", id); s = ""; next }
+       /^[0-9]/ && $3 != "sil" { s = s (s == "" ? "" : " ") $3 } END { if (id != "") print id "\t" s }' "$d/recognised.syl.mlf" > "$d/recognised.tsv"
+  jobstep am.realign "$n" "$exp/log/am.realign.JOB.log" hmmalign -A -H "$d/final/hmmdefs" -S "$d/test.scp.JOB" --pinyin "$d/recognised.tsv" \
+    --lexicon "$conf/lexicon" --sp sp -i "$d/recognised.JOB.mlf" "$exp/phones"
+  { echo '#!MLF!#'; for j in $(seq "$n"); do tail -n +2 "$d/recognised.$j.mlf"; done; } > "$d/recognised.mlf"
+  rm -f "$d"/recognised.[0-9]*.mlf "$d"/recognised.[0-9]*.syl.mlf "$d"/test.scp.[0-9]*
+  step am.syllable.accuracy hmmscore -I "$d/syllables/test.mlf" "$d/syllables/words" "$d/recognised.syl.mlf"
+  step am.phone.accuracy hmmscore -I "$d/test.mlf" "$exp/phones" "$d/recognised.mlf"
   # the acoustic side of joint Gaussians: each training frame's MFCCs along the articulatory
   # models' occupancies (the same utterances, in the same order as the features)
   awk -v d="$d/mfc" '{ f = $0; sub(/.*\//, "", f); sub(/\.[^.]*$/, "", f); print d "/" f ".mfc" }' "$train_scp" > "$d/joint.scp"
@@ -233,6 +251,10 @@ if in_stage 5; then
     awk -v d='$exp/gen/labels/aligned' '/^\"/ { f = \$0; gsub(/\"|.*\\//, \"\", f); f = d \"/\" f; next }
                                         /^#!MLF|^\\.\$/ { next } { print > f }' '$exp/am/aligned.mlf'
     for id in \$(cat '$corpus/test.list'); do lab2htk '$corpus/lab/'\$id.lab '$exp/gen/labels/true/'\$id.lab || exit 1; done"
+  # and from the speech alone: the alignment of the recognised syllables
+  mkdir -p "$exp/gen/labels/recognised"
+  step gen.labels.recognised awk -v d="$exp/gen/labels/recognised" '/^"/ { f = $0; gsub(/"|.*\//, "", f); f = d "/" f; next }
+                                        /^#!MLF|^\.$/ { next } { print > f }' "$exp/am/recognised.mlf"
   for sys in mono tri; do
     hmm_opts=(-H "$exp/$sys/final/hmmdefs")
     durs=(--dur-mmf "$exp/$sys/dur/durations.mmf")
@@ -240,9 +262,10 @@ if in_stage 5; then
       hmm_opts+=(--triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist")
       durs=(--dur-mmf "$exp/tri/dur/tied/durations.mmf" --dur-tree "$exp/tri/dur/trees" --dur-list "$exp/tri/dur/tiedlist")
     fi
-    for dur in aligned true; do
+    for dur in aligned true recognised; do
       # gen/SYS.DUR: states by the duration models (the default); gen/SYS.DUR.prop: in proportion
       for split in durations proportional; do
+        [ "$dur" = recognised ] && [ "$split" = proportional ] && continue
         out=$exp/gen/$sys.$dur
         [ "$split" = proportional ] && out=$out.prop
         mkdir -p "$out"
@@ -254,16 +277,18 @@ if in_stage 5; then
         rm -f "$out"/test.list.[0-9]*
       done
     done
-    # gen/SYS.aligned.joint: aligned durations, each frame's Gaussian conditioned on its MFCCs
-    out=$exp/gen/$sys.aligned.joint
-    mkdir -p "$out"
-    n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
-    jobstep "gen.$sys.aligned.joint" "$n" "$exp/log/gen.$sys.aligned.joint.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
-        mlpg ${hmm_opts[*]} ${durs[*]} --joint '$exp/$sys/joint/joint' --acoustic '$exp/am/mfc/'\$id.mfc ${windows[*]} \
-          -o '$out/'\$id.norm.f32 '$exp/gen/labels/aligned/'\$id.lab || exit 1
-        '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
-      done"
-    rm -f "$out"/test.list.[0-9]*
+    # gen/SYS.DUR.joint: aligned (or recognised) durations, each frame's Gaussian conditioned on its MFCCs
+    for dur in aligned recognised; do
+      out=$exp/gen/$sys.$dur.joint
+      mkdir -p "$out"
+      n=$(parts "$nj" "$corpus/test.list" "$out/test.list")
+      jobstep "gen.$sys.$dur.joint" "$n" "$exp/log/gen.$sys.$dur.joint.JOB.log" bash -c "for id in \$(cat '$out/test.list.JOB'); do
+          mlpg ${hmm_opts[*]} ${durs[*]} --joint '$exp/$sys/joint/joint' --acoustic '$exp/am/mfc/'\$id.mfc ${windows[*]} \
+            -o '$out/'\$id.norm.f32 '$exp/gen/labels/$dur/'\$id.lab || exit 1
+          '$root/recipes/mandarin/local/denormalise.sh' '$exp/feats/norm.stats' < '$out/'\$id.norm.f32 > '$out/'\$id.f32 || exit 1
+        done"
+      rm -f "$out"/test.list.[0-9]*
+    done
     # gen/SYS.text: from the prompt's pinyin alone, durations predicted by the duration models;
     # warped onto the true timing to be compared (local/warp_to_labels.sh, which also writes the
     # duration error)

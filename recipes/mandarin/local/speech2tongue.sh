@@ -32,28 +32,7 @@ $resample && resample_opt=(--resample)
 wav2feat -C "$conf/mfcc.conf" "${resample_opt[@]}" "$wav" "$out/$id.mfc"
 if [ -z "$pinyin" ]; then
   net=$exp/am/syllables corpus=$exp/corpus
-  if ! [ -s "$net/bgnet" ]; then
-    for f in "$corpus/prompts.tsv" "$corpus/train.list"; do
-      [ -s "$f" ] || { echo "$0: $f: missing; the syllable bigram is made from the training prompts" >&2; exit 1; }
-    done
-    mkdir -p "$net"
-    # the words: the lexicon's syllables whose phones the models have, and silence; the
-    # network's ends write nothing
-    awk 'NR == FNR { have[$1] = 1; next } /^#/ || !NF { next } { for (i = 2; i <= NF; i++) if (!($i in have)) next; print }' \
-      "$exp/phones" "$conf/lexicon" > "$net/lexicon"
-    awk '{ print $1 }' "$net/lexicon" > "$net/words"
-    echo sil >> "$net/words"
-    { cat "$net/lexicon"; echo "sil sil"; echo "!ENTER []"; echo "!EXIT []"; } > "$net/dict"
-    # the training prompts as syllables between silences, tones and pauses dropped
-    awk -F'\t' 'NR == FNR { train[$1] = 1; next }
-      FILENAME == ARGV[2] { known[$1] = 1; next }
-      ($1 in train) { n = split($NF, s, " "); printf "\"*/%s.lab\"\nsil\n", $1
-        for (i = 1; i <= n; i++) { x = s[i]; gsub(/[0-9,.?!;]/, "", x); if (x in known) print x }
-        print "sil"; print "." }' "$corpus/train.list" "$net/words" "$corpus/prompts.tsv" | { echo '#!MLF!#'; cat; } > "$net/train.mlf"
-    lab2bigram -b "$net/bigram" "$net/words" "$net/train.mlf" 2> /dev/null
-    { cat "$net/words"; echo '!ENTER'; echo '!EXIT'; } > "$net/wordlist"
-    bigram2net -n "$net/bigram" "$net/wordlist" "$net/bgnet" 2> /dev/null
-  fi
+  [ -s "$net/bgnet" ] || "$root/recipes/mandarin/local/syllable_network.sh" --corpus "$corpus" "$exp/phones" "$net"
   hmmdecode -H "$exp/am/final/hmmdefs" -w "$net/bgnet" -s 5 -p -10 -t 200 -l '*' -i "$out/$id.rec.mlf" "$net/dict" "$exp/phones" "$out/$id.mfc" 2> /dev/null
   pinyin=$(awk '/^[0-9]/ && $3 != "sil" { printf "%s%s", sep, $3; sep = " " }' "$out/$id.rec.mlf")
   [ -n "$pinyin" ] || { echo "$0: $wav: no syllable recognised, only silence" >&2; exit 1; }

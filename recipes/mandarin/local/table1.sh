@@ -4,8 +4,9 @@
 # durations from the forced alignment of the speech (the paper's setting) and, to compare,
 # from the true labels; each phone's frames shared among its states by the state-duration
 # models and, to compare, in proportion; and each state's Gaussian conditioned on the test
-# speech's MFCCs (joint acoustic-articulatory states); and from the text alone, durations
-# predicted. Writes EXP/results.tsv, EXP/durations.tsv and EXP/results.md.
+# speech's MFCCs (joint acoustic-articulatory states); from the speech alone, the recognised
+# syllables aligned; and from the text alone, durations predicted. Writes EXP/results.tsv,
+# EXP/durations.tsv and EXP/results.md.
 #
 #   recipes/mandarin/local/table1.sh --corpus DIR --exp DIR
 set -euo pipefail
@@ -16,11 +17,12 @@ corpus="" exp=""
 ids=$(cat "$corpus/test.list")
 {
   printf 'system\tdurations\tchannel\trms_mm\tcorrelation\tframes\tsplit\n'
-  for sys in mono tri; do for dur in aligned true text; do for split in durations proportional joint; do
+  for sys in mono tri; do for dur in aligned true text recognised; do for split in durations proportional joint; do
     gen=$exp/gen/$sys.$dur
     [ "$dur" = text ] && [ "$split" != durations ] && continue
+    [ "$dur" = recognised ] && [ "$split" = proportional ] && continue
     [ "$split" = proportional ] && gen=$gen.prop
-    if [ "$split" = joint ]; then [ "$dur" = aligned ] || continue; gen=$gen.joint; fi
+    if [ "$split" = joint ]; then [ "$dur" = true ] && continue; [ "$dur" = text ] && continue; gen=$gen.joint; fi
     SYS=$sys DUR=$dur SPLIT=$split perl -e '
       my ($ref, $gen, @ids) = @ARGV; my @ch = qw(T1x T1y T2x T2y T3x T3y); my (@se, @sx, @sy, @sxx, @syy, @sxy); my $n = 0;
       for my $id (@ids) {
@@ -57,10 +59,15 @@ if [ -f "$corpus/README.md" ] && grep -q SYNTHETIC "$corpus/README.md"; then
     synthetic="the virtual speaker (SYNTHETIC: espeak-ng speech, emasynth tongue tracks; docs/corpus.md)"
   fi
 fi
-awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v ntrain="$(wc -l < "$corpus/train.list")" '
-  FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "durations" { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; if ($2 != "text") frames = $6 }
+# the speech-alone route's accuracies, as hmmscore (HResults) gives them
+accuracy() { sed -n 's/^WORD: %Corr=\([0-9.]*\), Acc=\([-0-9.]*\) .*/\1 \2/p' "$exp/log/am.$1.accuracy.log" 2> /dev/null || true; }
+read -r syl_corr syl_acc < <(accuracy syllable; echo)
+read -r phone_corr phone_acc < <(accuracy phone; echo)
+awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v ntrain="$(wc -l < "$corpus/train.list")" \
+  -v syl="${syl_corr:-?}% correct, ${syl_acc:-?}% accurate" -v phone="${phone_corr:-?}% correct, ${phone_acc:-?}% accurate" '
+  FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "durations" { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; if ($2 == "aligned") frames = $6 }
   FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "proportional" { prop[$1, $2, $3] = $4 }
-  FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "joint" { joint[$1, $3] = $4; jcor[$1, $3] = $5 }
+  FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "joint" { joint[$1, $2, $3] = $4; jcor[$1, $2, $3] = $5 }
   FILENAME ~ /durations.tsv$/ && FNR > 1 { durms[$1] = $3; durn = $2; durmean = $4 }
   END {
     split("T1x T1y T2x T2y T3x T3y Average", ch, " ")
@@ -104,11 +111,21 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
     print ""
     print "| channel | monophone | monophone + acoustics | triphone | triphone + acoustics | corr. tri + acoustics |"
     print "|---|---|---|---|---|---|"
-    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], joint["mono", ch[i]], rms["tri", "aligned", ch[i]], joint["tri", ch[i]], jcor["tri", ch[i]]
+    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], joint["mono", "aligned", ch[i]], rms["tri", "aligned", ch[i]], joint["tri", "aligned", ch[i]], jcor["tri", "aligned", ch[i]]
     print ""
     print "For scale, not as a target (the real EMA of another speaker and language): Ling et al. (2010),"
     print "HMMs and MLPG as here, give 1.945 mm from text alone, 1.076 mm from the acoustics alone and"
     print "0.90 mm from text and acoustics together."
+    print ""
+    print "From the speech alone: no text. The test speech'"'"'s syllables are recognised (hmmdecode: the"
+    print "acoustic models on a loop of the lexicon'"'"'s syllables, weighted by a syllable bigram of the"
+    print "training prompts), then aligned as a given pinyin would be, and the tongue generated from those"
+    print "phones and times; + acoustics conditions each frame on the speech as above. Recognised"
+    print "syllables: " syl "; phones, aligned: " phone " (hmmscore against the prompts and the true labels). RMS (mm):"
+    print ""
+    print "| channel | mono: aligned | mono: speech alone | mono: speech alone + acoustics | tri: aligned | tri: speech alone | tri: speech alone + acoustics | corr. tri: speech alone |"
+    print "|---|---|---|---|---|---|---|---|"
+    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], rms["mono", "recognised", ch[i]], joint["mono", "recognised", ch[i]], rms["tri", "aligned", ch[i]], rms["tri", "recognised", ch[i]], joint["tri", "recognised", ch[i]], cor["tri", "recognised", ch[i]]
     print ""
     print "From text alone: no speech, the prompt'"'"'s pinyin through the lexicon, every state'"'"'s duration"
     print "predicted by the duration models (mlpg --pinyin; clustered duration trees for triphones). To"
