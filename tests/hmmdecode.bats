@@ -37,6 +37,9 @@ same_as_hvite() {  # OURS HVITE
   [[ "$stderr" == *"Done 40 files, 0 with errors"* ]]
   [[ "$stderr" == *"feat/utt001.htk: !ENTER sil p o l en x ie m uai l ua t ing d ang x ia l en sil !EXIT"* ]]
   same_as_hvite "$T/rec.mlf" "$REC/rec.bg.mlf"
+  # threads recognise utterances of their own: the same bytes
+  hmmdecode -j 2 -l '*' -H hmmdefs -S test40.scp -i "$T/rec2.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
+  cmp "$T/rec.mlf" "$T/rec2.mlf"
 }
 
 @test "-t 80 prunes as HVite does; -o ST writes HVite's bytes" {

@@ -9,8 +9,11 @@
 //
 // Example:
 //   hmmdecode -H hmmdefs -S test.scp -i rec.mlf -w bgnet -p -10 -s 5 -t 150 dict monolist
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 #include "cli/cli.h"
 #include "glossa/hmm/dictionary.h"
@@ -32,7 +35,15 @@ struct Options {
   std::string dict, hmmlist, script, net, out_mlf, out_dir, out_ext = "rec", output;
   hmm::RecogniserOptions rec;
   bool echo = false;
-  int trace = 0;
+  int trace = 0, threads = 1;
+};
+
+// One utterance's recognition, or what went wrong with it.
+struct Outcome {
+  std::exception_ptr failure;
+  std::optional<Recognition> result;
+  std::size_t frames = 0;
+  long long period = 0;
 };
 
 // HVite's label line: start and end in 100 ns, the word, the score (%f)
@@ -95,11 +106,36 @@ int run(Options& o, int argc, char** argv) {
   std::string mlf = "#!MLF!#\n";
   double seconds = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (const std::string& f : feats)
+  // the utterances recognised by -j threads, each on its own; written in their order
+  std::vector<Outcome> outcomes(feats.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t u; (u = next.fetch_add(1)) < feats.size();) try {
+        io::ParamFile p = io::read_param_file(feats[u], {order});
+        check_features(p, set, feats[u]);
+        outcomes[u].frames = p.frames();
+        outcomes[u].period = p.sample_period;
+        outcomes[u].result = recogniser.recognise(p, o.rec);
+      } catch (...) {
+        outcomes[u].failure = std::current_exception();
+      }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int j = 1; j < std::min<int>(o.threads, static_cast<int>(feats.size())); ++j) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  for (std::size_t u = 0; u < feats.size(); ++u)
     batch.item([&] {
-      io::ParamFile p = io::read_param_file(f, {order});
-      check_features(p, set, f);
-      const std::optional<Recognition> r = recogniser.recognise(p, o.rec);
+      const std::string& f = feats[u];
+      if (outcomes[u].failure) std::rethrow_exception(outcomes[u].failure);
+      const std::optional<Recognition>& r = outcomes[u].result;
+      struct {
+        std::size_t frames() const { return n; }
+        std::size_t n;
+        long long sample_period;
+      } p{outcomes[u].frames, outcomes[u].period};
       if (!r) throw Error(f, "", "no token reached the end of the network" + std::string(o.rec.beam > 0 ? " within the beam" : ""));
       std::string labels;
       for (const RecognisedWord& w : r->words)
@@ -112,7 +148,7 @@ int run(Options& o, int argc, char** argv) {
         std::fprintf(stderr, "hmmdecode: %s: %s ==  [%zu frames] %.4f [LM=%.1f] (Act=%.1f)\n", f.c_str(), words.c_str(), p.frames(),
                      r->log_likelihood / static_cast<double>(p.frames()), r->lm * o.rec.lm_scale, r->active);
       }
-      seconds += static_cast<double>(p.frames()) * p.sample_period * 1e-7;
+      seconds += static_cast<double>(p.frames()) * static_cast<double>(p.sample_period) * 1e-7;
       const std::string name = stem_of(f) + "." + o.out_ext;
       if (!o.out_mlf.empty()) {
         mlf += "\"" + (o.out_dir.empty() ? name : o.out_dir + "/" + name) + "\"\n" + labels + ".\n";
@@ -155,6 +191,7 @@ int main(int argc, char** argv) {
   app.add_option("-i", o.out_mlf, "output MLF")->type_name("MLF");
   app.add_option("-l", o.out_dir, "output label folder (in an MLF: the names' folder, '*' any)")->type_name("DIR");
   app.add_option("-y", o.out_ext, "output label extension")->capture_default_str();
+  app.add_option("-j", o.threads, "threads, each recognising utterances of its own")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("-T", o.trace, "trace: 1 = each utterance")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });

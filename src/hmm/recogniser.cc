@@ -32,6 +32,13 @@ struct Path {
 Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where)
     : set_(set) {
   check_recognition_network(net, where);
+  for (const State& st : set.states) {  // each state's Gaussian ready for many frames
+    gconst_.push_back(st.gconst());
+    for (std::size_t d = 0; d < st.var.size(); ++d) {
+      mean_.push_back(st.mean[d]);
+      inv_var_.push_back(1.0 / st.var[d]);
+    }
+  }
   for (const Transitions& t : set.transitions) {
     std::vector<double> la(t.a.size());
     for (std::size_t k = 0; k < la.size(); ++k) la[k] = t.a[k] > 0 ? std::log(t.a[k]) : kLZero;
@@ -109,6 +116,18 @@ Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNet
   for (std::size_t k = 0; k < nodes_.size(); ++k)
     if (tr0(static_cast<int>(k)) && state[k] == 0) visit(static_cast<int>(k));
   tr0_.assign(post.rbegin(), post.rend());
+}
+
+double Recogniser::log_density(int state, const float* x) const {
+  const std::size_t D = static_cast<std::size_t>(set_.vecsize()), at = static_cast<std::size_t>(state) * D;
+  const double* mu = &mean_[at];
+  const double* iv = &inv_var_[at];
+  double q = 0;
+  for (std::size_t d = 0; d < D; ++d) {
+    const double e = x[d] - mu[d];
+    q += e * e * iv[d];
+  }
+  return -0.5 * (gconst_[static_cast<std::size_t>(state)] + q);
 }
 
 std::size_t Recogniser::links() const {
@@ -260,7 +279,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
           if (!any || v > r.like) r = s[i - 1], r.like = v, any = true;
         }
         if (any && r.like > gen_thresh) {
-          r.like += m.states.empty() ? 0 : set_.states[static_cast<std::size_t>(m.states[static_cast<std::size_t>(j - 2)])].log_density(x);
+          r.like += log_density(m.states[static_cast<std::size_t>(j - 2)], x);
           best = std::max(best, r.like);
         } else {
           r = Token{};

@@ -78,13 +78,15 @@ class Recogniser {
 
  private:
   std::optional<Recognition> pass(const io::ParamFile& feats, const RecogniserOptions& o, double beam) const;
+  double log_density(int state, const float* x) const;
 
   const ModelSet& set_;
   std::vector<Node> nodes_;
-  std::vector<int> starts_;                 // the nodes the first tokens enter
-  std::vector<int> tr0_;                    // word ends and tee models, in an order that follows their arcs
-  std::vector<int> offset_;                 // a model node's first token slot
-  std::vector<std::vector<double>> log_a_;  // each model's transitions, log
+  std::vector<int> starts_;                      // the nodes the first tokens enter
+  std::vector<int> tr0_;                         // word ends and tee models, in an order that follows their arcs
+  std::vector<int> offset_;                      // a model node's first token slot
+  std::vector<std::vector<double>> log_a_;       // each model's transitions, log
+  std::vector<double> gconst_, mean_, inv_var_;  // each state's Gaussian: gConst, and vecsize means and 1/variances
 };
 
 }  // namespace glossa::hmm
