@@ -193,6 +193,8 @@ WordNetwork parse_slf(std::string_view text, const std::string& where) {
         case Field::word:
           if (!node_line) lines.fail_at(i, "W= on a node line");
           if (v.empty()) lines.fail_at(i, "an empty word");
+          for (char c : v)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) lines.fail_at(i, "a word with a control character");
           word = std::string(v);
           break;
         case Field::start:
