@@ -106,15 +106,27 @@ Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNet
   // comes after those that lead into it (a loop among them, an arc back, is taken next frame)
   auto tr0 = [&](int k) { return nodes_[static_cast<std::size_t>(k)].model < 0 || nodes_[static_cast<std::size_t>(k)].tee; };
   std::vector<int> state(nodes_.size(), 0), post;
-  std::function<void(int)> visit = [&](int k) {
-    state[static_cast<std::size_t>(k)] = 1;
-    for (const Link& l : nodes_[static_cast<std::size_t>(k)].links)
-      if (tr0(l.to) && state[static_cast<std::size_t>(l.to)] == 0) visit(l.to);
-    state[static_cast<std::size_t>(k)] = 2;
-    post.push_back(k);
-  };
-  for (std::size_t k = 0; k < nodes_.size(); ++k)
-    if (tr0(static_cast<int>(k)) && state[k] == 0) visit(static_cast<int>(k));
+  std::vector<std::pair<int, std::size_t>> stack;  // a depth-first walk without recursion
+  for (std::size_t root = 0; root < nodes_.size(); ++root) {
+    if (!tr0(static_cast<int>(root)) || state[root] != 0) continue;
+    stack.push_back({static_cast<int>(root), 0});
+    state[root] = 1;
+    while (!stack.empty()) {
+      auto& [k, next] = stack.back();
+      const std::vector<Link>& links = nodes_[static_cast<std::size_t>(k)].links;
+      if (next < links.size()) {
+        const int to = links[next++].to;
+        if (tr0(to) && state[static_cast<std::size_t>(to)] == 0) {
+          state[static_cast<std::size_t>(to)] = 1;
+          stack.push_back({to, 0});
+        }
+        continue;
+      }
+      state[static_cast<std::size_t>(k)] = 2;
+      post.push_back(k);
+      stack.pop_back();
+    }
+  }
   tr0_.assign(post.rbegin(), post.rend());
 }
 
