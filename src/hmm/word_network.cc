@@ -59,8 +59,11 @@ std::string format_slf(const WordNetwork& net, bool without_lm) {
   std::snprintf(buf, sizeof buf, "N=%-4zu L=%-5zu\n", net.nodes.size(), net.arcs.size());
   out += buf;
   for (std::size_t i = 0; i < net.nodes.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "I=%-4zu W=%-19s \n", i, net.nodes[i].c_str());
+    std::snprintf(buf, sizeof buf, "I=%-4zu W=", i);  // the word after it, padded to 19 as %-19s does
     out += buf;
+    out += net.nodes[i];
+    if (net.nodes[i].size() < 19) out.append(19 - net.nodes[i].size(), ' ');
+    out += " \n";
   }
   std::vector<std::size_t> order(net.arcs.size());
   std::iota(order.begin(), order.end(), 0);
