@@ -33,7 +33,7 @@ setup_file() {
   # without conditioning + from text) x 7
   [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 112 ]
   # the speech alone: the recognised syllables' and phones' accuracies, as hmmscore gives them
-  grep -Eq 'Recognised$' "$E/results.md" && grep -Eq '^syllables: [0-9.]+% correct, -?[0-9.]+% accurate; phones, aligned: [0-9.]+% correct' "$E/results.md"
+  grep -Eq 'Recognised$' "$E/results.md" && grep -Eq '^syllables: [0-9.]+% correct, -?[0-9.]+% accurate \(silences aside\); phones, aligned: [0-9.]+% correct' "$E/results.md"
   grep -q '^| channel | mono: aligned | mono: speech alone |' "$E/results.md"
   # every RMS finite and plausible (a tongue sensor predicted within 10 mm), correlations in [-1, 1]
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 10 && $5 >= -1 && $5 <= 1) { print; bad = 1 } END { exit bad }' "$E/results.tsv"

@@ -231,7 +231,8 @@ if in_stage 4; then
     --lexicon "$conf/lexicon" --sp sp -i "$d/recognised.JOB.mlf" "$exp/phones"
   { echo '#!MLF!#'; for j in $(seq "$n"); do tail -n +2 "$d/recognised.$j.mlf"; done; } > "$d/recognised.mlf"
   rm -f "$d"/recognised.[0-9]*.mlf "$d"/recognised.[0-9]*.syl.mlf "$d"/test.scp.[0-9]*
-  step am.syllable.accuracy hmmscore -I "$d/syllables/test.mlf" "$d/syllables/words" "$d/recognised.syl.mlf"
+  # (the prompts' pauses are no syllables: silences are left out of the syllables' score)
+  step am.syllable.accuracy hmmscore -e '???' sil -I "$d/syllables/test.mlf" "$d/syllables/words" "$d/recognised.syl.mlf"
   step am.phone.accuracy hmmscore -I "$d/test.mlf" "$exp/phones" "$d/recognised.mlf"
   # the acoustic side of joint Gaussians: each training frame's MFCCs along the articulatory
   # models' occupancies (the same utterances, in the same order as the features)

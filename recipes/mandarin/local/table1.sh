@@ -121,7 +121,7 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
     print "acoustic models on a loop of the lexicon'"'"'s syllables, weighted by a syllable bigram of the"
     print "training prompts), then aligned as a given pinyin would be, and the tongue generated from those"
     print "phones and times; + acoustics conditions each frame on the speech as above. Recognised"
-    print "syllables: " syl "; phones, aligned: " phone " (hmmscore against the prompts and the true labels). RMS (mm):"
+    print "syllables: " syl " (silences aside); phones, aligned: " phone " (hmmscore against the prompts and the true labels). RMS (mm):"
     print ""
     print "| channel | mono: aligned | mono: speech alone | mono: speech alone + acoustics | tri: aligned | tri: speech alone | tri: speech alone + acoustics | corr. tri: speech alone |"
     print "|---|---|---|---|---|---|---|---|"
