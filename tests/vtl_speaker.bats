@@ -106,7 +106,9 @@ vtl_python() { "$GLOSSA_SOURCE/recipes/utils/vtl_python.sh"; }
     { tail -5 "$T/err"; false; }
   grep -q "the VocalTractLab speaker (SYNTHETIC" "$E/results.md"
   grep -q "^| Average | .* | .* | 2.58 | 2.06 |" "$E/results.md"
-  [ "$(awk -F'\t' '$7 == "joint"' "$E/results.tsv" | wc -l)" -eq 14 ]
+  # conditioned on the speech: with aligned durations and from the speech alone, 2 systems x 7
+  [ "$(awk -F'\t' '$7 == "joint" && $2 == "aligned"' "$E/results.tsv" | wc -l)" -eq 14 ]
+  [ "$(awk -F'\t' '$7 == "joint" && $2 == "recognised"' "$E/results.tsv" | wc -l)" -eq 14 ]
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 20) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
   [ -s "$E/mono/joint/joint" ] && [ -s "$E/tri/joint/joint" ]
   # the wiring: the monophones' joint states with the cross-covariance zeroed generate the
