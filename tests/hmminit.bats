@@ -156,7 +156,7 @@ P
 }
 # SPDX-License-Identifier: GPL-3.0-or-later
 
-@test "HInit's call on HInit's corpus: its re-estimations and its models (HTK 3.4.1's files)" {
+@test "HInit's call on HInit's corpus: its re-estimations and its models, and HRest's iterations after them (HTK 3.4.1's files)" {
   C="$BATS_FILE_TMPDIR/htk"
   htk_full_corpus "$C"
   cd "$C"
@@ -192,4 +192,23 @@ P
   # HInit's file: the model alone, the floor not in it
   ! grep -q varFloor1 "$T/d-vf/l"
   grep -q '^~h "l"$' "$T/d-vf/l"
+  # and HRest after these models, as the fixture calls it (README): every one of the 61 phones
+  # stops where HRest stops. One hmmrest a call, each phone's model file given with -H (HRest
+  # re-estimates each phone on its own)
+  for run in "hrest d" "hrest-vf d-vf" "hrest-i5 d" "hrest-i5-vf d-vf" "hrest-i5-after-i5 i5" "hrest-i5-after-i5-vf i5-vf"; do
+    set -- $run
+    opts=""; [[ $1 == *i5* ]] && opts="-i 5 -e 0.001"
+    macros=""; [[ $1 == *-vf ]] && macros="-H macros"
+    models=()
+    for P in $phones; do models+=(-H "$T/$2/$P"); done
+    hmmrest --isolated $macros $opts "${models[@]}" -S train.scp -I mono.mlf -M "$T/r.$1" monolist 2>&1 |
+      sed -n 's/^hmmrest: \([^:]*\): \([0-9]*\) iterations.*/\1 \2/p' | sort > "$T/$1.n"
+    diff <(htk_iterations "${1}_iterations") "$T/$1.n" || fail "$1: iterations differ from HRest's"
+  done
+  # glossa's double-precision test stays as its own switch, and stops elsewhere for some phones
+  models=()
+  for P in $phones; do models+=(-H "$T/d/$P"); done
+  hmmrest --isolated --exact-convergence "${models[@]}" -S train.scp -I mono.mlf -M "$T/r.x" monolist 2>&1 |
+    sed -n 's/^hmmrest: \([^:]*\): \([0-9]*\) iterations.*/\1 \2/p' | sort > "$T/rx.n"
+  join <(htk_iterations hrest_iterations) "$T/rx.n" | awk '$2 != $3 { n++ } END { exit !(n > 0) }'
 }

@@ -262,33 +262,7 @@ htk_corpus() {
     # HRest's file: the model alone, without the -H macros
     ! grep -q varFloor1 "$T/$1/l"
   done
-  # all 61 phones, from hmminit's models as HInit's own calls make them: HRest's iterations in
-  # every run
-  phones=$(htk_iterations hrest_iterations | cut -d' ' -f1)
-  init() {  # DIR OPTIONS...
-    local d=$1; shift
-    for P in $phones; do hmminit "$@" -S train.scp -I mono.mlf -l $P -o $P -M "$T/g/$d" proto 2> /dev/null; done
-  }
-  init hinit & init hinit-vf -H macros & init hinit-i5 -i 5 -e 0.001 & init hinit-i5-vf -i 5 -e 0.001 -H macros
-  wait
-  # one hmmrest a run, each phone's model file given with -H (the list holds them all), as HRest
-  # re-estimates each phone on its own
-  for run in "${runs[@]}"; do
-    set -- $run
-    opts=""; [[ $1 == *i5* ]] && opts="-i 5 -e 0.001"
-    macros=""; [[ $1 == *-vf ]] && macros="-H macros"
-    models=()
-    for P in $phones; do models+=(-H "$T/g/$2/$P"); done
-    hmmrest --isolated $macros $opts "${models[@]}" -S train.scp -I mono.mlf -M "$T/g/$1" monolist 2>&1 |
-      sed -n 's/^hmmrest: \([^:]*\): \([0-9]*\) iterations.*/\1 \2/p' | sort > "$T/g/$1.n"
-    diff <(htk_iterations "${1}_iterations") "$T/g/$1.n" || fail "$1: iterations differ from HRest's"
-  done
-  # glossa's double-precision test stays as its own switch, and stops elsewhere for some phones
-  models=()
-  for P in $phones; do models+=(-H "$T/g/hinit/$P"); done
-  hmmrest --isolated --exact-convergence "${models[@]}" -S train.scp -I mono.mlf -M "$T/g/x" monolist 2>&1 |
-    sed -n 's/^hmmrest: \([^:]*\): \([0-9]*\) iterations.*/\1 \2/p' | sort > "$T/g/x.n"
-  join <(htk_iterations hrest_iterations) "$T/g/x.n" | awk '$2 != $3 { n++ } END { exit !(n > 0) }'
+  # all 61 phones after hmminit's models: tests/hmminit.bats, which makes them
 }
 
 @test "HERest's beam: pruned on the backward pass, utterance 88 loses no more than HERest does" {
