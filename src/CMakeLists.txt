@@ -78,6 +78,7 @@ glossa_library(hmm SOURCES
   hmm/grammar_network.cc
   hmm/dictionary.cc
   hmm/recogniser.cc
+  hmm/recognition_labels.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)
 
 # tree: decision trees, state clustering and the HHEd edit commands

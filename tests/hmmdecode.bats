@@ -2,7 +2,9 @@
 # hmmdecode against HTK 3.4.1's HVite on the HTK interchange corpus's first 40 utterances
 # ($DATA/htk-written/recognition): the monophones on HBuild's bigram network at -t 150 and -t 80
 # and on HParse's grammar network give HVite's words and times, and its scores within 1e-3 a
-# frame; -o ST its very bytes. Then the beam's relaxed form, and bad input.
+# frame; -o ST its very bytes. Then each word's states and models (-f, -m) and -o's formats of
+# them on words of several phones (tests/data/hvite-align), the beam's relaxed form, and bad
+# input.
 
 load test_helper
 load hmm_helper
@@ -58,6 +60,40 @@ same_as_hvite() {  # OURS HVITE
   gram2net "$REC/gram" "$T/wdnet"
   hmmdecode -l '*' -H hmmdefs -S test40.scp -i "$T/gram2.mlf" -w "$T/wdnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
   cmp "$T/gram.mlf" "$T/gram2.mlf"
+}
+
+# hmmdecode's lines against HVite's (gzipped): every token the same but the scores, which are
+# within 1e-3 (HVite keeps them in float)
+same_lines_as_hvite() {  # OURS HVITE.gz
+  [ "$(wc -l < "$1")" -eq "$(zcat "$2" | wc -l)" ] || { echo "$1: $(wc -l < "$1") lines, HVite's $(zcat "$2" | wc -l)"; return 1; }
+  paste -d'|' "$1" <(zcat "$2") | awk -F'|' '{
+      n = split($1, a, " "); m = split($2, b, " ")
+      if (n != m) { print "line " NR ": " $0; bad++; next }
+      for (i = 1; i <= n; i++)
+        if (a[i] != b[i] && !(a[i] ~ /\./ && b[i] ~ /\./ && (a[i] - b[i] <= 1e-3 && b[i] - a[i] <= 1e-3))) { print "line " NR ": " $0; bad++; next }
+    } END { exit bad > 0 }'
+}
+
+@test "-f and -m: each word's states and models, and -o's formats of them, as HVite writes them" {
+  recognition_folder
+  A="$GLOSSA_SOURCE/tests/data/hvite-align"
+  # the monophones with a skip for sp (README): a word's last model may take no frame
+  awk '/^~h "/ { sp = ($0 == "~h \"sp\"") } sp && /^<TRANSP>/ { print; getline
+         print " 0.000000e+00 8.000000e-01 0.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 2.000000e-01"; next } { print }' \
+    hmmdefs > "$T/hmmdefs.tee"
+  [ "$(cmp -l hmmdefs "$T/hmmdefs.tee" | wc -l)" -gt 0 ]
+  gram2net "$A/gram" "$T/wdnet"
+  head -8 test40.scp > "$T/test8.scp"
+  for v in "f:-f" "m:-m" "fm:-f -m" "fm.NW:-f -m -o NW" "m.NC:-m -o NC" "f.XT:-f -o XT" "fm.SM:-f -m -o SM"; do
+    name=${v%%:*} opts=${v#*:}
+    hmmdecode -l '*' $opts -H "$T/hmmdefs.tee" -S "$T/test8.scp" -i "$T/rec.$name.mlf" -w "$T/wdnet" -p -10 -s 5 -t 150 "$A/dict" monolist 2> /dev/null
+    same_lines_as_hvite "$T/rec.$name.mlf" "$A/rec.$name.mlf.gz" || fail "$opts: not HVite's lines"
+  done
+  # the words of more than one phone are there, and the skip taken
+  zcat "$A/rec.fm.mlf.gz" | grep -q ' s2 .* [a-z]* -*[0-9.]* [a-z]*_[a-z]* -*[0-9.]*$'
+  # a word without phones (HBuild's !ENTER and !EXIT) has no alignment: words only, as HVite
+  hmmdecode -l '*' -f -m -H hmmdefs -S "$T/test8.scp" -i "$T/bg.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
+  same_lines_as_hvite "$T/bg.mlf" "$A/rec.bg.fm.mlf.gz"
 }
 
 @test "-t f i l: a beam too narrow for any token to reach the end is widened; without i l it is an error" {

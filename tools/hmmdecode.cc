@@ -5,7 +5,8 @@
 //      a dictionary (DICT) spelling its words in the models of the HMM list (HMMLIST), and
 //      feature files (-S or after the list).
 // Out: the recognised words, one MLF (-i) or a label file per utterance (-l DIR), with times
-//      and scores as HVite writes them (-o to leave some out).
+//      and scores as HVite writes them (-o to format them), or with -f and -m the states and
+//      models of each word.
 //
 // Example:
 //   hmmdecode -H hmmdefs -S test.scp -i rec.mlf -w bgnet -p -10 -s 5 -t 150 dict monolist
@@ -19,6 +20,7 @@
 #include "glossa/hmm/dictionary.h"
 #include "glossa/hmm/mmf.h"
 #include "glossa/hmm/recogniser.h"
+#include "glossa/hmm/recognition_labels.h"
 #include "glossa/io/htk_config.h"
 #include "glossa/io/script.h"
 #include "glossa/util/atomic_file.h"
@@ -46,19 +48,6 @@ struct Outcome {
   long long period = 0;
 };
 
-// HVite's label line: start and end in 100 ns, the word, the score (%f)
-std::string label_line(long long start, long long end, const std::string& word, double score, bool times, bool scores) {
-  char buf[64];
-  std::string out;
-  if (times) out += std::to_string(start) + " " + std::to_string(end) + " ";
-  out += word;
-  if (scores) {
-    std::snprintf(buf, sizeof buf, " %f", score);
-    out += buf;
-  }
-  return out + "\n";
-}
-
 int run(Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
   if (o.net.empty()) throw CLI::ValidationError("-w", "give the word network (-w NET)");
@@ -67,15 +56,9 @@ int run(Options& o, int argc, char** argv) {
     o.rec.beam = std::stod(o.beam[0]);
     if (o.beam.size() == 3) o.rec.beam_inc = std::stod(o.beam[1]), o.rec.beam_limit = std::stod(o.beam[2]);
   }
-  bool times = true, scores = true;
-  for (char c : o.output) {
-    if (c == 'S')
-      scores = false;
-    else if (c == 'T')
-      times = false;
-    else if (c != 'N')
-      throw CLI::ValidationError("-o", std::string("'") + c + "' is not an output option HVite's recogniser takes here (S, T, N)");
-  }
+  if (const char c = unknown_output_option(o.output))
+    throw CLI::ValidationError("-o", std::string("'") + c + "' is not one of HVite's output options (N, C, S, T, W, M, X)");
+  const TranscriptionOptions form{o.rec.states, o.rec.models, o.output};
   const auto cfg = io::read_htk_configs(o.configs);
   const auto natural = cfg.get_bool("NATURALREADORDER");
   const io::ByteOrder order = natural && *natural ? io::native_order() : io::ByteOrder::big;
@@ -137,11 +120,7 @@ int run(Options& o, int argc, char** argv) {
         long long sample_period;
       } p{outcomes[u].frames, outcomes[u].period};
       if (!r) throw Error(f, "", "no token reached the end of the network" + std::string(o.rec.beam > 0 ? " within the beam" : ""));
-      std::string labels;
-      for (const RecognisedWord& w : r->words)
-        if (w.output && !w.output->empty())
-          labels += label_line(static_cast<long long>(w.start) * p.sample_period, static_cast<long long>(w.end) * p.sample_period,
-                               *w.output, w.score, times, scores);
+      const std::string labels = recognition_labels(*r, p.sample_period, form);
       if (o.trace > 0) {
         std::string words;
         for (const RecognisedWord& w : r->words) words += w.word + " ";
@@ -187,7 +166,12 @@ int main(int argc, char** argv) {
   app.add_option("-p", o.rec.penalty, "word insertion log penalty")->capture_default_str();
   app.add_option("-s", o.rec.lm_scale, "grammar scale")->capture_default_str();
   app.add_option("-r", o.rec.pron_scale, "pronunciation probability scale")->capture_default_str();
-  app.add_option("-o", o.output, "output options: S no scores, T no times, N (scores as they are)")->type_name("STN");
+  app.add_option("-o", o.output,
+                 "output options: N scores per frame, C times at frame centres, S no scores, T no times, W no words, M no models, X no "
+                 "triphone contexts")
+      ->type_name("NCSTWMX");
+  app.add_flag("-f", o.rec.states, "the state alignment of each word in the output");
+  app.add_flag("-m", o.rec.models, "the model alignment of each word in the output");
   app.add_option("-i", o.out_mlf, "output MLF")->type_name("MLF");
   app.add_option("-l", o.out_dir, "output label folder (in an MLF: the names' folder, '*' any)")->type_name("DIR");
   app.add_option("-y", o.out_ext, "output label extension")->capture_default_str();

@@ -15,8 +15,9 @@ constexpr double kLSmall = -0.5e10;  // below it, a token is none
 
 struct Token {
   double like = kLZero;
-  float lm = 0;   // language model log probability since the last word end, unscaled
-  int path = -1;  // the last word end's record
+  float lm = 0;    // language model log probability since the last word end, unscaled
+  int path = -1;   // the last word end's record
+  int align = -1;  // with -f/-m: the last state or model record since that word end
 };
 
 struct Path {
@@ -24,6 +25,18 @@ struct Path {
   std::size_t frame;
   double like;
   float lm;
+  int prev;
+  int align;  // the records of the word it ends (HRec's path->align)
+};
+
+// HRec's Align: where a token entered an emitting state (state > 1, at frame: the frame's
+// index) or left a model (state -1, frame: the frames done), and its log likelihood then
+// without the language model since the last word end
+struct AlignRecord {
+  int node;
+  int state;
+  std::size_t frame;
+  double like;
   int prev;
 };
 
@@ -172,6 +185,11 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   std::vector<char> active(K, 0);
   std::vector<int> models;  // the active models
   std::vector<Path> paths;
+  std::vector<AlignRecord> aligns;
+  auto record = [&](Token& t, int node, int state, std::size_t frame, double like) {
+    aligns.push_back({node, state, frame, like, t.align});
+    t.align = static_cast<int>(aligns.size()) - 1;
+  };
   // HRec's LikeToWord: a model's best scaled way straight into a word end, for the word-end beam
   std::vector<double> wdlk(K, kLZero);
   std::function<double(int)> to_word = [&](int k) {
@@ -236,9 +254,10 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
         if (!(t.like > kLSmall)) continue;
         if (n.pron) {
           t.like += o.penalty + n.pron->log_prob() * o.pron_scale;
-          paths.push_back({k, frame, t.like, t.lm, t.path});
+          paths.push_back({k, frame, t.like, t.lm, t.path, t.align});
           t.path = static_cast<int>(paths.size()) - 1;
           t.lm = 0;
+          t.align = -1;
         }
         if (t.like < word_thresh) continue;
         if (n.ends && t.like > gen_thresh && t.like > final_tok.like) final_tok = t;
@@ -249,13 +268,14 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
         through.like += log_a_[static_cast<std::size_t>(m.trans)][N - 1];
         t = exit[static_cast<std::size_t>(k)];
         if (through.like > t.like) t = through;
+        if (o.models && t.like > kLSmall) record(t, k, -1, frame, t.like - t.lm * o.lm_scale);
         exit[static_cast<std::size_t>(k)] = t;
       }
       propagate(k, t);
     }
   };
 
-  for (int k : starts_) enter(k, Token{0.0, 0.0f, -1});
+  for (int k : starts_) enter(k, Token{0.0, 0.0f, -1, -1});
   external(0);
   double actives = 0;
   for (std::size_t t = 0; t < T; ++t) {
@@ -291,8 +311,12 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
           if (!any || v > r.like) r = s[i - 1], r.like = v, any = true;
         }
         if (any && r.like > gen_thresh) {
-          r.like += log_density(m.states[static_cast<std::size_t>(j - 2)], x);
+          const double outp = log_density(m.states[static_cast<std::size_t>(j - 2)], x);
+          r.like += outp;
           best = std::max(best, r.like);
+          if (o.states &&
+              (r.align < 0 || aligns[static_cast<std::size_t>(r.align)].state != j || aligns[static_cast<std::size_t>(r.align)].node != k))
+            record(r, k, j, t, r.like - outp - r.lm * o.lm_scale);
         } else {
           r = Token{};
         }
@@ -311,6 +335,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
         if (!any || v > e.like) e = s[i - 1], e.like = v, any = true;
       }
       if (!(e.like > kLSmall)) e = Token{};
+      if (o.models && !n.tee && e.like > kLSmall) record(e, k, -1, t + 1, e.like - e.lm * o.lm_scale);
       exit[static_cast<std::size_t>(k)] = e;
       if (e.like > kLSmall) word_max = std::max(word_max, e.like + wdlk[static_cast<std::size_t>(k)]);
     }
@@ -346,17 +371,52 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   r.log_likelihood = final_tok.like;
   r.beam = beam;
   r.active = T > 0 ? actives / static_cast<double>(T) : 0;
+  // HRec's LatFromPaths: a word's records, newest first, into states (each from its entry to the
+  // next record) and models (exit to exit; the first from the word before), in time order
+  auto segments_of = [&](const Path& p, const Path* before) {
+    std::vector<AlignedSegment> out;
+    auto name = [&](const AlignRecord& a) {
+      return set_.models[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(a.node)].model)].name;
+    };
+    std::size_t frame = p.frame;
+    double like = p.like - p.lm * o.lm_scale - o.penalty;
+    const AlignRecord* pr = nullptr;  // the model exit waiting for its start
+    for (int i = p.align; i >= 0; i = aligns[static_cast<std::size_t>(i)].prev) {
+      const AlignRecord& a = aligns[static_cast<std::size_t>(i)];
+      if (a.state < 0) {
+        if (!pr) {
+          pr = &a;
+          continue;
+        }
+        out.push_back({name(*pr), -1, pr->frame - a.frame, pr->like - a.like});
+        pr = &a;
+      } else {
+        out.push_back({name(a), a.state, frame - a.frame, like - a.like});
+        frame = a.frame;
+      }
+      like = a.like;
+    }
+    if (pr) out.push_back({name(*pr), -1, pr->frame - (before ? before->frame : 0), pr->like - (before ? before->like : 0.0)});
+    std::reverse(out.begin(), out.end());
+    return out;
+  };
   std::vector<const Path*> chain;
   for (int p = final_tok.path; p >= 0; p = paths[static_cast<std::size_t>(p)].prev) chain.push_back(&paths[static_cast<std::size_t>(p)]);
   std::reverse(chain.begin(), chain.end());
-  double before = 0;
-  std::size_t from = 0;
+  const Path* before = nullptr;
   for (const Path* p : chain) {
     const Node& n = nodes_[static_cast<std::size_t>(p->node)];
-    r.words.push_back({n.word, n.pron->output, from, p->frame, p->like - before});
     r.lm += p->lm;
-    before = p->like;
-    from = p->frame;
+    RecognisedWord w;
+    w.word = n.word;
+    w.output = n.pron->output;
+    w.start = before ? before->frame : 0;
+    w.end = p->frame;
+    w.score = p->like - (before ? before->like : 0.0);
+    w.lm = p->lm * o.lm_scale + o.penalty;
+    if (p->align >= 0) w.segments = segments_of(*p, before);
+    r.words.push_back(std::move(w));
+    before = p;
   }
   r.lm += final_tok.lm;
   return r;

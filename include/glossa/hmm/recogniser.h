@@ -14,7 +14,8 @@
 // records the word, and an arc adds its log probability scaled by -s. The answer is the best
 // token at the network's end after the last frame; each word's score is the log likelihood
 // gained from the word before it to its end (acoustic, language model and penalty), as HVite
-// writes it.
+// writes it. With states or models, each word also keeps its alignment: the
+// states and models it went through, with the scores HVite -f and -m write.
 #pragma once
 #include <optional>
 #include <string>
@@ -36,13 +37,26 @@ struct RecogniserOptions {
   double penalty = 0;                   // -p: log insertion penalty per word
   double lm_scale = 1;                  // -s: grammar scale
   double pron_scale = 1;                // -r: pronunciation probability scale
+  bool states = false;                  // -f: keep each word's state alignment
+  bool models = false;                  // -m: keep each word's model alignment
+};
+
+// A stretch of a recognised word's alignment (HRec's LAlign): one emitting state of a model
+// or, with state -1, a whole model.
+struct AlignedSegment {
+  std::string model;   // the model's name
+  int state;           // HTK's state number (2 .. N-1), or -1: the model
+  std::size_t frames;  // its duration
+  double score;        // log likelihood gained over it, without the language model
 };
 
 struct RecognisedWord {
   std::string word;
-  std::optional<std::string> output;  // what the dictionary says to write (nullopt: nothing)
-  std::size_t start = 0, end = 0;     // frames [start, end)
-  double score = 0;                   // log likelihood from the word before to its end
+  std::optional<std::string> output;     // what the dictionary says to write (nullopt: nothing)
+  std::size_t start = 0, end = 0;        // frames [start, end)
+  double score = 0;                      // log likelihood from the word before to its end
+  double lm = 0;                         // of it, the scaled language model and the penalty
+  std::vector<AlignedSegment> segments;  // with states or models: in time order (none: no phones)
 };
 
 struct Recognition {
