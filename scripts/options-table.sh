@@ -17,7 +17,7 @@ set -euo pipefail
     print "| option | meaning |\n|---|---|\n";
     for (@rows) {
       my ($head, $text) = @$_;
-      next if $head =~ /^-h,--help/ || $head =~ /^--version\b/;
+      next if $head =~ /^(-h,)?--help\b/ || $head =~ /^--version\b/;
       ($head, $text) = ($1, "$2 $text") if $head =~ /^(.*?=\S+) (\S.*)$/;  # a long head leaves one blank
       $text =~ s/ +$//;
       my @notes;

@@ -27,7 +27,7 @@ examples_of() {  # FILE -> the example command lines
 # switches_of_help PROGRAM / switches_of_page PAGE -> the switches, one a line, sorted
 switches_of_help() {
   "$1" --help | perl -ne '$on = 1, next if /^Options:/; $on = 0 if /^[A-Z][a-z]*:/;
-    next unless $on && /^  (-\S+)/; print "$_\n" for grep { $_ ne "-h" && $_ ne "--help" && $_ ne "--version" } split /,/, $1' | sort -u
+    next unless $on && /^  (-\S+)/; next if $1 =~ /^(-h,)?--help$/; print "$_\n" for grep { $_ ne "--version" } split /,/, $1' | sort -u
 }
 switches_of_page() {
   perl -ne '$on = 1, next if /^\| option \| meaning \|/; $on = 0 unless /^\|/;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bats
 # hmmscore against HTK 3.4.1's HResults on HVite's recognition output of the HTK interchange
 # corpus ($DATA/htk-written/recognition): every report the same bytes but its Date: line —
-# plain, -e, -p, -t, -f, -d 4 on the N best, the lattice run's MLF, triphones, the grammar —
+# plain, -e, -p, -t, -f, -d 4 on the N best, the lattice run's MLF, triphones, the grammar, and
+# NIST's layout (-h) and per-speaker results (-k; tests/data/hresults) —
 # then HResults' switches on small files of known counts, and bad input.
 
 load test_helper
@@ -66,6 +67,32 @@ small() {  # NAME REF... -- REC... : writes $T/ref.mlf (appending) and $T/rec.ml
   echo "\"*/$name.rec\"" >> "$T/rec.mlf"
   for l in "$@"; do echo "$l" >> "$T/rec.mlf"; done
   echo . >> "$T/rec.mlf"
+}
+
+@test "HResults' NIST layout (-h) and per-speaker results (-k), byte for byte but the date" {
+  scoring_folder
+  cp "$REC/rec.bg.lat.mlf" .
+  D="$GLOSSA_SOURCE/tests/data/hresults"
+  check() {  # EXPECTED ARGS...
+    local want=$1
+    shift
+    hmmscore "$@" > "$T/report" || fail "hmmscore $* failed"
+    diff <(grep -v '^  Date: \|Results Analysis at ' "$T/report") <(grep -v '^  Date: \|Results Analysis at ' "$D/$want") ||
+      fail "hmmscore $* differs from $want"
+    # the date's line, laid out as HResults lays it
+    diff <(grep 'Date: \|Results Analysis at ' "$T/report" | sed 's/[A-Z][a-z][a-z] [A-Z][a-z][a-z] .* [0-9]*:[0-9]*:[0-9]* [0-9]*/D/') \
+      <(grep 'Date: \|Results Analysis at ' "$D/$want" | sed 's/[A-Z][a-z][a-z] [A-Z][a-z][a-z] .* [0-9]*:[0-9]*:[0-9]* [0-9]*/D/')
+  }
+  check nist.txt -h -I mono.mlf monolist rec.bg.mlf
+  check nist.f.p.txt -h -f -p -I mono.mlf monolist rec.bg.mlf
+  check speakers.f.txt -f -k 'utt0%*' -I mono.mlf monolist rec.bg.mlf
+  check nist.speakers.f.txt -h -f -k 'utt0%*' -I mono.mlf monolist rec.bg.mlf
+  check speakers.unmatched.p.txt -k 'utt00%*' -p -I mono.mlf monolist rec.bg.mlf
+  check nist.speakers.lat.txt -h -k 'lat/utt0%%*' -I mono.mlf monolist rec.bg.lat.mlf
+  grep -q "Speaker Pattern 'utt00%\*' Failed 31 Times" "$D/speakers.unmatched.p.txt"
+  # a mask without % names no speaker: a usage error
+  run hmmscore -k 'utt*' -I mono.mlf monolist rec.bg.mlf
+  assert_failure 2
 }
 
 @test "counts of known small cases: the null class and -e, -s, -c, -n, -a, -b, -m" {

@@ -8,12 +8,14 @@
 //      name, a pattern with wildcards against the whole path) or else on disk.
 // Out: HResults' report on stdout, line for line: the sentence and word counts (%Correct;
 //      %Corr = H/N, Acc = (H-I)/N), per file with -f, the aligned transcriptions of the files
-//      with errors with -t, the confusion matrix with -p. The alignment is HResults' (see
+//      with errors with -t, the confusion matrix with -p, per speaker with -k, in NIST's tables
+//      with -h. The alignment is HResults' (see
 //      glossa/hmm/transcription_alignment.h), so the counts are the same.
 //
 // Example:
 //   hmmscore -I mono.mlf monolist rec.mlf
 //   hmmscore -e '???' sil -p -I mono.mlf monolist rec.mlf
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <ctime>
@@ -37,9 +39,10 @@ struct Options {
   std::string list;
   std::vector<std::string> recognised, mlfs;
   std::vector<std::pair<std::string, std::string>> equivalences;  // (class, label)
-  std::string phrase = "SENT", unit = "WORD", null_class = "???", label_dir, label_ext = "lab";
+  std::string phrase = "SENT", unit = "WORD", null_class = "???", label_dir, label_ext = "lab", speaker_mask;
   int depth = 1, max_files = 0, max_word_len = 5;
-  bool ignore_case = false, full = false, nist = false, confusion = false, strip = false, aligned = false, echo = false;
+  bool ignore_case = false, full = false, nist = false, nist_format = false, confusion = false, strip = false, aligned = false,
+       echo = false;
 };
 
 // printf into a string (the report's numbers are C's "%6.2f" and friends, and so its digits)
@@ -74,6 +77,38 @@ std::string clip(const std::string& s, std::size_t max) {
   std::string t = s.substr(s.size() - max);
   t[0] = '>';
   return t;
+}
+
+// HResults' NIST table rule: the 4-space margin, then left, width times c, right.
+std::string nist_bar(int width, char c, char left, char right, bool margin = true) {
+  return (margin ? "    " : "") + std::string(1, left) + std::string(static_cast<std::size_t>(width), c) + std::string(1, right) + "\n";
+}
+
+// HResults' speaker mask (-k): the whole name matches, '*' any run of characters, '?' any one,
+// '%' any one that becomes the next character of the speaker's name; tried in HResults' order,
+// so the name is the one HResults finds.
+bool speaker_match(const char* s, const char* p, std::string& spkr, int slen, int minplen, int stars) {
+  if (slen == 0 && minplen == 0) return true;
+  if ((stars == 0 && minplen != slen) || minplen > slen) return false;
+  if (*p == '*')
+    return speaker_match(s + 1, p, spkr, slen - 1, minplen, stars) || speaker_match(s, p + 1, spkr, slen, minplen, stars - 1) ||
+           speaker_match(s + 1, p + 1, spkr, slen - 1, minplen, stars - 1);
+  if (*p == '%') {
+    const std::size_t at = spkr.size();
+    spkr += *s;
+    if (speaker_match(s + 1, p + 1, spkr, slen - 1, minplen - 1, stars)) return true;
+    spkr.resize(at);
+    return false;
+  }
+  if (*p == *s || *p == '?') return speaker_match(s + 1, p + 1, spkr, slen - 1, minplen - 1, stars);
+  return false;
+}
+std::optional<std::string> speaker_of(const std::string& mask, const std::string& name) {
+  int minplen = 0, stars = 0;
+  for (char c : mask) (c == '*' ? stars : minplen) += 1;
+  std::string spkr;
+  if (!speaker_match(name.c_str(), mask.c_str(), spkr, static_cast<int>(name.size()), minplen, stars)) return std::nullopt;
+  return spkr;
 }
 
 std::string name_of(const std::string& fn) {
@@ -130,7 +165,8 @@ class Scorer {
       deleted_.assign(names_.size(), 0);
       inserted_.assign(names_.size(), 0);
     }
-    if (o.full) out_ += bar('-', "Sentence Scores");
+    if (o.full && !o.nist_format) out_ += bar('-', "Sentence Scores", width_);
+    if (!o.nist_format && !o.speaker_mask.empty()) width_ += 11;  // room for the speakers' lines
   }
 
   void add_reference_mlf(const std::string& path) {
@@ -162,12 +198,34 @@ class Scorer {
     const float accuracy = static_cast<float>(100.0 * static_cast<float>(hits_ - ins_) / static_cast<float>(labels_));
     const float correct = static_cast<float>(100.0 * static_cast<float>(hits_) / static_cast<float>(labels_));
     const float sentences = static_cast<float>(100.0 * (static_cast<float>(right_) / static_cast<float>(utterances_)));
-    out_ += bar('-', "Overall Results");
-    out_ += format("%s: %%Correct=%.2f [H=%ld, S=%ld, N=%ld]\n", o_.phrase.c_str(), sentences, right_, utterances_ - right_, utterances_);
-    out_ += format("%s: %%Corr=%.2f, Acc=%.2f", o_.unit.c_str(), correct, accuracy);
-    out_ += format(" [H=%ld, D=%ld, S=%ld, I=%ld, N=%ld]\n", hits_, del_, sub_, ins_, labels_);
-    if (o_.confusion) confusion_matrix();
-    out_ += bar('=', "");
+    const bool speakers = !o_.speaker_mask.empty();
+    if (o_.nist_format) {
+      if (!speakers) {
+        out_ += nist_bar(61, '=', '|', '|');
+        out_ += "    |           # Snt |  Corr    Sub    Del    Ins    Err  S. Err |\n";
+        out_ += nist_bar(61, '-', '|', '|');
+      } else {
+        speaker_results();
+        out_ += nist_bar(61, '=', '|', '|');
+      }
+      const float psub = static_cast<float>(100.0 * static_cast<float>(sub_) / static_cast<float>(labels_));
+      const float pdel = static_cast<float>(100.0 * static_cast<float>(del_) / static_cast<float>(labels_));
+      const float pins = static_cast<float>(100.0 * static_cast<float>(ins_) / static_cast<float>(labels_));
+      const float perr = static_cast<float>(100.0 - accuracy);
+      out_ += "    | Sum/Avg |";
+      out_ += format("%5ld  |%7.2f%7.2f%7.2f%7.2f%7.2f%7.2f |\n", utterances_, correct, psub, pdel, pins, perr, 100.0 - sentences);
+      out_ += nist_bar(61, '-', '`', '\'');
+      if (o_.confusion) confusion_matrix();
+    } else {
+      if (speakers) speaker_results();
+      out_ += bar('-', "Overall Results", width_);
+      out_ += format("%s: %%Correct=%.2f [H=%ld, S=%ld, N=%ld]\n", o_.phrase.c_str(), sentences, right_, utterances_ - right_, utterances_);
+      out_ += format("%s: %%Corr=%.2f, Acc=%.2f", o_.unit.c_str(), correct, accuracy);
+      out_ += format(" [H=%ld, D=%ld, S=%ld, I=%ld, N=%ld]\n", hits_, del_, sub_, ins_, labels_);
+      if (o_.confusion) confusion_matrix();
+      out_ += bar('=', "", width_);
+    }
+    if (speaker_fails_ > 0) out_ += format("\n** Speaker Pattern '%s' Failed %d Times **\n\n", o_.speaker_mask.c_str(), speaker_fails_);
     return out_;
   }
 
@@ -225,13 +283,37 @@ class Scorer {
     ++utterances_;
     const bool error = c.errors() > 0;
     if (!error) ++right_;
+    if (!o_.speaker_mask.empty()) {
+      if (const auto name = speaker_of(o_.speaker_mask, rec)) {
+        auto it = std::find_if(speakers_.begin(), speakers_.end(), [&](const Speaker& k) { return k.name >= *name; });
+        if (it == speakers_.end() || it->name != *name) it = speakers_.insert(it, Speaker{*name});
+        it->del += c.deletions, it->ins += c.insertions, it->sub += c.substitutions, it->hit += c.hits;
+        it->labels += c.reference_labels();
+        ++it->sentences;
+        if (!error) ++it->right;
+      } else {
+        ++speaker_fails_;
+      }
+    }
     if (o_.full) {
-      if (!header_done_) header(), out_ += bar('-', "File Results");
+      if (!header_done_) {
+        header();
+        if (!o_.nist_format) out_ += bar('-', "File Results", width_);
+      }
       const int nc = c.reference_labels();
       const float accuracy = static_cast<float>(100.0 * (static_cast<float>(c.hits - c.insertions) / static_cast<float>(nc)));
       const float correct = static_cast<float>(100.0 * (static_cast<float>(c.hits) / static_cast<float>(nc)));
-      out_ += format("%s:  %6.2f(%6.2f)  [H=%4d, D=%3d, S=%3d, I=%3d, N=%3d]\n", name_of(rec).c_str(), correct, accuracy, c.hits,
-                     c.deletions, c.substitutions, c.insertions, nc);
+      if (o_.nist_format) {
+        const float psub = static_cast<float>(100.0 * static_cast<float>(c.substitutions) / static_cast<float>(nc));
+        const float pdel = static_cast<float>(100.0 * static_cast<float>(c.deletions) / static_cast<float>(nc));
+        const float pins = static_cast<float>(100.0 * static_cast<float>(c.insertions) / static_cast<float>(nc));
+        const float perr = static_cast<float>(100.0 - accuracy);
+        out_ += nist_bar(61, '-', '|', '|');
+        out_ += format("    | %15s |%7.2f%7.2f%7.2f%7.2f%7.2f        |\n", clip(name_of(rec), 15).c_str(), correct, psub, pdel, pins, perr);
+      } else {
+        out_ += format("%s:  %6.2f(%6.2f)  [H=%4d, D=%3d, S=%3d, I=%3d, N=%3d]\n", name_of(rec).c_str(), correct, accuracy, c.hits,
+                       c.deletions, c.substitutions, c.insertions, nc);
+      }
     }
     if (o_.aligned && error) aligned_transcription(lab, rec, ref, best_test, best->path);
     if (o_.confusion) count_confusions(rec, ref, best_test, best->path);
@@ -284,7 +366,7 @@ class Scorer {
     std::size_t maxlen = 0;
     for (const auto& n : names_) maxlen = std::max(maxlen, n.size());
     maxlen = std::min(maxlen, static_cast<std::size_t>(o_.max_word_len));
-    out_ += bar('-', "Confusion Matrix");
+    out_ += bar('-', "Confusion Matrix", width_);
     std::vector<bool> seen(L);
     for (std::size_t j = 0; j < L; ++j) {
       long k = inserted_[j];
@@ -325,13 +407,63 @@ class Scorer {
     out_ += "\n";
   }
 
+  // the speakers in name order (-k), as HResults' PrintSpkrStats
+  void speaker_results() {
+    header();
+    if (o_.nist_format) {
+      out_ += nist_bar(61, '-', '|', '|');
+      out_ += "    |    SPKR | # Snt |  Corr    Sub    Del    Ins    Err  S. Err |\n";
+    } else {
+      out_ += bar('-', "Speaker Results", width_);
+      out_ += "spkr: %Corr( %Acc )  [ Hits, Dels, Subs, Ins, #Words] %S.Corr [ #Sent ]\n";
+      out_ += bar('-', "", width_);
+    }
+    for (const Speaker& k : speakers_) {
+      const int nc = k.hit + k.del + k.sub;
+      const float accuracy = static_cast<float>(100.0 * static_cast<float>(k.hit - k.ins) / static_cast<float>(k.labels));
+      const float correct = static_cast<float>(100.0 * static_cast<float>(k.hit) / static_cast<float>(k.labels));
+      const float sentences = static_cast<float>(100.0 * (static_cast<float>(k.right) / static_cast<float>(k.sentences)));
+      if (o_.nist_format) {
+        const float psub = static_cast<float>(100.0 * static_cast<float>(k.sub) / static_cast<float>(nc));
+        const float pdel = static_cast<float>(100.0 * static_cast<float>(k.del) / static_cast<float>(nc));
+        const float pins = static_cast<float>(100.0 * static_cast<float>(k.ins) / static_cast<float>(nc));
+        const float perr = static_cast<float>(100.0 - accuracy);
+        out_ += nist_bar(61, '-', '|', '|');
+        out_ += format("    | %7s |", clip(k.name, 7).c_str());
+        out_ += format("%5d  |%7.2f%7.2f%7.2f%7.2f%7.2f%7.2f |\n", k.sentences, correct, psub, pdel, pins, perr, 100.0 - sentences);
+      } else {
+        out_ += format("%s: %6.2f(%6.2f)  [H=%4d, D=%3d, S=%3d, I=%3d, N=%4d]", clip(k.name, 8).c_str(), correct, accuracy, k.hit, k.del,
+                       k.sub, k.ins, nc);
+        out_ += format(" %6.2f [N=%3d]\n", sentences, k.sentences);
+      }
+    }
+  }
+
   void header() {
     if (header_done_) return;
     header_done_ = true;
     const std::time_t now = std::time(nullptr);
     std::string date = std::ctime(&now);
     if (!date.empty() && date.back() == '\n') date.pop_back();
-    out_ += bar('=', "HTK Results Analysis");
+    if (o_.nist_format) {
+      auto padded = [](const std::string& text, int width) {  // the text, then spaces to the table's edge
+        return text + nist_bar(std::max(0, width), ' ', ' ', '|', false);
+      };
+      out_ += nist_bar(61, '-', ',', '.');
+      out_ += padded("    | HTK Results Analysis at " + date, 35 - static_cast<int>(date.size()));
+      const std::string ref = clip(ref_id_.empty() ? o_.label_dir : ref_id_, 54);
+      out_ += padded("    | Ref: " + ref, 54 - static_cast<int>(ref.size()));
+      for (std::size_t i = 0; i < rec_ids_.size(); ++i) {
+        const std::string rec = clip(rec_ids_[i], 54);
+        out_ += padded((i == 0 ? "    | Rec: " : "    |    : ") + rec, 54 - static_cast<int>(rec.size()));
+      }
+      if (o_.full) {
+        out_ += nist_bar(61, '-', '|', '|');
+        out_ += "    |      FILE       |  Corr    Sub    Del    Ins    Err         |\n";
+      }
+      return;
+    }
+    out_ += bar('=', "HTK Results Analysis", width_);
     out_ += "  Date: " + date + "\n";
     out_ += "  Ref : " + clip(ref_id_.empty() ? o_.label_dir : ref_id_, 70) + "\n";
     for (std::size_t i = 0; i < rec_ids_.size(); ++i) out_ += (i == 0 ? "  Rec : " : "      : ") + clip(rec_ids_[i], 70) + "\n";
@@ -345,7 +477,13 @@ class Scorer {
   std::string ref_id_, out_;
   std::vector<std::string> rec_ids_;
   bool header_done_ = false;
-  int files_ = 0;
+  int files_ = 0, width_ = 66;  // width_: HResults' banners, wider with speakers
+  struct Speaker {
+    std::string name;
+    int hit = 0, del = 0, sub = 0, ins = 0, labels = 0, sentences = 0, right = 0;
+  };
+  std::vector<Speaker> speakers_;  // in name order
+  int speaker_fails_ = 0;
   long hits_ = 0, del_ = 0, sub_ = 0, ins_ = 0, labels_ = 0, utterances_ = 0, right_ = 0;
   std::vector<long> matrix_, deleted_, inserted_;
 };
@@ -358,6 +496,7 @@ int main(int argc, char** argv) {
       "Recognition results against reference transcriptions (HTK's HResults).\n"
       "Usage: hmmscore [-e CLASS LABEL]... [-f] [-p] [-t] [-d N] -I REF.mlf LIST REC.mlf|REC.rec...",
       "hmmscore"};
+  app.set_help_flag("--help", "Print this help message and exit");  // -h is HResults' NIST layout
   app.add_option("LIST", o.list, "the labels that may occur (one per line)")->required()->type_name("LIST");
   app.add_option("REC", o.recognised, "recognised transcriptions: MLFs or label files")->type_name("FILE");
   app.add_option("-I", o.mlfs, "reference MLF, repeatable")->type_name("MLF")->allow_extra_args(false);
@@ -369,6 +508,12 @@ int main(int argc, char** argv) {
   app.add_flag("-c", o.ignore_case, "ignore case (labels are upper-cased)");
   app.add_option("-d", o.depth, "score the best of the first N alternatives (///)")->capture_default_str()->check(CLI::Range(1, 1 << 30));
   app.add_flag("-f", o.full, "results per file");
+  app.add_flag("-h", o.nist_format, "NIST's layout: the results in tables");
+  app.add_option("-k", o.speaker_mask, "results per speaker too, the name from each file's by MASK (% a character of it, * ? any)")
+      ->type_name("MASK")
+      ->check([](const std::string& m) {
+        return m.find('%') == std::string::npos ? std::string("the mask has no % for the speaker's name") : std::string();
+      });
   app.add_option("-m", o.max_files, "score only the first N recognised files")->check(CLI::Range(1, 1 << 30));
   app.add_flag("-n", o.nist, "NIST's alignment costs (4, 3, 3)");
   app.add_flag("-p", o.confusion, "confusion matrix");
