@@ -49,6 +49,55 @@ random_pdfs() {
   assert_success
 }
 
+# max_diff A B: the largest absolute difference of two float32 streams of one length
+max_diff() {
+  perl -e 'local $/; open(A, "<", $ARGV[0]) or die; open(B, "<", $ARGV[1]) or die; my @a = unpack("f*", <A>); my @b = unpack("f*", <B>);
+    die "lengths differ\n" unless @a == @b; my $m = 0; for (0 .. $#a) { my $d = abs($a[$_] - $b[$_]); $m = $d if $d > $m } printf "%.3g\n", $m' "$1" "$2"
+}
+
+@test "--lookahead: the frames as the stream comes, converging to the exact solution; exact at the end and past it" {
+  random_pdfs 400 4 3 0 > "$T/p.f32"
+  win=(-d -0.5 0 0.5 -d 1 -2 1)
+  mlpg -l 4 "${win[@]}" "$T/p.f32" > "$T/exact.f32"
+  # a look-ahead past the stream's end: the exact solution, byte for byte
+  mlpg -l 4 "${win[@]}" --lookahead 400 "$T/p.f32" | cmp - "$T/exact.f32"
+  # shorter: each doubling of the look-ahead at least halves the largest error; the last N
+  # frames are the exact ones
+  last=""
+  for N in 4 8 16 32 64; do
+    mlpg -l 4 "${win[@]}" --lookahead $N "$T/p.f32" > "$T/la$N.f32"
+    e=$(max_diff "$T/la$N.f32" "$T/exact.f32")
+    echo "# look-ahead $N: $e" >&3
+    [ -z "$last" ] || perl -e 'exit !($ARGV[0] <= $ARGV[1] / 2 || $ARGV[0] < 1e-6)' "$e" "$last" || fail "look-ahead $N: $e, not under half of $last"
+    last=$e
+    cmp <(tail -c $((N * 16)) "$T/la$N.f32") <(tail -c $((N * 16)) "$T/exact.f32")
+  done
+  perl -e 'exit !($ARGV[0] < 1e-4)' "$last"
+  # a live stream: half the input in, the output already holds its frames but the look-ahead's
+  mkfifo "$T/in"
+  mlpg -l 4 "${win[@]}" --lookahead 16 < "$T/in" > "$T/live.f32" &
+  pid=$!
+  exec 5> "$T/in"
+  head -c $((200 * 96)) "$T/p.f32" >&5
+  for _ in $(seq 100); do [ "$(stat -c %s "$T/live.f32")" -ge $(((200 - 16) * 16)) ] && break; sleep 0.1; done
+  half=$(stat -c %s "$T/live.f32")
+  tail -c +$((200 * 96 + 1)) "$T/p.f32" >&5
+  exec 5>&-
+  wait $pid
+  [ "$half" -eq $(((200 - 16) * 16)) ] || fail "with 200 frames in, $((half / 16)) out (expected 184)"
+  cmp "$T/live.f32" "$T/la16.f32"
+  # too short a look-ahead for the windows, a stream ending inside a frame, text output
+  run --separate-stderr mlpg -l 4 "${win[@]}" --lookahead 1 "$T/p.f32"
+  assert_failure 1
+  [[ "$stderr" == *"look-ahead of 1 frames is under the 2"* ]]
+  head -c $((10 * 96 + 8)) "$T/p.f32" > "$T/cut.f32"
+  run --separate-stderr mlpg -l 4 "${win[@]}" --lookahead 4 "$T/cut.f32"
+  assert_failure 1
+  [[ "$stderr" == *"stream ends inside frame 10"* ]]
+  run mlpg -l 4 "${win[@]}" --lookahead 4 --text "$T/p.f32"
+  assert_failure 2
+}
+
 @test "model mode: durations keep each phone's frames, in proportion to expected durations" {
   printf '0 1000000 sil\n1000000 1850000 p2\n1850000 2300000 p4\n2300000 3000000 sil\n' > "$T/u.lab"
   mlpg -H "$H1" --state-labels "$T/states.lab" "$T/u.lab" > "$T/u.f32"

@@ -16,7 +16,9 @@
 //   mlpg [-m M | -l L] [-d COEF... | -d FILE]... [-r N T1 [T2]] [-i 0|1|2] [-s S] [PDFS] > params
 //   Each input frame: L*W means then L*W variances (-i 0), inverse variances (-i 1), or
 //   mean/variance and inverse variances (-i 2), float32 native order. -s is accepted and
-//   ignored: the solution here is exact, not SPTK's recursive approximation.
+//   ignored: the solution here is exact, not SPTK's recursive approximation. With
+//   --lookahead N, frames are written as the stream comes: frame t once frame t+N is in,
+//   from the equations complete by then (at the end, the rest exactly).
 //
 // Out: float32, frames x static dimension, native order (SPTK's layout); --htk an HTK USER
 //      parameter file; --text one frame per line. SIGPIPE (mlpg ... | head) ends it quietly.
@@ -27,6 +29,9 @@
 // Examples:
 //   mlpg -H tied/hmmdefs --tree tied/trees --triphones utt.lab > utt.f32
 //   nrand -l 1200 | ... | mlpg -l 6 -d -0.5 0 0.5 -d 1 -2 1 > params.f32
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -59,7 +64,7 @@ struct Options {
   bool triphones = false;
   int gv_iterations = 20;
   // pdf mode
-  int order = 25, length = 0, input_type = 0, sptk_range = 30;
+  int order = 25, length = 0, input_type = 0, sptk_range = 30, lookahead = -1;
   std::string pdf_file;
   std::vector<io::Window> sptk_windows;  // from -d / -r
   // output
@@ -132,12 +137,33 @@ int model_mode(const Options& o) {
   return 0;
 }
 
+// --lookahead: each frame written as soon as the look-ahead after it has come, and flushed at
+// once when the input is a pipe (a live stream), so the output follows the input
+int lookahead_mode(const Options& o, const std::vector<io::Window>& windows, int L, int W, const std::string& in) {
+  if (o.htk || o.text) throw CLI::ValidationError("--lookahead", "writes the float32 stream, not --htk or --text");
+  io::RawFrameReader reader(in, 2 * L * W);
+  struct stat st {};
+  const bool live = in == "-" ? (fstat(0, &st) != 0 || !S_ISREG(st.st_mode)) : false;
+  std::FILE* out = o.out == "-" ? stdout : std::fopen(o.out.c_str(), "wb");
+  if (!out) throw Error(o.out, "", std::string("cannot write: ") + std::strerror(errno));
+  auto put = [&](const float* c) {
+    if (std::fwrite(c, sizeof(float), static_cast<std::size_t>(L), out) != static_cast<std::size_t>(L) || (live && std::fflush(out) != 0))
+      throw Error(o.out, "", std::string("cannot write: ") + std::strerror(errno));
+  };
+  gen::mlpg_lookahead(
+      L, W, o.input_type, windows, o.lookahead, [&](float* f) { return reader.next(f); }, put, in);
+  if (std::fflush(out) != 0 || (out != stdout && std::fclose(out) != 0))
+    throw Error(o.out, "", std::string("cannot write: ") + std::strerror(errno));
+  return 0;
+}
+
 int pdf_mode(const Options& o) {
   const int L = o.length > 0 ? o.length : o.order + 1;
   std::vector<io::Window> windows = o.sptk_windows;
   windows.insert(windows.begin(), io::Window{{1.0}});
   const int W = static_cast<int>(windows.size());
   const std::string in = o.pdf_file.empty() ? "-" : o.pdf_file;
+  if (o.lookahead >= 0) return lookahead_mode(o, windows, L, W, in);
   if (o.htk || o.text) {
     const std::vector<float> raw = io::read_raw_floats(in, 2 * L * W);
     write_output(o, gen::mlpg(gen::pdfs_from_stream(raw, L, W, o.input_type, in), windows), L);
@@ -235,6 +261,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 2));
   app.add_option("-s", o.sptk_range, "pdf mode: SPTK's recursion range, accepted and ignored (exact solution)")->capture_default_str();
+  app.add_option("--lookahead", o.lookahead,
+                 "pdf mode: write each frame once N frames after it are in (a stream, bounded memory), not at the end")
+      ->type_name("N")
+      ->check(CLI::Range(0, 1000000));
   app.add_option("INPUT", o.label, "model mode: label file; pdf mode: pdf stream [stdin]")->type_name("FILE");
   app.add_option("-o", o.out, "output file")->capture_default_str();
   app.add_flag("--htk", o.htk, "write an HTK USER parameter file");

@@ -9,6 +9,7 @@
 // coefficient past either end of the sequence gets zero precision.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,16 @@ void mlpg(const PdfView& pdfs, const std::vector<io::Window>& windows, double* o
 // length in floats (whole frames are used). The same errors as pdfs_from_stream.
 void mlpg_stream(const float* stream, std::size_t values, int static_dim, int windows, int input_type,
                  const std::vector<io::Window>& windows_used, float* out, const std::string& source);
+
+// Fixed-lag generation from SPTK mlpg's input stream as it comes: next(frame) fills one frame
+// of the stream (2 * static_dim * windows floats) and returns false at its end; put(c) takes
+// the static_dim values of each output frame, in order. Frame t is put once frame t + lookahead
+// is in: it solves the normal equations of the rows complete by then (to t + lookahead - 2L,
+// for windows of half-width L) with nothing after them. The rest, at the end, are the exact
+// (batch) solution's values. Memory is bounded by the look-ahead, not the stream. Throws
+// glossa::Error for a look-ahead under 2L and the errors of pdfs_from_stream and mlpg.
+void mlpg_lookahead(int static_dim, int windows, int input_type, const std::vector<io::Window>& windows_used, int lookahead,
+                    const std::function<bool(float*)>& next, const std::function<void(const float*)>& put, const std::string& source);
 
 // The pdfs of SPTK mlpg's input stream: per frame static_dim * windows means, then as many
 // variances (input_type 0), inverse variances (1), or (2) means times inverse variances and
