@@ -63,6 +63,7 @@ max_diff() {
   mlpg -l 4 "${win[@]}" --lookahead 400 "$T/p.f32" | cmp - "$T/exact.f32"
   # shorter: each doubling of the look-ahead at least halves the largest error; the last N
   # frames are the exact ones
+  [ "$(stat -c %s "$T/exact.f32")" -eq $((400 * 16)) ]
   last=""
   for N in 4 8 16 32 64; do
     mlpg -l 4 "${win[@]}" --lookahead $N "$T/p.f32" > "$T/la$N.f32"
@@ -86,10 +87,15 @@ max_diff() {
   wait $pid
   [ "$half" -eq $(((200 - 16) * 16)) ] || fail "with 200 frames in, $((half / 16)) out (expected 184)"
   cmp "$T/live.f32" "$T/la16.f32"
-  # too short a look-ahead for the windows, a stream ending inside a frame, text output
-  run --separate-stderr mlpg -l 4 "${win[@]}" --lookahead 1 "$T/p.f32"
-  assert_failure 1
-  [[ "$stderr" == *"look-ahead of 1 frames is under the 2"* ]]
+  # no look-ahead at all: each frame as the batch solution of the frames so far ends
+  mlpg -l 4 "${win[@]}" --lookahead 0 "$T/p.f32" > "$T/la0.f32"
+  for n in 1 2 50 399; do
+    head -c $((n * 96)) "$T/p.f32" | mlpg -l 4 "${win[@]}" | tail -c 16 | cmp - <(head -c $((n * 16)) "$T/la0.f32" | tail -c 16) ||
+      fail "frame $((n - 1)) with no look-ahead is not the batch solution's last frame of $n"
+  done
+  # a negative look-ahead, a stream ending inside a frame, text output
+  run mlpg -l 4 "${win[@]}" --lookahead -1 "$T/p.f32"
+  assert_failure 2
   head -c $((10 * 96 + 8)) "$T/p.f32" > "$T/cut.f32"
   run --separate-stderr mlpg -l 4 "${win[@]}" --lookahead 4 "$T/cut.f32"
   assert_failure 1

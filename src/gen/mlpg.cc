@@ -101,6 +101,21 @@ class Equations {
     std::fill_n(R(t, 0), row_, 0.0);
     std::fill_n(Y(t), S_, 0.0);
   }
+  // rows [first, last] put aside, and put back: a provisional end worked out in between
+  void save(int first, int last, std::vector<double>& into) {
+    into.clear();
+    for (int t = first; t <= last; ++t) {
+      into.insert(into.end(), R(t, 0), R(t, 0) + row_);
+      into.insert(into.end(), Y(t), Y(t) + S_);
+    }
+  }
+  void restore(int first, int last, const std::vector<double>& from) {
+    const double* p = from.data();
+    for (int t = first; t <= last; ++t, p += row_ + S_) {
+      std::copy(p, p + row_, R(t, 0));
+      std::copy(p + row_, p + row_ + S_, Y(t));
+    }
+  }
   // Window k of frame t of a sequence of T frames (T: rows past it are not touched);
   // pdf(j, mean, precision) gives element j of the frame.
   template <class Pdf>
@@ -285,32 +300,29 @@ void mlpg_lookahead(int static_dim, int windows, int input_type, const std::vect
   check_stream(static_dim, windows, input_type, source);
   if (static_cast<int>(w.size()) != windows)
     throw Error("mlpg: " + std::to_string(w.size()) + " windows for pdfs of " + std::to_string(windows));
+  if (lookahead < 0) throw Error(source, "", "a look-ahead of " + std::to_string(lookahead) + " frames");
   const int M = static_dim, W = windows;
   int L = 0;
   for (const auto& x : w) L = std::max(L, x.half());
-  if (lookahead < 2 * L)
-    throw Error(source, "",
-                "a look-ahead of " + std::to_string(lookahead) + " frames is under the " + std::to_string(2 * L) +
-                    " these windows need (twice the widest half window)");
-  // rows from the oldest still to write (or to factor against) to the newest a frame touches
+  // the rows from the oldest still to write (or to factor against) to the newest a frame touches
   Equations<true> eq(M, w, static_cast<std::size_t>(lookahead + 4 * L + 2));
   const std::size_t width = static_cast<std::size_t>(M) * static_cast<std::size_t>(W), frame = 2 * width;
-  std::vector<float> raw(static_cast<std::size_t>(L + 1) * frame);  // the frames not yet in the equations
+  std::vector<float> raw(static_cast<std::size_t>(L + 1) * frame);  // the newest frames, not all in for good
   auto raw_of = [&](int f) { return raw.data() + static_cast<std::size_t>(f % (L + 1)) * frame; };
-  std::vector<int> lo, hi;
-  edge_rule(w, std::numeric_limits<int>::max() / 2, lo, hi);  // the start's rule; the end's waits for the end
-  const int unbounded = std::numeric_limits<int>::max();
+  std::vector<int> lo, hi, end_lo, end_hi;
+  edge_rule(w, std::numeric_limits<int>::max() / 2, lo, hi);  // the start's rule; the end's waits for an end
   int opened = 0;
-  auto add = [&](int f, int T) {
+  // frame f's windows into the equations of a sequence of T frames, by the rule hi
+  auto add = [&](int f, int T, const std::vector<int>& rule) {
     for (; opened <= std::min(f + L, T - 1); ++opened) eq.open(opened);
     const float* x = raw_of(f);
     for (int k = 0; k < W; ++k)
-      if (f >= lo[static_cast<std::size_t>(k)] && f < hi[static_cast<std::size_t>(k)])
+      if (f >= lo[static_cast<std::size_t>(k)] && f < rule[static_cast<std::size_t>(k)])
         eq.add_frame(f, k, T, [&](int j, double& mean, double& prec) {
           decode_stream_pdf(x[j], x[width + static_cast<std::size_t>(j)], input_type, f, static_cast<std::size_t>(j), source, mean, prec);
         });
   };
-  std::vector<double> solution(static_cast<std::size_t>(lookahead + 1) * static_cast<std::size_t>(M));
+  std::vector<double> solution(static_cast<std::size_t>(lookahead + 1) * static_cast<std::size_t>(M)), aside;
   std::vector<float> out(static_cast<std::size_t>(M));
   auto emit = [&](const double* c) {
     for (int m = 0; m < M; ++m) out[static_cast<std::size_t>(m)] = static_cast<float>(c[m]);
@@ -319,25 +331,35 @@ void mlpg_lookahead(int static_dim, int windows, int input_type, const std::vect
   int n = 0, written = 0;  // frames read, frames written
   while (next(raw_of(n))) {
     ++n;
-    const int f = n - 1 - L;  // its windows reach the newest frame at most
+    // for good: the frame whose windows reach the newest at most, and the row it completes
+    const int f = n - 1 - L;
     if (f >= 0) {
-      add(f, unbounded);
-      if (f - L >= 0) eq.factor(f - L, unbounded);
+      add(f, std::numeric_limits<int>::max(), hi);
+      if (f - L >= 0) eq.factor(f - L, std::numeric_limits<int>::max());
     }
-    // frame t once frame t + lookahead is in: the equations of the rows complete by then
-    for (const int last = n - 1 - 2 * L; written + lookahead <= n - 1; ++written) {
-      eq.back_substitute(written, last, solution.data());
-      emit(solution.data());
-    }
+    if (written + lookahead > n - 1) continue;
+    // frame n-1-lookahead as the batch solution of the n frames so far gives it: the rows not
+    // yet done for good are completed with the newest frames under the end's rule, factored,
+    // and the whole substituted back from the provisional end; then put back as they were
+    const int first = std::max(0, n - 2 * L);
+    opened = std::max(opened, first);  // (rows up to n-1 are open)
+    eq.save(first, n - 1, aside);
+    edge_rule(w, n, end_lo, end_hi);
+    for (int g = std::max(0, n - L); g < n; ++g) add(g, n, end_hi);
+    for (int r = first; r < n; ++r) eq.factor(r, n);
+    eq.back_substitute(written, n - 1, solution.data());
+    eq.restore(first, n - 1, aside);
+    emit(solution.data());
+    ++written;
   }
   // the end: the last frames' windows with the end's rule, the rows to the last, and the frames
   // not yet written from the whole equations (the batch solution's values)
   const int T = n;
   if (T == 0) return;
-  edge_rule(w, T, lo, hi);
-  for (int f = std::max(0, T - L); f < T + L; ++f) {
-    if (f < T) add(f, T);
-    if (f - L >= 0 && f - L >= T - 2 * L) eq.factor(f - L, T);
+  edge_rule(w, T, end_lo, end_hi);
+  for (int g = std::max(0, T - L); g < T + L; ++g) {
+    if (g < T) add(g, T, end_hi);
+    if (g - L >= 0 && g - L >= T - 2 * L) eq.factor(g - L, T);
   }
   eq.back_substitute(written, T - 1, nullptr);
   for (; written < T; ++written) emit(eq.Y(written));
