@@ -213,6 +213,29 @@ verts() { awk '$1 == "v" { print $2, $3, $4 }' "$1"; }
   [ "$(stat -c %s "$T/h.f32")" -eq $((524 * $(awk 'NR == 2 { print $1 }' "$MESH") * 12)) ]
 }
 
+@test "a live pipe: mlpg --lookahead into tdeform --raw, each frame out as soon as the look-ahead after it is in" {
+  rest_trajectory 1 > /dev/null
+  # 200 frames of pdfs: the keys' rest moving 2 mm on a sine, deltas and accelerations 0
+  perl -e 'my @r = split " ", <STDIN>; for my $t (0 .. 199) {
+      print pack("f*", (map { $_ + 2 * sin($t / 10) } @r), (0) x 12, (1) x 18) }' < "$T/rest6" > "$T/pdfs.f32"
+  V=$(awk 'NR == 2 { print $1 }' "$MESH")
+  mkfifo "$T/in"
+  mlpg -l 6 -d -0.5 0 0.5 -d 1 -2 1 --lookahead 10 < "$T/in" |
+    tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" --raw - 2> /dev/null | cat > "$T/live.f32" &
+  exec 5> "$T/in"
+  head -c $((100 * 144)) "$T/pdfs.f32" >&5
+  for _ in $(seq 100); do [ "$(stat -c %s "$T/live.f32")" -ge $((90 * V * 12)) ] && break; sleep 0.1; done
+  sleep 0.5
+  half=$(stat -c %s "$T/live.f32")
+  tail -c +$((100 * 144 + 1)) "$T/pdfs.f32" >&5
+  exec 5>&-
+  wait
+  [ "$half" -eq $((90 * V * 12)) ] || fail "with 100 frames in, $((half / (V * 12))) out (expected 90)"
+  # and the whole is what the batch pipe writes
+  mlpg -l 6 -d -0.5 0 0.5 -d 1 -2 1 --lookahead 10 "$T/pdfs.f32" | tdeform -m "$MESH" -k "$KEYS" --registration "$T/identity.reg" --raw - 2> /dev/null |
+    cmp - "$T/live.f32"
+}
+
 @test "--format ply: binary frames holding the --raw frames' float32 vertices, unit normals, closed meshes" {
   need_data
   echo "1 1.0" > "$T/w1"

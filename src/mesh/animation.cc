@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "glossa/mesh/animation.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -112,12 +114,15 @@ struct RawSequenceWriter::Impl {
   std::optional<FrameMesh> mesh;  // only when subdividing
   std::vector<Point3> vertices;
   std::vector<float> frame;
+  bool live = false;  // a pipe or a terminal: each frame goes out when it is done
 };
 
 RawSequenceWriter::RawSequenceWriter(const std::string& path, std::size_t vertices, const std::vector<std::array<int, 3>>& faces,
                                      const ShownMesh& shown)
-    : impl_(new Impl{AtomicFile(path), std::nullopt, {}, {}}) {
+    : impl_(new Impl{AtomicFile(path), std::nullopt, {}, {}, false}) {
   if (shown.subdivide > 0) impl_->mesh.emplace(vertices, faces, shown.subdivide, shown.tension);
+  struct stat st {};
+  impl_->live = fstat(fileno(impl_->file.stream()), &st) == 0 && (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode) || S_ISSOCK(st.st_mode));
 }
 
 RawSequenceWriter::~RawSequenceWriter() = default;
@@ -132,6 +137,7 @@ void RawSequenceWriter::write(const std::vector<Point3>& coarse) {
   for (std::size_t i = 0; i < v->size(); ++i)
     for (std::size_t c = 0; c < 3; ++c) impl_->frame[3 * i + c] = static_cast<float>((*v)[i][c]);
   impl_->file.write(impl_->frame.data(), impl_->frame.size() * sizeof(float));
+  if (impl_->live) std::fflush(impl_->file.stream());
   ++written_;
 }
 

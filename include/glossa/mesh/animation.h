@@ -150,7 +150,7 @@ class MeshSequenceWriter : public FrameWriter {
 };
 
 // N x 3 float32 vertex positions per frame, native order, into one file ('-': stdout) that
-// appears whole at finish().
+// appears whole at finish(); into a pipe or a terminal, each frame as soon as it is written.
 class RawSequenceWriter : public FrameWriter {
  public:
   RawSequenceWriter(const std::string& path, std::size_t vertices, const std::vector<std::array<int, 3>>& faces, const ShownMesh& shown);
