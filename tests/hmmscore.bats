@@ -90,6 +90,13 @@ small() {  # NAME REF... -- REC... : writes $T/ref.mlf (appending) and $T/rec.ml
   check speakers.unmatched.p.txt -k 'utt00%*' -p -I mono.mlf monolist rec.bg.mlf
   check nist.speakers.lat.txt -h -k 'lat/utt0%%*' -I mono.mlf monolist rec.bg.lat.mlf
   grep -q "Speaker Pattern 'utt00%\*' Failed 31 Times" "$D/speakers.unmatched.p.txt"
+  # twenty stars against names of 80 characters: no exponential search (HResults' takes hours)
+  long=$(printf 'a%.0s' $(seq 70))
+  sed "s|^\"\\*/utt|\"*/$long/utt|" rec.bg.mlf > long.mlf
+  grep -q "^\"\*/$long/utt001.rec\"$" long.mlf
+  run timeout 20 hmmscore -k "$(printf '*%%%.0s' $(seq 20))x" -I mono.mlf monolist long.mlf
+  assert_success
+  [[ "$output" == *"Speaker Pattern '"*"' Failed 40 Times"* ]]
   # a mask without % names no speaker: a usage error
   run hmmscore -k 'utt*' -I mono.mlf monolist rec.bg.mlf
   assert_failure 2

@@ -86,29 +86,41 @@ std::string nist_bar(int width, char c, char left, char right, bool margin = tru
 
 // HResults' speaker mask (-k): the whole name matches, '*' any run of characters, '?' any one,
 // '%' any one that becomes the next character of the speaker's name; tried in HResults' order,
-// so the name is the one HResults finds.
-bool speaker_match(const char* s, const char* p, std::string& spkr, int slen, int minplen, int stars) {
-  if (slen == 0 && minplen == 0) return true;
-  if ((stars == 0 && minplen != slen) || minplen > slen) return false;
-  if (*p == '*')
-    return speaker_match(s + 1, p, spkr, slen - 1, minplen, stars) || speaker_match(s, p + 1, spkr, slen, minplen, stars - 1) ||
-           speaker_match(s + 1, p + 1, spkr, slen - 1, minplen, stars - 1);
-  if (*p == '%') {
-    const std::size_t at = spkr.size();
-    spkr += *s;
-    if (speaker_match(s + 1, p + 1, spkr, slen - 1, minplen - 1, stars)) return true;
-    spkr.resize(at);
-    return false;
+// so the name is the one HResults finds. A place (name offset, mask offset) that failed once
+// fails again whatever was captured before it, so it is not tried twice: HResults' search is
+// exponential in the stars, this one quadratic.
+struct MaskMatch {
+  const std::string& name;
+  const std::string& mask;
+  std::string speaker;
+  std::vector<char> failed;  // (name offset) x (mask offset + 1)
+  bool at(std::size_t i, std::size_t j, int minplen, int stars) {
+    const int slen = static_cast<int>(name.size() - i);
+    if (slen == 0 && minplen == 0) return true;
+    if ((stars == 0 && minplen != slen) || minplen > slen) return false;
+    char& f = failed[i * (mask.size() + 1) + j];
+    if (f) return false;
+    bool match = false;
+    if (mask[j] == '*') {
+      match = at(i + 1, j, minplen, stars) || at(i, j + 1, minplen, stars - 1) || at(i + 1, j + 1, minplen, stars - 1);
+    } else if (mask[j] == '%') {
+      const std::size_t len = speaker.size();
+      speaker += name[i];
+      match = at(i + 1, j + 1, minplen - 1, stars);
+      if (!match) speaker.resize(len);
+    } else if (mask[j] == name[i] || mask[j] == '?') {
+      match = at(i + 1, j + 1, minplen - 1, stars);
+    }
+    if (!match) f = 1;
+    return match;
   }
-  if (*p == *s || *p == '?') return speaker_match(s + 1, p + 1, spkr, slen - 1, minplen - 1, stars);
-  return false;
-}
+};
 std::optional<std::string> speaker_of(const std::string& mask, const std::string& name) {
   int minplen = 0, stars = 0;
   for (char c : mask) (c == '*' ? stars : minplen) += 1;
-  std::string spkr;
-  if (!speaker_match(name.c_str(), mask.c_str(), spkr, static_cast<int>(name.size()), minplen, stars)) return std::nullopt;
-  return spkr;
+  MaskMatch m{name, mask, {}, std::vector<char>((name.size() + 1) * (mask.size() + 1), 0)};
+  if (!m.at(0, 0, minplen, stars)) return std::nullopt;
+  return m.speaker;
 }
 
 std::string name_of(const std::string& fn) {
