@@ -153,14 +153,25 @@ bool htk_mlf_matches(const std::string& pattern, const std::string& fname) {
 // The name HTK gives an MLF entry's file: its pattern, without a leading "*/".
 std::string entry_name(const std::string& pattern) { return any_path(pattern) ? pattern.substr(2) : pattern; }
 
-// HTK's TriStrip: "a-b+c" -> "b" (cut at the last '+', where tree::centre_phone cuts at the
-// first after the '-': "a-b+c+d" is "b+c" here, as HResults -s has it).
-std::string strip_contexts(const std::string& s) {
-  const auto minus = s.find('-');
-  std::string t = minus == std::string::npos ? s : s.substr(minus + 1);
-  const auto plus = t.rfind('+');
-  if (plus != std::string::npos) t.resize(plus);
-  return t;
+// The counts of a run of files (all, or a speaker's), and HResults' percentages of them, each
+// computed in single precision as HResults computes it.
+struct Tally {
+  long hit = 0, del = 0, sub = 0, ins = 0, labels = 0, sentences = 0, right = 0;
+  void add(const hmm::AlignmentCounts& c) {
+    del += c.deletions, ins += c.insertions, sub += c.substitutions, hit += c.hits;
+    labels += c.reference_labels();
+    ++sentences;
+    if (c.errors() == 0) ++right;
+  }
+  float accuracy() const { return static_cast<float>(100.0 * static_cast<float>(hit - ins) / static_cast<float>(labels)); }
+  float correct() const { return static_cast<float>(100.0 * static_cast<float>(hit) / static_cast<float>(labels)); }
+  float sentences_correct() const { return static_cast<float>(100.0 * (static_cast<float>(right) / static_cast<float>(sentences))); }
+};
+
+// NIST's Sub Del Ins Err columns: each count in % of the n reference labels, then 100 - accuracy.
+std::string nist_errors(long sub, long del, long ins, long n, float accuracy) {
+  auto share = [&](long k) { return static_cast<float>(100.0 * static_cast<float>(k) / static_cast<float>(n)); };
+  return format("%7.2f%7.2f%7.2f%7.2f", share(sub), share(del), share(ins), static_cast<float>(100.0 - accuracy));
 }
 
 class Scorer {
@@ -207,9 +218,8 @@ class Scorer {
     if (files_ >= o_.max_files && o_.max_files > 0) out_ += format("\n** HResults terminated after %d files **\n\n", files_);
     if (files_ == 0) return out_ + "No transcriptions found\n";
     header();
-    const float accuracy = static_cast<float>(100.0 * static_cast<float>(hits_ - ins_) / static_cast<float>(labels_));
-    const float correct = static_cast<float>(100.0 * static_cast<float>(hits_) / static_cast<float>(labels_));
-    const float sentences = static_cast<float>(100.0 * (static_cast<float>(right_) / static_cast<float>(utterances_)));
+    const Tally& a = total_;
+    const float accuracy = a.accuracy(), correct = a.correct(), sentences = a.sentences_correct();
     const bool speakers = !o_.speaker_mask.empty();
     if (o_.nist_format) {
       if (!speakers) {
@@ -220,20 +230,18 @@ class Scorer {
         speaker_results();
         out_ += nist_bar(61, '=', '|', '|');
       }
-      const float psub = static_cast<float>(100.0 * static_cast<float>(sub_) / static_cast<float>(labels_));
-      const float pdel = static_cast<float>(100.0 * static_cast<float>(del_) / static_cast<float>(labels_));
-      const float pins = static_cast<float>(100.0 * static_cast<float>(ins_) / static_cast<float>(labels_));
-      const float perr = static_cast<float>(100.0 - accuracy);
       out_ += "    | Sum/Avg |";
-      out_ += format("%5ld  |%7.2f%7.2f%7.2f%7.2f%7.2f%7.2f |\n", utterances_, correct, psub, pdel, pins, perr, 100.0 - sentences);
+      out_ += format("%5ld  |%7.2f", a.sentences, correct) + nist_errors(a.sub, a.del, a.ins, a.labels, accuracy) +
+              format("%7.2f |\n", 100.0 - sentences);
       out_ += nist_bar(61, '-', '`', '\'');
       if (o_.confusion) confusion_matrix();
     } else {
       if (speakers) speaker_results();
       out_ += bar('-', "Overall Results", width_);
-      out_ += format("%s: %%Correct=%.2f [H=%ld, S=%ld, N=%ld]\n", o_.phrase.c_str(), sentences, right_, utterances_ - right_, utterances_);
+      out_ +=
+          format("%s: %%Correct=%.2f [H=%ld, S=%ld, N=%ld]\n", o_.phrase.c_str(), sentences, a.right, a.sentences - a.right, a.sentences);
       out_ += format("%s: %%Corr=%.2f, Acc=%.2f", o_.unit.c_str(), correct, accuracy);
-      out_ += format(" [H=%ld, D=%ld, S=%ld, I=%ld, N=%ld]\n", hits_, del_, sub_, ins_, labels_);
+      out_ += format(" [H=%ld, D=%ld, S=%ld, I=%ld, N=%ld]\n", a.hit, a.del, a.sub, a.ins, a.labels);
       if (o_.confusion) confusion_matrix();
       out_ += bar('=', "", width_);
     }
@@ -244,7 +252,7 @@ class Scorer {
  private:
   std::vector<std::string> normalised(const io::Labels& labels) const {
     std::vector<std::string> v;
-    for (const io::Label& l : labels) v.push_back(o_.strip ? strip_contexts(l.name) : l.name);
+    for (const io::Label& l : labels) v.push_back(o_.strip ? io::tri_strip(l.name) : l.name);
     for (const auto& [cls, eq] : classes_)
       for (auto& n : v)
         if (n == eq) n = cls;
@@ -290,19 +298,13 @@ class Scorer {
     }
     if (!best) return true;
     const hmm::AlignmentCounts& c = best->counts;
-    del_ += c.deletions, ins_ += c.insertions, sub_ += c.substitutions, hits_ += c.hits;
-    labels_ += c.reference_labels();
-    ++utterances_;
+    total_.add(c);
     const bool error = c.errors() > 0;
-    if (!error) ++right_;
     if (!o_.speaker_mask.empty()) {
       if (const auto name = speaker_of(o_.speaker_mask, rec)) {
         auto it = std::find_if(speakers_.begin(), speakers_.end(), [&](const Speaker& k) { return k.name >= *name; });
-        if (it == speakers_.end() || it->name != *name) it = speakers_.insert(it, Speaker{*name});
-        it->del += c.deletions, it->ins += c.insertions, it->sub += c.substitutions, it->hit += c.hits;
-        it->labels += c.reference_labels();
-        ++it->sentences;
-        if (!error) ++it->right;
+        if (it == speakers_.end() || it->name != *name) it = speakers_.insert(it, Speaker{*name, {}});
+        it->counts.add(c);
       } else {
         ++speaker_fails_;
       }
@@ -316,12 +318,9 @@ class Scorer {
       const float accuracy = static_cast<float>(100.0 * (static_cast<float>(c.hits - c.insertions) / static_cast<float>(nc)));
       const float correct = static_cast<float>(100.0 * (static_cast<float>(c.hits) / static_cast<float>(nc)));
       if (o_.nist_format) {
-        const float psub = static_cast<float>(100.0 * static_cast<float>(c.substitutions) / static_cast<float>(nc));
-        const float pdel = static_cast<float>(100.0 * static_cast<float>(c.deletions) / static_cast<float>(nc));
-        const float pins = static_cast<float>(100.0 * static_cast<float>(c.insertions) / static_cast<float>(nc));
-        const float perr = static_cast<float>(100.0 - accuracy);
         out_ += nist_bar(61, '-', '|', '|');
-        out_ += format("    | %15s |%7.2f%7.2f%7.2f%7.2f%7.2f        |\n", clip(name_of(rec), 15).c_str(), correct, psub, pdel, pins, perr);
+        out_ += format("    | %15s |%7.2f", clip(name_of(rec), 15).c_str(), correct) +
+                nist_errors(c.substitutions, c.deletions, c.insertions, nc, accuracy) + "        |\n";
       } else {
         out_ += format("%s:  %6.2f(%6.2f)  [H=%4d, D=%3d, S=%3d, I=%3d, N=%3d]\n", name_of(rec).c_str(), correct, accuracy, c.hits,
                        c.deletions, c.substitutions, c.insertions, nc);
@@ -407,7 +406,7 @@ class Scorer {
       out_ += format("%4ld", deleted_[i]);
       if (row_errors > 0) {
         const float correct = static_cast<float>(100.0 * static_cast<float>(m(i, i)) / static_cast<float>(m(i, i) + row_errors));
-        const float share = static_cast<float>(100.0 * static_cast<float>(row_errors) / static_cast<float>(labels_));
+        const float share = static_cast<float>(100.0 * static_cast<float>(row_errors) / static_cast<float>(total_.labels));
         out_ += format(" [%4.1f/%3.1f]\n", correct, share);
       } else {
         out_ += "\n";
@@ -431,22 +430,17 @@ class Scorer {
       out_ += bar('-', "", width_);
     }
     for (const Speaker& k : speakers_) {
-      const int nc = k.hit + k.del + k.sub;
-      const float accuracy = static_cast<float>(100.0 * static_cast<float>(k.hit - k.ins) / static_cast<float>(k.labels));
-      const float correct = static_cast<float>(100.0 * static_cast<float>(k.hit) / static_cast<float>(k.labels));
-      const float sentences = static_cast<float>(100.0 * (static_cast<float>(k.right) / static_cast<float>(k.sentences)));
+      const Tally& t = k.counts;
+      const float accuracy = t.accuracy(), correct = t.correct(), sentences = t.sentences_correct();
       if (o_.nist_format) {
-        const float psub = static_cast<float>(100.0 * static_cast<float>(k.sub) / static_cast<float>(nc));
-        const float pdel = static_cast<float>(100.0 * static_cast<float>(k.del) / static_cast<float>(nc));
-        const float pins = static_cast<float>(100.0 * static_cast<float>(k.ins) / static_cast<float>(nc));
-        const float perr = static_cast<float>(100.0 - accuracy);
         out_ += nist_bar(61, '-', '|', '|');
         out_ += format("    | %7s |", clip(k.name, 7).c_str());
-        out_ += format("%5d  |%7.2f%7.2f%7.2f%7.2f%7.2f%7.2f |\n", k.sentences, correct, psub, pdel, pins, perr, 100.0 - sentences);
+        out_ += format("%5ld  |%7.2f", t.sentences, correct) + nist_errors(t.sub, t.del, t.ins, t.labels, accuracy) +
+                format("%7.2f |\n", 100.0 - sentences);
       } else {
-        out_ += format("%s: %6.2f(%6.2f)  [H=%4d, D=%3d, S=%3d, I=%3d, N=%4d]", clip(k.name, 8).c_str(), correct, accuracy, k.hit, k.del,
-                       k.sub, k.ins, nc);
-        out_ += format(" %6.2f [N=%3d]\n", sentences, k.sentences);
+        out_ += format("%s: %6.2f(%6.2f)  [H=%4ld, D=%3ld, S=%3ld, I=%3ld, N=%4ld]", clip(k.name, 8).c_str(), correct, accuracy, t.hit,
+                       t.del, t.sub, t.ins, t.labels);
+        out_ += format(" %6.2f [N=%3ld]\n", sentences, t.sentences);
       }
     }
   }
@@ -492,11 +486,11 @@ class Scorer {
   int files_ = 0, width_ = 66;  // width_: HResults' banners, wider with speakers
   struct Speaker {
     std::string name;
-    int hit = 0, del = 0, sub = 0, ins = 0, labels = 0, sentences = 0, right = 0;
+    Tally counts;
   };
   std::vector<Speaker> speakers_;  // in name order
   int speaker_fails_ = 0;
-  long hits_ = 0, del_ = 0, sub_ = 0, ins_ = 0, labels_ = 0, utterances_ = 0, right_ = 0;
+  Tally total_;
   std::vector<long> matrix_, deleted_, inserted_;
 };
 

@@ -342,7 +342,6 @@ void mlpg_lookahead(int static_dim, int windows, int input_type, const std::vect
     // yet done for good are completed with the newest frames under the end's rule, factored,
     // and the whole substituted back from the provisional end; then put back as they were
     const int first = std::max(0, n - 2 * L);
-    opened = std::max(opened, first);  // (rows up to n-1 are open)
     eq.save(first, n - 1, aside);
     edge_rule(w, n, end_lo, end_hi);
     for (int g = std::max(0, n - L); g < n; ++g) add(g, n, end_hi);

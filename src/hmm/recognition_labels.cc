@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "glossa/io/label.h"
+
 namespace glossa::hmm {
 namespace {
 
@@ -18,15 +20,6 @@ struct Line {
   std::optional<std::string> aux[2];
   float aux_score[2] = {0, 0};
 };
-
-// HLabel's TriStrip: a-b+c to b
-std::string tri_strip(const std::string& s) {
-  const std::size_t minus = s.find('-');
-  std::string b = minus == std::string::npos ? s : s.substr(minus + 1);
-  const std::size_t plus = b.rfind('+');
-  if (plus != std::string::npos) b.erase(plus);
-  return b;
-}
 
 std::string state_name(const AlignedSegment& g, bool models) {
   return models ? "s" + std::to_string(g.state) : g.model + "[" + std::to_string(g.state) + "]";
@@ -102,9 +95,9 @@ std::string recognition_labels(const Recognition& r, long long sample_period, co
   if (has('X'))
     for (Line& l : lines) {
       const std::size_t bracket = o.states && !o.models ? l.name.rfind('[') : std::string::npos;
-      l.name = bracket == std::string::npos ? tri_strip(l.name) : tri_strip(l.name.substr(0, bracket)) + l.name.substr(bracket);
+      l.name = bracket == std::string::npos ? io::tri_strip(l.name) : io::tri_strip(l.name.substr(0, bracket)) + l.name.substr(bracket);
       for (auto& a : l.aux)
-        if (a) a = tri_strip(*a);
+        if (a) a = io::tri_strip(*a);
     }
   if (has('N'))
     for (std::size_t i = 0; i < lines.size(); ++i) {

@@ -27,6 +27,14 @@ std::string format_score(double s) {
 
 }  // namespace
 
+std::string tri_strip(std::string_view name) {
+  const std::size_t minus = name.find('-');
+  if (minus != std::string_view::npos) name.remove_prefix(minus + 1);
+  const std::size_t plus = name.rfind('+');
+  if (plus != std::string_view::npos) name = name.substr(0, plus);
+  return std::string(name);
+}
+
 std::optional<StateName> parse_state_name(std::string_view n) {
   if (n.size() < 4 || n.back() != ']') return std::nullopt;
   const std::size_t open = n.rfind('[');

@@ -39,6 +39,9 @@ struct StateName {
   int state;
 };
 std::optional<StateName> parse_state_name(std::string_view name);
+// HLabel's TriStrip (HResults -s, HVite -o X): "a-b+c" is "b", cut after the first '-' and at
+// the last '+' ("a-b+c+d" is "b+c", where tree::centre_phone cuts at the first '+').
+std::string tri_strip(std::string_view name);
 // A transcription with alternatives (HVite -n: the N best), each after a line "///": one
 // Labels per alternative, in order; written from the first and the rest.
 std::vector<Labels> parse_htk_label_alternatives(std::string_view text, const std::string& name, long first_line = 1);

@@ -106,5 +106,14 @@ TEST(Script, OneOrTwoColumns) {
   EXPECT_GLOSSA_ERROR(parse_script("a\n", "l.scp", ScriptColumns::two), "expected an 'in out' pair");
 }
 
+TEST(Label, TriStripIsHtks) {
+  EXPECT_EQ(tri_strip("a-b+c"), "b");
+  EXPECT_EQ(tri_strip("a-b"), "b");
+  EXPECT_EQ(tri_strip("b+c"), "b");
+  EXPECT_EQ(tri_strip("sil"), "sil");
+  EXPECT_EQ(tri_strip("a-b+c+d"), "b+c");  // the last '+', as HLabel cuts
+  EXPECT_EQ(tri_strip("a-b-c+d"), "b-c");  // the first '-'
+}
+
 }  // namespace
 }  // namespace glossa::io
