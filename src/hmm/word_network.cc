@@ -217,7 +217,8 @@ WordNetwork parse_slf(std::string_view text, const std::string& where) {
           } else {
             x *= std::log(base);
           }
-          lm = static_cast<float>(x);
+          lm = static_cast<float>(x);  // HTK keeps a LogFloat: single precision
+          if (!std::isfinite(lm)) lines.fail_at(i, "a log probability beyond single precision, '" + std::string(v) + "'");
           break;
         }
         case Field::ignored:

@@ -45,6 +45,7 @@ TEST(Slf, MalformedNetworksNameTheLine) {
   EXPECT_GLOSSA_ERROR(parse_slf("I=0\n", "n"), "before N=");
   EXPECT_GLOSSA_ERROR(parse_slf("VERSION=1.0\n", "n"), "no N=");
   EXPECT_GLOSSA_ERROR(parse_slf("N=2 L=1\nI=0\nI=1\nJ=0 S=0 E=1 l=nan\n", "n"), "finite");
+  EXPECT_GLOSSA_ERROR(parse_slf("N=2 L=1\nI=0\nI=1\nJ=0 S=0 E=1 l=-2.4e104\n", "n"), "n: line 4");
 }
 
 TEST(Slf, WhatARecogniserCannotUse) {
