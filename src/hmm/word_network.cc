@@ -140,6 +140,7 @@ WordNetwork parse_slf(std::string_view text, const std::string& where) {
   WordNetwork net;
   std::vector<bool> node_seen, arc_seen;
   std::vector<WordNetwork::Arc> arcs;
+  bool sized = false;
   auto count = [&](std::size_t i, std::string_view v, const char* what) {
     long long n = 0;
     const auto r = std::from_chars(v.data(), v.data() + v.size(), n);
@@ -233,11 +234,12 @@ WordNetwork parse_slf(std::string_view text, const std::string& where) {
     // what the text could hold: a count past that is refused before anything is made of it
     if ((N > 0 && static_cast<std::size_t>(N) > text.size() / 3) || (L > 0 && static_cast<std::size_t>(L) > text.size() / 3))
       lines.fail("N= or L= larger than the file could hold");
-    if (N >= 0 && net.nodes.empty() && node_seen.empty()) {
+    if (!sized && N >= 0 && L >= 0) {  // N= and L= may come on lines of their own
       net.nodes.assign(static_cast<std::size_t>(N), WordNetwork::kNull);
       node_seen.assign(static_cast<std::size_t>(N), false);
-      arcs.resize(static_cast<std::size_t>(std::max(L, 0LL)));
-      arc_seen.assign(static_cast<std::size_t>(std::max(L, 0LL)), false);
+      arcs.resize(static_cast<std::size_t>(L));
+      arc_seen.assign(static_cast<std::size_t>(L), false);
+      sized = true;
     }
     if (node_line) {
       if (index >= N) lines.fail("node " + std::to_string(index) + " of " + std::to_string(N) + " (N=)");

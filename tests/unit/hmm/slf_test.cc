@@ -46,6 +46,7 @@ TEST(Slf, MalformedNetworksNameTheLine) {
   EXPECT_GLOSSA_ERROR(parse_slf("VERSION=1.0\n", "n"), "no N=");
   EXPECT_GLOSSA_ERROR(parse_slf("N=2 L=1\nI=0\nI=1\nJ=0 S=0 E=1 l=nan\n", "n"), "finite");
   EXPECT_GLOSSA_ERROR(parse_slf("N=2 L=1\nI=0\nI=1\nJ=0 S=0 E=1 l=-2.4e104\n", "n"), "n: line 4");
+  EXPECT_GLOSSA_ERROR(parse_slf("N=2\nL=3\nI=0\nI=1\nJ=2 S=0 E=1\n", "n"), "arc 0 of L=3 is not given");
 }
 
 TEST(Slf, WhatARecogniserCannotUse) {
