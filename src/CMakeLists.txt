@@ -77,6 +77,8 @@ glossa_library(hmm SOURCES
   hmm/word_network.cc
   hmm/grammar_network.cc
   hmm/dictionary.cc
+  hmm/phone_contexts.cc
+  hmm/recognition_network.cc
   hmm/recogniser.cc
   hmm/recognition_labels.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)

@@ -2,9 +2,9 @@
 # hmmdecode against HTK 3.4.1's HVite on the HTK interchange corpus's first 40 utterances
 # ($DATA/htk-written/recognition): the monophones on HBuild's bigram network at -t 150 and -t 80
 # and on HParse's grammar network give HVite's words and times, and its scores within 1e-3 a
-# frame; -o ST its very bytes. Then each word's states and models (-f, -m) and -o's formats of
-# them on words of several phones (tests/data/hvite-align), the beam's relaxed form, and bad
-# input.
+# frame; -o ST its very bytes; the same with tied triphones expanded across words. Then each
+# word's states and models (-f, -m) and -o's formats of them on words of several phones
+# (tests/data/hvite-align), the beam's relaxed form, and bad input.
 
 load test_helper
 load hmm_helper
@@ -108,7 +108,7 @@ same_lines_as_hvite() {  # OURS HVITE.gz
   grep -q '^"\*/utt001.rec"$' "$T/wide.mlf"
 }
 
-@test "bad input: a loop of null nodes, a word the dictionary lacks, an empty network, triphones; one line, nothing written" {
+@test "bad input: a loop of null nodes, a word the dictionary lacks, an empty network; one line, nothing written" {
   recognition_folder
   head -1 test40.scp > one.scp
   printf 'N=3 L=3\nI=0 W=!NULL\nI=1 W=!NULL\nI=2 W=sil\nJ=0 S=0 E=1\nJ=1 S=1 E=0\nJ=2 S=1 E=2\n' > "$T/loop"
@@ -122,10 +122,29 @@ same_lines_as_hvite() {  # OURS HVITE.gz
     [ ! -e "$T/out.mlf" ]
   done
   [[ "$stderr" == *"'nosuchword' is not in the dictionary"* ]]
-  printf 'sil\na-b+c\n' > "$T/tri.list"
-  run --separate-stderr hmmdecode -l '*' -H hmmdefs -S one.scp -i "$T/out.mlf" -w "$REC/bgnet" "$REC/dict" "$T/tri.list"
+}
+
+@test "tied triphones across words (FORCECXTEXP, ALLOWXWRDEXP): HVite's words, times and scores on both networks" {
+  recognition_folder
+  [ -s tiedlist ] || { zcat "$REC/tiedlist.gz" > tiedlist; zcat "$REC/tied/tri.hmmdefs.gz" > tied.hmmdefs; }
+  for net in gram bg; do
+    run --separate-stderr hmmdecode -T 1 -C "$REC/xwrd.conf" -l '*' -H tied.hmmdefs -S test40.scp -i "$T/tri.$net.mlf" \
+      -w "$REC/$([ $net = gram ] && echo wdnet || echo bgnet)" -p -10 -s 5 -t 150 "$REC/dict" tiedlist
+    assert_success
+    same_as_hvite "$T/tri.$net.mlf" "$REC/rec.tri.$net.mlf"
+  done
+  # without the switches the dictionary's phones are the list's monophones: no expansion
+  head -3 test40.scp > three.scp
+  hmmdecode -l '*' -H tied.hmmdefs -S three.scp -i "$T/flat.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" tiedlist 2> /dev/null
+  ! cmp -s <(sed -n 3,60p "$T/flat.mlf") <(sed -n 3,60p "$T/tri.bg.mlf")
+  # HVite's GetHCIModel: a phone straight after !ENTER has no left context, and a list of
+  # triphones alone has no model for it
+  grep -v '^[a-z]*$' tiedlist > "$T/triphones-only"
+  echo sil >> "$T/triphones-only"
+  run --separate-stderr hmmdecode -C "$REC/xwrd.conf" -l '*' -H tied.hmmdefs -S three.scp -i "$T/none.mlf" -w "$REC/bgnet" "$REC/dict" "$T/triphones-only"
   assert_failure 1
-  [[ "$stderr" == *"context-dependent"* ]]
+  [[ "$stderr" == "hmmdecode: $REC/bgnet: "*"(as ???-"*"), which the HMM list does not have" ]] || fail "$stderr"
+  [ ! -e "$T/none.mlf" ]
 }
 
 @test "usage errors exit 2" {

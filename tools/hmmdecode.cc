@@ -62,21 +62,16 @@ int run(Options& o, int argc, char** argv) {
   const auto cfg = io::read_htk_configs(o.configs);
   const auto natural = cfg.get_bool("NATURALREADORDER");
   const io::ByteOrder order = natural && *natural ? io::native_order() : io::ByteOrder::big;
-  for (const char* key : {"FORCECXTEXP", "ALLOWXWRDEXP"})
-    if (cfg.get_bool(key).value_or(false))
-      throw Error(o.configs.back(), "", std::string(key) + " = T: context expansion is not taken; give context-free models (monophones)");
   ModelSet set = read_mmfs(o.mmfs);
   const std::vector<HmmListEntry> names = read_hmm_list(o.hmmlist);
-  for (const HmmListEntry& e : names)
-    if (e.logical.find_first_of("-+") != std::string::npos)
-      throw Error(o.hmmlist, "",
-                  "'" + e.logical +
-                      "' is context-dependent: HVite would expand the network into contexts, which hmmdecode does not; give context-free "
-                      "models (monophones)");
   ModelList list(set, names);
   const Dictionary dict = read_dictionary(o.dict);
   const WordNetwork net = read_slf(o.net);
-  const Recogniser recogniser(set, list, net, dict, o.net);
+  // HNet's context expansion, as HVite's configuration asks for it
+  const PhoneContexts contexts(names);
+  const ContextExpansion expansion = choose_context_expansion(cfg.get_bool("FORCECXTEXP").value_or(false),
+                                                              cfg.get_bool("ALLOWXWRDEXP").value_or(false), dict, list, contexts);
+  const Recogniser recogniser(set, list, net, dict, o.net, expansion, &contexts);
   if (o.trace > 0)
     std::fprintf(stderr, "hmmdecode: network of %zu nodes, %zu arcs: %zu nodes, %zu links\n", net.nodes.size(), net.arcs.size(),
                  recogniser.nodes(), recogniser.links());
@@ -155,7 +150,9 @@ int main(int argc, char** argv) {
   app.add_option("HMMLIST", o.hmmlist, "HMM list")->required()->type_name("FILE");
   app.add_option("FEATS", o.feats, "feature files (or -S)")->type_name("FILE");
   app.add_option("-H", o.mmfs, "model file (MMF), repeatable")->required()->type_name("MMF")->allow_extra_args(false);
-  app.add_option("-C", o.configs, "HTK configuration file (NATURALREADORDER)")->type_name("FILE")->allow_extra_args(false);
+  app.add_option("-C", o.configs, "HTK configuration file (NATURALREADORDER, FORCECXTEXP, ALLOWXWRDEXP)")
+      ->type_name("FILE")
+      ->allow_extra_args(false);
   app.add_option("-S", o.script, "script file of feature files")->type_name("FILE");
   app.add_option("-w", o.net, "word network (SLF)")->type_name("NET");
   app.add_option("-t", o.beam, "beam, and with i l: widened by i up to l when nothing reaches the end")

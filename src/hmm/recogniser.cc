@@ -42,7 +42,8 @@ struct AlignRecord {
 
 }  // namespace
 
-Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where)
+Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where,
+                       ContextExpansion expansion, const PhoneContexts* contexts)
     : set_(set) {
   check_recognition_network(net, where);
   for (const State& st : set.states) {  // each state's Gaussian ready for many frames
@@ -57,76 +58,25 @@ Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNet
     for (std::size_t k = 0; k < la.size(); ++k) la[k] = t.a[k] > 0 ? std::log(t.a[k]) : kLZero;
     log_a_.push_back(std::move(la));
   }
-  // each network node: its entries (where tokens come in) and its word ends (where they leave)
-  std::vector<std::vector<int>> entries(net.nodes.size()), ends(net.nodes.size());
-  std::vector<bool> has_in(net.nodes.size(), false), has_out(net.nodes.size(), false);
-  for (const auto& a : net.arcs) has_out[static_cast<std::size_t>(a.start)] = has_in[static_cast<std::size_t>(a.end)] = true;
-  auto add = [&](Node n) {
-    nodes_.push_back(std::move(n));
-    return static_cast<int>(nodes_.size()) - 1;
-  };
-  for (std::size_t i = 0; i < net.nodes.size(); ++i) {
-    const std::string& w = net.nodes[i];
-    if (w == WordNetwork::kNull) {
-      Node n;
-      n.word = w;
-      n.ends = !has_out[i];
-      const int k = add(n);
-      entries[i].push_back(k);
-      ends[i].push_back(k);
-      continue;
-    }
-    const std::vector<Pronunciation>* prons = dict.find(w);
-    if (!prons) throw Error(where, "", "node " + std::to_string(i) + ": the word '" + w + "' is not in the dictionary");
-    for (const Pronunciation& p : *prons) {
-      Node end;
-      end.word = w;
-      end.pron = &p;
-      end.ends = !has_out[i];
-      int first = -1, last = -1;
-      for (const std::string& ph : p.phones) {
-        const int m = list.find(ph);
-        if (m < 0) throw Error(where, "", "the word '" + w + "' has the phone '" + ph + "', which the HMM list does not have");
-        if (set.models[static_cast<std::size_t>(m)].states.size() > 60)
-          throw Error(where, "", "the model of '" + ph + "' has more than 60 emitting states");
-        Node h;
-        h.model = m;
-        const Transitions& tr = set.transitions[static_cast<std::size_t>(set.models[static_cast<std::size_t>(m)].trans)];
-        h.tee = tr.at(0, tr.n - 1) > 0;
-        const int k = add(h);
-        if (last >= 0) nodes_[static_cast<std::size_t>(last)].links.push_back({k, 0.0f});
-        if (first < 0) first = k;
-        last = k;
-      }
-      const int e = add(end);
-      if (last >= 0) nodes_[static_cast<std::size_t>(last)].links.push_back({e, 0.0f});
-      entries[i].push_back(first >= 0 ? first : e);
-      ends[i].push_back(e);
-    }
-  }
-  for (const auto& a : net.arcs)
-    for (int from : ends[static_cast<std::size_t>(a.start)])
-      for (int to : entries[static_cast<std::size_t>(a.end)]) nodes_[static_cast<std::size_t>(from)].links.push_back({to, a.lm});
-  for (std::size_t i = 0; i < net.nodes.size(); ++i)
-    if (!has_in[i]) starts_ = entries[i];
+  net_ = expand_network(set, list, net, dict, expansion, contexts, where);
   // token slots: a model's entry state and its emitting states
   int slots = 0;
-  for (const Node& n : nodes_) {
+  for (const Node& n : net_.nodes) {
     offset_.push_back(slots);
     if (n.model >= 0) slots += static_cast<int>(set.models[static_cast<std::size_t>(n.model)].states.size()) + 1;
   }
   // word ends and tee models pass tokens on in the frame they arrive: an order in which each
   // comes after those that lead into it (a loop among them, an arc back, is taken next frame)
-  auto tr0 = [&](int k) { return nodes_[static_cast<std::size_t>(k)].model < 0 || nodes_[static_cast<std::size_t>(k)].tee; };
-  std::vector<int> state(nodes_.size(), 0), post;
+  auto tr0 = [&](int k) { return net_.nodes[static_cast<std::size_t>(k)].model < 0 || net_.nodes[static_cast<std::size_t>(k)].tee; };
+  std::vector<int> state(net_.nodes.size(), 0), post;
   std::vector<std::pair<int, std::size_t>> stack;  // a depth-first walk without recursion
-  for (std::size_t root = 0; root < nodes_.size(); ++root) {
+  for (std::size_t root = 0; root < net_.nodes.size(); ++root) {
     if (!tr0(static_cast<int>(root)) || state[root] != 0) continue;
     stack.push_back({static_cast<int>(root), 0});
     state[root] = 1;
     while (!stack.empty()) {
       auto& [k, next] = stack.back();
-      const std::vector<Link>& links = nodes_[static_cast<std::size_t>(k)].links;
+      const std::vector<Link>& links = net_.nodes[static_cast<std::size_t>(k)].links;
       if (next < links.size()) {
         const int to = links[next++].to;
         if (tr0(to) && state[static_cast<std::size_t>(to)] == 0) {
@@ -157,7 +107,7 @@ double Recogniser::log_density(int state, const float* x) const {
 
 std::size_t Recogniser::links() const {
   std::size_t n = 0;
-  for (const Node& k : nodes_) n += k.links.size();
+  for (const Node& k : net_.nodes) n += k.links.size();
   return n;
 }
 
@@ -170,14 +120,14 @@ std::optional<Recognition> Recogniser::recognise(const io::ParamFile& feats, con
 }
 
 std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const RecogniserOptions& o, double beam) const {
-  const std::size_t T = feats.frames(), K = nodes_.size();
+  const std::size_t T = feats.frames(), K = net_.nodes.size();
   const double gen_beam = beam > 0 ? beam : -kLZero, word_beam = o.word_beam > 0 ? o.word_beam : -kLZero;
   std::vector<Token> tok(static_cast<std::size_t>(offset_.empty() ? 0 : offset_.back()) + 64);
   {
     std::size_t slots = 0;
     for (std::size_t k = 0; k < K; ++k)
-      if (nodes_[k].model >= 0)
-        slots = static_cast<std::size_t>(offset_[k]) + set_.models[static_cast<std::size_t>(nodes_[k].model)].states.size() + 1;
+      if (net_.nodes[k].model >= 0)
+        slots = static_cast<std::size_t>(offset_[k]) + set_.models[static_cast<std::size_t>(net_.nodes[k].model)].states.size() + 1;
     tok.assign(slots, Token{});
   }
   std::vector<Token> exit(K), entry(K);  // a word end's entry; a model's exit (its entry is its slot 0)
@@ -194,8 +144,8 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   std::vector<double> wdlk(K, kLZero);
   std::function<double(int)> to_word = [&](int k) {
     double best = kLZero;
-    for (const Link& l : nodes_[static_cast<std::size_t>(k)].links) {
-      const Node& d = nodes_[static_cast<std::size_t>(l.to)];
+    for (const Link& l : net_.nodes[static_cast<std::size_t>(k)].links) {
+      const Node& d = net_.nodes[static_cast<std::size_t>(l.to)];
       double like = l.lm * o.lm_scale;
       if (like <= best) continue;
       if (d.model < 0) {
@@ -210,15 +160,15 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     return best;
   };
   for (std::size_t k = 0; k < K; ++k)
-    if (nodes_[k].model >= 0) wdlk[k] = to_word(static_cast<int>(k));
+    if (net_.nodes[k].model >= 0) wdlk[k] = to_word(static_cast<int>(k));
 
   double gen_thresh = kLSmall, word_thresh = kLSmall;
   Token final_tok;
   auto activate = [&](int k) {
     if (active[static_cast<std::size_t>(k)]) return;
     active[static_cast<std::size_t>(k)] = 1;
-    if (nodes_[static_cast<std::size_t>(k)].model >= 0) {
-      const std::size_t n = set_.models[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(k)].model)].states.size() + 1;
+    if (net_.nodes[static_cast<std::size_t>(k)].model >= 0) {
+      const std::size_t n = set_.models[static_cast<std::size_t>(net_.nodes[static_cast<std::size_t>(k)].model)].states.size() + 1;
       std::fill_n(tok.begin() + offset_[static_cast<std::size_t>(k)], n, Token{});
       exit[static_cast<std::size_t>(k)] = Token{};
       models.push_back(k);
@@ -227,14 +177,14 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   };
   auto enter = [&](int k, const Token& t) {  // SetEntryState
     activate(k);
-    Token& e = nodes_[static_cast<std::size_t>(k)].model >= 0 ? tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])]
-                                                              : entry[static_cast<std::size_t>(k)];
+    Token& e = net_.nodes[static_cast<std::size_t>(k)].model >= 0 ? tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])]
+                                                                  : entry[static_cast<std::size_t>(k)];
     if (t.like > e.like) e = t;
     max[static_cast<std::size_t>(k)] = std::max(max[static_cast<std::size_t>(k)], e.like);
   };
   auto propagate = [&](int k, Token t) {  // a token leaving node k along its arcs
     if (!(t.like > gen_thresh)) return;
-    for (const Link& l : nodes_[static_cast<std::size_t>(k)].links) {
+    for (const Link& l : net_.nodes[static_cast<std::size_t>(k)].links) {
       Token x = t;
       x.like = t.like + l.lm * o.lm_scale;
       x.lm = t.lm + l.lm;
@@ -245,7 +195,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   // in the network's order; frame is the number of frames done
   auto external = [&](std::size_t frame) {
     for (int k : tr0_) {
-      const Node& n = nodes_[static_cast<std::size_t>(k)];
+      const Node& n = net_.nodes[static_cast<std::size_t>(k)];
       if (!active[static_cast<std::size_t>(k)]) continue;
       if (max[static_cast<std::size_t>(k)] < gen_thresh && n.model >= 0) continue;  // pruned with the models
       Token t;
@@ -275,7 +225,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     }
   };
 
-  for (int k : starts_) enter(k, Token{0.0, 0.0f, -1, -1});
+  for (int k : net_.starts) enter(k, Token{0.0, 0.0f, -1, -1});
   external(0);
   double actives = 0;
   for (std::size_t t = 0; t < T; ++t) {
@@ -294,7 +244,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     double gen_max = kLZero, word_max = kLZero;
     for (int k : models) {
       if (!active[static_cast<std::size_t>(k)]) continue;
-      const Node& n = nodes_[static_cast<std::size_t>(k)];
+      const Node& n = net_.nodes[static_cast<std::size_t>(k)];
       const Model& m = set_.models[static_cast<std::size_t>(n.model)];
       const int S = static_cast<int>(m.states.size()), N = S + 2;
       const std::vector<double>& la = log_a_[static_cast<std::size_t>(m.trans)];
@@ -341,7 +291,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     }
     // word ends start the frame empty
     for (int k : tr0_)
-      if (nodes_[static_cast<std::size_t>(k)].model < 0) {
+      if (net_.nodes[static_cast<std::size_t>(k)].model < 0) {
         entry[static_cast<std::size_t>(k)] = Token{};
         active[static_cast<std::size_t>(k)] = 0;
         max[static_cast<std::size_t>(k)] = kLZero;
@@ -361,7 +311,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     models = std::move(kept);
     for (std::size_t q = 0, n = models.size(); q < n; ++q) {
       const int k = models[q];
-      if (!nodes_[static_cast<std::size_t>(k)].tee) propagate(k, exit[static_cast<std::size_t>(k)]);
+      if (!net_.nodes[static_cast<std::size_t>(k)].tee) propagate(k, exit[static_cast<std::size_t>(k)]);
     }
     external(t + 1);
     actives += static_cast<double>(models.size());
@@ -376,7 +326,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   auto segments_of = [&](const Path& p, const Path* before) {
     std::vector<AlignedSegment> out;
     auto name = [&](const AlignRecord& a) {
-      return set_.models[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(a.node)].model)].name;
+      return set_.models[static_cast<std::size_t>(net_.nodes[static_cast<std::size_t>(a.node)].model)].name;
     };
     std::size_t frame = p.frame;
     double like = p.like - p.lm * o.lm_scale - o.penalty;
@@ -405,7 +355,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   std::reverse(chain.begin(), chain.end());
   const Path* before = nullptr;
   for (const Path* p : chain) {
-    const Node& n = nodes_[static_cast<std::size_t>(p->node)];
+    const Node& n = net_.nodes[static_cast<std::size_t>(p->node)];
     r.lm += p->lm;
     RecognisedWord w;
     w.word = n.word;

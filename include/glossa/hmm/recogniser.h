@@ -1,10 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // HVite's recogniser (HRec): Viterbi token passing over a word network expanded by a
-// dictionary into HMMs, with HVite's pruning and scores.
-//
-// The network: each word node becomes, per pronunciation, a chain of the phones' models and a
-// word-end node; null nodes and words without phones are word-end nodes alone. Arcs join word
-// ends to the next words' first models and carry their language model log probabilities.
+// dictionary into HMMs (recognition_network.h), with HVite's pruning and scores.
 //
 // Each frame, as HRec does it: tokens move inside every active model (a state whose best
 // predecessor falls below the last frame's beam is not scored); the frame's best token sets
@@ -23,6 +19,8 @@
 
 #include "glossa/hmm/dictionary.h"
 #include "glossa/hmm/model_set.h"
+#include "glossa/hmm/phone_contexts.h"
+#include "glossa/hmm/recognition_network.h"
 #include "glossa/hmm/training_data.h"
 #include "glossa/hmm/word_network.h"
 #include "glossa/io/htk_param.h"
@@ -70,33 +68,24 @@ struct Recognition {
 class Recogniser {
  public:
   // Throws glossa::Error (`where` naming the network) for a network a recogniser cannot use
-  // (check_recognition_network), a word the dictionary lacks, or a phone the list lacks.
-  Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where);
+  // (check_recognition_network), a word the dictionary lacks, or a phone the list lacks (in
+  // the contexts of the expansion: expand_network).
+  Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where,
+             ContextExpansion expansion = ContextExpansion::none, const PhoneContexts* contexts = nullptr);
   // nullopt if no token reaches the network's end, at any beam -t allows.
   std::optional<Recognition> recognise(const io::ParamFile& feats, const RecogniserOptions& o) const;
-  std::size_t nodes() const { return nodes_.size(); }
+  std::size_t nodes() const { return net_.nodes.size(); }
   std::size_t links() const;
 
-  struct Link {
-    int to;
-    float lm;
-  };
-  struct Node {
-    int model = -1;  // an HMM's model index, or -1: a word end
-    bool tee = false;
-    const Pronunciation* pron = nullptr;  // a word end's (nullptr: a null node)
-    std::string word;
-    std::vector<Link> links;
-    bool ends = false;  // a word end of the network's end node
-  };
+  using Link = RecognitionNetwork::Link;
+  using Node = RecognitionNetwork::Node;
 
  private:
   std::optional<Recognition> pass(const io::ParamFile& feats, const RecogniserOptions& o, double beam) const;
   double log_density(int state, const float* x) const;
 
   const ModelSet& set_;
-  std::vector<Node> nodes_;
-  std::vector<int> starts_;                      // the nodes the first tokens enter
+  RecognitionNetwork net_;
   std::vector<int> tr0_;                         // word ends and tee models, in an order that follows their arcs
   std::vector<int> offset_;                      // a model node's first token slot
   std::vector<std::vector<double>> log_a_;       // each model's transitions, log
