@@ -32,7 +32,8 @@ PhoneContexts::PhoneContexts(const std::vector<HmmListEntry>& list) {
   for (const HmmListEntry& e : list)
     if (!index_.count(io::tri_strip(e.logical))) {
       if (!independent(e.logical))
-        throw Error("the HMM list's model '" + e.logical + "' defines no context and is not context-independent (HNet refuses such a list)");
+        throw Error("the HMM list's model '" + e.logical +
+                    "' defines no context and is not context-independent (HNet refuses such a list)");
       context_free_.insert(e.logical);
     }
 }
@@ -45,9 +46,7 @@ int PhoneContexts::context_of(std::string_view phone, bool across_words) const {
   return 0;
 }
 
-bool PhoneContexts::independent(std::string_view phone) const {
-  return names_.empty() || independent_.count(std::string(phone)) > 0;
-}
+bool PhoneContexts::independent(std::string_view phone) const { return names_.empty() || independent_.count(std::string(phone)) > 0; }
 
 namespace {
 // The name to look up first (HNet's FindModel, biphones not forced); each context it names is one

@@ -129,7 +129,7 @@ RecognitionNetwork Builder::across_words() {
   struct Instance {
     std::size_t node;
     const Pronunciation* pron = nullptr;
-    std::vector<int> ctx;  // each phone's context (-1: context-free)
+    std::vector<int> ctx;           // each phone's context (-1: context-free)
     int first = 0, last = 0;        // the contexts the word shows its neighbours
     std::vector<char> left, right;  // the contexts around it: left[c], right[c]
     // built: a null's copies by (left, right); a word's entries by left context, ends by right
@@ -156,7 +156,8 @@ RecognitionNetwork Builder::across_words() {
             b = static_cast<int>(k);
           }
         }
-        if (a < 0) throw Error(where_, "", "the word '" + net_.nodes[i] + "' has only context-free phones: every word must define a context");
+        if (a < 0)
+          throw Error(where_, "", "the word '" + net_.nodes[i] + "' has only context-free phones: every word must define a context");
         x.first = x.ctx[static_cast<std::size_t>(a)];
         x.last = x.ctx[static_cast<std::size_t>(b)];
       }

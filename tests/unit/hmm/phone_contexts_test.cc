@@ -28,8 +28,8 @@ TEST(PhoneContexts, ContextsIndependentAndContextFreePhones) {
   ASSERT_EQ(c.count(), 3u);  // a, b, sil: sorted
   EXPECT_EQ(c.name(1), "a");
   EXPECT_EQ(c.name(3), "sil");
-  EXPECT_TRUE(c.independent("sil"));   // only its own name
-  EXPECT_FALSE(c.independent("a"));    // a-b+a and others
+  EXPECT_TRUE(c.independent("sil"));            // only its own name
+  EXPECT_FALSE(c.independent("a"));             // a-b+a and others
   EXPECT_EQ(c.context_of("sil-a+b", true), 1);  // by the centre phone
   EXPECT_EQ(c.context_of("sp", true), -1);      // no context: seen through across words
   EXPECT_EQ(c.context_of("sp", false), 0);      // a word boundary within words
@@ -39,12 +39,12 @@ TEST(PhoneContexts, ContextsIndependentAndContextFreePhones) {
 TEST(PhoneContexts, TheModelForAPhoneBetweenTwoContextsAsHNetFindsIt) {
   const Listed t{{"sil", "sil"}, {"a", "a"}, {"b", "b"}, {"sil-a+b", "A1"}, {"a+b", "A3"}, {"b-a", "A4"}, {"a-b+a", "B"}};
   const ModelList list(t.set, t.entries);
-  const PhoneContexts c(t.entries);  // contexts a=1, b=2, sil=3
-  EXPECT_EQ(t.name_of(list, c, 3, "a", 2), "A1");   // l-p+r
-  EXPECT_EQ(t.name_of(list, c, 0, "a", 2), "A3");   // no left context: p+r
-  EXPECT_EQ(t.name_of(list, c, 2, "a", 0), "A4");   // no right context: l-p
-  EXPECT_EQ(t.name_of(list, c, 1, "a", 1), "a");    // a-a+a is not listed: the phone itself
-  EXPECT_EQ(t.name_of(list, c, 0, "b", 0), "b");    // no contexts
+  const PhoneContexts c(t.entries);                   // contexts a=1, b=2, sil=3
+  EXPECT_EQ(t.name_of(list, c, 3, "a", 2), "A1");     // l-p+r
+  EXPECT_EQ(t.name_of(list, c, 0, "a", 2), "A3");     // no left context: p+r
+  EXPECT_EQ(t.name_of(list, c, 2, "a", 0), "A4");     // no right context: l-p
+  EXPECT_EQ(t.name_of(list, c, 1, "a", 1), "a");      // a-a+a is not listed: the phone itself
+  EXPECT_EQ(t.name_of(list, c, 0, "b", 0), "b");      // no contexts
   EXPECT_EQ(t.name_of(list, c, 1, "sil", 2), "sil");  // context-independent
   EXPECT_EQ(c.describe(0, "a", 2), "\?\?\?-a+b");
   const Listed only{{"sil", "sil"}, {"sil-a+b", "A"}, {"a-b+sil", "B"}};
