@@ -137,6 +137,20 @@ same_lines_as_hvite() {  # OURS HVITE.gz
   head -3 test40.scp > three.scp
   hmmdecode -l '*' -H tied.hmmdefs -S three.scp -i "$T/flat.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" tiedlist 2> /dev/null
   ! cmp -s <(sed -n 3,60p "$T/flat.mlf") <(sed -n 3,60p "$T/tri.bg.mlf")
+  # words of several phones (tests/data/hvite-triphones): across words and within them, and
+  # the models of each word (-m) and their states (-f -m)
+  X="$GLOSSA_SOURCE/tests/data/hvite-triphones"
+  A="$GLOSSA_SOURCE/tests/data/hvite-align"
+  printf 'FORCECXTEXP = T\n' > "$T/within.conf"
+  gram2net "$A/gram" "$T/wdnet.align"
+  gram2net "$X/gram" "$T/wdnet.words"
+  head -8 test40.scp > "$T/test8.scp"
+  for v in "align.x:$REC/xwrd.conf:align:$A/dict:" "align.wi:$T/within.conf:align:$A/dict:" "words.x:$REC/xwrd.conf:words:$X/dict:" \
+    "words.wi:$T/within.conf:words:$X/dict:" "words.x.m:$REC/xwrd.conf:words:$X/dict:-m" "words.x.fm:$REC/xwrd.conf:words:$X/dict:-f -m"; do
+    IFS=: read -r name conf net dict opts <<< "$v"
+    hmmdecode -C "$conf" $opts -l '*' -H tied.hmmdefs -S "$T/test8.scp" -i "$T/$name.mlf" -w "$T/wdnet.$net" -p -10 -s 5 -t 150 "$dict" tiedlist 2> /dev/null
+    same_lines_as_hvite "$T/$name.mlf" "$X/rec.$name.mlf.gz" || fail "$name: not HVite's lines"
+  done
   # HVite's GetHCIModel: a phone straight after !ENTER has no left context, and a list of
   # triphones alone has no model for it
   grep -v '^[a-z]*$' tiedlist > "$T/triphones-only"
