@@ -1,10 +1,10 @@
 #!/usr/bin/env bats
 # hmmdecode against HTK 3.4.1's HVite on the HTK interchange corpus's first 40 utterances
-# ($DATA/htk-written/recognition): the monophones on HBuild's bigram network at -t 150 and -t 80
-# and on HParse's grammar network give HVite's words and times, and its scores within 1e-3 a
-# frame; -o ST its very bytes; the same with tied triphones expanded across words. Then each
-# word's states and models (-f, -m) and -o's formats of them on words of several phones
-# (tests/data/hvite-align), the beam's relaxed form, and bad input.
+# ($DATA/htk-written/recognition), byte for byte: the monophones on HBuild's bigram network at
+# -t 150 and -t 80 and on HParse's grammar network, -o ST, the four best (-n 4 4) and the
+# lattices (-z); the same with tied triphones expanded across words. Then each word's states
+# and models (-f, -m) and -o's formats of them on words of several phones (tests/data/hvite-align,
+# tests/data/hvite-triphones), the beam's relaxed form, and bad input.
 
 load test_helper
 load hmm_helper
@@ -24,15 +24,13 @@ recognition_folder() {
   cd "$W"
 }
 
-# hmmdecode's MLF against HVite's: the same names, words and times; each score within 1e-3 a frame
+# hmmdecode's MLF against HVite's: byte for byte (its arithmetic is HVite's, single precision
+# where HTK keeps floats)
 same_as_hvite() {  # OURS HVITE
-  diff <(awk '!/^[0-9]/ || NF < 3 { print; next } { print $1, $2, $3 }' "$1") <(awk '!/^[0-9]/ || NF < 3 { print; next } { print $1, $2, $3 }' "$2")
-  paste -d' ' <(awk '/^[0-9]/ && NF == 4' "$1") <(awk '/^[0-9]/ && NF == 4' "$2") |
-    awk '{ frames = ($2 - $1) / 50000; d = $4 - $8; if (d < 0) d = -d; if (d / frames > worst) worst = d / frames; n++ }
-         END { printf "%d labels, worst %.2e a frame\n", n, worst; exit !(n > 0 && worst <= 1e-3) }'
+  cmp "$1" "$2"
 }
 
-@test "the bigram network at -t 150: HVite's words, times and scores" {
+@test "the bigram network at -t 150: HVite's MLF" {
   recognition_folder
   run --separate-stderr hmmdecode -T 1 -l '*' -H hmmdefs -S test40.scp -i "$T/rec.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist
   assert_success
@@ -62,16 +60,9 @@ same_as_hvite() {  # OURS HVITE
   cmp "$T/gram.mlf" "$T/gram2.mlf"
 }
 
-# hmmdecode's lines against HVite's (gzipped): every token the same but the scores, which are
-# within 1e-3 (HVite keeps them in float)
+# the same against HVite's gzipped MLF
 same_lines_as_hvite() {  # OURS HVITE.gz
-  [ "$(wc -l < "$1")" -eq "$(zcat "$2" | wc -l)" ] || { echo "$1: $(wc -l < "$1") lines, HVite's $(zcat "$2" | wc -l)"; return 1; }
-  paste -d'|' "$1" <(zcat "$2") | awk -F'|' '{
-      n = split($1, a, " "); m = split($2, b, " ")
-      if (n != m) { print "line " NR ": " $0; bad++; next }
-      for (i = 1; i <= n; i++)
-        if (a[i] != b[i] && !(a[i] ~ /\./ && b[i] ~ /\./ && (a[i] - b[i] <= 1e-3 && b[i] - a[i] <= 1e-3))) { print "line " NR ": " $0; bad++; next }
-    } END { exit bad > 0 }'
+  cmp "$1" <(zcat "$2")
 }
 
 @test "-f and -m: each word's states and models, and -o's formats of them, as HVite writes them" {
@@ -94,6 +85,36 @@ same_lines_as_hvite() {  # OURS HVITE.gz
   # a word without phones (HBuild's !ENTER and !EXIT) has no alignment: words only, as HVite
   hmmdecode -l '*' -f -m -H hmmdefs -S "$T/test8.scp" -i "$T/bg.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
   same_lines_as_hvite "$T/bg.mlf" "$A/rec.bg.fm.mlf.gz"
+}
+
+@test "-n 4 4: HVite's four best of each utterance; -n 4 -z: its lattices, and its best in the MLF" {
+  recognition_folder
+  hmmdecode -n 4 4 -l '*' -H hmmdefs -S test40.scp -i "$T/nbest.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist 2> /dev/null
+  same_lines_as_hvite "$T/nbest.mlf" "$REC/rec.bg.nbest.mlf.gz"
+  # HVite's lattices name the network and the dictionary as its command line did
+  ln -sf "$REC/bgnet" bgnet
+  ln -sf "$REC/dict" dict
+  rm -rf lat && mkdir lat
+  hmmdecode -n 4 -z lat -l lat -H hmmdefs -S test40.scp -i "$T/lat.mlf" -w bgnet -p -10 -s 5 -t 150 dict monolist 2> /dev/null
+  same_as_hvite "$T/lat.mlf" "$REC/rec.bg.lat.mlf"
+  # each lattice HVite's; a few differ in the sign of an acoustic score that prints as 0.00
+  # (HVite merges the token sets entering !EXIT in another order, so its last bit differs)
+  same=0
+  for f in "$REC"/lat/*.lat.gz; do
+    b=$(basename "$f" .gz)
+    if cmp -s "lat/$b" <(zcat "$f"); then same=$((same + 1)); continue; fi
+    paste -d'|' "lat/$b" <(zcat "$f") | awk -F'|' '$1 != $2 { n = split($1, a, " "); m = split($2, b, " ")
+        if (n != m) { bad++; next } for (i = 1; i <= n; i++) if (a[i] != b[i] && !(a[i] ~ /^a=-?0.00$/ && b[i] ~ /^a=-?0.00$/)) bad++ }
+        END { exit bad > 0 }' || fail "lat/$b: not HVite's lattice"
+  done
+  [ "$same" -ge 34 ] || fail "$same of 40 lattices byte for byte"
+  # a lattice comes from several tokens, and several tokens keep no alignment (as in HVite)
+  run hmmdecode -z lat -l lat -H hmmdefs -w bgnet dict monolist feat/utt001.htk
+  assert_failure 2
+  run hmmdecode -n 4 -f -l lat -H hmmdefs -w bgnet dict monolist feat/utt001.htk
+  assert_failure 2
+  run hmmdecode -n 1 -l lat -H hmmdefs -w bgnet dict monolist feat/utt001.htk
+  assert_failure 2
 }
 
 @test "-t f i l: a beam too narrow for any token to reach the end is widened; without i l it is an error" {

@@ -33,8 +33,8 @@ using namespace glossa;
 using namespace glossa::hmm;
 
 struct Options {
-  std::vector<std::string> mmfs, configs, feats, beam;
-  std::string dict, hmmlist, script, net, out_mlf, out_dir, out_ext = "rec", output;
+  std::vector<std::string> mmfs, configs, feats, beam, nbest;
+  std::string dict, hmmlist, script, net, out_mlf, out_dir, out_ext = "rec", output, lattice_ext;
   hmm::RecogniserOptions rec;
   bool echo = false;
   int trace = 0, threads = 1;
@@ -56,6 +56,18 @@ int run(Options& o, int argc, char** argv) {
     o.rec.beam = std::stod(o.beam[0]);
     if (o.beam.size() == 3) o.rec.beam_inc = std::stod(o.beam[1]), o.rec.beam_limit = std::stod(o.beam[2]);
   }
+  int transcriptions = 1;  // -n i N: the N best
+  if (!o.nbest.empty()) {
+    const auto i = parse_int(o.nbest[0]);
+    const auto n = o.nbest.size() > 1 ? parse_int(o.nbest[1]) : std::optional<long long>(1);
+    if (o.nbest.size() > 2 || !i || *i < 2 || *i > 1024 || !n || *n < 1 || *n > 10000)
+      throw CLI::ValidationError("-n", "-n i [N]: i tokens (2 to 1024), the N best (1 to 10000)");
+    o.rec.tokens = static_cast<int>(*i);
+    transcriptions = static_cast<int>(*n);
+    if (o.rec.states || o.rec.models)
+      throw CLI::ValidationError("-n", "-n with -f or -m: alignments of several tokens are not kept (as in HVite)");
+  }
+  if (!o.lattice_ext.empty() && o.rec.tokens < 2) throw CLI::ValidationError("-z", "lattices (-z) come from several tokens: give -n too");
   if (const char c = unknown_output_option(o.output))
     throw CLI::ValidationError("-o", std::string("'") + c + "' is not one of HVite's output options (N, C, S, T, W, M, X)");
   const TranscriptionOptions form{o.rec.states, o.rec.models, o.output};
@@ -115,7 +127,17 @@ int run(Options& o, int argc, char** argv) {
         long long sample_period;
       } p{outcomes[u].frames, outcomes[u].period};
       if (!r) throw Error(f, "", "no token reached the end of the network" + std::string(o.rec.beam > 0 ? " within the beam" : ""));
-      const std::string labels = recognition_labels(*r, p.sample_period, form);
+      std::string labels;
+      if (r->lattice) {  // the N best from the lattice (only the best when lattices are written)
+        const auto paths = best_paths(*r->lattice, o.lattice_ext.empty() ? transcriptions : 1);
+        for (std::size_t a = 0; a < paths.size(); ++a) {
+          Recognition one;
+          for (const LatticeWord& w : paths[a]) one.words.push_back({w.word, w.output, w.start, w.end, w.score, 0, {}});
+          labels += (a > 0 ? "///\n" : "") + recognition_labels(one, p.sample_period, form);
+        }
+      } else {
+        labels = recognition_labels(*r, p.sample_period, form);
+      }
       if (o.trace > 0) {
         std::string words;
         for (const RecognisedWord& w : r->words) words += w.word + " ";
@@ -124,6 +146,9 @@ int run(Options& o, int argc, char** argv) {
       }
       seconds += static_cast<double>(p.frames()) * static_cast<double>(p.sample_period) * 1e-7;
       const std::string name = stem_of(f) + "." + o.out_ext;
+      if (!o.lattice_ext.empty())
+        write_file((o.out_dir.empty() || o.out_dir == "*" ? std::string(".") : o.out_dir) + "/" + stem_of(f) + "." + o.lattice_ext,
+                   format_lattice(*r->lattice, {f, o.net, o.dict}, static_cast<double>(p.sample_period) * 1e-7));
       if (!o.out_mlf.empty()) {
         mlf += "\"" + (o.out_dir.empty() ? name : o.out_dir + "/" + name) + "\"\n" + labels + ".\n";
       } else {
@@ -167,6 +192,11 @@ int main(int argc, char** argv) {
                  "output options: N scores per frame, C times at frame centres, S no scores, T no times, W no words, M no models, X no "
                  "triphone contexts")
       ->type_name("NCSTWMX");
+  app.add_option("-n", o.nbest, "N-best: i tokens per state (one per word history), and the N best sequences in the output")
+      ->expected(1, 2)
+      ->type_name("i [N]");
+  app.add_option("-z", o.lattice_ext, "write each utterance's lattice (SLF) to the label folder with this extension (with -n)")
+      ->type_name("EXT");
   app.add_flag("-f", o.rec.states, "the state alignment of each word in the output");
   app.add_flag("-m", o.rec.models, "the model alignment of each word in the output");
   app.add_option("-i", o.out_mlf, "output MLF")->type_name("MLF");

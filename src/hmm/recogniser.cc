@@ -20,6 +20,15 @@ struct Token {
   int align = -1;  // with -f/-m: the last state or model record since that word end
 };
 
+// HRec's RelToken (N-best): a token of a set, its log likelihood relative to the set's best
+struct Rel {
+  float like = 0;  // single precision, as HRec keeps it
+  float lm = 0;
+  int path = -1;
+};
+
+// A word end's record (HRec's Path), with, for N-best, the other word histories the tokens
+// arriving there had (HRec's NxtPath: the alternatives [alt, alt + alts) of the list)
 struct Path {
   int node;
   std::size_t frame;
@@ -27,6 +36,40 @@ struct Path {
   float lm;
   int prev;
   int align;  // the records of the word it ends (HRec's path->align)
+  std::size_t alt = 0, alts = 0;
+};
+struct Alternative {
+  double like;
+  float lm;
+  int prev;
+};
+
+// Token sets (HRec's TokenSet), N-best: each place's best token and, with n > 0, up to n
+// relative tokens, the best first (its own), one per word history; with n = 0 the token alone
+class TokenSets {
+ public:
+  TokenSets(std::size_t places, int n) : n_(n), tok_(places), count_(places, n > 0 ? 1 : 0), rel_(places * static_cast<std::size_t>(n)) {}
+  Token& tok(std::size_t i) { return tok_[i]; }
+  int& count(std::size_t i) { return count_[i]; }
+  Rel* rel(std::size_t i) { return rel_.data() + i * static_cast<std::size_t>(n_); }
+  void reset(std::size_t i) {  // no token (AttachInst)
+    tok_[i] = Token{};
+    if (n_ == 0) return;
+    count_[i] = 1;
+    rel(i)[0] = Rel{};
+  }
+  void copy(std::size_t i, const Token& t, const Rel* r, int count) {
+    tok_[i] = t;
+    if (n_ == 0) return;
+    count_[i] = count;
+    std::copy(r, r + count, rel(i));
+  }
+
+ private:
+  int n_;
+  std::vector<Token> tok_;
+  std::vector<int> count_;
+  std::vector<Rel> rel_;
 };
 
 // HRec's Align: where a token entered an emitting state (state > 1, at frame: the frame's
@@ -40,22 +83,92 @@ struct AlignRecord {
   int prev;
 };
 
+// HRec's CreateLattice: the end a record of its own whose alternatives are the other tokens of
+// the set that reached it; a node per record (numbered depth first from the end, as MarkPaths
+// does; 0 the start) and an arc from each record a token came from (LatFromPaths).
+WordLattice lattice_of(const std::vector<Recogniser::Node>& nodes, std::vector<Path>& paths, std::vector<Alternative>& alternatives,
+                       const Token& final_tok, const Rel* final_rel, int final_n, std::size_t T, const RecogniserOptions& o) {
+  Path end{-1, T, final_tok.like, final_tok.lm, final_tok.path, -1};
+  end.alt = alternatives.size();
+  for (int q = 1; q < final_n; ++q)
+    alternatives.push_back({final_tok.like + static_cast<double>(final_rel[q].like), final_rel[q].lm, final_rel[q].path});
+  end.alts = alternatives.size() - end.alt;
+  paths.push_back(end);
+  const int last = static_cast<int>(paths.size()) - 1;
+  // numbered in HRec's order (MarkPaths: depth first, a record before those it came from)
+  // without recursion: an utterance's chain of words can be long
+  std::vector<int> node_of(paths.size(), -1);
+  int nn = 1;
+  for (std::vector<int> stack{last}; !stack.empty();) {
+    const int p = stack.back();
+    stack.pop_back();
+    if (node_of[static_cast<std::size_t>(p)] >= 0) continue;
+    node_of[static_cast<std::size_t>(p)] = nn++;
+    const Path& x = paths[static_cast<std::size_t>(p)];
+    for (std::size_t a = x.alt + x.alts; a-- > x.alt;)
+      if (alternatives[a].prev >= 0) stack.push_back(alternatives[a].prev);
+    if (x.prev >= 0) stack.push_back(x.prev);
+  }
+  WordLattice lat;
+  lat.lm_scale = static_cast<float>(o.lm_scale);
+  lat.penalty = static_cast<float>(o.penalty);
+  lat.pron_scale = static_cast<float>(o.pron_scale);
+  lat.nodes.resize(static_cast<std::size_t>(nn));
+  std::vector<bool> filled(static_cast<std::size_t>(nn), false);
+  for (std::vector<int> stack{last}; !stack.empty();) {
+    const int p = stack.back();
+    stack.pop_back();
+    const std::size_t e = static_cast<std::size_t>(node_of[static_cast<std::size_t>(p)]);
+    if (filled[e]) continue;
+    filled[e] = true;
+    const Path& x = paths[static_cast<std::size_t>(p)];
+    const Recogniser::Node* word = x.node >= 0 ? &nodes[static_cast<std::size_t>(x.node)] : nullptr;
+    WordLattice::Node& ne = lat.nodes[e];
+    ne.frame = x.frame;
+    ne.score = x.like;
+    if (word) {
+      ne.word = word->word;
+      ne.output = word->pron->output;
+      ne.pron = word->pron_number;
+    } else {
+      ne.pron = 0;
+    }
+    const float pron = word ? static_cast<float>(word->pron->log_prob()) : 0.0f;
+    const double wp = word ? static_cast<double>(lat.penalty) : 0.0;
+    auto arc = [&](double like, float lm, int prev) {  // LatFromPaths, its arithmetic
+      const int ns = prev >= 0 ? node_of[static_cast<std::size_t>(prev)] : 0;
+      const double prlk = prev >= 0 ? paths[static_cast<std::size_t>(prev)].like : 0.0;
+      float ac = static_cast<float>(like - prlk - static_cast<double>(lm * lat.lm_scale) - wp);
+      ac -= pron * lat.pron_scale;
+      lat.arcs.push_back({ns, static_cast<int>(e), ac, lm, pron});
+      if (prev >= 0) stack.push_back(prev);
+    };
+    arc(x.like, x.lm, x.prev);
+    for (std::size_t a = x.alt; a < x.alt + x.alts; ++a) arc(alternatives[a].like, alternatives[a].lm, alternatives[a].prev);
+  }
+  return lat;
+}
+
 }  // namespace
 
 Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where,
                        ContextExpansion expansion, const PhoneContexts* contexts)
     : set_(set) {
   check_recognition_network(net, where);
-  for (const State& st : set.states) {  // each state's Gaussian ready for many frames
-    gconst_.push_back(st.gconst());
+  // HVite's numbers are single precision (HTK's Vector and LogFloat): each state's gConst (the
+  // MMF's where it gave one), means and inverse variances, the transitions' logs; a token's log
+  // likelihood is a double to which they are added
+  for (const State& st : set.states) {
+    gconst_.push_back(static_cast<float>(std::isfinite(st.written_gconst) ? st.written_gconst : st.gconst()));
     for (std::size_t d = 0; d < st.var.size(); ++d) {
-      mean_.push_back(st.mean[d]);
-      inv_var_.push_back(1.0 / st.var[d]);
+      mean_.push_back(static_cast<float>(st.mean[d]));
+      inv_var_.push_back(1.0f / static_cast<float>(st.var[d]));
     }
   }
   for (const Transitions& t : set.transitions) {
     std::vector<double> la(t.a.size());
-    for (std::size_t k = 0; k < la.size(); ++k) la[k] = t.a[k] > 0 ? std::log(t.a[k]) : kLZero;
+    for (std::size_t k = 0; k < la.size(); ++k)
+      la[k] = t.a[k] > 0 ? static_cast<double>(static_cast<float>(std::log(static_cast<double>(static_cast<float>(t.a[k]))))) : kLZero;
     log_a_.push_back(std::move(la));
   }
   net_ = expand_network(set, list, net, dict, expansion, contexts, where);
@@ -93,16 +206,16 @@ Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNet
   tr0_.assign(post.rbegin(), post.rend());
 }
 
-double Recogniser::log_density(int state, const float* x) const {
+double Recogniser::log_density(int state, const float* x) const {  // HTK's IDOutP, in floats
   const std::size_t D = static_cast<std::size_t>(set_.vecsize()), at = static_cast<std::size_t>(state) * D;
-  const double* mu = &mean_[at];
-  const double* iv = &inv_var_[at];
-  double q = 0;
+  const float* mu = &mean_[at];
+  const float* iv = &inv_var_[at];
+  float sum = gconst_[static_cast<std::size_t>(state)];
   for (std::size_t d = 0; d < D; ++d) {
-    const double e = x[d] - mu[d];
-    q += e * e * iv[d];
+    const float xmm = x[d] - mu[d];
+    sum += xmm * xmm * iv[d];
   }
-  return -0.5 * (gconst_[static_cast<std::size_t>(state)] + q);
+  return static_cast<double>(static_cast<float>(-0.5 * static_cast<double>(sum)));
 }
 
 std::size_t Recogniser::links() const {
@@ -122,23 +235,107 @@ std::optional<Recognition> Recogniser::recognise(const io::ParamFile& feats, con
 std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const RecogniserOptions& o, double beam) const {
   const std::size_t T = feats.frames(), K = net_.nodes.size();
   const double gen_beam = beam > 0 ? beam : -kLZero, word_beam = o.word_beam > 0 ? o.word_beam : -kLZero;
-  std::vector<Token> tok(static_cast<std::size_t>(offset_.empty() ? 0 : offset_.back()) + 64);
-  {
-    std::size_t slots = 0;
-    for (std::size_t k = 0; k < K; ++k)
-      if (net_.nodes[k].model >= 0)
-        slots = static_cast<std::size_t>(offset_[k]) + set_.models[static_cast<std::size_t>(net_.nodes[k].model)].states.size() + 1;
-    tok.assign(slots, Token{});
-  }
-  std::vector<Token> exit(K), entry(K);  // a word end's entry; a model's exit (its entry is its slot 0)
+  const int NR = o.tokens > 1 ? o.tokens : 0;  // relative tokens per set (0: one token, no sets)
+  const float lm_scale = static_cast<float>(o.lm_scale), penalty = static_cast<float>(o.penalty),
+              pron_scale = static_cast<float>(o.pron_scale);
+  auto scaled = [&](float lm) { return static_cast<double>(lm * lm_scale); };  // HTK's product, in floats
+  std::size_t slots = 0;
+  for (std::size_t k = 0; k < K; ++k)
+    if (net_.nodes[k].model >= 0)
+      slots = static_cast<std::size_t>(offset_[k]) + set_.models[static_cast<std::size_t>(net_.nodes[k].model)].states.size() + 1;
+  // a model's states (its entry is its slot 0); a model's exit; a word end's entry
+  TokenSets tok(slots, NR), exit(K, NR), entry(K, NR);
+  TokenSets scratch(64 + 2, NR);  // a model's new states; a token on its way; the network's end
+  const std::size_t moving = 64, final_set = 65;
   std::vector<double> max(K, kLZero);
   std::vector<char> active(K, 0);
-  std::vector<int> models;  // the active models
+  std::vector<int> models;     // the active models
+  std::vector<int> word_ends;  // the active word ends
   std::vector<Path> paths;
+  std::vector<Alternative> alternatives;
   std::vector<AlignRecord> aligns;
   auto record = [&](Token& t, int node, int state, std::size_t frame, double like) {
     aligns.push_back({node, state, frame, like, t.align});
     t.align = static_cast<int>(aligns.size()) - 1;
+  };
+  // HRec's TokSetMerge: the set at (res, i) takes the token cmp and its set src; with N-best,
+  // the best tokens of both, one per last word (the word end a token last passed), down to
+  // n_thresh. Without, the better token.
+  double n_thresh = kLSmall;
+  std::vector<int> aux(K, 0);  // a word end's place + 1 in the set being merged into
+  std::vector<Rel> swap(static_cast<std::size_t>(NR));
+  std::vector<int> marked;  // the word ends whose aux is set
+  auto last_word = [&](int path) { return path >= 0 ? paths[static_cast<std::size_t>(path)].node : -1; };
+  auto merge_sets = [&](TokenSets& res, std::size_t i, const Token& cmp, const Rel* src, int src_n) {
+    Token& best = res.tok(i);
+    int& n = res.count(i);
+    Rel* r = res.rel(i);
+    Token other;  // the set of the two that is not kept as the base
+    const Rel* other_rel = nullptr;
+    int other_n = 0;
+    if (cmp.like >= best.like) {
+      if (!(cmp.like > n_thresh)) return;
+      if (best.like > n_thresh) {
+        other = best;
+        std::copy(r, r + n, swap.begin());
+        other_rel = swap.data();
+        other_n = n;
+        res.copy(i, cmp, src, src_n);
+      } else {
+        res.copy(i, cmp, src, src_n);
+        return;
+      }
+    } else {
+      if (!(cmp.like > n_thresh)) return;
+      other = cmp;
+      other_rel = src;
+      other_n = src_n;
+    }
+    const float diff = static_cast<float>(best.like - other.like);  // HRec's are floats
+    int null = 0;
+    marked.clear();
+    for (int k = 0; k < n; ++k) {
+      const int w = last_word(r[k].path);
+      if (w < 0) {
+        null = k + 1;
+      } else {
+        aux[static_cast<std::size_t>(w)] = k + 1;
+        marked.push_back(w);
+      }
+    }
+    const float limit = static_cast<float>(n_thresh - other.like);
+    for (int k = 0; k < other_n; ++k) {
+      const Rel& cur = other_rel[k];
+      if (cur.like < limit) break;
+      const int w = last_word(cur.path);
+      const int at = w < 0 ? null : aux[static_cast<std::size_t>(w)];
+      const float like = cur.like - diff;
+      int m = -1;
+      if (at != 0)
+        for (int q = at - 1; q < n; ++q)
+          if (last_word(r[q].path) == w) {
+            m = q;
+            break;
+          }
+      if (m < 0) {
+        if (n < NR) {
+          m = n++;
+          r[m] = Rel{static_cast<float>(kLZero), 0, -1};
+        } else {
+          m = n - 1;
+        }
+      }
+      if (like > r[m].like) {
+        for (--m; like > r[m].like; --m) r[m + 1] = r[m];
+        ++m;
+        r[m] = {like, cur.lm, cur.path};
+      }
+    }
+    for (int w : marked) aux[static_cast<std::size_t>(w)] = 0;
+  };
+  auto merge = [&](TokenSets& res, std::size_t i, const Token& cmp, const Rel* src, int src_n) {
+    if (NR > 0) return merge_sets(res, i, cmp, src, src_n);
+    if (cmp.like > res.tok(i).like) res.tok(i) = cmp;
   };
   // HRec's LikeToWord: a model's best scaled way straight into a word end, for the word-end beam
   std::vector<double> wdlk(K, kLZero);
@@ -146,7 +343,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     double best = kLZero;
     for (const Link& l : net_.nodes[static_cast<std::size_t>(k)].links) {
       const Node& d = net_.nodes[static_cast<std::size_t>(l.to)];
-      double like = l.lm * o.lm_scale;
+      double like = scaled(l.lm);
       if (like <= best) continue;
       if (d.model < 0) {
         best = like;
@@ -163,69 +360,97 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     if (net_.nodes[k].model >= 0) wdlk[k] = to_word(static_cast<int>(k));
 
   double gen_thresh = kLSmall, word_thresh = kLSmall;
-  Token final_tok;
+  scratch.reset(final_set);
   auto activate = [&](int k) {
     if (active[static_cast<std::size_t>(k)]) return;
     active[static_cast<std::size_t>(k)] = 1;
     if (net_.nodes[static_cast<std::size_t>(k)].model >= 0) {
       const std::size_t n = set_.models[static_cast<std::size_t>(net_.nodes[static_cast<std::size_t>(k)].model)].states.size() + 1;
-      std::fill_n(tok.begin() + offset_[static_cast<std::size_t>(k)], n, Token{});
-      exit[static_cast<std::size_t>(k)] = Token{};
+      for (std::size_t i = 0; i < n; ++i) tok.reset(static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)]) + i);
+      exit.reset(static_cast<std::size_t>(k));
       models.push_back(k);
+    } else {
+      entry.reset(static_cast<std::size_t>(k));
+      word_ends.push_back(k);
     }
     max[static_cast<std::size_t>(k)] = kLZero;
   };
-  auto enter = [&](int k, const Token& t) {  // SetEntryState
+  auto enter = [&](int k, const Token& t, const Rel* r, int n) {  // SetEntryState
     activate(k);
-    Token& e = net_.nodes[static_cast<std::size_t>(k)].model >= 0 ? tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])]
-                                                                  : entry[static_cast<std::size_t>(k)];
-    if (t.like > e.like) e = t;
-    max[static_cast<std::size_t>(k)] = std::max(max[static_cast<std::size_t>(k)], e.like);
+    const bool model = net_.nodes[static_cast<std::size_t>(k)].model >= 0;
+    TokenSets& sets = model ? tok : entry;
+    const std::size_t i = model ? static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)]) : static_cast<std::size_t>(k);
+    merge(sets, i, t, r, n);
+    max[static_cast<std::size_t>(k)] = std::max(max[static_cast<std::size_t>(k)], sets.tok(i).like);
   };
-  auto propagate = [&](int k, Token t) {  // a token leaving node k along its arcs
+  // a token set leaving node k along its arcs (each relative token's language model too)
+  auto propagate = [&](int k, Token t, const Rel* r, int n) {
     if (!(t.like > gen_thresh)) return;
+    Rel* x = scratch.rel(moving);
     for (const Link& l : net_.nodes[static_cast<std::size_t>(k)].links) {
-      Token x = t;
-      x.like = t.like + l.lm * o.lm_scale;
-      x.lm = t.lm + l.lm;
-      if (x.like > gen_thresh) enter(l.to, x);
+      Token y = t;
+      y.like = t.like + scaled(l.lm);
+      y.lm = t.lm + l.lm;
+      for (int q = 0; q < n; ++q) x[q] = {r[q].like, r[q].lm + l.lm, r[q].path};
+      if (y.like > gen_thresh) enter(l.to, y, x, n);
     }
   };
   // the external pass: word ends record and pass on, tee models pass their entries through,
   // in the network's order; frame is the number of frames done
+  std::vector<Rel> out_rel(static_cast<std::size_t>(std::max(NR, 1)));
   auto external = [&](std::size_t frame) {
     for (int k : tr0_) {
       const Node& n = net_.nodes[static_cast<std::size_t>(k)];
       if (!active[static_cast<std::size_t>(k)]) continue;
       if (max[static_cast<std::size_t>(k)] < gen_thresh && n.model >= 0) continue;  // pruned with the models
       Token t;
+      const Rel* r = nullptr;
+      int count = 0;
       if (n.model < 0) {
-        t = entry[static_cast<std::size_t>(k)];
+        t = entry.tok(static_cast<std::size_t>(k));
         if (!(t.like > kLSmall)) continue;
+        r = entry.rel(static_cast<std::size_t>(k));
+        count = entry.count(static_cast<std::size_t>(k));
         if (n.pron) {
-          t.like += o.penalty + n.pron->log_prob() * o.pron_scale;
-          paths.push_back({k, frame, t.like, t.lm, t.path, t.align});
+          t.like += static_cast<double>(penalty);
+          t.like += static_cast<double>(static_cast<float>(n.pron->log_prob()) * pron_scale);
+          Path p{k, frame, t.like, t.lm, t.path, t.align};
+          p.alt = alternatives.size();
+          for (int q = 1; q < count; ++q) alternatives.push_back({p.like + static_cast<double>(r[q].like), r[q].lm, r[q].path});
+          p.alts = alternatives.size() - p.alt;
+          paths.push_back(p);
           t.path = static_cast<int>(paths.size()) - 1;
           t.lm = 0;
           t.align = -1;
+          if (NR > 0) {  // the word end's set: its own token alone
+            out_rel[0] = {0, 0, t.path};
+            r = out_rel.data();
+            count = 1;
+          }
         }
         if (t.like < word_thresh) continue;
-        if (n.ends && t.like > gen_thresh && t.like > final_tok.like) final_tok = t;
+        if (n.ends && t.like > gen_thresh) merge(scratch, final_set, t, r, count);
       } else {  // a tee model: its exit, or its entry straight through
         const Model& m = set_.models[static_cast<std::size_t>(n.model)];
         const std::size_t N = m.states.size() + 2;
-        Token through = tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])];
+        const std::size_t s0 = static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)]);
+        Token through = tok.tok(s0);
         through.like += log_a_[static_cast<std::size_t>(m.trans)][N - 1];
-        t = exit[static_cast<std::size_t>(k)];
-        if (through.like > t.like) t = through;
-        if (o.models && t.like > kLSmall) record(t, k, -1, frame, t.like - t.lm * o.lm_scale);
-        exit[static_cast<std::size_t>(k)] = t;
+        merge(exit, static_cast<std::size_t>(k), through, tok.rel(s0), tok.count(s0));
+        Token& e = exit.tok(static_cast<std::size_t>(k));
+        if (o.models && e.like > kLSmall) record(e, k, -1, frame, e.like - scaled(e.lm));
+        t = e;
+        r = exit.rel(static_cast<std::size_t>(k));
+        count = exit.count(static_cast<std::size_t>(k));
       }
-      propagate(k, t);
+      propagate(k, t, r, count);
     }
   };
 
-  for (int k : net_.starts) enter(k, Token{0.0, 0.0f, -1, -1});
+  for (int k : net_.starts) {
+    Rel start{0, 0, -1};
+    enter(k, Token{0.0, 0.0f, -1, -1}, &start, NR > 0 ? 1 : 0);
+  }
   external(0);
   double actives = 0;
   for (std::size_t t = 0; t < T; ++t) {
@@ -248,57 +473,80 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
       const Model& m = set_.models[static_cast<std::size_t>(n.model)];
       const int S = static_cast<int>(m.states.size()), N = S + 2;
       const std::vector<double>& la = log_a_[static_cast<std::size_t>(m.trans)];
-      Token* s = &tok[static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)])];  // s[0] HTK's state 1, s[i - 1] state i
-      Token fresh[64];
+      const std::size_t s = static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)]);  // s + 0 HTK's state 1, s + i - 1 state i
       double best = kLZero;
       for (int j = 2; j < N; ++j) {
-        Token r;
+        const std::size_t f = static_cast<std::size_t>(j - 2);  // the new state's place in scratch
         bool any = false;
         for (int i = 1; i < N; ++i) {  // the entry and every emitting state
           const double a = la[static_cast<std::size_t>((i - 1) * N + (j - 1))];
           if (!(a > kLSmall)) continue;
-          const double v = s[i - 1].like + a;
-          if (!any || v > r.like) r = s[i - 1], r.like = v, any = true;
+          const std::size_t from = s + static_cast<std::size_t>(i - 1);
+          const double v = tok.tok(from).like + a;
+          if (!any) {
+            scratch.copy(f, tok.tok(from), tok.rel(from), tok.count(from));
+            scratch.tok(f).like = v;
+            any = true;
+          } else if (NR == 0) {
+            if (v > scratch.tok(f).like) scratch.tok(f) = tok.tok(from), scratch.tok(f).like = v;
+          } else {
+            Token c = tok.tok(from);
+            c.like = v;
+            merge_sets(scratch, f, c, tok.rel(from), tok.count(from));
+          }
         }
+        Token& r = scratch.tok(f);
         if (any && r.like > gen_thresh) {
           const double outp = log_density(m.states[static_cast<std::size_t>(j - 2)], x);
           r.like += outp;
           best = std::max(best, r.like);
           if (o.states &&
               (r.align < 0 || aligns[static_cast<std::size_t>(r.align)].state != j || aligns[static_cast<std::size_t>(r.align)].node != k))
-            record(r, k, j, t, r.like - outp - r.lm * o.lm_scale);
+            record(r, k, j, t, r.like - outp - scaled(r.lm));
         } else {
-          r = Token{};
+          scratch.reset(f);
         }
-        fresh[j - 1] = r;
       }
-      s[0] = Token{};
-      for (int j = 2; j < N; ++j) s[j - 1] = fresh[j - 1];
+      tok.reset(s);
+      for (int j = 2; j < N; ++j) {
+        const std::size_t f = static_cast<std::size_t>(j - 2);
+        tok.copy(s + static_cast<std::size_t>(j - 1), scratch.tok(f), scratch.rel(f), scratch.count(f));
+      }
       max[static_cast<std::size_t>(k)] = best;
       gen_max = std::max(gen_max, best);
-      Token e;
       bool any = false;
       for (int i = 2; i < N; ++i) {
         const double a = la[static_cast<std::size_t>((i - 1) * N + (N - 1))];
         if (!(a > kLSmall)) continue;
-        const double v = s[i - 1].like + a;
-        if (!any || v > e.like) e = s[i - 1], e.like = v, any = true;
+        const std::size_t from = s + static_cast<std::size_t>(i - 1);
+        const double v = tok.tok(from).like + a;
+        if (!any) {
+          exit.copy(static_cast<std::size_t>(k), tok.tok(from), tok.rel(from), tok.count(from));
+          exit.tok(static_cast<std::size_t>(k)).like = v;
+          any = true;
+        } else if (NR == 0) {
+          if (v > exit.tok(static_cast<std::size_t>(k)).like)
+            exit.tok(static_cast<std::size_t>(k)) = tok.tok(from), exit.tok(static_cast<std::size_t>(k)).like = v;
+        } else {
+          Token c = tok.tok(from);
+          c.like = v;
+          merge_sets(exit, static_cast<std::size_t>(k), c, tok.rel(from), tok.count(from));
+        }
       }
-      if (!(e.like > kLSmall)) e = Token{};
-      if (o.models && !n.tee && e.like > kLSmall) record(e, k, -1, t + 1, e.like - e.lm * o.lm_scale);
-      exit[static_cast<std::size_t>(k)] = e;
+      Token& e = exit.tok(static_cast<std::size_t>(k));
+      if (!any || !(e.like > kLSmall)) exit.reset(static_cast<std::size_t>(k));
+      if (o.models && !n.tee && e.like > kLSmall) record(e, k, -1, t + 1, e.like - scaled(e.lm));
       if (e.like > kLSmall) word_max = std::max(word_max, e.like + wdlk[static_cast<std::size_t>(k)]);
     }
-    // word ends start the frame empty
-    for (int k : tr0_)
-      if (net_.nodes[static_cast<std::size_t>(k)].model < 0) {
-        entry[static_cast<std::size_t>(k)] = Token{};
-        active[static_cast<std::size_t>(k)] = 0;
-        max[static_cast<std::size_t>(k)] = kLZero;
-      }
-    word_thresh = std::max(word_max - word_beam, kLSmall);
-    gen_thresh = std::max(gen_max - gen_beam, kLSmall);
-    final_tok = Token{};
+    // word ends start the frame empty (they are made so again when they become active)
+    for (int k : word_ends) active[static_cast<std::size_t>(k)] = 0;
+    word_ends.clear();
+    // HRec keeps its thresholds in single precision
+    auto single = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+    word_thresh = std::max(single(word_max - word_beam), kLSmall);
+    gen_thresh = std::max(single(gen_max - gen_beam), kLSmall);
+    if (NR > 0) n_thresh = std::max(single(gen_max - gen_beam), kLSmall / 2);
+    scratch.reset(final_set);
     // pass 2: models below the beam dropped, the others' tokens out
     std::vector<int> kept;
     for (int k : models) {
@@ -310,12 +558,13 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     }
     models = std::move(kept);
     for (std::size_t q = 0, n = models.size(); q < n; ++q) {
-      const int k = models[q];
-      if (!net_.nodes[static_cast<std::size_t>(k)].tee) propagate(k, exit[static_cast<std::size_t>(k)]);
+      const std::size_t k = static_cast<std::size_t>(models[q]);
+      if (!net_.nodes[k].tee) propagate(static_cast<int>(k), exit.tok(k), exit.rel(k), exit.count(k));
     }
     external(t + 1);
     actives += static_cast<double>(models.size());
   }
+  const Token final_tok = scratch.tok(final_set);
   if (!(final_tok.like > kLSmall)) return std::nullopt;
   Recognition r;
   r.log_likelihood = final_tok.like;
@@ -329,7 +578,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
       return set_.models[static_cast<std::size_t>(net_.nodes[static_cast<std::size_t>(a.node)].model)].name;
     };
     std::size_t frame = p.frame;
-    double like = p.like - p.lm * o.lm_scale - o.penalty;
+    double like = p.like - scaled(p.lm) - static_cast<double>(penalty);
     const AlignRecord* pr = nullptr;  // the model exit waiting for its start
     for (int i = p.align; i >= 0; i = aligns[static_cast<std::size_t>(i)].prev) {
       const AlignRecord& a = aligns[static_cast<std::size_t>(i)];
@@ -362,13 +611,18 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     w.output = n.pron->output;
     w.start = before ? before->frame : 0;
     w.end = p->frame;
-    w.score = p->like - (before ? before->like : 0.0);
+    // as HVite scores a word: its lattice arc's total (LArcTotLike), the acoustic part kept in a float
+    const float pr = static_cast<float>(n.pron->log_prob());
+    float ac = static_cast<float>(p->like - (before ? before->like : 0.0) - scaled(p->lm) - static_cast<double>(penalty));
+    ac -= pr * pron_scale;
+    w.score = static_cast<double>(ac * 1.0f + p->lm * lm_scale + pr * pron_scale) + static_cast<double>(penalty);
     w.lm = p->lm * o.lm_scale + o.penalty;
     if (p->align >= 0) w.segments = segments_of(*p, before);
     r.words.push_back(std::move(w));
     before = p;
   }
   r.lm += final_tok.lm;
+  if (NR > 0) r.lattice = lattice_of(net_.nodes, paths, alternatives, final_tok, scratch.rel(final_set), scratch.count(final_set), T, o);
   return r;
 }
 

@@ -61,6 +61,7 @@ class Builder {
     Node n;
     n.word = net_.nodes[i];
     n.pron = pron;
+    if (pron) n.pron_number = static_cast<int>(pron - prons_of(i).data()) + 1;
     n.ends = !has_out_[i];
     return n;
   }

@@ -22,6 +22,7 @@
 #include "glossa/hmm/phone_contexts.h"
 #include "glossa/hmm/recognition_network.h"
 #include "glossa/hmm/training_data.h"
+#include "glossa/hmm/word_lattice.h"
 #include "glossa/hmm/word_network.h"
 #include "glossa/io/htk_param.h"
 
@@ -37,6 +38,7 @@ struct RecogniserOptions {
   double pron_scale = 1;                // -r: pronunciation probability scale
   bool states = false;                  // -f: keep each word's state alignment
   bool models = false;                  // -m: keep each word's model alignment
+  int tokens = 0;                       // -n: tokens per state, one per word history (N-best; 0 or 1: one)
 };
 
 // A stretch of a recognised word's alignment (HRec's LAlign): one emitting state of a model
@@ -58,11 +60,12 @@ struct RecognisedWord {
 };
 
 struct Recognition {
-  std::vector<RecognisedWord> words;  // every word of the best path, the null-output ones too
-  double log_likelihood = 0;          // the best token's
-  double lm = 0;                      // of it, the language model's (unscaled)
-  double active = 0;                  // models active per frame, on average
-  double beam = 0;                    // the beam that reached the end
+  std::vector<RecognisedWord> words;   // every word of the best path, the null-output ones too
+  double log_likelihood = 0;           // the best token's
+  double lm = 0;                       // of it, the language model's (unscaled)
+  double active = 0;                   // models active per frame, on average
+  double beam = 0;                     // the beam that reached the end
+  std::optional<WordLattice> lattice;  // with tokens > 1: the lattice of the word ends the tokens passed
 };
 
 class Recogniser {
@@ -86,10 +89,10 @@ class Recogniser {
 
   const ModelSet& set_;
   RecognitionNetwork net_;
-  std::vector<int> tr0_;                         // word ends and tee models, in an order that follows their arcs
-  std::vector<int> offset_;                      // a model node's first token slot
-  std::vector<std::vector<double>> log_a_;       // each model's transitions, log
-  std::vector<double> gconst_, mean_, inv_var_;  // each state's Gaussian: gConst, and vecsize means and 1/variances
+  std::vector<int> tr0_;                        // word ends and tee models, in an order that follows their arcs
+  std::vector<int> offset_;                     // a model node's first token slot
+  std::vector<std::vector<double>> log_a_;      // each model's transitions, log
+  std::vector<float> gconst_, mean_, inv_var_;  // each state's Gaussian: gConst, and vecsize means and 1/variances
 };
 
 }  // namespace glossa::hmm

@@ -33,6 +33,7 @@ struct RecognitionNetwork {
     int model = -1;  // an HMM's model index, or -1: a word end
     bool tee = false;
     const Pronunciation* pron = nullptr;  // a word end's (nullptr: a null node)
+    int pron_number = 1;                  // its place among the word's pronunciations, from 1
     std::string word;
     std::vector<Link> links;
     bool ends = false;  // a word end of the network's end node
