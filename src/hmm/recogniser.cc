@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 
 #include "glossa/util/error.h"
@@ -36,7 +37,7 @@ struct Path {
   float lm;
   int prev;
   int align;  // the records of the word it ends (HRec's path->align)
-  std::size_t alt = 0, alts = 0;
+  std::uint32_t alt = 0, alts = 0;
 };
 struct Alternative {
   double like;
@@ -89,10 +90,10 @@ struct AlignRecord {
 WordLattice lattice_of(const std::vector<Recogniser::Node>& nodes, std::vector<Path>& paths, std::vector<Alternative>& alternatives,
                        const Token& final_tok, const Rel* final_rel, int final_n, std::size_t T, const RecogniserOptions& o) {
   Path end{-1, T, final_tok.like, final_tok.lm, final_tok.path, -1};
-  end.alt = alternatives.size();
+  end.alt = static_cast<std::uint32_t>(alternatives.size());
   for (int q = 1; q < final_n; ++q)
     alternatives.push_back({final_tok.like + static_cast<double>(final_rel[q].like), final_rel[q].lm, final_rel[q].path});
-  end.alts = alternatives.size() - end.alt;
+  end.alts = static_cast<std::uint32_t>(alternatives.size() - end.alt);
   paths.push_back(end);
   const int last = static_cast<int>(paths.size()) - 1;
   // numbered in HRec's order (MarkPaths: depth first, a record before those it came from)
@@ -105,7 +106,7 @@ WordLattice lattice_of(const std::vector<Recogniser::Node>& nodes, std::vector<P
     if (node_of[static_cast<std::size_t>(p)] >= 0) continue;
     node_of[static_cast<std::size_t>(p)] = nn++;
     const Path& x = paths[static_cast<std::size_t>(p)];
-    for (std::size_t a = x.alt + x.alts; a-- > x.alt;)
+    for (std::size_t a = x.alt + std::size_t{x.alts}; a-- > x.alt;)
       if (alternatives[a].prev >= 0) stack.push_back(alternatives[a].prev);
     if (x.prev >= 0) stack.push_back(x.prev);
   }
@@ -415,9 +416,9 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
           t.like += static_cast<double>(penalty);
           t.like += static_cast<double>(static_cast<float>(n.pron->log_prob()) * pron_scale);
           Path p{k, frame, t.like, t.lm, t.path, t.align};
-          p.alt = alternatives.size();
+          p.alt = static_cast<std::uint32_t>(alternatives.size());
           for (int q = 1; q < count; ++q) alternatives.push_back({p.like + static_cast<double>(r[q].like), r[q].lm, r[q].path});
-          p.alts = alternatives.size() - p.alt;
+          p.alts = static_cast<std::uint32_t>(alternatives.size() - p.alt);
           paths.push_back(p);
           t.path = static_cast<int>(paths.size()) - 1;
           t.lm = 0;
