@@ -15,6 +15,7 @@ setup_file() {
 @test "every stage runs and logs: corpus, features, mono, tri, acoustic, alignment, generation, animation" {
   for l in corpus feats.train feats.test mono.init mono.rest1 tri.clone tri.cluster tri.tied1 am.mfcc am.align \
            am.syllables am.recognise.1 am.realign.1 am.syllable.accuracy am.phone.accuracy gen.tri.recognised.durations gen.tri.recognised.joint \
+           am.phoneloop am.recognise.phones.1 am.phoneloop.accuracy gen.mono.phoneloop.durations gen.tri.phoneloop.joint \
            mono.durations tri.durations tri.durations.cluster mono.joint tri.joint gen.mono.aligned.durations \
            gen.tri.true.proportional gen.tri.aligned.joint evaluate; do
     [ -s "$E/log/$l.log" ] || [ -e "$E/log/$l.log" ] || fail "no log for step $l"
@@ -26,15 +27,19 @@ setup_file() {
 
 @test "Table 1 is printed and saved: 7 rows per system, RMS in mm, the paper's numbers, the synthetic statement" {
   grep -q "^| T1x |" "$BATS_FILE_TMPDIR/out"
-  [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 35 ]  # aligned, true, conditioned on the speech, speech alone, from text
+  [ "$(grep -c '^| [TA][0-9a-z]* |' "$E/results.md")" -eq 42 ]  # aligned, true, conditioned on the speech, speech alone (2), from text
   grep -q "SYNTHETIC" "$E/results.md"
   grep -q "| Average | .* | .* | 2.58 | 2.06 |" "$E/results.md"
-  # 2 systems x (2 durations x 2 splits + aligned conditioned on the speech + speech alone, with and
-  # without conditioning + from text) x 7
-  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 112 ]
+  # 2 systems x (2 durations x 2 splits + aligned conditioned on the speech + speech alone by the
+  # syllable loop and by the phone loop, each with and without conditioning + from text) x 7
+  [ "$(awk -F'\t' 'NR > 1' "$E/results.tsv" | wc -l)" -eq 140 ]
   # the speech alone: the recognised syllables' and phones' accuracies, as hmmscore gives them
   grep -Eq 'Recognised$' "$E/results.md" && grep -Eq '^syllables: [0-9.]+% correct, -?[0-9.]+% accurate \(silences aside\); phones, aligned: [0-9.]+% correct' "$E/results.md"
   grep -q '^| channel | mono: aligned | mono: speech alone |' "$E/results.md"
+  # and by the phone loop, its accuracy beside it
+  grep -q '^| channel | mono: syllable loop | mono: phone loop |' "$E/results.md"
+  grep -Eq 'Recognised phones: [0-9.]+% correct, -?[0-9.]+% accurate' "$E/results.md"
+  grep -q '^WORD: %Corr=' "$E/log/am.phoneloop.accuracy.log"
   # every RMS finite and plausible (a tongue sensor predicted within 10 mm), correlations in [-1, 1]
   awk -F'\t' 'NR > 1 && !($4 > 0 && $4 < 10 && $5 >= -1 && $5 <= 1) { print; bad = 1 } END { exit bad }' "$E/results.tsv"
 }

@@ -14,8 +14,8 @@
 #      state-duration models per triphone, clustered by trees of their own
 #   4  acoustic models on wav2feat MFCCs, forced alignment of the test speech (hmmalign); the
 #      speech alone: its syllables recognised (hmmdecode, a syllable loop and bigram) and then
-#      aligned, with their accuracies (hmmscore); the acoustic side of joint acoustic-articulatory
-#      Gaussians per state (hmmjoint)
+#      aligned, and its phones recognised (a phone loop and bigram), with their accuracies
+#      (hmmscore); the acoustic side of joint acoustic-articulatory Gaussians per state (hmmjoint)
 #   5  generation (mlpg) for the test sentences, phone durations from the alignment and, to
 #      compare, from the true labels and from the speech alone, with monophones and triphones;
 #      each phone's frames shared among its states by the duration models and, to compare, in
@@ -234,6 +234,19 @@ if in_stage 4; then
   # (the prompts' pauses are no syllables: silences are left out of the syllables' score)
   step am.syllable.accuracy hmmscore -e '???' sil -I "$d/syllables/test.mlf" "$d/syllables/words" "$d/recognised.syl.mlf"
   step am.phone.accuracy hmmscore -I "$d/test.mlf" "$exp/phones" "$d/recognised.mlf"
+  # and with no lexicon: a loop of the phones weighted by a phone bigram of the training labels
+  # (HLStats -b, HBuild -n); the recognised phones and their times are the durations themselves
+  loop=$d/phoneloop
+  mkdir -p "$loop"
+  { cat "$exp/phones"; echo '!ENTER'; echo '!EXIT'; } > "$loop/wordlist"
+  { awk '{ print $1, $1 }' "$exp/phones"; echo '!ENTER []'; echo '!EXIT []'; } > "$loop/dict"
+  step am.phoneloop bash -c "lab2bigram -b '$loop/bigram' '$exp/phones' '$d/train.mlf' && bigram2net -n '$loop/bigram' '$loop/wordlist' '$loop/bgnet'"
+  n=$(parts "$nj" "$d/test.scp" "$d/test.scp")
+  jobstep am.recognise.phones "$n" "$exp/log/am.recognise.phones.JOB.log" hmmdecode -A -T 1 -H "$d/final/hmmdefs" -S "$d/test.scp.JOB" \
+    -w "$loop/bgnet" -s 5 -p -10 -t 200 -l '*' -y lab -i "$d/recognised.phones.JOB.mlf" "$loop/dict" "$exp/phones"
+  { echo '#!MLF!#'; for j in $(seq "$n"); do tail -n +2 "$d/recognised.phones.$j.mlf"; done; } > "$d/recognised.phones.mlf"
+  rm -f "$d"/recognised.phones.[0-9]*.mlf "$d"/test.scp.[0-9]*
+  step am.phoneloop.accuracy hmmscore -I "$d/test.mlf" "$exp/phones" "$d/recognised.phones.mlf"
   # the acoustic side of joint Gaussians: each training frame's MFCCs along the articulatory
   # models' occupancies (the same utterances, in the same order as the features)
   awk -v d="$d/mfc" '{ f = $0; sub(/.*\//, "", f); sub(/\.[^.]*$/, "", f); print d "/" f ".mfc" }' "$train_scp" > "$d/joint.scp"
@@ -252,10 +265,12 @@ if in_stage 5; then
     awk -v d='$exp/gen/labels/aligned' '/^\"/ { f = \$0; gsub(/\"|.*\\//, \"\", f); f = d \"/\" f; next }
                                         /^#!MLF|^\\.\$/ { next } { print > f }' '$exp/am/aligned.mlf'
     for id in \$(cat '$corpus/test.list'); do lab2htk '$corpus/lab/'\$id.lab '$exp/gen/labels/true/'\$id.lab || exit 1; done"
-  # and from the speech alone: the alignment of the recognised syllables
-  mkdir -p "$exp/gen/labels/recognised"
+  # and from the speech alone: the alignment of the recognised syllables, and the phone loop's phones
+  mkdir -p "$exp/gen/labels/recognised" "$exp/gen/labels/phoneloop"
   step gen.labels.recognised awk -v d="$exp/gen/labels/recognised" '/^"/ { f = $0; gsub(/"|.*\//, "", f); f = d "/" f; next }
                                         /^#!MLF|^\.$/ { next } { print > f }' "$exp/am/recognised.mlf"
+  step gen.labels.phoneloop awk -v d="$exp/gen/labels/phoneloop" '/^"/ { f = $0; gsub(/"|.*\//, "", f); f = d "/" f; next }
+                                        /^#!MLF|^\.$/ { next } { print > f }' "$exp/am/recognised.phones.mlf"
   for sys in mono tri; do
     hmm_opts=(-H "$exp/$sys/final/hmmdefs")
     durs=(--dur-mmf "$exp/$sys/dur/durations.mmf")
@@ -263,10 +278,10 @@ if in_stage 5; then
       hmm_opts+=(--triphones --tree "$exp/tri/trees" --list "$exp/tri/tiedlist")
       durs=(--dur-mmf "$exp/tri/dur/tied/durations.mmf" --dur-tree "$exp/tri/dur/trees" --dur-list "$exp/tri/dur/tiedlist")
     fi
-    for dur in aligned true recognised; do
+    for dur in aligned true recognised phoneloop; do
       # gen/SYS.DUR: states by the duration models (the default); gen/SYS.DUR.prop: in proportion
       for split in durations proportional; do
-        [ "$dur" = recognised ] && [ "$split" = proportional ] && continue
+        case $dur in recognised|phoneloop) [ "$split" = proportional ] && continue ;; esac
         out=$exp/gen/$sys.$dur
         [ "$split" = proportional ] && out=$out.prop
         mkdir -p "$out"
@@ -279,7 +294,7 @@ if in_stage 5; then
       done
     done
     # gen/SYS.DUR.joint: aligned (or recognised) durations, each frame's Gaussian conditioned on its MFCCs
-    for dur in aligned recognised; do
+    for dur in aligned recognised phoneloop; do
       out=$exp/gen/$sys.$dur.joint
       mkdir -p "$out"
       n=$(parts "$nj" "$corpus/test.list" "$out/test.list")

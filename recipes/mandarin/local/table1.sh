@@ -5,7 +5,7 @@
 # from the true labels; each phone's frames shared among its states by the state-duration
 # models and, to compare, in proportion; and each state's Gaussian conditioned on the test
 # speech's MFCCs (joint acoustic-articulatory states); from the speech alone, the recognised
-# syllables aligned; and from the text alone, durations predicted. Writes EXP/results.tsv,
+# syllables aligned, and the phones of a phone loop; and from the text alone, durations predicted. Writes EXP/results.tsv,
 # EXP/durations.tsv and EXP/results.md.
 #
 #   recipes/mandarin/local/table1.sh --corpus DIR --exp DIR
@@ -17,10 +17,10 @@ corpus="" exp=""
 ids=$(cat "$corpus/test.list")
 {
   printf 'system\tdurations\tchannel\trms_mm\tcorrelation\tframes\tsplit\n'
-  for sys in mono tri; do for dur in aligned true text recognised; do for split in durations proportional joint; do
+  for sys in mono tri; do for dur in aligned true text recognised phoneloop; do for split in durations proportional joint; do
     gen=$exp/gen/$sys.$dur
     [ "$dur" = text ] && [ "$split" != durations ] && continue
-    [ "$dur" = recognised ] && [ "$split" = proportional ] && continue
+    case $dur in recognised|phoneloop) [ "$split" = proportional ] && continue ;; esac
     [ "$split" = proportional ] && gen=$gen.prop
     if [ "$split" = joint ]; then [ "$dur" = true ] && continue; [ "$dur" = text ] && continue; gen=$gen.joint; fi
     SYS=$sys DUR=$dur SPLIT=$split perl -e '
@@ -63,8 +63,10 @@ fi
 accuracy() { sed -n 's/^WORD: %Corr=\([0-9.]*\), Acc=\([-0-9.]*\) .*/\1 \2/p' "$exp/log/am.$1.accuracy.log" 2> /dev/null || true; }
 read -r syl_corr syl_acc < <(accuracy syllable; echo)
 read -r phone_corr phone_acc < <(accuracy phone; echo)
+read -r loop_corr loop_acc < <(accuracy phoneloop; echo)
 awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v ntrain="$(wc -l < "$corpus/train.list")" \
-  -v syl="${syl_corr:-?}% correct, ${syl_acc:-?}% accurate" -v phone="${phone_corr:-?}% correct, ${phone_acc:-?}% accurate" '
+  -v syl="${syl_corr:-?}% correct, ${syl_acc:-?}% accurate" -v phone="${phone_corr:-?}% correct, ${phone_acc:-?}% accurate" \
+  -v loop="${loop_corr:-?}% correct, ${loop_acc:-?}% accurate" '
   FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "durations" { rms[$1, $2, $3] = $4; cor[$1, $2, $3] = $5; if ($2 == "aligned") frames = $6 }
   FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "proportional" { prop[$1, $2, $3] = $4 }
   FILENAME ~ /results.tsv$/ && FNR > 1 && $7 == "joint" { joint[$1, $2, $3] = $4; jcor[$1, $2, $3] = $5 }
@@ -126,6 +128,15 @@ awk -F'\t' -v corpus="$synthetic" -v ntest="$(wc -l < "$corpus/test.list")" -v n
     print "| channel | mono: aligned | mono: speech alone | mono: speech alone + acoustics | tri: aligned | tri: speech alone | tri: speech alone + acoustics | corr. tri: speech alone |"
     print "|---|---|---|---|---|---|---|---|"
     for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "aligned", ch[i]], rms["mono", "recognised", ch[i]], joint["mono", "recognised", ch[i]], rms["tri", "aligned", ch[i]], rms["tri", "recognised", ch[i]], joint["tri", "recognised", ch[i]], cor["tri", "recognised", ch[i]]
+    print ""
+    print "From the speech alone with no lexicon either: a loop of the phones, weighted by a phone bigram"
+    print "of the training labels (hmmdecode on lab2bigram + bigram2net, HLStats -b + HBuild -n); the"
+    print "recognised phones and their times are the durations. Recognised phones: " loop " (hmmscore"
+    print "against the true labels). RMS (mm):"
+    print ""
+    print "| channel | mono: syllable loop | mono: phone loop | mono: phone loop + acoustics | tri: syllable loop | tri: phone loop | tri: phone loop + acoustics | corr. tri: phone loop |"
+    print "|---|---|---|---|---|---|---|---|"
+    for (i = 1; i <= 7; i++) printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", ch[i], rms["mono", "recognised", ch[i]], rms["mono", "phoneloop", ch[i]], joint["mono", "phoneloop", ch[i]], rms["tri", "recognised", ch[i]], rms["tri", "phoneloop", ch[i]], joint["tri", "phoneloop", ch[i]], cor["tri", "phoneloop", ch[i]]
     print ""
     print "From text alone: no speech, the prompt'"'"'s pinyin through the lexicon, every state'"'"'s duration"
     print "predicted by the duration models (mlpg --pinyin; clustered duration trees for triphones). To"
