@@ -127,6 +127,12 @@ same_lines_as_hvite() {  # OURS HVITE.gz
   run --separate-stderr hmmdecode -l '*' -H hmmdefs -S one.scp -i "$T/wide.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 1 100 1000 "$REC/dict" monolist
   assert_success
   grep -q '^"\*/utt001.rec"$' "$T/wide.mlf"
+  # as HVite, -t takes the numbers after it (1 or 3): a feature file after the lists is no beam
+  hmmdecode -l '*' -H hmmdefs -i "$T/given.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 1 100 1000 "$REC/dict" monolist feat/utt001.htk 2> /dev/null
+  cmp "$T/wide.mlf" "$T/given.mlf"
+  hmmdecode -l '*' -H hmmdefs -i "$T/given.mlf" -w "$REC/bgnet" -p -10 -s 5 -t 150 "$REC/dict" monolist feat/utt001.htk 2> /dev/null
+  run hmmdecode -l '*' -H hmmdefs -i "$T/given.mlf" -w "$REC/bgnet" -t 1 2 "$REC/dict" monolist feat/utt001.htk
+  assert_failure 2
 }
 
 @test "bad input: a loop of null nodes, a word the dictionary lacks, an empty network; one line, nothing written" {
