@@ -117,6 +117,25 @@ same_lines_as_hvite() {  # OURS HVITE.gz
   assert_failure 2
 }
 
+@test "a ten-minute utterance: the records no token leads back to are dropped, so memory stays small" {
+  recognition_folder
+  # the 40 utterances five times over as one file (613 s), on a loop of the phones and silences
+  /usr/bin/python3 -c '
+import struct, sys
+frames, body = 0, b""
+for f in [l.strip() for l in open("test40.scp")] * 5:
+    b = open(f, "rb").read(); n, p, size, kind = struct.unpack(">iihh", b[:12]); frames += n; body += b[12:]
+open(sys.argv[1], "wb").write(struct.pack(">iihh", frames, p, size, kind) + body)' "$T/long.htk"
+  { printf '$phone = '; grep -v '^sil$' monolist | paste -sd'|' | sed 's/|/ | /g'; printf ';\n( sil < $phone | sil > sil )\n'; } > "$T/loop.gram"
+  gram2net "$T/loop.gram" "$T/loop.net"
+  /usr/bin/time -f %M -o "$T/kb" hmmdecode -f -m -l '*' -H hmmdefs -i "$T/long.fm.mlf" -w "$T/loop.net" -p -10 -s 5 -t 150 "$REC/dict" monolist "$T/long.htk" 2> /dev/null
+  hmmdecode -l '*' -H hmmdefs -i "$T/long.mlf" -w "$T/loop.net" -p -10 -s 5 -t 150 "$REC/dict" monolist "$T/long.htk" 2> /dev/null
+  # every record kept would take over a gigabyte; the words with and without alignments agree
+  [ "$(cat "$T/kb")" -lt 200000 ] || fail "peak $(cat "$T/kb") kB"
+  [ "$(grep -c "^[0-9]" "$T/long.mlf")" -gt 4000 ]
+  diff <(awk 'NF >= 3 && /^[0-9]/ { print $3 }' "$T/long.mlf") <(awk '/^[0-9]/ && NF >= 6 { print $(NF - 1) }' "$T/long.fm.mlf")
+}
+
 @test "-t f i l: a beam too narrow for any token to reach the end is widened; without i l it is an error" {
   recognition_folder
   head -1 test40.scp > one.scp

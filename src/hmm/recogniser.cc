@@ -448,6 +448,78 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     }
   };
 
+  // HRec's CollectPaths: between frames, the records no live token leads back to are dropped
+  // (a long utterance would otherwise keep every word end of every frame). The live tokens are
+  // the active models' states and exits; the word ends' entries are spent by then.
+  std::size_t collect_at = std::size_t{1} << 16;
+  auto for_each_live = [&](auto&& fn) {
+    for (int k : models) {
+      const std::size_t s = static_cast<std::size_t>(offset_[static_cast<std::size_t>(k)]);
+      const std::size_t n = set_.models[static_cast<std::size_t>(net_.nodes[static_cast<std::size_t>(k)].model)].states.size() + 1;
+      for (std::size_t i = s; i < s + n; ++i) fn(tok.tok(i), tok.rel(i), tok.count(i));
+      fn(exit.tok(static_cast<std::size_t>(k)), exit.rel(static_cast<std::size_t>(k)), exit.count(static_cast<std::size_t>(k)));
+    }
+  };
+  auto collect = [&] {
+    std::vector<char> keep(paths.size(), 0), keep_align(aligns.size(), 0);
+    std::vector<int> stack;
+    auto mark_aligns = [&](int a) {
+      for (; a >= 0 && !keep_align[static_cast<std::size_t>(a)]; a = aligns[static_cast<std::size_t>(a)].prev)
+        keep_align[static_cast<std::size_t>(a)] = 1;
+    };
+    for_each_live([&](Token& t, Rel* r, int n) {
+      if (t.path >= 0) stack.push_back(t.path);
+      for (int q = 0; q < n; ++q)
+        if (r[q].path >= 0) stack.push_back(r[q].path);
+      mark_aligns(t.align);
+    });
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      if (keep[static_cast<std::size_t>(p)]) continue;
+      keep[static_cast<std::size_t>(p)] = 1;
+      const Path& x = paths[static_cast<std::size_t>(p)];
+      if (x.prev >= 0) stack.push_back(x.prev);
+      for (std::size_t a = x.alt; a < x.alt + x.alts; ++a)
+        if (alternatives[a].prev >= 0) stack.push_back(alternatives[a].prev);
+      mark_aligns(x.align);
+    }
+    // the kept ones to the front, in their order, and every reference renumbered
+    std::vector<int> to(paths.size(), -1), to_align(aligns.size(), -1);
+    std::size_t np = 0, na = 0, nalt = 0;
+    for (std::size_t a = 0; a < aligns.size(); ++a)
+      if (keep_align[a]) {
+        to_align[a] = static_cast<int>(na);
+        aligns[na++] = aligns[a];
+      }
+    aligns.resize(na);
+    auto align_of = [&](int a) { return a >= 0 ? to_align[static_cast<std::size_t>(a)] : -1; };
+    for (AlignRecord& a : aligns) a.prev = align_of(a.prev);
+    for (std::size_t p = 0; p < paths.size(); ++p)
+      if (keep[p]) to[p] = static_cast<int>(np++);
+    auto path_of = [&](int p) { return p >= 0 ? to[static_cast<std::size_t>(p)] : -1; };
+    std::vector<Alternative> kept_alternatives;
+    for (std::size_t p = 0, q = 0; p < paths.size(); ++p) {
+      if (!keep[p]) continue;
+      Path x = paths[p];
+      const std::size_t from = x.alt;
+      x.alt = static_cast<std::uint32_t>(nalt);
+      for (std::size_t a = from; a < from + x.alts; ++a, ++nalt)
+        kept_alternatives.push_back({alternatives[a].like, alternatives[a].lm, path_of(alternatives[a].prev)});
+      x.prev = path_of(x.prev);
+      x.align = align_of(x.align);
+      paths[q++] = x;
+    }
+    paths.resize(np);
+    alternatives.swap(kept_alternatives);
+    for_each_live([&](Token& t, Rel* r, int n) {
+      t.path = path_of(t.path);
+      t.align = align_of(t.align);
+      for (int q = 0; q < n; ++q) r[q].path = path_of(r[q].path);
+    });
+    collect_at = std::max(std::size_t{1} << 16, 2 * (paths.size() + aligns.size()));
+  };
+
   for (int k : net_.starts) {
     Rel start{0, 0, -1};
     enter(k, Token{0.0, 0.0f, -1, -1}, &start, NR > 0 ? 1 : 0);
@@ -564,6 +636,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     }
     external(t + 1);
     actives += static_cast<double>(models.size());
+    if (t + 1 < T && paths.size() + aligns.size() > collect_at) collect();
   }
   const Token final_tok = scratch.tok(final_set);
   if (!(final_tok.like > kLSmall)) return std::nullopt;
