@@ -130,8 +130,9 @@ open(sys.argv[1], "wb").write(struct.pack(">iihh", frames, p, size, kind) + body
   gram2net "$T/loop.gram" "$T/loop.net"
   /usr/bin/time -f %M -o "$T/kb" hmmdecode -f -m -l '*' -H hmmdefs -i "$T/long.fm.mlf" -w "$T/loop.net" -p -10 -s 5 -t 150 "$REC/dict" monolist "$T/long.htk" 2> /dev/null
   hmmdecode -l '*' -H hmmdefs -i "$T/long.mlf" -w "$T/loop.net" -p -10 -s 5 -t 150 "$REC/dict" monolist "$T/long.htk" 2> /dev/null
-  # every record kept would take over a gigabyte; the words with and without alignments agree
-  [ "$(cat "$T/kb")" -lt 200000 ] || fail "peak $(cat "$T/kb") kB"
+  # every record kept would take over a gigabyte (22 MB without them; a sanitizer's build keeps
+  # more of its own); the words with and without alignments agree
+  [ "$(cat "$T/kb")" -lt 800000 ] || fail "peak $(cat "$T/kb") kB"
   [ "$(grep -c "^[0-9]" "$T/long.mlf")" -gt 4000 ]
   diff <(awk 'NF >= 3 && /^[0-9]/ { print $3 }' "$T/long.mlf") <(awk '/^[0-9]/ && NF >= 6 { print $(NF - 1) }' "$T/long.fm.mlf")
 }
