@@ -146,6 +146,12 @@ setup_file() {
   grep -q "recognised: " "$T/alone.err"
   [ -s "$T/alone/hello.syllables" ] && [ -s "$T/alone/hello.f32" ]
   [ "$(ls "$T/alone/anim/frames" | wc -l)" -gt 10 ]
+  # or with no lexicon: the phones of the run's phone loop, their times the durations
+  "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" --loop phones "$T/hello.wav" "$T/phones" 2> "$T/phones.err"
+  grep -q "recognised phones: " "$T/phones.err"
+  [ -s "$T/phones/hello.phones" ] && [ -s "$T/phones/hello.f32" ] && [ -s "$T/phones/hello.lab" ]
+  run "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" --loop words "$T/hello.wav" "$T/words"
+  assert_failure 2
   # 22.05 kHz speech for 16 kHz models: refused without --resample
   perl -e 'print "RIFF", pack("V", 36 + 44100), "WAVEfmt ", pack("VvvVVvv", 16, 1, 1, 22050, 44100, 2, 16), "data", pack("V", 44100), pack("s*", map { int(3000 * sin($_ / 7)) } 1 .. 22050)' > "$T/fast.wav"
   run --separate-stderr "$GLOSSA_SOURCE/recipes/mandarin/local/speech2tongue.sh" --exp "$E" "$T/fast.wav" "ni3 hao3 ." "$T/out2"
