@@ -360,6 +360,15 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   for (std::size_t k = 0; k < K; ++k)
     if (net_.nodes[k].model >= 0) wdlk[k] = to_word(static_cast<int>(k));
 
+  // each state's output probability once a frame, however many models share it (HRec's PreComp)
+  std::vector<double> outputs(set_.states.size());
+  std::vector<std::size_t> output_frame(set_.states.size(), static_cast<std::size_t>(-1));
+  auto output = [&](int state, std::size_t frame, const float* x) {
+    const std::size_t q = static_cast<std::size_t>(state);
+    if (output_frame[q] != frame) outputs[q] = log_density(state, x), output_frame[q] = frame;
+    return outputs[q];
+  };
+
   double gen_thresh = kLSmall, word_thresh = kLSmall;
   scratch.reset(final_set);
   auto activate = [&](int k) {
@@ -570,7 +579,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
         }
         Token& r = scratch.tok(f);
         if (any && r.like > gen_thresh) {
-          const double outp = log_density(m.states[static_cast<std::size_t>(j - 2)], x);
+          const double outp = output(m.states[static_cast<std::size_t>(j - 2)], t, x);
           r.like += outp;
           best = std::max(best, r.like);
           if (o.states &&
