@@ -194,6 +194,10 @@ H0="$BATS_FILE_TMPDIR/hmm0/hmmdefs"
   assert_failure 2
   run hmmrest -H "$H0" -M "$T/u" -u xyz -S s list
   assert_failure 2
+  # -t takes the numbers after it, as HERest does: the list and a file after it are no beam
+  run --separate-stderr hmmrest -H "$H0" -M "$T/u" -S s -t 250 list acc
+  assert_failure 2
+  [[ "$stderr" == *"accumulator files go with -p 0"* ]]
 }
 
 # HERest's own MMFs (../shared/data/htk-written) on the corpus they were trained on (its first utterances).

@@ -10,6 +10,7 @@
 //
 // Example:
 //   hmmdecode -H hmmdefs -S test.scp -i rec.mlf -w bgnet -p -10 -s 5 -t 150 dict monolist
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -34,7 +35,7 @@ using namespace glossa::hmm;
 
 struct Options {
   std::vector<std::string> mmfs, configs, feats, nbest;
-  std::string beam;  // -t f or f,i,l
+  std::vector<double> beam;
   std::string dict, hmmlist, script, net, out_mlf, out_dir, out_ext = "rec", output, lattice_ext;
   hmm::RecogniserOptions rec;
   bool echo = false;
@@ -53,14 +54,9 @@ int run(Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
   if (o.net.empty()) throw CLI::ValidationError("-w", "give the word network (-w NET)");
   if (!o.beam.empty()) {
-    std::vector<double> v;
-    std::size_t given = 0;
-    for (std::size_t at = 0; at <= o.beam.size(); ++given) {  // f, or f,i,l as joined_beam hands them on
-      const std::size_t comma = std::min(o.beam.find(',', at), o.beam.size());
-      if (auto x = parse_double(std::string_view(o.beam).substr(at, comma - at)); x && *x >= 0) v.push_back(*x);
-      at = comma + 1;
-    }
-    if ((v.size() != 1 && v.size() != 3) || v.size() != given) throw CLI::ValidationError("-t", "-t f or -t f i l: non-negative numbers");
+    const std::vector<double>& v = o.beam;
+    if ((v.size() != 1 && v.size() != 3) || *std::min_element(v.begin(), v.end()) < 0)
+      throw CLI::ValidationError("-t", "-t f or -t f i l: non-negative numbers");
     o.rec.beam = v[0];
     if (v.size() == 3) o.rec.beam_inc = v[1], o.rec.beam_limit = v[2];
   }
@@ -173,27 +169,7 @@ int run(Options& o, int argc, char** argv) {
 
 }  // namespace
 
-// HVite's -t f [i l]: the values are the numbers that follow it, 1 or 3 (so a feature file after
-// -t f is not taken for i); they are handed on as one "f,i,l"
-std::vector<std::string> joined_beam(int argc, char** argv) {
-  std::vector<std::string> args(argv, argv + argc);
-  for (std::size_t k = 1; k + 1 < args.size(); ++k) {
-    if (args[k] != "-t") continue;
-    std::size_t n = 0;
-    while (n < 3 && k + 1 + n < args.size() && parse_double(args[k + 1 + n])) ++n;
-    for (std::size_t j = 1; j < n; ++j) args[k + 1] += "," + args[k + 1 + j];  // two numbers: refused below
-    args.erase(args.begin() + static_cast<long>(k + 2), args.begin() + static_cast<long>(k + 1 + std::max<std::size_t>(n, 1)));
-  }
-  return args;
-}
-
 int main(int argc, char** argv) {
-  std::vector<std::string> args = joined_beam(argc, argv);
-  std::vector<char*> ptrs;
-  for (std::string& a : args) ptrs.push_back(a.data());
-  ptrs.push_back(nullptr);
-  argc = static_cast<int>(args.size());
-  argv = ptrs.data();
   Options o;
   CLI::App app{
       "Recognition (HVite): the best word sequence through a word network.\n"
@@ -208,7 +184,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_option("-S", o.script, "script file of feature files")->type_name("FILE");
   app.add_option("-w", o.net, "word network (SLF)")->type_name("NET");
-  app.add_option("-t", o.beam, "beam, and with i l: widened by i up to l when nothing reaches the end")->type_name("f [i l]");
+  cli::add_number_run(app, "-t", o.beam, 3, "beam, and with i l: widened by i up to l when nothing reaches the end")->type_name("f [i l]");
   app.add_option("-v", o.rec.word_beam, "word-end beam (0: none)")->capture_default_str()->check(CLI::Range(0.0, 1e10));
   app.add_option("-u", o.rec.max_models, "most active models (0: no limit)")->capture_default_str()->check(CLI::Range(0, 100000000));
   app.add_option("-p", o.rec.penalty, "word insertion log penalty")->capture_default_str();

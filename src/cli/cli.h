@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +16,13 @@ namespace glossa::cli {
 // Parses argv into app, then runs body. Maps CLI11 parse errors to exit 2 (help to 0),
 // glossa::Error and std::exception to "program: message" and exit 1.
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+// HTK's switches that take the run of numbers after them (HERest's and HVite's -t f [i l]): the
+// option takes the numbers that follow it, at most `most` of them, as HTK reads them, so that a
+// file name after the numbers is not taken for one (run() hands the run on as one "f,i,l").
+// A value that is no number is a usage error naming the option.
+CLI::Option* add_number_run(CLI::App& app, const std::string& name, std::vector<double>& values, std::size_t most,
+                            const std::string& description);
 
 // HTK's -A: echo the command line to stderr.
 void echo_command_line(int argc, char** argv);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "train_options.h"
 
+#include "cli.h"
+
 #include <iostream>
 
 #include "glossa/io/htk_config.h"
@@ -80,9 +82,7 @@ UpdateOptions UpdateSwitches::options() const {
 }
 
 void BeamSwitch::add_to(CLI::App& app) {
-  app.add_option("-t", values, "pruning beam f [increment limit], log units (0: none), on the backward pass as HERest's")
-      ->expected(1, 3)
-      ->allow_extra_args(true)
+  cli::add_number_run(app, "-t", values, 3, "pruning beam f [increment limit], log units (0: none), on the backward pass as HERest's")
       ->type_name("F [I L]");
   app.add_flag("--forward-beam", forward, "-t prunes the forward pass instead (glossa's beam, not HERest's)");
 }
