@@ -88,7 +88,7 @@ struct AlignRecord {
 // the set that reached it; a node per record (numbered depth first from the end, as MarkPaths
 // does; 0 the start) and an arc from each record a token came from (LatFromPaths).
 WordLattice lattice_of(const std::vector<Recogniser::Node>& nodes, std::vector<Path>& paths, std::vector<Alternative>& alternatives,
-                       const Token& final_tok, const Rel* final_rel, int final_n, std::size_t T, const RecogniserOptions& o) {
+                       const Token& final_tok, const Rel* final_rel, int final_n, std::size_t T, const LatticeScales& scales) {
   Path end{-1, T, final_tok.like, final_tok.lm, final_tok.path, -1};
   end.alt = static_cast<std::uint32_t>(alternatives.size());
   for (int q = 1; q < final_n; ++q)
@@ -111,9 +111,7 @@ WordLattice lattice_of(const std::vector<Recogniser::Node>& nodes, std::vector<P
     if (x.prev >= 0) stack.push_back(x.prev);
   }
   WordLattice lat;
-  lat.lm_scale = static_cast<float>(o.lm_scale);
-  lat.penalty = static_cast<float>(o.penalty);
-  lat.pron_scale = static_cast<float>(o.pron_scale);
+  lat.scales = scales;
   lat.nodes.resize(static_cast<std::size_t>(nn));
   std::vector<bool> filled(static_cast<std::size_t>(nn), false);
   for (std::vector<int> stack{last}; !stack.empty();) {
@@ -135,13 +133,10 @@ WordLattice lattice_of(const std::vector<Recogniser::Node>& nodes, std::vector<P
       ne.pron = 0;
     }
     const float pron = word ? static_cast<float>(word->pron->log_prob()) : 0.0f;
-    const double wp = word ? static_cast<double>(lat.penalty) : 0.0;
-    auto arc = [&](double like, float lm, int prev) {  // LatFromPaths, its arithmetic
+    auto arc = [&](double like, float lm, int prev) {
       const int ns = prev >= 0 ? node_of[static_cast<std::size_t>(prev)] : 0;
       const double prlk = prev >= 0 ? paths[static_cast<std::size_t>(prev)].like : 0.0;
-      float ac = static_cast<float>(like - prlk - static_cast<double>(lm * lat.lm_scale) - wp);
-      ac -= pron * lat.pron_scale;
-      lat.arcs.push_back({ns, static_cast<int>(e), ac, lm, pron});
+      lat.arcs.push_back({ns, static_cast<int>(e), scales.acoustic(like, prlk, lm, pron, word != nullptr), lm, pron});
       if (prev >= 0) stack.push_back(prev);
     };
     arc(x.like, x.lm, x.prev);
@@ -240,6 +235,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   const float lm_scale = static_cast<float>(o.lm_scale), penalty = static_cast<float>(o.penalty),
               pron_scale = static_cast<float>(o.pron_scale);
   auto scaled = [&](float lm) { return static_cast<double>(lm * lm_scale); };  // HTK's product, in floats
+  const LatticeScales scales{lm_scale, penalty, pron_scale};
   std::size_t slots = 0;
   for (std::size_t k = 0; k < K; ++k)
     if (net_.nodes[k].model >= 0)
@@ -694,18 +690,17 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
     w.output = n.pron->output;
     w.start = before ? before->frame : 0;
     w.end = p->frame;
-    // as HVite scores a word: its lattice arc's total (LArcTotLike), the acoustic part kept in a float
+    // as HVite scores a word: its lattice arc's total
     const float pr = static_cast<float>(n.pron->log_prob());
-    float ac = static_cast<float>(p->like - (before ? before->like : 0.0) - scaled(p->lm) - static_cast<double>(penalty));
-    ac -= pr * pron_scale;
-    w.score = static_cast<double>(ac * 1.0f + p->lm * lm_scale + pr * pron_scale) + static_cast<double>(penalty);
+    w.score = scales.total(scales.acoustic(p->like, before ? before->like : 0.0, p->lm, pr, true), p->lm, pr, true);
     w.lm = p->lm * o.lm_scale + o.penalty;
     if (p->align >= 0) w.segments = segments_of(*p, before);
     r.words.push_back(std::move(w));
     before = p;
   }
   r.lm += final_tok.lm;
-  if (NR > 0) r.lattice = lattice_of(net_.nodes, paths, alternatives, final_tok, scratch.rel(final_set), scratch.count(final_set), T, o);
+  if (NR > 0)
+    r.lattice = lattice_of(net_.nodes, paths, alternatives, final_tok, scratch.rel(final_set), scratch.count(final_set), T, scales);
   return r;
 }
 

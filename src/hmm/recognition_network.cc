@@ -237,7 +237,7 @@ RecognitionNetwork Builder::across_words() {
       if (k < a || k > b || (k > a && k < b)) fixed[k] = model(k, left_of(k, 0), right_of(k, 0));
     x.entries.assign(C, {});
     x.ends.assign(C, -1);
-    std::vector<int> tail_first(C, -1), tail_last(C, -1);  // by right context: from phone b on
+    std::vector<int> tail_first(C, -1);  // by right context: what follows phone b
     for (std::size_t r = 0; r < C; ++r) {
       if (!x.right[r]) continue;
       x.ends[r] = add(word_end(x.node, x.pron));

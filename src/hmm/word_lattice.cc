@@ -15,21 +15,28 @@ constexpr double kLZero = -1.0e10, kLSmall = -0.5e10;  // HTK's
 struct Adjacency {
   std::vector<std::vector<int>> in, out;
   explicit Adjacency(const WordLattice& lat) : in(lat.nodes.size()), out(lat.nodes.size()) {
-    for (std::size_t j = 0; j < lat.arcs.size(); ++j) {
-      in[static_cast<std::size_t>(lat.arcs[j].end)].insert(in[static_cast<std::size_t>(lat.arcs[j].end)].begin(), static_cast<int>(j));
-      out[static_cast<std::size_t>(lat.arcs[j].start)].insert(out[static_cast<std::size_t>(lat.arcs[j].start)].begin(),
-                                                              static_cast<int>(j));
+    for (std::size_t j = lat.arcs.size(); j-- > 0;) {
+      in[static_cast<std::size_t>(lat.arcs[j].end)].push_back(static_cast<int>(j));
+      out[static_cast<std::size_t>(lat.arcs[j].start)].push_back(static_cast<int>(j));
     }
   }
 };
 
 }  // namespace
 
-double WordLattice::total(const Arc& a) const {
-  const bool word = !nodes[static_cast<std::size_t>(a.end)].word.empty();
+float LatticeScales::acoustic(double like, double prev_like, float lm, float pron, bool word) const {
+  float ac = static_cast<float>(like - prev_like - static_cast<double>(lm * lm_scale) - (word ? static_cast<double>(penalty) : 0.0));
+  return ac - pron * pron_scale;
+}
+
+double LatticeScales::total(float ac, float lm, float pron, bool word) const {
   const float acscale = 1.0f;
-  // the scaled sum in single precision; the penalty's term is a double in HTK's macro
-  return static_cast<double>(a.ac * acscale + a.lm * lm_scale + a.pr * pron_scale) + (word ? static_cast<double>(penalty) : 0.0);
+  // the penalty's term is a double in HTK's macro
+  return static_cast<double>(ac * acscale + lm * lm_scale + pron * pron_scale) + (word ? static_cast<double>(penalty) : 0.0);
+}
+
+double WordLattice::total(const Arc& a) const {
+  return scales.total(a.ac, a.lm, a.pr, !nodes[static_cast<std::size_t>(a.end)].word.empty());
 }
 
 std::vector<std::vector<LatticeWord>> best_paths(const WordLattice& lat, int n) {
@@ -120,8 +127,8 @@ std::vector<std::vector<LatticeWord>> best_paths(const WordLattice& lat, int n) 
 std::string format_lattice(const WordLattice& lat, const LatticeHeader& h, double frame_seconds) {
   char buf[512];
   std::string out = "VERSION=1.0\nUTTERANCE=" + h.utterance + "\nlmname=" + h.lm_name + "\n";
-  std::snprintf(buf, sizeof buf, "lmscale=%-6.2f wdpenalty=%-6.2f\nacscale=%-6.2f\n", static_cast<double>(lat.lm_scale),
-                static_cast<double>(lat.penalty), 1.0);
+  std::snprintf(buf, sizeof buf, "lmscale=%-6.2f wdpenalty=%-6.2f\nacscale=%-6.2f\n", static_cast<double>(lat.scales.lm_scale),
+                static_cast<double>(lat.scales.penalty), 1.0);
   out += buf;
   out += "vocab=" + h.vocab + "\n";
   const std::size_t nn = lat.nodes.size(), na = lat.arcs.size();

@@ -17,6 +17,18 @@
 
 namespace glossa::hmm {
 
+// The scales of HVite's lattice scores and its arithmetic of an arc, in single precision where
+// HTK keeps floats: a word's score in any transcription HVite writes is its arc's total.
+struct LatticeScales {
+  float lm_scale = 1, penalty = 0, pron_scale = 1;
+  // LatFromPaths: the acoustic log likelihood of an arc whose token went from prev_like to like,
+  // less its scaled language model and, into a word, the penalty and its scaled pronunciation
+  float acoustic(double like, double prev_like, float lm, float pron, bool word) const;
+  // LArcTotLike: acoustic + scaled language model + scaled pronunciation + the penalty (none into
+  // a node without a word), the scaled sum in single precision as HTK keeps it
+  double total(float ac, float lm, float pron, bool word) const;
+};
+
 struct WordLattice {
   struct Node {
     std::size_t frame = 0;              // its time: frames done
@@ -33,11 +45,9 @@ struct WordLattice {
   };
   std::vector<Node> nodes;  // nodes[0] is the start
   std::vector<Arc> arcs;
-  float lm_scale = 1, penalty = 0, pron_scale = 1;
+  LatticeScales scales;
 
-  // HTK's LArcTotLike: acoustic + scaled language model + scaled pronunciation + the penalty
-  // (none into a node without a word), the scaled sum in single precision as HTK keeps it
-  double total(const Arc& a) const;
+  double total(const Arc& a) const;  // LatticeScales::total of the arc
 };
 
 // One word of an N-best path.

@@ -9,8 +9,8 @@ namespace {
 // start -> {a (pron 1), a (pron 2), b} -> end, the arcs' acoustic scores -1, -2, -3
 WordLattice three_ways() {
   WordLattice lat;
-  lat.lm_scale = 2;
-  lat.penalty = -10;
+  lat.scales.lm_scale = 2;
+  lat.scales.penalty = -10;
   lat.nodes = {
       {0, "", std::nullopt, 0, 0}, {5, "a", "a", 1, -11}, {5, "a", "a", 2, -12}, {5, "b", "B", 1, -13}, {9, "", std::nullopt, 0, -20}};
   lat.arcs = {{0, 1, -1, 0, 0}, {0, 2, -2, 0, 0}, {0, 3, -3, 0, 0}, {1, 4, -4, -0.5f, 0}, {2, 4, -4, -0.5f, 0}, {3, 4, -1, -0.25f, 0}};
