@@ -52,7 +52,7 @@ H="$GLOSSA_SOURCE/tests/data/hparse"
 }
 
 @test "bad input: one line naming the place, nothing written" {
-  for g in '( a | )' '( a ' '$v = a;' '( $u )' '( a ) b' '$v = a ( b );' '( a << b >> )' '( a /* b )' '( [ a )'; do
+  for g in '( a | )' '( a ' '$v = a;' '( $u )' '( a ) b' '$v = a ( b );' '( a << b >> )' '( a /* b )' '( [ a )' '({[[z]{e}]})'; do
     printf '%s\n' "$g" > "$T/g"
     run --separate-stderr gram2net "$T/g" "$T/net"
     assert_failure 1

@@ -561,6 +561,8 @@ class Builder {
       if (node(p).name == kGlue) continue;
       LinkSet& s = set(node(p).succ);
       const float lm = s.links.empty() ? 0.0f : static_cast<float>(-std::log(static_cast<double>(s.links.size())));
+      for (int x : s.links)  // a link left to a node taken out of the network (HParse crashes on it)
+        if (node(x).number == kNone) fail("the grammar's network reaches a node it no longer has, where HParse crashes");
       if (s.null_node != kNone) {
         out.arcs.push_back({node(p).number, s.null_node, 0.0f});
         if (s.seen) continue;
