@@ -66,6 +66,11 @@ seed dictionary "$shared/htk-written/recognition/dict"
 seed script "$D/short.scp"
 seed window "$src"/recipes/mandarin/conf/win/*
 seed mmf "$D/truth.mmf" "$D/mono1/hmmdefs" "$D/tied/hmmdefs"
+# mixtures, weighted streams in HTK's syntax, and an HTS set of MSD streams tied by ~p
+printf '~o <STREAMINFO> 2 2 1 <VECSIZE> 3<NULLD><USER><DIAGC>\n~m "g"\n<MEAN> 1\n 0.5\n<VARIANCE> 1\n 2.0\n~h "a"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<NUMMIXES> 2 1\n<SWEIGHTS> 2\n 1.0 0.5\n<STREAM> 1\n<MIXTURE> 1 0.25\n<MEAN> 2\n 0 1\n<VARIANCE> 2\n 1 1\n<MIXTURE> 2 0.75\n~u "u"\n~v "v"\n<STREAM> 2\n~m "g"\n<TRANSP> 3\n 0 1 0\n 0 0.5 0.5\n 0 0 0\n<ENDHMM>\n' |
+  sed 's/~u "u"/<MEAN> 2\n 1 2/; s/~v "v"/<VARIANCE> 2\n 0.5 0.5/' > "$work/mix.mmf"
+printf '~o\n<STREAMINFO> 2 1 1\n<MSDINFO> 2 0 1\n<VECSIZE> 2<NULLD><USER><DIAGC>\n~p "lf0"\n<STREAM> 2\n<NUMMIXES> 2\n<MIXTURE> 1 0.6\n<MEAN> 1\n 4.5\n<VARIANCE> 1\n 0.01\n<MIXTURE> 2 0.4\n<MEAN> 0\n<VARIANCE> 0\n~h "a"\n<BEGINHMM>\n<NUMSTATES> 3\n<STATE> 2\n<STREAM> 1\n<MEAN> 1\n 0\n<VARIANCE> 1\n 1\n<STREAM> 2\n~p "lf0"\n<TRANSP> 3\n 0 1 0\n 0 0.5 0.5\n 0 0 0\n<ENDHMM>\n' > "$work/msd.mmf"
+seed mmf "$work/mix.mmf" "$work/msd.mmf" "$shared/htk-written/hts-msd/hinit/sil"
 seed hhed_script "$D/tree.hed" "$D/mktri.hed" "$src/recipes/mandarin/conf/questions.hed"
 seed tree "$D/trees"
 printf 'WB sp\nNB sp\nTC\n' > "$D/tc.led"

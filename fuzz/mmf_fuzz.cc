@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// HTK master macro files (-H): every program that reads models. An accepted MMF must pass the
-// model set's own consistency check and write back in a form that reads the same.
+// HTK master macro files (-H): every program that reads models; mixtures, streams, MSD and
+// tying at every level. An accepted MMF must pass the model set's own consistency check and
+// write back in a form that reads the same.
 #include "fuzz_input.h"
 #include "glossa/hmm/mmf.h"
 

@@ -80,6 +80,7 @@ glossa_library(hmm SOURCES
   hmm/phone_contexts.cc
   hmm/recognition_network.cc
   hmm/recogniser.cc
+  hmm/hvite_output.cc
   hmm/word_lattice.cc
   hmm/recognition_labels.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)

@@ -88,6 +88,7 @@ int run(const Options& o, int argc, char** argv) {
   const auto natural = cfg.get_bool("NATURALREADORDER");
   const io::ByteOrder order = natural && *natural ? io::native_order() : io::ByteOrder::big;
   ModelSet set = read_mmfs(o.mmfs);
+  set.require_positive_variances("alignment");
   ModelList list(set, read_hmm_list(o.hmmlist));
   Transcripts transcripts(o);
   std::vector<std::string> feats = o.feats;

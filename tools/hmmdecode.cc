@@ -79,6 +79,7 @@ int run(Options& o, int argc, char** argv) {
   const auto natural = cfg.get_bool("NATURALREADORDER");
   const io::ByteOrder order = natural && *natural ? io::native_order() : io::ByteOrder::big;
   ModelSet set = read_mmfs(o.mmfs);
+  set.require_positive_variances("recognition");
   const std::vector<HmmListEntry> names = read_hmm_list(o.hmmlist);
   ModelList list(set, names);
   const Dictionary dict = read_dictionary(o.dict);

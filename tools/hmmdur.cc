@@ -48,6 +48,7 @@ int run(const Options& o, int argc, char** argv) {
   if (!o.mmfs.empty()) {  // align each phone inside its own frames
     if (!o.labels.empty()) throw CLI::ValidationError("LABELS", "with -H, give the features with -S and their labels with -I or -L");
     const hmm::ModelSet models = hmm::read_mmfs(o.mmfs);
+    models.require_single_gaussian("duration counting");
     const hmm::ModelList list = o.list.empty() ? hmm::ModelList(models) : hmm::ModelList(models, hmm::read_hmm_list(o.list));
     std::size_t skipped = 0;
     for (const hmm::Utterance& u : o.data.load(models, list, "hmmdur")) skipped += hmm::add_aligned_durations(models, u, table);

@@ -90,6 +90,7 @@ int run(Options& o, int argc, char** argv) {
       throw Error(
           path, "",
           s.models.size() != 1 ? "a prototype file must define exactly one model" : "a second prototype (the first is " + proto_path + ")");
+    s.require_single_gaussian("initialisation");
     proto = std::move(s);
     proto.variance_floors.clear();
     proto_path = path;

@@ -39,6 +39,7 @@ struct Options {
 int run(const Options& o, int argc, char** argv) {
   if (o.echo) cli::echo_command_line(argc, argv);
   const hmm::ModelSet set = hmm::read_mmfs(o.mmfs);
+  set.require_single_gaussian("the joint model");
   const hmm::ModelList list = o.list.empty() ? hmm::ModelList(set) : hmm::ModelList(set, hmm::read_hmm_list(o.list));
   const std::vector<hmm::Utterance> data = o.data.load(set, list, "hmmjoint", false);
   const std::vector<io::ScriptEntry> acoustic = io::read_script(o.acoustic_scp, io::ScriptColumns::one);

@@ -94,6 +94,7 @@ int run(Options& o, int argc, char** argv) {
   ModelSet set = read_mmfs(o.mmfs);
   const std::size_t own_models = set.models.size();  // the model file's come after these
   if (model_file) parse_mmf(model_text, list_path, set);
+  set.require_single_gaussian("re-estimation");
   std::fprintf(stderr, "hmmrest: read %zu models, %zu states in %.3f s\n", set.models.size(), set.states.size(), seconds_since(started));
   std::vector<HmmListEntry> names;
   if (model_file) {

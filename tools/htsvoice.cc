@@ -32,6 +32,8 @@ int run(const Options& o) {
   if (!o.dur_tree.empty() && !o.dur_list.empty()) throw CLI::ValidationError("--dur-tree/--dur-list", "give one of them");
   const hmm::ModelSet models = hmm::read_mmfs(o.mmfs);
   const hmm::ModelSet durations = hmm::read_mmfs({o.dur_mmf});
+  models.require_single_gaussian("the voice's writer");
+  durations.require_single_gaussian("the voice's writer");
   tree::TreeSet trees, dur_trees;
   std::vector<hmm::HmmListEntry> list, dur_list;
   gen::VoiceSpec spec;

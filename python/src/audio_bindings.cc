@@ -71,6 +71,7 @@ void bind_audio(py::module_& m) {
       [](const py::object& mmf, const py::object& hmmlist, const py::object& features, const py::object& transcript,
          const py::object& lexicon, const std::string& sil, const std::string& sp, bool states, bool scores, double beam, bool natural) {
         const hmm::ModelSet set = hmm::read_mmfs(paths_of(mmf));
+        set.require_positive_variances("alignment");
         const hmm::ModelList list(set, hmm::read_hmm_list(fspath(hmmlist)));
         std::string source = "features";
         io::ParamFile feats;

@@ -28,7 +28,8 @@ py::array_t<double> rows(const hmm::ModelSet& set, const hmm::Model& m, bool var
   const auto d = static_cast<std::size_t>(set.vecsize());
   std::vector<double> v;
   for (int s : m.states) {
-    const auto& x = variances ? set.states[static_cast<std::size_t>(s)].var : set.states[static_cast<std::size_t>(s)].mean;
+    const auto& x =
+        variances ? set.states[static_cast<std::size_t>(s)].gaussian().var : set.states[static_cast<std::size_t>(s)].gaussian().mean;
     v.insert(v.end(), x.begin(), x.end());
   }
   return to_array(v, {static_cast<py::ssize_t>(m.states.size()), static_cast<py::ssize_t>(d)});
@@ -40,7 +41,7 @@ void set_vector(hmm::ModelSet& set, const std::string& name, int state, const Do
   if (variance)
     for (double x : v)
       if (!(x > 0)) throw py::value_error("variances must be positive");
-  auto& st = set.states[static_cast<std::size_t>(pool_of(set, name, state))];
+  auto& st = set.states[static_cast<std::size_t>(pool_of(set, name, state))].gaussian();
   (variance ? st.var : st.mean) = std::move(v);
 }
 
@@ -73,14 +74,14 @@ void bind_hmm(py::module_& m) {
       .def(
           "mean",
           [](const hmm::ModelSet& s, const std::string& n, int state) {
-            const auto& v = s.states[static_cast<std::size_t>(pool_of(s, n, state))].mean;
+            const auto& v = s.states[static_cast<std::size_t>(pool_of(s, n, state))].gaussian().mean;
             return to_array(v, {static_cast<py::ssize_t>(v.size())});
           },
           py::arg("model"), py::arg("state"), "the mean of HTK state `state` (2 .. N-1)")
       .def(
           "variance",
           [](const hmm::ModelSet& s, const std::string& n, int state) {
-            const auto& v = s.states[static_cast<std::size_t>(pool_of(s, n, state))].var;
+            const auto& v = s.states[static_cast<std::size_t>(pool_of(s, n, state))].gaussian().var;
             return to_array(v, {static_cast<py::ssize_t>(v.size())});
           },
           py::arg("model"), py::arg("state"), "the variance of HTK state `state` (2 .. N-1)")

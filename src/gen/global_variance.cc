@@ -19,7 +19,7 @@ GlobalVariance read_global_variance(const std::string& path) {
     hmm::parse_mmf(text, path, set);
     if (set.models.size() != 1 || set.models[0].states.size() != 1)
       throw Error(path, "", "a global variance MMF holds one model with one emitting state");
-    const hmm::State& s = set.states[set.models[0].states[0]];
+    const hmm::Gaussian& s = set.states[set.models[0].states[0]].gaussian();
     g.mean = s.mean;
     g.var = s.var;
     return g;

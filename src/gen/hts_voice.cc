@@ -142,7 +142,8 @@ std::string pdf_bytes(const std::vector<VoiceTree>& trees, std::size_t length, c
   std::string out;
   for (const VoiceTree& v : trees) append_u32(out, static_cast<std::uint32_t>(v.pdfs.size()));
   for (const VoiceTree& v : trees)
-    for (const hmm::State* p : v.pdfs) {
+    for (const hmm::State* state : v.pdfs) {
+      const hmm::Gaussian* p = &state->gaussian();
       if (p->mean.size() != length || p->var.size() != length)
         throw Error(source, "",
                     "a state of " + std::to_string(p->mean.size()) + " dimensions where " + std::to_string(length) + " are due");

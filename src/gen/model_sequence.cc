@@ -176,7 +176,7 @@ std::vector<StateSpan> assign_states(const io::Labels& labels, const ModelResolv
       } catch (const Error& e) {
         throw Error(source, place, std::string("duration models: ") + e.what());
       }
-      const hmm::State& ds = durations.set->states[d.states.front()];
+      const hmm::Gaussian& ds = durations.set->states[d.states.front()].gaussian();
       if (ds.mean.size() != r.states.size())
         throw Error(source, place,
                     "the duration model of '" + l.name + "' has " + std::to_string(ds.mean.size()) + " state durations, the model " +
@@ -246,7 +246,7 @@ PdfSequence pdfs_of(const std::vector<StateSpan>& spans, const hmm::ModelSet& se
   p.mean.reserve(static_cast<std::size_t>(p.frames) * static_cast<std::size_t>(D));
   p.precision.reserve(p.mean.capacity());
   for (const StateSpan& s : spans) {
-    const hmm::State& st = set.states[s.pool];
+    const hmm::Gaussian& st = set.states[s.pool].gaussian();
     for (int f = 0; f < s.frames; ++f)
       for (int d = 0; d < D; ++d) {
         p.mean.push_back(st.mean[d]);

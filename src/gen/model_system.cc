@@ -11,6 +11,7 @@ ModelSystem::ModelSystem(const SystemFiles& f) {
   if (f.mmfs.empty()) throw Error("a model system needs at least one MMF");
   source_ = f.mmfs.front();
   set_ = hmm::read_mmfs(f.mmfs);
+  set_.require_single_gaussian("generation");
   if (!f.list.empty()) list_ = hmm::read_hmm_list(f.list);
   if (!f.trees.empty()) trees_ = tree::read_trees(f.trees);
   for (const auto& w : f.windows) windows_.push_back(io::read_window(w));
@@ -30,6 +31,7 @@ ModelSystem::ModelSystem(const SystemFiles& f) {
     throw Error("duration trees or a duration list go with duration models (an MMF)");
   if (!f.dur_mmf.empty()) {
     dur_set_ = hmm::read_mmfs({f.dur_mmf});
+    dur_set_.require_single_gaussian("generation's duration models");
     if (!f.dur_list.empty()) dur_list_ = hmm::read_hmm_list(f.dur_list);
     if (!f.dur_tree.empty()) dur_trees_ = tree::read_trees(f.dur_tree);
     dur_resolver_ =

@@ -38,10 +38,12 @@ ForwardBackward::LogTransitions::LogTransitions(const Transitions& t) : n(t.n), 
 
 ForwardBackward::ForwardBackward(const ModelSet& set, BeamKind kind) : set_(set), kind_(kind) {
   for (const Transitions& t : set.transitions) log_trans_.emplace_back(t);
+  set.require_single_gaussian("embedded re-estimation");
   for (const State& s : set.states) {
-    gconst_.push_back(s.gconst());
-    std::vector<double> iv(s.var.size());
-    for (std::size_t d = 0; d < iv.size(); ++d) iv[d] = 1.0 / s.var[d];
+    const Gaussian& g = s.gaussian();
+    gconst_.push_back(g.gconst());
+    std::vector<double> iv(g.var.size());
+    for (std::size_t d = 0; d < iv.size(); ++d) iv[d] = 1.0 / g.var[d];
     inv_var_.push_back(std::move(iv));
   }
 }
@@ -232,11 +234,11 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   auto log_density = [&](std::size_t t, std::size_t s) {
     const std::size_t p = static_cast<std::size_t>(pool_of[s]);
     const float* x = feats.frame(first + t);
-    const State& st = set_.states[p];
+    const double* mean = set_.states[p].streams[0].components[0].pdf.mean.data();  // one Gaussian: the constructor saw to it
     const double* iv = inv_var_[p].data();
     double q = 0;
     for (std::size_t d = 0; d < D; ++d) {
-      const double e = x[d] - st.mean[d];
+      const double e = x[d] - mean[d];
       q += e * e * iv[d];
     }
     return -0.5 * (gconst_[p] + q);

@@ -27,7 +27,7 @@ float as_written(double x) {
 }
 
 // FixDiagGConst of the variances in float, as HTK computes it before it writes them
-float htk_gconst(const State& s) {
+float htk_gconst(const Gaussian& s) {
   std::vector<float> v(s.var.begin(), s.var.end());
   return htk::diag_gconst(v.data(), v.size());
 }
@@ -76,7 +76,7 @@ FloatHmm float_hmm(const ModelSet& set, const Model& m) {
   const Transitions& tr = set.transitions[m.trans];
   h.N = tr.n;
   for (int j = 0; j < h.n; ++j) {
-    const State& s = set.states[m.states[j]];
+    const Gaussian& s = set.states[m.states[j]].gaussian();
     for (std::size_t d = 0; d < h.D; ++d) {
       h.mean.push_back(as_written(s.mean[d]));
       h.var.push_back(as_written(s.var[d]));
@@ -301,7 +301,7 @@ void update(FloatHmm& h, const FloatAccumulators& acc, const UpdateOptions& u, c
 // The float model back into the set, each value exactly.
 void store(const FloatHmm& h, ModelSet& set, const Model& m) {
   for (int j = 0; j < h.n; ++j) {
-    State& s = set.states[m.states[j]];
+    Gaussian& s = set.states[m.states[j]].gaussian();
     for (std::size_t d = 0; d < h.D; ++d) {
       s.mean[d] = h.mu(j)[d];
       s.var[d] = h.v(j)[d];

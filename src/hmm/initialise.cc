@@ -41,7 +41,7 @@ double viterbi(const ModelSet& set, const Model& m, const Segment& seg, std::vec
         }
       }
       if (best == kNegInf) continue;
-      delta[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = best + set.states[m.states[j]].log_density(x);
+      delta[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = best + set.states[m.states[j]].gaussian().log_density(x);
       from[t * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = arg;
     }
   }
@@ -74,7 +74,7 @@ struct FloatModel {
     const Transitions& tr = set.transitions[m.trans];
     N = tr.n;
     for (int j = 0; j < n; ++j) {
-      const State& s = set.states[m.states[j]];
+      const Gaussian& s = set.states[m.states[j]].gaussian();
       for (std::size_t d = 0; d < D; ++d) {
         mean.push_back(static_cast<float>(s.mean[d]));
         var.push_back(static_cast<float>(s.var[d]));
@@ -169,7 +169,7 @@ void estimate(ModelSet& set, const Model& m, const std::vector<Segment>& segs, c
   const std::vector<double>* vfloor = set.variance_floor();
   for (int j = 0; j < n; ++j) {
     if (occ[j] == 0) continue;  // no frames: keep
-    State& s = set.states[m.states[j]];
+    Gaussian& s = set.states[m.states[j]].gaussian();
     const double N = occ[j];
     for (std::size_t d = 0; d < D; ++d) {
       const double mu = sum[static_cast<std::size_t>(j) * D + d] / N;
@@ -208,7 +208,7 @@ void estimate_float(ModelSet& set, const Model& m, const std::vector<Segment>& s
   std::vector<float> count(tr.a.size(), 0), row(static_cast<std::size_t>(tr.n), 0);
   std::vector<float> mean(N * D);
   for (std::size_t j = 0; j < N; ++j)
-    for (std::size_t d = 0; d < D; ++d) mean[j * D + d] = static_cast<float>(set.states[m.states[j]].mean[d]);
+    for (std::size_t d = 0; d < D; ++d) mean[j * D + d] = static_cast<float>(set.states[m.states[j]].gaussian().mean[d]);
   auto frames = [&](auto&& visit) {
     for (std::size_t k = 0; k < segs.size(); ++k)
       for (std::size_t t = 0; t < paths[k].size(); ++t)
@@ -254,7 +254,7 @@ void estimate_float(ModelSet& set, const Model& m, const std::vector<Segment>& s
   const std::vector<double>* vfloor = set.variance_floor();
   for (std::size_t j = 0; j < N; ++j) {
     if (occ[j] == 0) continue;  // no frames: keep
-    State& s = set.states[m.states[j]];
+    Gaussian& s = set.states[m.states[j]].gaussian();
     for (std::size_t d = 0; d < D; ++d) {
       const float floor = static_cast<float>(floor_of(vfloor, o.min_variance, d));
       float mean_new = mean[j * D + d], v;
@@ -378,8 +378,8 @@ GlobalStats global_stats(const std::vector<const io::ParamFile*>& data) {
 
 void flat_start(ModelSet& set, const GlobalStats& g, double floor_fraction) {
   for (State& s : set.states) {
-    s.mean = g.mean;
-    s.var = g.var;
+    s.gaussian().mean = g.mean;
+    s.gaussian().var = g.var;
   }
   std::vector<double> floor(g.var);
   for (double& v : floor) v *= floor_fraction;

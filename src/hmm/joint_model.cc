@@ -238,7 +238,8 @@ JointConditioner::JointConditioner(const JointModel& m) : dim(m.dim), acoustic_d
   }
 }
 
-void JointConditioner::condition(int state, const State& x, const float* y, double* mean, double* var) const {
+void JointConditioner::condition(int state, const State& articulatory, const float* y, double* mean, double* var) const {
+  const Gaussian& x = articulatory.gaussian();
   const Part& p = parts.at(static_cast<Size>(state));
   const Size D = static_cast<Size>(dim), A = static_cast<Size>(acoustic_dim);
   for (Size d = 0; d < D; ++d) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
 #include <unordered_set>
 
 #include "glossa/util/atomic_file.h"
@@ -117,7 +118,7 @@ class Parser {
         continue;
       }
       const Token m = take();
-      if (m.kind != Token::macro) fail(m, "expected a macro (~o, ~h, ~s, ~t, ~v, ~u), found '" + m.text + "'");
+      if (m.kind != Token::macro) fail(m, "expected a macro (~o, ~h, ~s, ~t, ~p, ~m, ~u, ~v, ~w), found '" + m.text + "'");
       const std::string kind = m.text;
       if (kind == "o") {
         parse_options();
@@ -132,12 +133,29 @@ class Parser {
         define_trans(macro);
       else if (kind == "v") {
         expect_tag("VARIANCE");
-        set_.variance_floors[macro] = vector();
+        // a later definition replaces an earlier one (the floors come in -H hmmdefs and -H vFloors alike)
+        set_.variance_floors[macro] = vector(set_.options.vecsize, true);
       } else if (kind == "u") {
         expect_tag("MEAN");
-        means_[macro] = vector();
+        means_[macro] = vector(set_.options.vecsize, true);
+      } else if (kind == "m") {
+        if (pdfs_.count(macro)) fail(m, "~m \"" + macro + "\" is defined twice");
+        Gaussian g = mix_pdf(set_.options.vecsize, true);
+        g.macro = macro;
+        pdfs_[macro] = std::move(g);
+      } else if (kind == "p") {
+        if (streams_.count(macro)) fail(m, "~p \"" + macro + "\" is defined twice");
+        const Token at = peek();
+        expect_tag("STREAM");
+        const int k = stream_number(at);
+        Stream st = stream_body(k, at);
+        st.macro = macro;
+        streams_[macro] = {k, std::move(st)};
+      } else if (kind == "w") {
+        if (weights_.count(macro)) fail(m, "~w \"" + macro + "\" is defined twice");
+        weights_[macro] = stream_weights();
       } else
-        fail(m, "macro type ~" + kind + " is not supported (mixtures, streams and full covariances are not)");
+        fail(m, "macro type ~" + kind + " is not supported (full covariances, transforms and duration models are not)");
     }
   }
 
@@ -168,14 +186,39 @@ class Parser {
     if (!(v >= 0 && v <= 1e7) || v != std::floor(v)) fail(t, std::string("expected ") + what + ", found '" + t.text + "'");
     return static_cast<int>(v);
   }
-  std::vector<double> vector() {
+  // A vector of `width` numbers (of at most `width` where `up_to`), its size first.
+  std::vector<double> vector(int width, bool up_to) {
     const Token t = peek();
     int n = count("a vector size");
-    if (set_.options.vecsize && n != set_.options.vecsize)
-      fail(t, "vector of size " + std::to_string(n) + " in a set of vector size " + std::to_string(set_.options.vecsize));
+    if (width && (up_to ? n > width : n != width))
+      fail(t, "vector of size " + std::to_string(n) + " where " + (up_to ? "at most " : "") + std::to_string(width) + " fit");
     std::vector<double> v(static_cast<std::size_t>(n));
     for (double& x : v) x = number();
     return v;
+  }
+  int stream_number(const Token& at) {
+    const int k = count("a stream number");
+    if (k < 1 || k > set_.options.num_streams())
+      fail(at, "stream " + std::to_string(k) + " of a set of " + std::to_string(set_.options.num_streams()) + " streams");
+    return k - 1;
+  }
+  std::vector<double> stream_weights() {
+    if (peek().kind == Token::macro && peek().text == "w") {
+      take();
+      const Token at = peek();
+      const std::string m = word("a stream weights macro name");
+      auto it = weights_.find(m);
+      if (it == weights_.end()) fail(at, "~w \"" + m + "\" is used before it is defined");
+      return it->second;
+    }
+    expect_tag("SWEIGHTS");
+    const Token t = peek();
+    const int n = count("a number of stream weights");
+    if (n != set_.options.num_streams())
+      fail(t, std::to_string(n) + " stream weights in a set of " + std::to_string(set_.options.num_streams()) + " streams");
+    std::vector<double> w(static_cast<std::size_t>(n));
+    for (double& x : w) x = number();
+    return w;
   }
 
   // Global options, in ~o or at the start of a model definition.
@@ -186,14 +229,27 @@ class Parser {
       const std::string& tag = t.text;
       if (tag == "STREAMINFO") {
         take();
-        int n = count("a number of streams");
-        if (n != 1) fail(t, "only single-stream models are supported, found " + std::to_string(n) + " streams");
-        count("a stream width");
+        const int n = count("a number of streams");
+        if (n < 1 || n > 100) fail(t, "a set of " + std::to_string(n) + " streams");
+        std::vector<int> widths(static_cast<std::size_t>(n));
+        for (int& w : widths) w = count("a stream width");
+        if (!set_.options.stream_widths.empty() && set_.options.stream_widths != widths)
+          fail(t, "<STREAMINFO> disagrees with the set's streams");
+        if (!set_.models.empty() && set_.options.stream_widths.empty() && n > 1) fail(t, "<STREAMINFO> after models of one stream");
+        set_.options.stream_widths = std::move(widths);
       } else if (tag == "MSDINFO") {
         take();
-        int n = count("a number of streams");
-        for (int k = 0; k < n; ++k)
-          if (count("an MSD flag") != 0) fail(t, "multi-space (MSD) streams are not supported");
+        const int n = count("a number of streams");
+        if (n != set_.options.num_streams())
+          fail(t, "<MSDINFO> for " + std::to_string(n) + " streams in a set of " + std::to_string(set_.options.num_streams()));
+        std::vector<bool> msd(static_cast<std::size_t>(n));
+        for (std::size_t k = 0; k < msd.size(); ++k) {
+          const int f = count("an MSD flag");
+          if (f > 1) fail(t, "an MSD flag is 0 or 1, found " + std::to_string(f));
+          msd[k] = f == 1;
+        }
+        if (!set_.options.msd.empty() && set_.options.msd != msd) fail(t, "<MSDINFO> disagrees with the set's");
+        set_.options.msd = std::move(msd);
       } else if (tag == "VECSIZE") {
         take();
         int n = count("a vector size");
@@ -228,53 +284,148 @@ class Parser {
     return false;
   }
 
-  // The body of a state: mixture header, mean, variance, gconst.
-  State state_body() {
-    State s;
-    if (peek_tag("NUMMIXES")) {
-      const Token& t = take();
-      if (count("a number of mixtures") != 1) fail(t, "only one Gaussian per state is supported");
-    }
-    if (peek_tag("SWEIGHTS")) {
+  // A Gaussian (HTK's MixPDF): ~m, or <MEAN> (or ~u), <VARIANCE> (or ~v), <GCONST>. Its size is
+  // the stream's `width`, or at most that in an MSD stream.
+  Gaussian mix_pdf(int width, bool up_to) {
+    if (peek().kind == Token::macro && peek().text == "m") {
       take();
-      int n = count("a number of stream weights");
-      for (int k = 0; k < n; ++k) number();
+      const Token at = peek();
+      const std::string m = word("a mixture macro name");
+      auto it = pdfs_.find(m);
+      if (it == pdfs_.end()) fail(at, "~m \"" + m + "\" is used before it is defined");
+      if (width && (up_to ? it->second.size() > width : it->second.size() != width))
+        fail(at, "~m \"" + m + "\" has " + std::to_string(it->second.size()) + " dimensions where " + std::to_string(width) + " fit");
+      return it->second;
     }
-    if (peek_tag("STREAM")) {
-      const Token& t = take();
-      if (count("a stream number") != 1) fail(t, "only single-stream models are supported");
-    }
-    if (peek_tag("MIXTURE")) {
-      take();
-      count("a mixture index");
-      number();
-    }
+    Gaussian g;
     if (peek().kind == Token::macro && peek().text == "u") {
       take();
-      std::string m = word("a mean macro name");
-      auto it = means_.find(m);
-      if (it == means_.end()) fail(peek(), "~u \"" + m + "\" is used before it is defined");
-      s.mean = it->second;
+      const Token at = peek();
+      g.mean_macro = word("a mean macro name");
+      auto it = means_.find(g.mean_macro);
+      if (it == means_.end()) fail(at, "~u \"" + g.mean_macro + "\" is used before it is defined");
+      g.mean = it->second;
     } else {
       expect_tag("MEAN");
-      s.mean = vector();
+      g.mean = vector(width, up_to);
     }
+    const Token vt = peek();
     if (peek().kind == Token::macro && peek().text == "v") {
       take();
-      std::string m = word("a variance macro name");
-      auto it = set_.variance_floors.find(m);
-      if (it == set_.variance_floors.end()) fail(peek(), "~v \"" + m + "\" is used before it is defined");
-      s.var = it->second;
+      g.var_macro = word("a variance macro name");
+      auto it = set_.variance_floors.find(g.var_macro);
+      if (it == set_.variance_floors.end()) fail(vt, "~v \"" + g.var_macro + "\" is used before it is defined");
+      g.var = it->second;
     } else {
+      if (peek().kind == Token::tag && (peek().text == "INVCOVAR" || peek().text == "LLTCOVAR" || peek().text == "XFORM"))
+        fail(vt, "only diagonal covariances (<VARIANCE>) are supported, found <" + peek().text + ">");
       expect_tag("VARIANCE");
-      s.var = vector();
+      g.var = vector(width, up_to);
     }
-    for (double v : s.var)
-      if (!(v > 0)) fail(peek(), "variance must be positive, found " + std::to_string(v));
+    if (g.var.size() != g.mean.size())
+      fail(vt, std::to_string(g.var.size()) + " variances for " + std::to_string(g.mean.size()) + " means");
+    for (double v : g.var)
+      if (!std::isfinite(v)) fail(vt, "a variance that is not finite");
     if (peek_tag("GCONST")) {
       take();
-      s.written_gconst = number();  // written again from the variances
+      g.written_gconst = number();  // written again from the variances
     }
+    return g;
+  }
+
+  // A stream's components after its <STREAM> (and ~p's): [<NUMMIXES> M] then [<MIXTURE> m w]
+  // Gaussian, ... HTK's <NUMMIXES> comes before the streams (`mixes`), HTS's inside each.
+  // Components the file leaves out are HTK's empty ones: weight 0, mean 0, variance 1.
+  Stream stream_body(int k, const Token& at, int mixes = 0) {
+    if (peek_tag("NUMMIXES")) {
+      take();
+      mixes = count("a number of mixture components");
+    }
+    if (mixes == 0) mixes = 1;
+    if (mixes > 10000) fail(at, std::to_string(mixes) + " mixture components in one stream");
+    const int width = set_.options.stream_width(k);
+    const bool msd = set_.options.is_msd(k);
+    Stream st;
+    st.components.resize(static_cast<std::size_t>(mixes));
+    std::vector<bool> given(static_cast<std::size_t>(mixes));
+    do {
+      int m = 1;
+      double w = 1.0;
+      if (peek_tag("MIXTURE")) {
+        const Token mt = take();
+        m = count("a mixture component number");
+        if (m < 1 || m > mixes) fail(mt, "mixture component " + std::to_string(m) + " of " + std::to_string(mixes));
+        w = number();
+        if (!(w >= 0 && w <= 1.0 + 1e-6)) fail(mt, "mixture weight " + std::to_string(w) + " is outside [0, 1]");
+      }
+      if (given[static_cast<std::size_t>(m - 1)]) fail(peek(), "mixture component " + std::to_string(m) + " is given twice");
+      given[static_cast<std::size_t>(m - 1)] = true;
+      st.components[static_cast<std::size_t>(m - 1)] = {w, mix_pdf(width, msd)};
+    } while (peek_tag("MIXTURE"));
+    for (std::size_t m = 0; m < given.size(); ++m)
+      if (!given[m]) {
+        Component& c = st.components[m];
+        c.weight = 0;
+        c.pdf.mean.assign(static_cast<std::size_t>(width), 0.0);
+        c.pdf.var.assign(static_cast<std::size_t>(width), 1.0);
+      }
+    return st;
+  }
+
+  // The body of a state: [<NUMMIXES> per stream] [<SWEIGHTS> or ~w] then each stream, as
+  // [<STREAM> s] and ~p or its components.
+  State state_body() {
+    const int S = set_.options.num_streams();
+    std::vector<int> mixes(static_cast<std::size_t>(S), 0);
+    if (peek_tag("NUMMIXES")) {  // HTK's: one count per stream
+      take();
+      for (int& m : mixes) m = count("a number of mixture components");
+    }
+    State s;
+    if (peek_tag("SWEIGHTS") || (peek().kind == Token::macro && peek().text == "w")) {
+      if (peek().kind == Token::macro) {
+        take();
+        const Token at = peek();
+        s.weights_macro = word("a stream weights macro name");
+        auto it = weights_.find(s.weights_macro);
+        if (it == weights_.end()) fail(at, "~w \"" + s.weights_macro + "\" is used before it is defined");
+        s.stream_weights = it->second;
+      } else {
+        s.stream_weights = stream_weights();
+      }
+    }
+    s.streams.resize(static_cast<std::size_t>(S));
+    std::vector<bool> given(static_cast<std::size_t>(S));
+    bool first = true;
+    while (first || peek_tag("STREAM")) {
+      const Token at = peek();
+      int k = 0;
+      if (peek_tag("STREAM")) {
+        take();
+        k = stream_number(at);
+      } else if (S > 1) {
+        fail(at, "expected <STREAM> in a set of " + std::to_string(S) + " streams, found '" + at.text + "'");
+      }
+      first = false;
+      if (given[static_cast<std::size_t>(k)]) fail(at, "stream " + std::to_string(k + 1) + " is given twice");
+      given[static_cast<std::size_t>(k)] = true;
+      if (peek().kind == Token::macro && peek().text == "p") {
+        take();
+        const Token pt = peek();
+        const std::string m = word("a stream macro name");
+        auto it = streams_.find(m);
+        if (it == streams_.end()) fail(pt, "~p \"" + m + "\" is used before it is defined");
+        if (it->second.first != k)
+          fail(pt, "~p \"" + m + "\" is of stream " + std::to_string(it->second.first + 1) + ", used for stream " + std::to_string(k + 1));
+        s.streams[static_cast<std::size_t>(k)] = it->second.second;
+      } else {
+        s.streams[static_cast<std::size_t>(k)] = stream_body(k, at, mixes[static_cast<std::size_t>(k)]);
+      }
+    }
+    for (int k = 0; k < S; ++k)
+      if (!given[static_cast<std::size_t>(k)]) fail(peek(), "the state has no stream " + std::to_string(k + 1));
+    if (peek_tag("DURATION") || (peek().kind == Token::macro && peek().text == "d"))
+      fail(peek(), "state duration models (<DURATION>) are not supported");
     return s;
   }
 
@@ -367,7 +518,9 @@ class Parser {
   ModelSet& set_;
   std::map<std::string, int> state_macros_, trans_macros_;
   std::unordered_set<std::string> model_names_;
-  std::map<std::string, std::vector<double>> means_;
+  std::map<std::string, std::vector<double>> means_, weights_;
+  std::map<std::string, Gaussian> pdfs_;
+  std::map<std::string, std::pair<int, Stream>> streams_;  // ~p: its stream and its components
 };
 
 // A number as the shortest text that reads back as it (so a model survives write and read bit
@@ -384,13 +537,77 @@ void put_vector(std::string& out, const char* tag, const std::vector<double>& v)
   out += "\n";
 }
 
-void put_state(std::string& out, const State& s) {
-  put_vector(out, "MEAN", s.mean);
-  put_vector(out, "VARIANCE", s.var);
-  out += "<GCONST>";
-  put_number(out, s.gconst());
-  out += "\n";
-}
+std::string quoted(const std::string& s);
+
+// The MMF's syntax below the state. HTK 3.4.1 and HTS read multi-stream mixtures differently:
+// HTK wants every stream's count in one <NUMMIXES> before the streams, HTS each stream's after
+// its <STREAM> (and knows ~p and MSD, which HTK does not). One stream reads alike in both.
+class StateWriter {
+ public:
+  StateWriter(const ModelSet& set) : S_(set.options.num_streams()) {
+    hts_ = set.options.any_msd();
+    for (const State& st : set.states)
+      for (const Stream& x : st.streams) hts_ = hts_ || !x.macro.empty();
+  }
+  void pdf(std::string& out, const Gaussian& g) const {
+    if (g.mean_macro.empty())
+      put_vector(out, "MEAN", g.mean);
+    else
+      out += "~u " + quoted(g.mean_macro) + "\n";
+    if (g.var_macro.empty())
+      put_vector(out, "VARIANCE", g.var);
+    else
+      out += "~v " + quoted(g.var_macro) + "\n";
+    if (const double gc = g.gconst(); std::isfinite(gc)) {  // HTK writes none for a variance of 0 or below
+      out += "<GCONST>";
+      put_number(out, gc);
+      out += "\n";
+    }
+  }
+  void components(std::string& out, const Stream& st, bool count) const {
+    if (count && st.components.size() > 1) out += "<NUMMIXES> " + std::to_string(st.components.size()) + "\n";
+    for (std::size_t m = 0; m < st.components.size(); ++m) {
+      const Component& c = st.components[m];
+      if (st.components.size() > 1) {
+        out += "<MIXTURE> " + std::to_string(m + 1);
+        put_number(out, c.weight);
+        out += "\n";
+      }
+      if (c.pdf.macro.empty())
+        pdf(out, c.pdf);
+      else
+        out += "~m " + quoted(c.pdf.macro) + "\n";
+    }
+  }
+  void state(std::string& out, const State& s) const {
+    bool mixtures = false;
+    for (const Stream& st : s.streams) mixtures = mixtures || st.components.size() > 1;
+    if (mixtures && !hts_) {
+      out += "<NUMMIXES>";
+      for (const Stream& st : s.streams) out += " " + std::to_string(st.components.size());
+      out += "\n";
+    }
+    if (!s.weights_macro.empty()) {
+      out += "~w " + quoted(s.weights_macro) + "\n";
+    } else if (!s.stream_weights.empty()) {
+      out += "<SWEIGHTS> " + std::to_string(s.stream_weights.size()) + "\n";
+      for (double w : s.stream_weights) put_number(out, w);
+      out += "\n";
+    }
+    for (std::size_t k = 0; k < s.streams.size(); ++k) {
+      if (S_ > 1) out += "<STREAM> " + std::to_string(k + 1) + "\n";
+      const Stream& st = s.streams[k];
+      if (st.macro.empty())
+        components(out, st, hts_);
+      else
+        out += "~p " + quoted(st.macro) + "\n";
+    }
+  }
+
+ private:
+  int S_;
+  bool hts_;
+};
 
 void put_trans(std::string& out, const Transitions& t) {
   out += "<TRANSP> " + std::to_string(t.n) + "\n";
@@ -434,8 +651,14 @@ namespace {
 // The MMF text item by item; `flush` takes what has built up every 64 KiB and at the end, so
 // writing a large model set never holds its whole text.
 void emit_mmf(const ModelSet& set, const std::function<void(std::string&)>& flush) {
-  std::string out = "~o\n<STREAMINFO> 1 " + std::to_string(set.options.vecsize) + "\n<VECSIZE> " + std::to_string(set.options.vecsize) +
-                    "<" + set.options.durkind + "><" + set.options.kind + "><" + set.options.covkind + ">\n";
+  const GlobalOptions& o = set.options;
+  std::string out = "~o\n<STREAMINFO> " + std::to_string(o.num_streams());
+  for (int k = 0; k < o.num_streams(); ++k) out += " " + std::to_string(o.stream_width(k));
+  if (o.any_msd()) {
+    out += "\n<MSDINFO> " + std::to_string(o.num_streams());
+    for (int k = 0; k < o.num_streams(); ++k) out += o.is_msd(k) ? " 1" : " 0";
+  }
+  out += "\n<VECSIZE> " + std::to_string(o.vecsize) + "<" + o.durkind + "><" + o.kind + "><" + o.covkind + ">\n";
   auto item_done = [&] {
     if (out.size() >= (std::size_t{1} << 16)) {
       flush(out);
@@ -447,10 +670,48 @@ void emit_mmf(const ModelSet& set, const std::function<void(std::string&)>& flus
     put_vector(out, "VARIANCE", v);
     item_done();
   }
+  const StateWriter w(set);
+  // the macros below the state, each once, before the first use: ~u, ~m, ~w, ~p
+  std::set<std::string> done;
+  auto once = [&](char kind, const std::string& name) { return !name.empty() && done.insert(std::string(1, kind) + name).second; };
+  auto macros_of_pdf = [&](const Gaussian& g) {
+    if (once('u', g.mean_macro)) {
+      out += "~u " + quoted(g.mean_macro) + "\n";
+      put_vector(out, "MEAN", g.mean);
+    }
+    if (once('m', g.macro)) {
+      out += "~m " + quoted(g.macro) + "\n";
+      w.pdf(out, g);
+    }
+  };
+  // in the order the states are written: ~s macros, then the models' own states
+  std::vector<const State*> order;
+  for (const State& s : set.states)
+    if (!s.macro.empty()) order.push_back(&s);
+  for (const Model& m : set.models)
+    for (int k : m.states)
+      if (set.states[static_cast<std::size_t>(k)].macro.empty()) order.push_back(&set.states[static_cast<std::size_t>(k)]);
+  for (const State* state : order) {
+    const State& s = *state;
+    if (once('w', s.weights_macro)) {
+      out += "~w " + quoted(s.weights_macro) + "\n<SWEIGHTS> " + std::to_string(s.stream_weights.size()) + "\n";
+      for (double x : s.stream_weights) put_number(out, x);
+      out += "\n";
+    }
+    for (std::size_t k = 0; k < s.streams.size(); ++k) {
+      const Stream& st = s.streams[k];
+      for (const Component& c : st.components) macros_of_pdf(c.pdf);
+      if (once('p', st.macro)) {
+        out += "~p " + quoted(st.macro) + "\n<STREAM> " + std::to_string(k + 1) + "\n";
+        w.components(out, st, true);
+      }
+    }
+    item_done();
+  }
   for (const State& s : set.states)
     if (!s.macro.empty()) {
       out += "~s " + quoted(s.macro) + "\n";
-      put_state(out, s);
+      w.state(out, s);
       item_done();
     }
   for (const Transitions& t : set.transitions)
@@ -465,7 +726,7 @@ void emit_mmf(const ModelSet& set, const std::function<void(std::string&)>& flus
       out += "<STATE> " + std::to_string(k + 2) + "\n";
       const State& s = set.states[m.states[k]];
       if (s.macro.empty())
-        put_state(out, s);
+        w.state(out, s);
       else
         out += "~s " + quoted(s.macro) + "\n";
     }

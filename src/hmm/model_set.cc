@@ -2,6 +2,7 @@
 #include "glossa/hmm/model_set.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "glossa/io/text_lines.h"
@@ -11,19 +12,92 @@
 
 namespace glossa::hmm {
 
-double State::gconst() const {
+double Gaussian::gconst() const {
   double g = static_cast<double>(mean.size()) * std::log(2.0 * std::numbers::pi);
   for (double v : var) g += std::log(v);
   return g;
 }
 
-double State::log_density(const float* x) const {
+double Gaussian::log_density(const float* x) const {
   double q = 0;
   for (std::size_t d = 0; d < mean.size(); ++d) {
     const double e = x[d] - mean[d];
     q += e * e / var[d];
   }
   return -0.5 * (gconst() + q);
+}
+
+State State::of_gaussian(std::vector<double> mean, std::vector<double> var, std::string macro) {
+  State s;
+  s.streams.resize(1);
+  s.streams[0].components.resize(1);
+  s.streams[0].components[0].pdf.mean = std::move(mean);
+  s.streams[0].components[0].pdf.var = std::move(var);
+  s.macro = std::move(macro);
+  return s;
+}
+
+namespace {
+[[noreturn]] void not_single(const State& s) {
+  throw Error("model set: state" + (s.macro.empty() ? std::string() : " ~s \"" + s.macro + "\"") + " has " +
+              std::to_string(s.streams.size()) + " streams and " + std::to_string(s.streams.empty() ? 0 : s.streams[0].components.size()) +
+              " mixture components where one Gaussian was expected");
+}
+}  // namespace
+
+Gaussian& State::gaussian() {
+  if (!is_single_gaussian()) not_single(*this);
+  return streams[0].components[0].pdf;
+}
+
+const Gaussian& State::gaussian() const {
+  if (!is_single_gaussian()) not_single(*this);
+  return streams[0].components[0].pdf;
+}
+
+int GlobalOptions::stream_offset(int s) const {
+  int o = 0;
+  for (int k = 0; k < s; ++k) o += stream_width(k);
+  return o;
+}
+
+bool GlobalOptions::any_msd() const {
+  for (bool m : msd)
+    if (m) return true;
+  return false;
+}
+
+namespace {
+constexpr double kMinMix = 1e-5;  // HTK's MINMIX: a lighter component takes no part
+double log_add(double a, double b) {
+  if (a < b) std::swap(a, b);
+  if (b == -std::numeric_limits<double>::infinity()) return a;
+  return a + std::log1p(std::exp(b - a));
+}
+}  // namespace
+
+double log_output(const State& s, const GlobalOptions& o, const float* x) {
+  double total = 0;
+  const int S = o.num_streams();
+  for (int k = 0, offset = 0; k < S; offset += o.stream_width(k), ++k) {
+    const float* xs = x + offset;
+    const Stream& st = s.streams[static_cast<std::size_t>(k)];
+    double b;
+    if (!o.is_msd(k) && st.components.size() == 1) {
+      b = st.components[0].pdf.log_density(xs);
+    } else {
+      int space = o.stream_width(k);
+      if (o.is_msd(k))
+        while (space > 0 && xs[space - 1] == kMsdIgnoreValue) --space;
+      b = -std::numeric_limits<double>::infinity();
+      for (const Component& c : st.components) {
+        if (!(c.weight > kMinMix) || (o.is_msd(k) && c.pdf.size() != space)) continue;
+        b = log_add(b, std::log(c.weight) + (c.pdf.size() == 0 ? 0.0 : c.pdf.log_density(xs)));
+      }
+    }
+    total += s.stream_weights.empty() ? b : s.stream_weights[static_cast<std::size_t>(k)] * b;
+  }
+  return total;
 }
 
 const Model* ModelSet::find(const std::string& name) const {
@@ -38,28 +112,119 @@ Model* ModelSet::find(const std::string& name) {
   return nullptr;
 }
 
-const std::vector<double>* ModelSet::variance_floor() const {
-  auto it = variance_floors.find("varFloor1");
+const std::vector<double>* ModelSet::variance_floor(int s) const {
+  auto it = variance_floors.find("varFloor" + std::to_string(s + 1));
   return it == variance_floors.end() ? nullptr : &it->second;
 }
 
+void ModelSet::require_positive_variances(const std::string& who) const {
+  for (const Model& m : models)
+    for (std::size_t j = 0; j < m.states.size(); ++j)
+      for (const Stream& st : states[static_cast<std::size_t>(m.states[j])].streams)
+        for (const Component& c : st.components)
+          for (double v : c.pdf.var)
+            if (!(v > 0))
+              throw Error("model \"" + m.name + "\" state " + std::to_string(j + 2) + " has a variance of " + std::to_string(v) + ": " +
+                          who + " needs positive variances");
+}
+
+void ModelSet::require_single_gaussian(const std::string& who) const {
+  require_positive_variances(who);
+  for (const Model& m : models)
+    for (std::size_t j = 0; j < m.states.size(); ++j) {
+      const State& s = states[static_cast<std::size_t>(m.states[j])];
+      if (!s.is_single_gaussian())
+        throw Error(
+            "model \"" + m.name + "\" state " + std::to_string(j + 2) + " has " + std::to_string(s.streams.size()) +
+            (s.streams.size() == 1 ? " stream of " + std::to_string(s.streams[0].components.size()) + " mixture components" : " streams") +
+            ": " + who + " takes one Gaussian per state");
+    }
+}
+
+bool operator==(const Gaussian& a, const Gaussian& b) {
+  return a.mean == b.mean && a.var == b.var && a.mean_macro == b.mean_macro && a.var_macro == b.var_macro && a.macro == b.macro;
+}
+bool operator==(const Component& a, const Component& b) { return a.weight == b.weight && a.pdf == b.pdf; }
+bool operator==(const Stream& a, const Stream& b) { return a.components == b.components && a.macro == b.macro; }
+
+namespace {
+
+std::string state_name(const State& s, std::size_t i) { return s.macro.empty() ? "state " + std::to_string(i) : "~s \"" + s.macro + "\""; }
+
+// The copies of each tied item hold the same values: the MMF is written with the first.
+class TyingCheck {
+ public:
+  template <class T>
+  void same(std::map<std::string, const T*>& seen, const std::string& name, const T& item, const char* kind) {
+    if (name.empty()) return;
+    auto [it, fresh] = seen.try_emplace(name, &item);
+    if (!fresh && !(*it->second == item)) throw Error(std::string("model set: the copies of ") + kind + " \"" + name + "\" differ");
+  }
+  std::map<std::string, const Stream*> streams;
+  std::map<std::string, const Gaussian*> pdfs;
+  std::map<std::string, const std::vector<double>*> means, weights;
+};
+
+}  // namespace
+
 void ModelSet::check() const {
-  const std::size_t D = static_cast<std::size_t>(options.vecsize);
+  const int D = options.vecsize;
   if (D == 0) throw Error("model set: vector size is not set (~o <VECSIZE>)");
+  const int S = options.num_streams();
+  if (!options.stream_widths.empty()) {
+    int sum = 0;
+    for (int w : options.stream_widths) {
+      if (w < 1) throw Error("model set: a stream of width " + std::to_string(w));
+      sum += w;
+    }
+    if (sum != D) throw Error("model set: streams of " + std::to_string(sum) + " dimensions in all, vector size is " + std::to_string(D));
+  }
+  if (!options.msd.empty() && static_cast<int>(options.msd.size()) != S)
+    throw Error("model set: <MSDINFO> for " + std::to_string(options.msd.size()) + " streams, the set has " + std::to_string(S));
+  TyingCheck tied;
   for (std::size_t i = 0; i < states.size(); ++i) {
     const State& s = states[i];
-    if (s.mean.size() != D || s.var.size() != D)
-      throw Error("model set: state " + (s.macro.empty() ? std::to_string(i) : "~s \"" + s.macro + "\"") + " has " +
-                  std::to_string(s.mean.size()) + " means and " + std::to_string(s.var.size()) + " variances, vector size is " +
-                  std::to_string(D));
-    for (double v : s.var)
-      if (!(v > 0) || !std::isfinite(v)) throw Error("model set: state " + std::to_string(i) + " has a non-positive variance");
-    for (double m : s.mean)
-      if (!std::isfinite(m)) throw Error("model set: state " + std::to_string(i) + " has a non-finite mean");
+    const std::string who = "model set: " + state_name(s, i);
+    if (static_cast<int>(s.streams.size()) != S)
+      throw Error(who + " has " + std::to_string(s.streams.size()) + " streams, the set " + std::to_string(S));
+    if (!s.stream_weights.empty() && static_cast<int>(s.stream_weights.size()) != S)
+      throw Error(who + " has " + std::to_string(s.stream_weights.size()) + " stream weights for " + std::to_string(S) + " streams");
+    for (double w : s.stream_weights)
+      if (!std::isfinite(w)) throw Error(who + " has a stream weight that is not finite");
+    tied.same(tied.weights, s.weights_macro, s.stream_weights, "~w");
+    for (int k = 0; k < S; ++k) {
+      const Stream& st = s.streams[static_cast<std::size_t>(k)];
+      const int W = options.stream_width(k);
+      if (st.components.empty()) throw Error(who + " stream " + std::to_string(k + 1) + " has no mixture components");
+      tied.same(tied.streams, st.macro, st, "~p");
+      for (const Component& c : st.components) {
+        const Gaussian& g = c.pdf;
+        if (!(c.weight >= 0) || !std::isfinite(c.weight)) throw Error(who + " has a mixture weight that is not a probability");
+        const bool fits = g.size() == W || (options.is_msd(k) && g.size() < W);
+        if (!fits || g.var.size() != g.mean.size())
+          throw Error(who + " has " + std::to_string(g.mean.size()) + " means and " + std::to_string(g.var.size()) + " variances, " +
+                      (S == 1 ? "vector size is " : "stream " + std::to_string(k + 1) + " is of width ") + std::to_string(W));
+        for (double v : g.var)
+          if (!std::isfinite(v)) throw Error(who + " has a variance that is not finite");
+        for (double m : g.mean)
+          if (!std::isfinite(m)) throw Error(who + " has a non-finite mean");
+        tied.same(tied.pdfs, g.macro, g, "~m");
+        tied.same(tied.means, g.mean_macro, g.mean, "~u");
+        if (!g.var_macro.empty()) {
+          auto v = variance_floors.find(g.var_macro);
+          if (v == variance_floors.end() || v->second != g.var)
+            throw Error(who + " refers to ~v \"" + g.var_macro + "\" but holds other variances");
+        }
+      }
+    }
   }
-  for (const auto& [name, v] : variance_floors)
-    if (v.size() != D)
-      throw Error("model set: ~v \"" + name + "\" has " + std::to_string(v.size()) + " values, vector size is " + std::to_string(D));
+  for (const auto& [name, v] : variance_floors) {
+    const auto k = name.rfind("varFloor", 0) == 0 ? parse_int(std::string_view(name).substr(8)).value_or(0) : 0;
+    if (k >= 1 && k <= S && static_cast<int>(v.size()) != options.stream_width(static_cast<int>(k) - 1))
+      throw Error("model set: ~v \"" + name + "\" has " + std::to_string(v.size()) + " values, " +
+                  (S == 1 ? "vector size is " : "stream " + std::to_string(k) + " is of width ") +
+                  std::to_string(options.stream_width(static_cast<int>(k) - 1)));
+  }
   for (const Model& m : models) {
     if (m.states.empty()) throw Error("model set: model " + m.name + " has no emitting states");
     for (int s : m.states)
@@ -119,8 +284,8 @@ ModelSet make_prototype(const std::string& name, int emitting_states, int vecsiz
   Model m;
   m.name = name;
   for (int i = 0; i < emitting_states; ++i) {
-    set.states.push_back(
-        {std::vector<double>(static_cast<std::size_t>(vecsize), 0.0), std::vector<double>(static_cast<std::size_t>(vecsize), 1.0), ""});
+    set.states.push_back(State::of_gaussian(std::vector<double>(static_cast<std::size_t>(vecsize), 0.0),
+                                            std::vector<double>(static_cast<std::size_t>(vecsize), 1.0)));
     m.states.push_back(i);
   }
   Transitions t;

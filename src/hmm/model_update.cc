@@ -44,7 +44,7 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
       r.kept.emplace_back(buf);
       continue;
     }
-    State& st = set.states[s];
+    Gaussian& st = set.states[s].gaussian();
     std::vector<double> mean = st.mean;
     if (o.means)
       for (std::size_t d = 0; d < D; ++d) mean[d] = sum[d] / occ;

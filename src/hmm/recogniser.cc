@@ -149,18 +149,10 @@ WordLattice lattice_of(const std::vector<Recogniser::Node>& nodes, std::vector<P
 
 Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNetwork& net, const Dictionary& dict, const std::string& where,
                        ContextExpansion expansion, const PhoneContexts* contexts)
-    : set_(set) {
+    : set_(set), output_(set) {
   check_recognition_network(net, where);
-  // HVite's numbers are single precision (HTK's Vector and LogFloat): each state's gConst (the
-  // MMF's where it gave one), means and inverse variances, the transitions' logs; a token's log
-  // likelihood is a double to which they are added
-  for (const State& st : set.states) {
-    gconst_.push_back(static_cast<float>(std::isfinite(st.written_gconst) ? st.written_gconst : st.gconst()));
-    for (std::size_t d = 0; d < st.var.size(); ++d) {
-      mean_.push_back(static_cast<float>(st.mean[d]));
-      inv_var_.push_back(1.0f / static_cast<float>(st.var[d]));
-    }
-  }
+  // HVite's numbers are single precision (HTK's Vector and LogFloat): the output probabilities
+  // (HviteOutput), the transitions' logs; a token's log likelihood is a double to which they are added
   for (const Transitions& t : set.transitions) {
     std::vector<double> la(t.a.size());
     for (std::size_t k = 0; k < la.size(); ++k)
@@ -200,18 +192,6 @@ Recogniser::Recogniser(const ModelSet& set, const ModelList& list, const WordNet
     }
   }
   tr0_.assign(post.rbegin(), post.rend());
-}
-
-double Recogniser::log_density(int state, const float* x) const {  // HTK's IDOutP, in floats
-  const std::size_t D = static_cast<std::size_t>(set_.vecsize()), at = static_cast<std::size_t>(state) * D;
-  const float* mu = &mean_[at];
-  const float* iv = &inv_var_[at];
-  float sum = gconst_[static_cast<std::size_t>(state)];
-  for (std::size_t d = 0; d < D; ++d) {
-    const float xmm = x[d] - mu[d];
-    sum += xmm * xmm * iv[d];
-  }
-  return static_cast<double>(static_cast<float>(-0.5 * static_cast<double>(sum)));
 }
 
 std::size_t Recogniser::links() const {
@@ -361,7 +341,7 @@ std::optional<Recognition> Recogniser::pass(const io::ParamFile& feats, const Re
   std::vector<std::size_t> output_frame(set_.states.size(), static_cast<std::size_t>(-1));
   auto output = [&](int state, std::size_t frame, const float* x) {
     const std::size_t q = static_cast<std::size_t>(state);
-    if (output_frame[q] != frame) outputs[q] = log_density(state, x), output_frame[q] = frame;
+    if (output_frame[q] != frame) outputs[q] = output_.log_output(state, x), output_frame[q] = frame;
     return outputs[q];
   };
 

@@ -101,14 +101,15 @@ ModelSet duration_models(const DurationTable& table, double var_floor) {
   t.macro = "T_dur";
   set.transitions.push_back(t);
   for (const auto& [name, c] : table) {
-    State st;
+    State state = State::of_gaussian({}, {});
+    Gaussian& st = state.gaussian();
     for (std::size_t s = 0; s < dim; ++s) {
       const double sum = s < c.sum.size() ? c.sum[s] : 0.0, sq = s < c.sum_sq.size() ? c.sum_sq[s] : 0.0;
       const double mean = sum / c.examples;
       st.mean.push_back(mean);
       st.var.push_back(std::max(sq / c.examples - mean * mean, var_floor));
     }
-    set.states.push_back(std::move(st));
+    set.states.push_back(std::move(state));
     Model m;
     m.name = name;
     m.states = {static_cast<int>(set.states.size() - 1)};

@@ -14,11 +14,25 @@ constexpr double kNone = -std::numeric_limits<double>::infinity();
 
 double log_or_none(double p) { return p > 0 ? std::log(p) : kNone; }
 
-// A state's Gaussian ready for many frames: gconst and inverse variances computed once.
-struct Gaussian {
+// A state's output probability ready for many frames: one Gaussian's gconst and inverse
+// variances computed once; mixtures, streams and MSD spaces through log_output.
+struct StateDensity {
   std::vector<double> mean, ivar;
   double gconst = 0;
+  const State* state = nullptr;  // not one Gaussian
+  const GlobalOptions* options = nullptr;
+  StateDensity(const State& st, const GlobalOptions& o) {
+    if (!st.is_single_gaussian()) {
+      state = &st, options = &o;
+      return;
+    }
+    const Gaussian& g = st.gaussian();
+    mean = g.mean;
+    gconst = g.gconst();
+    for (double v : g.var) ivar.push_back(1.0 / v);
+  }
   double log_density(const float* x) const {
+    if (state) return log_output(*state, *options, x);
     double q = gconst;
     for (std::size_t d = 0; d < mean.size(); ++d) {
       const double e = x[d] - mean[d];
@@ -54,13 +68,9 @@ Alignment viterbi_align(const ModelSet& set, const std::vector<AlignItem>& seq, 
       pool[s] = m.states[j];
     }
   }
-  std::vector<Gaussian> gauss(S);
-  for (int s = 0; s < S; ++s) {
-    const State& st = set.states[pool[s]];
-    gauss[s].mean = st.mean;
-    gauss[s].gconst = st.gconst();
-    for (double v : st.var) gauss[s].ivar.push_back(1.0 / v);
-  }
+  std::vector<StateDensity> gauss;
+  gauss.reserve(static_cast<std::size_t>(S));
+  for (int s = 0; s < S; ++s) gauss.emplace_back(set.states[pool[s]], set.options);
   // Skipping instance k costs this much (kNone: it cannot be skipped).
   std::vector<double> skip(seq.size(), kNone);
   for (std::size_t k = 0; k < seq.size(); ++k) {

@@ -143,7 +143,8 @@ class Grower {
 };
 
 hmm::State leaf_state(const Acc& a, const std::vector<double>& var_floor) {
-  hmm::State st;
+  hmm::State state = hmm::State::of_gaussian({}, {});
+  hmm::Gaussian& st = state.gaussian();
   for (std::size_t d = 0; d < a.sum.size(); ++d) {
     const double m = a.sum[d] / a.occ;
     double v = a.sqr[d] / a.occ - m * m;
@@ -151,7 +152,7 @@ hmm::State leaf_state(const Acc& a, const std::vector<double>& var_floor) {
     st.mean.push_back(m);
     st.var.push_back(std::max(v, 1e-30));  // a pooled variance cannot be zero; HHEd would write it so
   }
-  return st;
+  return state;
 }
 
 }  // namespace

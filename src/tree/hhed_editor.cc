@@ -164,6 +164,7 @@ void HhedEditor::tie(const std::string& macro, const ItemList& items) {
 }
 
 void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const ItemList& items) {
+  set_.require_single_gaussian("TB");
   if (stats_.empty()) throw Error("no statistics loaded: TB needs LS (or RO with a file) first");
   if (items.target != ItemList::Target::state || items.states.size() != 1)
     throw Error("TB clusters one state position per tree: {(...).state[N]}");
@@ -179,7 +180,7 @@ void HhedEditor::tree_cluster(double threshold, const std::string& prefix, const
     const int pool = m.states[s - 2];
     auto [it, fresh] = by_pool.emplace(pool, ci.size());
     if (fresh) {
-      const hmm::State& st = set_.states[pool];
+      const hmm::Gaussian& st = set_.states[pool].gaussian();
       double occ = 0;
       if (auto f = stats_.find(m.name); f != stats_.end() && f->second.occupancy.size() > static_cast<std::size_t>(s - 2))
         occ = f->second.occupancy[s - 2];

@@ -55,12 +55,13 @@ int main(int argc, char** argv) {
         hmm::Model m;
         m.name = k == 1 ? "sil" : "p" + std::to_string(k);
         for (int s = 0; s < states; ++s) {
-          hmm::State st;
+          hmm::State state = hmm::State::of_gaussian({}, {});
+          hmm::Gaussian& st = state.gaussian();
           for (int d = 0; d < dim; ++d) {
             st.mean.push_back(10.0 * U(rng) - 5.0);
             st.var.push_back(0.2 + 0.8 * U(rng));
           }
-          set.states.push_back(st);
+          set.states.push_back(state);
           m.states.push_back(static_cast<int>(set.states.size() - 1));
         }
         hmm::Transitions t;
@@ -125,7 +126,7 @@ int main(int argc, char** argv) {
           }
           if (next == t.n - 1) break;
           state = next;
-          const hmm::State& s = set.states[m.states[state - 1]];
+          const hmm::Gaussian& s = set.states[m.states[state - 1]].gaussian();
           const double shift = planted && state + 1 == plant_state ? plant_shift : 0.0;
           for (int d = 0; d < D; ++d) f.data.push_back(static_cast<float>(s.mean[d] + std::sqrt(s.var[d]) * (N(rng) + shift)));
         }

@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // HTK text master macro files (MMFs) and single-model HMM definition files.
 //
-// Reads ~o (<STREAMINFO> <MSDINFO> <VECSIZE> <NULLD> <USER>... <DIAGC>), ~v, ~u, ~s, ~t and
-// ~h macros; inside a model <BEGINHMM> [<VECSIZE> ...] <NUMSTATES> N, per state <STATE> i
-// with an optional <NUMMIXES> 1 <MIXTURE> 1 1.0 / <SWEIGHTS> / <STREAM> 1, <MEAN> or ~u,
-// <VARIANCE> or ~v, <GCONST> (recomputed, not trusted), or the whole state as ~s; then
-// <TRANSP> N or ~t; <ENDHMM>. Tags are case-insensitive, as in HTK. Mixtures of more than one
-// Gaussian, several streams and full covariances are rejected with a message.
+// Reads ~o (<STREAMINFO> <MSDINFO> <VECSIZE> <NULLD> <USER>... <DIAGC>), ~v, ~u, ~m, ~p, ~w, ~s,
+// ~t and ~h macros; inside a model <BEGINHMM> [<VECSIZE> ...] <NUMSTATES> N, per state
+// <STATE> i and ~s or the state: [<NUMMIXES> m1 .. mS] [<SWEIGHTS> or ~w], per stream
+// [<STREAM> s] and ~p or [<NUMMIXES> m] then per component [<MIXTURE> k w] and ~m or <MEAN>
+// (~u), <VARIANCE> (~v), <GCONST> (recomputed, not trusted); then <TRANSP> N or ~t; <ENDHMM>.
+// Both HTK's <NUMMIXES> (before the streams) and HTS's (in each stream) are read. An MSD
+// stream's components may be of a smaller dimension than the stream (0 for unvoiced). Tags
+// are case-insensitive, as in HTK. Full covariances, transforms, duration models and binary
+// MMFs are rejected with a message naming the line.
 //
 // Writes the same syntax, with <GCONST> and every value in shortest round-trip form, so a
-// model read back is the model written.
+// model read back is the model written; a macro is defined once and referred to after. Sets
+// with MSD streams or ~p macros are written as HTS writes them, others as HTK 3.4.1 does.
 #pragma once
 
 #include <string>

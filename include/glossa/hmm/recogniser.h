@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "glossa/hmm/dictionary.h"
+#include "glossa/hmm/hvite_output.h"
 #include "glossa/hmm/model_set.h"
 #include "glossa/hmm/phone_contexts.h"
 #include "glossa/hmm/recognition_network.h"
@@ -85,14 +86,13 @@ class Recogniser {
 
  private:
   std::optional<Recognition> pass(const io::ParamFile& feats, const RecogniserOptions& o, double beam) const;
-  double log_density(int state, const float* x) const;
 
   const ModelSet& set_;
   RecognitionNetwork net_;
-  std::vector<int> tr0_;                        // word ends and tee models, in an order that follows their arcs
-  std::vector<int> offset_;                     // a model node's first token slot
-  std::vector<std::vector<double>> log_a_;      // each model's transitions, log
-  std::vector<float> gconst_, mean_, inv_var_;  // each state's Gaussian: gConst, and vecsize means and 1/variances
+  std::vector<int> tr0_;                    // word ends and tee models, in an order that follows their arcs
+  std::vector<int> offset_;                 // a model node's first token slot
+  std::vector<std::vector<double>> log_a_;  // each model's transitions, log
+  HviteOutput output_;                      // each state's output probability, as HVite computes it
 };
 
 }  // namespace glossa::hmm

@@ -20,7 +20,7 @@ ModelSet small_set() {
     Model m;
     m.name = name;
     for (auto [mu, var] : st) {
-      s.states.push_back({{mu}, {var}, ""});
+      s.states.push_back(State::of_gaussian({mu}, {var}));
       m.states.push_back(static_cast<int>(s.states.size() - 1));
     }
     Transitions t;
@@ -80,7 +80,7 @@ Brute brute_force(const ModelSet& set, const std::vector<int>& seq, const std::v
       } else if (t < x.size()) {
         const State& st = set.states[m.states[j - 1]];
         visits.push_back({q, j});
-        walk(t + 1, q, j, p * a * std::exp(st.log_density(&x[t])));
+        walk(t + 1, q, j, p * a * std::exp(st.gaussian().log_density(&x[t])));
         visits.pop_back();
       }
       steps.pop_back();
@@ -158,7 +158,7 @@ TEST(ForwardBackward, PeakedStateReachedThroughASubnormalExit) {
   ModelSet s;
   s.options.vecsize = 1;
   auto add = [&](const std::string& name, double mu, double var, std::vector<double> a) {
-    s.states.push_back({{mu}, {var}, ""});
+    s.states.push_back(State::of_gaussian({mu}, {var}));
     s.transitions.push_back({3, std::move(a), ""});
     s.models.push_back({name, {static_cast<int>(s.states.size() - 1)}, static_cast<int>(s.transitions.size() - 1)});
   };
@@ -172,8 +172,8 @@ TEST(ForwardBackward, PeakedStateReachedThroughASubnormalExit) {
   Accumulators acc(s);
   auto ll = fb.accumulate(f, 0, f.frames(), {0, 1}, 0, acc);
   ASSERT_TRUE(ll);
-  const double expected =
-      std::log(tiny) + 5 * std::log(0.5) + 5 * s.states[0].log_density(&f.data[0]) + 5 * s.states[1].log_density(&f.data[5]);
+  const double expected = std::log(tiny) + 5 * std::log(0.5) + 5 * s.states[0].gaussian().log_density(&f.data[0]) +
+                          5 * s.states[1].gaussian().log_density(&f.data[5]);
   EXPECT_NEAR(*ll, expected, 1e-9);
   EXPECT_NEAR(acc.occ[0], 5, 1e-9);
   EXPECT_NEAR(acc.occ[1], 5, 1e-9);
@@ -188,7 +188,7 @@ TEST(ForwardBackward, PeakedStateReachedThroughASubnormalExit) {
 TEST(ForwardBackward, PathFarBelowTheFrameBestIsFollowed) {
   ModelSet s;
   s.options.vecsize = 1;
-  s.states = {{{0.0}, {1e-6}, ""}, {{0.1}, {5e-6}, ""}, {{0.1}, {5e-6}, ""}};
+  s.states = {State::of_gaussian({0.0}, {1e-6}), State::of_gaussian({0.1}, {5e-6}), State::of_gaussian({0.1}, {5e-6})};
   s.transitions = {{3, {0, 1, 0, 0, 0.5, 0.5, 0, 0, 0}, ""}, {4, {0, 1, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 0}, ""}};
   s.models = {{"tight", {0}, 0}, {"end", {1, 2}, 1}};
   io::ParamFile f;
@@ -202,15 +202,16 @@ TEST(ForwardBackward, PathFarBelowTheFrameBestIsFollowed) {
   const double h = std::log(0.5);
   double top = -1e300, terms[9];
   for (int k = 1; k <= 8; ++k) {
-    double v = k * s.states[0].log_density(&f.data[0]) + k * h + s.states[1].log_density(&f.data[static_cast<std::size_t>(k)]) + h;
-    for (int t = k + 1; t <= 9; ++t) v += s.states[2].log_density(&f.data[static_cast<std::size_t>(t)]) + h;
+    double v = k * s.states[0].gaussian().log_density(&f.data[0]) + k * h +
+               s.states[1].gaussian().log_density(&f.data[static_cast<std::size_t>(k)]) + h;
+    for (int t = k + 1; t <= 9; ++t) v += s.states[2].gaussian().log_density(&f.data[static_cast<std::size_t>(t)]) + h;
     terms[k] = v;
     top = std::max(top, v);
   }
   double sum = 0;
   for (int k = 1; k <= 8; ++k) sum += std::exp(terms[k] - top);
   EXPECT_NEAR(*ll, top + std::log(sum), 1e-9);
-  EXPECT_GT(s.states[0].log_density(&f.data[0]) - s.states[1].log_density(&f.data[0]), 900);  // that deep at frame 8
+  EXPECT_GT(s.states[0].gaussian().log_density(&f.data[0]) - s.states[1].gaussian().log_density(&f.data[0]), 900);  // that deep at frame 8
   EXPECT_NEAR(acc.occ[0], 8, 1e-9);
   EXPECT_NEAR(acc.occ[1], 1, 1e-9);
   EXPECT_NEAR(acc.occ[2], 1, 1e-9);
@@ -227,14 +228,14 @@ TEST(ModelUpdate, FloorsMinimumExamplesAndKeptStates) {
   acc.occ[1] = 0.0;  // no occupancy -> kept
   UpdateOptions o;
   UpdateReport r = update_models(set, acc, o);
-  EXPECT_DOUBLE_EQ(set.states[0].mean[0], 1.0);
-  EXPECT_DOUBLE_EQ(set.states[0].var[0], 0.3);
+  EXPECT_DOUBLE_EQ(set.states[0].gaussian().mean[0], 1.0);
+  EXPECT_DOUBLE_EQ(set.states[0].gaussian().var[0], 0.3);
   EXPECT_EQ(r.floored, 1);
-  EXPECT_DOUBLE_EQ(set.states[1].mean[0], 2.0);
+  EXPECT_DOUBLE_EQ(set.states[1].gaussian().mean[0], 2.0);
   bool sp_kept = false;
   for (const auto& k : r.kept) sp_kept |= k.find("model sp not updated: 1 examples") != std::string::npos;
   EXPECT_TRUE(sp_kept);
-  EXPECT_DOUBLE_EQ(set.states[2].mean[0], 1.0);  // sp's state, too few examples
+  EXPECT_DOUBLE_EQ(set.states[2].gaussian().mean[0], 1.0);  // sp's state, too few examples
 }
 
 }  // namespace

@@ -134,8 +134,8 @@ TEST(Cluster, SplitsOnTheQuestionThatSeparatesTheMeans) {
   ASSERT_EQ(r.members.size(), 2u);
   // Pooled leaves: each side is exactly its two identical states.
   for (const auto& s : r.leaf_states) {
-    EXPECT_NEAR(s.var[0], 1.0, 1e-12);
-    EXPECT_TRUE(std::abs(s.mean[0]) < 1e-12 || std::abs(s.mean[0] - 10) < 1e-12);
+    EXPECT_NEAR(s.gaussian().var[0], 1.0, 1e-12);
+    EXPECT_TRUE(std::abs(s.gaussian().mean[0]) < 1e-12 || std::abs(s.gaussian().mean[0] - 10) < 1e-12);
   }
   // The gain of that split: L(root) has variance 1 + 25 = 26.
   EXPECT_NEAR(r.log_likelihood_leaves - r.log_likelihood_root, 0.5 * 400 * std::log(26.0), 1e-9);

@@ -1,0 +1,119 @@
+#!/usr/bin/env bats
+# Models beyond one Gaussian per state: HTK 3.4.1's mixtures ($DATA/htk-written/mixtures) and
+# HTS-2.3's multi-stream MSD models ($DATA/htk-written/hts-msd) read and written bit for bit;
+# recognition and alignment with mixtures and with weighted streams as HVite's
+# (tests/data/hvite-mixtures); the programs that re-estimate one Gaussian per state refuse
+# the others on one line.
+
+load test_helper
+load hmm_helper
+
+setup_file() {
+  export MIX="$DATA/htk-written/mixtures" MSD="$DATA/htk-written/hts-msd"
+  export HV="$GLOSSA_SOURCE/tests/data/hvite-mixtures"
+  export W="$BATS_FILE_TMPDIR/corpus"
+}
+
+corpus_folder() {
+  [ -d "$MIX" ] || skip "no $MIX"
+  if ! [ -s "$W/test40.scp" ]; then
+    htk_full_corpus "$W"
+    head -40 "$W/train.scp" > "$W/test40.scp"
+    zcat "$MIX/mix4.2/hmmdefs.gz" > "$W/mix4.2"
+    python3 "$HV/make_streams.py" "$W/mix4.2" "$W/streams.mmf" 1.0 0.8 0.5
+    awk '{print $1" "$1}' "$DATA/htk-written/monolist" > "$W/dict.mono"
+  fi
+  cd "$W"
+}
+
+# round_trip MMF LIST: glossa reads the MMF and writes it (hhed-cluster with no commands, as
+# HHEd copies a set); every value reads back as it was, and glossa's text written again is the
+# same bytes, with as many macros of each kind
+round_trip() {
+  local name=$T/$(basename "$1")
+  : > "$T/empty.hed"
+  hhed-cluster -H "$1" -w "$name.1" "$T/empty.hed" "$2" 2> /dev/null || fail "$1: not read"
+  hhed-cluster -H "$name.1" -w "$name.2" "$T/empty.hed" "$2" 2> /dev/null
+  cmp "$name.1" "$name.2" || fail "$1: glossa's text not the same bytes twice"
+  mmfcmp --mean 0 --var 0 --trans 0 --weight 0 --relative "$1" "$name.1" > /dev/null || fail "$1: $(mmfcmp --relative "$1" "$name.1")"
+  for m in '~p' '~v' '~s' '~t' '<NUMMIXES>' '<STREAM>'; do
+    [ "$(grep -c "^$m" "$1")" -eq "$(grep -c "^$m" "$name.1")" ] || fail "$1: not as many $m"
+  done
+}
+
+@test "every MMF of HTK's mixture splitting and of HTS's MSD training reads back bit for bit" {
+  [ -d "$MIX" ] && [ -d "$MSD" ] || skip "no $MIX or $MSD"
+  for d in mix2.0 mix2.2 mix4.0 mix4.3 mix4.3w2000 mix2-s24; do
+    zcat "$MIX/$d/hmmdefs.gz" > "$T/$d"
+    round_trip "$T/$d" "$DATA/htk-written/monolist"
+  done
+  # streams of 75 mel-cepstra and three MSD log F0 streams of a 1- and a 0-dimensional space
+  for f in mono mono1/mono mono2/mono; do
+    zcat "$MSD/$f.mmf.gz" > "$T/${f//\//_}"
+    round_trip "$T/${f//\//_}" "$MSD/monolist"
+  done
+  # full1 has voiced-space variances of 0 and below (HERest -w 0); clustered* tie by stream (~p)
+  for f in full1/full clustered_mgc clustered clus1/clustered; do
+    zcat "$MSD/$f.mmf.gz" > "$T/${f//\//_}"
+    round_trip "$T/${f//\//_}" "$MSD/trilist"
+  done
+  grep -q '^-9.313226e-10$\| -9.313226e-10' "$T/full1_full" # the file's own negative variance is there
+  for p in sil u j i; do
+    echo "$p" > "$T/list.$p"
+    cp "$MSD/hinit/$p" "$T/hinit.$p"
+    cp "$MSD/hrest/$p" "$T/hrest.$p"
+    round_trip "$T/hinit.$p" "$T/list.$p"
+    round_trip "$T/hrest.$p" "$T/list.$p"
+  done
+  # written as HTS writes MSD sets: <MSDINFO>, each stream's <NUMMIXES> after its <STREAM>
+  grep -q '^<MSDINFO> 4 0 1 1 1$' "$T/clustered.1"
+  grep -A1 '^<STREAM> 2$' "$T/mono.1" | grep -q '^<NUMMIXES> 2$'
+}
+
+@test "hmmdecode with 4 Gaussians a state, and with three weighted streams: HVite's MLF byte for byte" {
+  corpus_folder
+  R="$DATA/htk-written/recognition"
+  hmmdecode -l '*' -H mix4.2 -S test40.scp -i "$T/mix4.mlf" -w "$R/bgnet" -p -10 -s 5 -t 150 "$R/dict" "$DATA/htk-written/monolist" 2> /dev/null
+  cmp "$T/mix4.mlf" <(zcat "$HV/rec.mix4.bg.mlf.gz")
+  hmmdecode -l '*' -H streams.mmf -S test40.scp -i "$T/streams.mlf" -w "$R/bgnet" -p -10 -s 5 -t 150 "$R/dict" "$DATA/htk-written/monolist" 2> /dev/null
+  cmp "$T/streams.mlf" <(zcat "$HV/rec.streams.bg.mlf.gz")
+  # the streams' weights count: other weights, other words
+  sed 's/^ 1.000000e+00 8.000000e-01 5.000000e-01$/ 1.000000e+00 1.000000e+00 1.000000e+00/' streams.mmf > "$T/unweighted.mmf"
+  hmmdecode -l '*' -H "$T/unweighted.mmf" -S test40.scp -i "$T/unweighted.mlf" -w "$R/bgnet" -p -10 -s 5 -t 150 "$R/dict" "$DATA/htk-written/monolist" 2> /dev/null
+  ! cmp -s "$T/unweighted.mlf" "$T/streams.mlf"
+}
+
+# the phone and state boundaries of an MLF, its labels' extension dropped
+bounds() { zcat -f "$1" | awk 'NF >= 3 { print $1, $2, $3; next } { sub(/\.(lab|rec)"$/, "\""); print }'; }
+
+@test "hmmalign with 4 Gaussians a state and with weighted streams: every phone and state where HVite puts it" {
+  corpus_folder
+  L="$DATA/htk-written/monolist"
+  head -20 train.scp > "$T/align20.scp"
+  hmmalign -H mix4.2 -S "$T/align20.scp" -I mono.mlf -i "$T/a.mlf" "$L" 2> /dev/null
+  hmmalign -f -H mix4.2 -S "$T/align20.scp" -I mono.mlf -i "$T/af.mlf" "$L" 2> /dev/null
+  diff <(bounds "$T/a.mlf") <(bounds "$MIX/align.mix4.mlf")
+  diff <(bounds "$T/af.mlf") <(bounds "$MIX/align.mix4.states.mlf")
+  hmmalign -H streams.mmf -S "$T/align20.scp" -I mono.mlf -i "$T/s.mlf" "$L" 2> /dev/null
+  hmmalign -f -H streams.mmf -S "$T/align20.scp" -I mono.mlf -i "$T/sf.mlf" "$L" 2> /dev/null
+  diff <(bounds "$T/s.mlf") <(bounds "$HV/align.streams.mlf.gz")
+  diff <(bounds "$T/sf.mlf") <(bounds "$HV/align.streams.states.mlf.gz")
+  [ "$(bounds "$T/sf.mlf" | grep -c '\[')" -eq 2560 ]  # 512 phones of 5 states in 20 utterances
+}
+
+@test "what re-estimates one Gaussian per state refuses mixtures on one line naming the model and state" {
+  corpus_folder
+  L="$DATA/htk-written/monolist"
+  head -3 train.scp > "$T/three.scp"
+  mkdir -p "$T/out"
+  run --separate-stderr hmmrest -H mix4.2 -S "$T/three.scp" -I mono.mlf -M "$T/out" "$L"
+  assert_bad_input "$T/out/mix4.2" 'model "a" state 2 has 1 stream of 4 mixture components: re-estimation takes one Gaussian per state'
+  printf 'TB 100 "s2_" {*.state[2]}\n' > "$T/tb.hed"
+  run --separate-stderr hhed-cluster -H mix4.2 -w "$T/out/tied" "$T/tb.hed" "$L"
+  assert_bad_input "$T/out/tied" "$T/tb.hed: line 1: TB: model \"b\" state 2 has 1 stream of 4 mixture components"
+  # variances of 0 and below are read (HTS's HERest -w 0 writes them); what computes with them refuses
+  [ -d "$MSD" ] || skip "no $MSD"
+  zcat "$MSD/full1/full.mmf.gz" > "$T/full1"
+  run --separate-stderr hmmalign -H "$T/full1" -S "$T/three.scp" -I mono.mlf -i "$T/out/a.mlf" "$MSD/trilist"
+  assert_bad_input "$T/out/a.mlf" 'has a variance of -0.000000: alignment needs positive variances'
+}
