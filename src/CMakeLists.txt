@@ -81,6 +81,7 @@ glossa_library(hmm SOURCES
   hmm/recognition_network.cc
   hmm/recogniser.cc
   hmm/hvite_output.cc
+  hmm/mixture_splitting.cc
   hmm/word_lattice.cc
   hmm/recognition_labels.cc
   hmm/forced_alignment.cc USES io PUBLIC Threads::Threads)

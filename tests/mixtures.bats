@@ -1,7 +1,7 @@
 #!/usr/bin/env bats
 # Models beyond one Gaussian per state: HTK 3.4.1's mixtures ($DATA/htk-written/mixtures) and
 # HTS-2.3's multi-stream MSD models ($DATA/htk-written/hts-msd) read and written bit for bit;
-# recognition and alignment with mixtures and with weighted streams as HVite's
+# HHEd's mixture splitting (MU); recognition and alignment with mixtures and with weighted streams as HVite's
 # (tests/data/hvite-mixtures); the programs that re-estimate one Gaussian per state refuse
 # the others on one line.
 
@@ -70,6 +70,32 @@ round_trip() {
   grep -A1 '^<STREAM> 2$' "$T/mono.1" | grep -q '^<NUMMIXES> 2$'
 }
 
+@test "hhed-cluster MU 2, MU 4 and MU 2 of states 2-4: HHEd's split models within 1e-6" {
+  [ -d "$MIX" ] || skip "no $MIX"
+  L="$DATA/htk-written/monolist"
+  zcat "$DATA/htk-written/mono/hmmdefs.HERest.gz" > "$T/hmmdefs"
+  zcat "$MIX/mix2.2/hmmdefs.gz" > "$T/mix2.2"
+  for c in "mu2.hed mix2.0 hmmdefs" "mu4.hed mix4.0 mix2.2" "mu2-s24.hed mix2-s24 hmmdefs"; do
+    set -- $c
+    run hhed-cluster -H "$T/$3" -w "$T/$2" "$MIX/$1" "$L"
+    assert_success
+    zcat "$MIX/$2/hmmdefs.gz" > "$T/$2.htk"
+    mmfcmp --relative --mean 1e-6 --var 1e-6 --trans 1e-6 --weight 1e-6 "$T/$2" "$T/$2.htk" || fail "$1: $(mmfcmp --relative "$T/$2" "$T/$2.htk")"
+  done
+  [ "$(grep -c '^<MIXTURE>' "$T/mix4.0")" -eq 1220 ]
+  [ "$(grep -c '^<NUMMIXES> 2$' "$T/mix2-s24")" -eq 183 ]  # states 5 and 6 keep their one Gaussian
+  # +n adds, and MU of no mixtures, of too few or of a missing stream says so on one line
+  printf 'MU +2 {*.state[2].mix}\n' > "$T/plus.hed"
+  hhed-cluster -H "$T/mix2.2" -w "$T/plus" "$T/plus.hed" "$L" 2> /dev/null
+  [ "$(awk '/^<STATE> 2$/ { getline; print }' "$T/plus" | sort -u)" = "<NUMMIXES> 4" ]
+  for bad in 'MU 2 {*.state[2]}:MU takes the mixtures of states' 'MU x {*.state[2].mix}:expected a number of mixture components' \
+             'MU 2 {*.state[2].stream[2].mix}:model "b" has no stream 2'; do
+    printf '%s\n' "${bad%%:*}" > "$T/bad.hed"
+    run --separate-stderr hhed-cluster -H "$T/hmmdefs" -w "$T/out" "$T/bad.hed" "$L"
+    assert_bad_input "$T/out" "$T/bad.hed: line 1: MU: ${bad#*:}"
+  done
+}
+
 @test "hmmdecode with 4 Gaussians a state, and with three weighted streams: HVite's MLF byte for byte" {
   corpus_folder
   R="$DATA/htk-written/recognition"
@@ -117,3 +143,4 @@ bounds() { zcat -f "$1" | awk 'NF >= 3 { print $1, $2, $3; next } { sub(/\.(lab|
   run --separate-stderr hmmalign -H "$T/full1" -S "$T/three.scp" -I mono.mlf -i "$T/out/a.mlf" "$MSD/trilist"
   assert_bad_input "$T/out/a.mlf" 'has a variance of -0.000000: alignment needs positive variances'
 }
+# SPDX-License-Identifier: GPL-3.0-or-later

@@ -6,7 +6,7 @@
 // Out: the edited MMF (-w FILE, or -M DIR/<name of the first -H>); the script's own outputs
 //      (CO's tied list, ST's trees). Progress and TB's leaf counts on stderr.
 //
-// Commands (hhed_script.h): CL TI LS RO QS TB AU CO ST LT SH TR. With -m, TB's threshold is
+// Commands (hhed_script.h): CL TI LS RO QS TB AU CO ST LT SH TR MU. With -m, TB's threshold is
 // replaced by HTS's MDL rule, alpha (-a) * 1/2 * (2 x vector size) * ln(root occupancy).
 // Configuration (-C, HHEd's keys): TREEMERGE (T) merges similar leaves after a tree is grown.
 //
@@ -58,7 +58,7 @@ int run(const Options& o, int argc, char** argv) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{
-      "HHEd's clustering subset: CL TI LS RO QS TB AU CO ST LT SH.\n"
+      "HHEd's clustering subset: CL TI LS RO QS TB AU CO ST LT SH MU.\n"
       "Usage: hhed-cluster [-H MMF]... (-w OUT | -M DIR) EDIT.hed HMMLIST",
       "hhed-cluster"};
   app.add_option("-C", o.configs, "HTK configuration file (TREEMERGE), repeatable")->type_name("CONFIG")->allow_extra_args(false);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "glossa/hmm/mixture_splitting.h"
 #include "glossa/tree/context.h"
 #include "glossa/util/atomic_file.h"
 #include "glossa/util/error.h"
@@ -88,6 +89,8 @@ void HhedEditor::apply(const Command& c) {
     trees_ = read_trees(c.args[0]);
   else if (c.name == "SH")
     show();
+  else if (c.name == "MU")
+    mix_up(c.args[0], c.items);
   else if (c.name == "TR")
     options_.trace = static_cast<int>(number(c.args[0]));
 }
@@ -129,6 +132,37 @@ void HhedEditor::clone(const std::string& list_path) {
   cloned.load_list(list_);
   names_.replace_with(cloned);
   log_ << "hhed-cluster: CL: " << set_.models.size() << " models\n";
+}
+
+// MU n {items.mix} or MU +n: HHEd's mixture splitting of each listed state's streams
+void HhedEditor::mix_up(const std::string& target, const ItemList& items) {
+  const bool increment = !target.empty() && target[0] == '+';
+  const auto n = parse_int(increment ? std::string_view(target).substr(1) : std::string_view(target));
+  if (!n || *n < 1 || *n > 100000) throw Error("expected a number of mixture components (n or +n), found '" + target + "'");
+  if (items.target != ItemList::Target::state || !items.mixtures) throw Error("MU takes the mixtures of states: {(...).state[N].mix}");
+  set_.require_positive_variances("MU");
+  std::vector<hmm::StreamRef> streams;
+  std::set<std::pair<int, int>> seen;
+  for (int mi : matching(items)) {
+    const hmm::Model& m = set_.models[static_cast<std::size_t>(mi)];
+    for (int s : items.states) {
+      if (s - 2 >= static_cast<int>(m.states.size())) continue;
+      const int pool = m.states[static_cast<std::size_t>(s - 2)];
+      const int S = static_cast<int>(set_.states[static_cast<std::size_t>(pool)].streams.size());
+      std::vector<int> which = items.streams;
+      if (which.empty())
+        for (int k = 1; k <= S; ++k) which.push_back(k);
+      for (int k : which) {
+        if (k > S) throw Error("model \"" + m.name + "\" has no stream " + std::to_string(k));
+        if (seen.insert({pool, k - 1}).second) streams.push_back({pool, k - 1});
+      }
+    }
+  }
+  if (streams.empty()) throw Error("no mixtures to increase: the item list matches no state");
+  const hmm::MixUpResult r = hmm::mix_up(set_, streams, static_cast<int>(*n), increment);
+  log_ << "hhed-cluster: MU: " << streams.size() << " streams, " << r.before << " mixture components to " << r.after;
+  if (r.restored > 0) log_ << " (" << r.restored << " defunct restored)";
+  log_ << "\n";
 }
 
 void HhedEditor::tie(const std::string& macro, const ItemList& items) {

@@ -25,6 +25,21 @@ struct Tok {
 
 }  // namespace
 
+namespace {
+// "2-4,6" -> {2, 3, 4, 6}, each at least `lowest`
+std::vector<int> index_ranges(std::string_view text, int lowest, const char* what, const std::string& where) {
+  std::vector<int> out;
+  for (auto part : split_on(text, ',')) {
+    auto dash = part.find('-');
+    auto a = parse_int(dash == std::string_view::npos ? part : part.substr(0, dash));
+    auto b = dash == std::string_view::npos ? a : parse_int(part.substr(dash + 1));
+    if (!a || !b || *a < lowest || *b < *a || *b > 10000) throw Error(where + ": bad " + what + " index '" + std::string(part) + "'");
+    for (long long k = *a; k <= *b; ++k) out.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+}  // namespace
+
 ItemList parse_item_list(std::string_view text, const std::string& where) {
   std::string_view s = trim(text);
   if (s.size() < 2 || s.front() != '{' || s.back() != '}') throw Error(where + ": an item list is written {...}");
@@ -80,19 +95,30 @@ ItemList parse_item_list(std::string_view text, const std::string& where) {
       out.patterns.push_back(unquote(body));
     }
     ItemList::Target target = ItemList::Target::model;
-    std::vector<int> states;
+    std::vector<int> states, streams;
+    bool mixtures = false;
     if (!suffix.empty()) {
       const std::string l = lower(suffix);
       if (l == ".transp") {
         target = ItemList::Target::transitions;
-      } else if (l.rfind(".state[", 0) == 0 && l.back() == ']') {
+      } else if (l.rfind(".state[", 0) == 0 && l.find(']') != std::string::npos) {
         target = ItemList::Target::state;
-        for (auto part : split_on(std::string_view(suffix).substr(7, suffix.size() - 8), ',')) {
-          auto dash = part.find('-');
-          auto a = parse_int(dash == std::string_view::npos ? part : part.substr(0, dash));
-          auto b = dash == std::string_view::npos ? a : parse_int(part.substr(dash + 1));
-          if (!a || !b || *a < 2 || *b < *a || *b > 10000) throw Error(where + ": bad state index '" + std::string(part) + "'");
-          for (long long k = *a; k <= *b; ++k) states.push_back(static_cast<int>(k));
+        const std::size_t close = l.find(']');
+        states = index_ranges(std::string_view(suffix).substr(7, close - 7), 2, "state", where);
+        std::string_view rest = std::string_view(suffix).substr(close + 1);
+        std::string lr = lower(rest);
+        if (lr.rfind(".stream[", 0) == 0 && lr.find(']') != std::string::npos) {
+          const std::size_t c2 = lr.find(']');
+          streams = index_ranges(rest.substr(8, c2 - 8), 1, "stream", where);
+          rest = rest.substr(c2 + 1);
+          lr = lower(rest);
+        }
+        if (lr == ".mix") {
+          mixtures = true;
+        } else if (lr.rfind(".mix[", 0) == 0) {
+          throw Error(where + ": single mixture components (" + std::string(rest) + ") are not taken; .mix names a state's mixtures");
+        } else if (!lr.empty()) {
+          throw Error(where + ": unknown item suffix '" + std::string(suffix) + "' (expected .state[N][.stream[S]][.mix] or .transP)");
         }
       } else {
         throw Error(where + ": unknown item suffix '" + std::string(suffix) + "' (expected .state[N] or .transP)");
@@ -101,8 +127,10 @@ ItemList parse_item_list(std::string_view text, const std::string& where) {
     if (first) {
       out.target = target;
       out.states = states;
+      out.streams = streams;
+      out.mixtures = mixtures;
       first = false;
-    } else if (target != out.target || states != out.states) {
+    } else if (target != out.target || states != out.states || streams != out.streams || mixtures != out.mixtures) {
       throw Error(where + ": items of one list must all name the same part (.state[...] or .transP)");
     }
   }
@@ -155,10 +183,10 @@ std::vector<Command> parse_hhed_script(std::string_view text, const std::string&
     bool items;
     int optional;
   };
-  static const std::map<std::string, Shape> shapes = {{"CL", {1, false, 0}}, {"TI", {1, true, 0}},  {"LS", {1, false, 0}},
-                                                      {"RO", {1, false, 1}}, {"QS", {1, true, 0}},  {"TB", {2, true, 0}},
-                                                      {"AU", {1, false, 0}}, {"CO", {1, false, 0}}, {"ST", {1, false, 0}},
-                                                      {"LT", {1, false, 0}}, {"SH", {0, false, 0}}, {"TR", {1, false, 0}}};
+  static const std::map<std::string, Shape> shapes = {
+      {"CL", {1, false, 0}}, {"TI", {1, true, 0}},  {"LS", {1, false, 0}}, {"RO", {1, false, 1}}, {"QS", {1, true, 0}},
+      {"TB", {2, true, 0}},  {"AU", {1, false, 0}}, {"CO", {1, false, 0}}, {"ST", {1, false, 0}}, {"LT", {1, false, 0}},
+      {"SH", {0, false, 0}}, {"TR", {1, false, 0}}, {"MU", {1, true, 0}}};
   std::vector<Command> out;
   for (std::size_t i = 0; i < toks.size();) {
     const Tok& t = toks[i++];

@@ -38,6 +38,7 @@ class HhedEditor {
 
  private:
   void apply(const Command& c);
+  void mix_up(const std::string& target, const ItemList& items);
   void clone(const std::string& list_path);
   void tie(const std::string& macro, const ItemList& items);
   void tree_cluster(double threshold, const std::string& prefix, const ItemList& items);

@@ -26,7 +26,9 @@ namespace glossa::tree {
 struct ItemList {
   std::vector<std::string> patterns;
   enum class Target { model, state, transitions } target = Target::model;
-  std::vector<int> states;  // for Target::state
+  std::vector<int> states;   // for Target::state
+  std::vector<int> streams;  // .stream[...] after the states (1-based); empty: every stream
+  bool mixtures = false;     // .mix at the end: the states' (streams') mixtures, as MU takes them
 };
 
 struct Command {
@@ -39,7 +41,8 @@ struct Command {
 std::vector<Command> parse_hhed_script(std::string_view text, const std::string& name);
 std::vector<Command> read_hhed_script(const std::string& path);
 
-// "{(a,*-a+*).state[2-4]}" -> ItemList; throws glossa::Error naming `where`.
+// "{(a,*-a+*).state[2-4]}", "{*.state[2].stream[2-4]}", "{*.state[2-6].mix}" -> ItemList;
+// throws glossa::Error naming `where`.
 ItemList parse_item_list(std::string_view text, const std::string& where);
 
 }  // namespace glossa::tree

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """make_streams.py IN OUT WEIGHTS...: HTK 3.4.1's 4-mixture monophones (USER_D_A, 18 dimensions)
 as three streams of 6 (statics, deltas, accelerations) with the given stream weights: each
 stream holds every mixture component restricted to its dimensions, with the component's
