@@ -1,9 +1,9 @@
 #!/usr/bin/env bats
 # Models beyond one Gaussian per state: HTK 3.4.1's mixtures ($DATA/htk-written/mixtures) and
 # HTS-2.3's multi-stream MSD models ($DATA/htk-written/hts-msd) read and written bit for bit;
-# HHEd's mixture splitting (MU); recognition and alignment with mixtures and with weighted streams as HVite's
-# (tests/data/hvite-mixtures); the programs that re-estimate one Gaussian per state refuse
-# the others on one line.
+# HHEd's mixture splitting (MU); recognition and alignment with mixtures and with weighted
+# streams as HVite's (tests/data/hvite-mixtures); embedded re-estimation as HERest's and HTS's;
+# what takes one Gaussian per state refuses the others on one line.
 
 load test_helper
 load hmm_helper
@@ -127,13 +127,72 @@ bounds() { zcat -f "$1" | awk 'NF >= 3 { print $1, $2, $3; next } { sub(/\.(lab|
   [ "$(bounds "$T/sf.mlf" | grep -c '\[')" -eq 2560 ]  # 512 phones of 5 states in 20 utterances
 }
 
-@test "what re-estimates one Gaussian per state refuses mixtures on one line naming the model and state" {
+# herest_ll LOG: the average log likelihood per frame of HERest's -T 1 log
+herest_ll() { sed -n 's/^Reestimation complete - average log prob per frame = //p' "$1"; }
+
+@test "hmmrest from each of HERest's mixture MMFs: HERest's log likelihood per frame and its models within 1e-4" {
+  corpus_folder
+  L="$DATA/htk-written/monolist"
+  for c in "mix2.0 mix2.1" "mix2.1 mix2.2" "mix4.0 mix4.1" "mix4.1 mix4.2" "mix4.2 mix4.3" "mix4.2 mix4.3w2000 -w 2000"; do
+    set -- $c
+    zcat "$MIX/$1/hmmdefs.gz" > "$T/$1"
+    zcat "$MIX/$2/hmmdefs.gz" > "$T/$2.herest"
+    mkdir -p "$T/out.$2"
+    hmmrest "${@:3}" -H "$T/$1" -S train.scp -I mono.mlf -M "$T/out.$2" "$L" 2> "$T/$2.log"
+    ours=$(sed -n 's/.*log likelihood per frame \([-0-9.]*\) over.*/\1/p' "$T/$2.log")
+    [ "$(printf '%.6f' "$ours")" = "$(printf '%.6f' "$(herest_ll "$MIX/$2/log")")" ] || fail "$2: $ours, HERest $(herest_ll "$MIX/$2/log")"
+    mmfcmp --mean 1e-4 --var 1e-4 --trans 1e-4 --weight 1e-4 "$T/out.$2/$1" "$T/$2.herest" > /dev/null ||
+      fail "$2: $(mmfcmp "$T/out.$2/$1" "$T/$2.herest")"
+  done
+  # -w 2000 floors a weight at 0.02 exactly, as HERest's -w 2000 does ('ing' state 4), and scales the state's others
+  awk '/^~h "ing"/ { m = 1 } m && /^<STATE> 4$/ { s = 1 } s && /^<MIXTURE> 1 / { print $3; exit }' "$T/out.mix4.3w2000/mix4.2" | grep -qx '2e-02'
+  ! cmp -s "$T/out.mix4.3/mix4.2" "$T/out.mix4.3w2000/mix4.2"
+  # -p jobs over a list cut at multiples of --chunk-size, and -j threads: the bytes of one job
+  head -60 train.scp > "$T/a.scp"
+  tail -n +61 train.scp | head -60 > "$T/b.scp"
+  mkdir -p "$T/one" "$T/jobs"
+  head -120 train.scp > "$T/ab.scp"
+  hmmrest -j 2 --chunk-size 60 -H "$T/mix4.2" -S "$T/ab.scp" -I mono.mlf -M "$T/one" "$L" 2> /dev/null
+  hmmrest -p 1 --chunk-size 60 -H "$T/mix4.2" -S "$T/a.scp" -I mono.mlf -M "$T/jobs" "$L" 2> /dev/null
+  hmmrest -p 2 --chunk-size 60 -H "$T/mix4.2" -S "$T/b.scp" -I mono.mlf -M "$T/jobs" "$L" 2> /dev/null
+  hmmrest -p 0 -H "$T/mix4.2" -M "$T/jobs" "$L" "$T/jobs/HER1.acc" "$T/jobs/HER2.acc" 2> /dev/null
+  cmp "$T/one/mix4.2" "$T/jobs/mix4.2"
+  # accumulators of a set of mixtures do not merge into one of single Gaussians
+  zcat "$DATA/htk-written/mono/hmmdefs.HERest.gz" > "$T/single"
+  mkdir -p "$T/bad"
+  run --separate-stderr hmmrest -p 0 -H "$T/single" -M "$T/bad" "$L" "$T/jobs/HER1.acc"
+  assert_failure 1
+  [[ "$(printf '%s\n' "$stderr" | tail -1)" == *"HER1.acc: byte 0: accumulators of another kind of model set (mixtures or not)" ]]
+  [ ! -e "$T/bad/single" ]
+}
+
+@test "hmmrest on HTS's MSD streams: HTS's log likelihood per frame at each HERest step of its README" {
+  [ -d "$MSD" ] || skip "no $MSD"
+  mkdir -p "$T/cmp" "$T/m1" "$T/m2"
+  for f in "$MSD"/cmp/*.gz; do zcat "$f" > "$T/cmp/$(basename "$f" .gz)"; done
+  sed "s#^cmp/#$T/cmp/#" "$MSD/train.scp" > "$T/train.scp"
+  zcat "$MSD/mono.mmf.gz" > "$T/mono.mmf"
+  zcat "$MSD/mono1/mono.mmf.gz" > "$T/mono1.mmf"
+  zcat "$MSD/mono2/mono.mmf.gz" > "$T/mono2.mmf"
+  # HERest -A -C trn.cnf -D -T 1 -S train.scp -I mono.mlf -m 1 -u tmvw -w 5000 -H ... -M ... monolist
+  for c in "mono.mmf m1 mono1" "mono1.mmf m2 mono2"; do
+    set -- $c
+    hmmrest -C "$MSD/trn.cnf" -S "$T/train.scp" -I "$MSD/mono.mlf" -m 1 -u tmvw -w 5000 -H "$T/$1" -M "$T/$2" "$MSD/monolist" 2> "$T/$2.log"
+    ours=$(sed -n 's/.*log likelihood per frame \([-0-9.]*\) over.*/\1/p' "$T/$2.log")
+    [ "$(printf '%.4f' "$ours")" = "$(printf '%.4f' "$(herest_ll "$MSD/$3/log")")" ] || fail "$3: $ours, HERest $(herest_ll "$MSD/$3/log")"
+  done
+  # from HTS's own first pass, its second within 1e-3 (HTS accumulates in single precision)
+  mmfcmp --mean 1e-3 --var 1e-3 --trans 1e-3 --weight 1e-3 "$T/m2/mono1.mmf" "$T/mono2.mmf" > /dev/null || fail "$(mmfcmp "$T/m2/mono1.mmf" "$T/mono2.mmf")"
+  grep -q '^<MSDINFO> 4 0 1 1 1$' "$T/m2/mono1.mmf"
+}
+
+@test "what takes one Gaussian per state refuses mixtures on one line naming the model and state" {
   corpus_folder
   L="$DATA/htk-written/monolist"
   head -3 train.scp > "$T/three.scp"
   mkdir -p "$T/out"
-  run --separate-stderr hmmrest -H mix4.2 -S "$T/three.scp" -I mono.mlf -M "$T/out" "$L"
-  assert_bad_input "$T/out/mix4.2" 'model "a" state 2 has 1 stream of 4 mixture components: re-estimation takes one Gaussian per state'
+  run --separate-stderr hmmrest --isolated -l a -H mix4.2 -S "$T/three.scp" -I mono.mlf -M "$T/out" "$L"
+  assert_bad_input "$T/out/mix4.2" 'model "a" state 2 has 1 stream of 4 mixture components: isolated re-estimation takes one Gaussian per state'
   printf 'TB 100 "s2_" {*.state[2]}\n' > "$T/tb.hed"
   run --separate-stderr hhed-cluster -H mix4.2 -w "$T/out/tied" "$T/tb.hed" "$L"
   assert_bad_input "$T/out/tied" "$T/tb.hed: line 1: TB: model \"b\" state 2 has 1 stream of 4 mixture components"

@@ -94,7 +94,7 @@ int run(Options& o, int argc, char** argv) {
   ModelSet set = read_mmfs(o.mmfs);
   const std::size_t own_models = set.models.size();  // the model file's come after these
   if (model_file) parse_mmf(model_text, list_path, set);
-  set.require_single_gaussian("re-estimation");
+  if (o.isolated) set.require_single_gaussian("isolated re-estimation");
   std::fprintf(stderr, "hmmrest: read %zu models, %zu states in %.3f s\n", set.models.size(), set.states.size(), seconds_since(started));
   std::vector<HmmListEntry> names;
   if (model_file) {
@@ -105,7 +105,8 @@ int run(Options& o, int argc, char** argv) {
   ModelList list(set, names);
   if (o.isolated && !o.label.empty()) list.allow_unknown();    // HRest -l reads only that phone's segments
   const auto pass_started = std::chrono::steady_clock::now();  // the pass: data and statistics
-  const UpdateOptions update = o.update.options();
+  UpdateOptions update = o.update.options();
+  update.weight_floor = o.mix_floor * 1e-5;  // HERest's -w: a multiple of MINMIX
   const Beam beam = o.beam.beam();
   std::filesystem::create_directories(o.out_dir);
   const std::string out =
@@ -239,7 +240,7 @@ int main(int argc, char** argv) {
   app.add_option("--rel-e", o.convergence.relative_epsilon, "with --isolated: convergence instead by the relative change per frame")
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--rounded-segments", o.rounded_segments, "with --isolated: segments without the frame their label ends in");
-  app.add_option("-w", o.mix_floor, "mixture weight floor (HTK's; one Gaussian per state has weight 1)")->check(CLI::Range(0.0, 1e30));
+  app.add_option("-w", o.mix_floor, "mixture weight floor, in multiples of 1e-5 (HERest's MINMIX)")->check(CLI::Range(0.0, 10000.0));
   app.add_option("-T", o.trace, "trace level: 1 = each utterance (each iteration with --isolated)")->capture_default_str();
   app.add_flag("-A", o.echo, "echo the command line to stderr");
   return cli::run(app, argc, argv, [&] { return run(o, argc, argv); });

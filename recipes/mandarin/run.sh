@@ -102,6 +102,9 @@ parts() {
   "$root/recipes/utils/split_scp.sh" --multiple "$multiple" "$n" "$list" "$prefix"
   echo "$n"
 }
+# Baum-Welch passes follow the paths within 2000 of each frame's best (glossa's forward beam):
+# on these features as exact as every path, several times faster (docs/tools/hmmrest.md).
+fb_beam=(-t 2000 --forward-beam)
 # accumulate NAME IN OUT SCP MLF LIST FLOORS [MERGE-OPTIONS...]: one Baum-Welch pass as HERest
 # does it on a cluster: --nj hmmrest -p jobs over SCP cut at multiples of --chunk, then one
 # -p 0 merge that updates IN/hmmdefs into OUT (the same bytes for any --nj).
@@ -111,7 +114,7 @@ accumulate() {
   mkdir -p "$out"
   [ "$b" -gt 0 ] || b=$(( ($(wc -l < "$scp") + 7) / 8 ))
   n=$(parts "$nj" "$scp" "$out/train.scp" "$b")
-  jobstep "$name.acc" "$n" "$exp/log/$name.acc.JOB.log" hmmrest -A --chunk-size "$b" -p JOB -H "$in/hmmdefs" -H "$floors" \
+  jobstep "$name.acc" "$n" "$exp/log/$name.acc.JOB.log" hmmrest -A "${fb_beam[@]}" --chunk-size "$b" -p JOB -H "$in/hmmdefs" -H "$floors" \
     -S "$out/train.scp.JOB" -I "$mlf" -M "$out" "$list"
   for j in $(seq "$n"); do accs+=("$out/HER$j.acc"); done
   step "$name" hmmrest -A -m 1 -p 0 -H "$in/hmmdefs" -H "$floors" -M "$out" "$@" "$list" "${accs[@]}"
@@ -250,9 +253,9 @@ if in_stage 4; then
   # the acoustic side of joint Gaussians: each training frame's MFCCs along the articulatory
   # models' occupancies (the same utterances, in the same order as the features)
   awk -v d="$d/mfc" '{ f = $0; sub(/.*\//, "", f); sub(/\.[^.]*$/, "", f); print d "/" f ".mfc" }' "$train_scp" > "$d/joint.scp"
-  step mono.joint hmmjoint -A -H "$exp/mono/final/hmmdefs" -S "$train_scp" -I "$train_mlf" --acoustic-scp "$d/joint.scp" \
+  step mono.joint hmmjoint -A "${fb_beam[@]}" -H "$exp/mono/final/hmmdefs" -S "$train_scp" -I "$train_mlf" --acoustic-scp "$d/joint.scp" \
     -M "$exp/mono/joint"
-  step tri.joint hmmjoint -A -H "$exp/tri/final/hmmdefs" --list "$exp/tri/tiedlist" -S "$train_scp" -I "$exp/tri/tri.mlf" \
+  step tri.joint hmmjoint -A "${fb_beam[@]}" -H "$exp/tri/final/hmmdefs" --list "$exp/tri/tiedlist" -S "$train_scp" -I "$exp/tri/tri.mlf" \
     --acoustic-scp "$d/joint.scp" -M "$exp/tri/joint"
 fi
 

@@ -56,10 +56,10 @@ void UpdateSwitches::add_to(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e30));
   app.add_option("-m", min_examples, "minimum examples for a model to be updated")->capture_default_str()->check(CLI::Range(0, 1000000));
-  app.add_option("-u", update, "parameters to update: t(ransitions) m(eans) v(ariances)")
+  app.add_option("-u", update, "parameters to update: t(ransitions) m(eans) v(ariances) w(eights of mixtures)")
       ->capture_default_str()
       ->check([](const std::string& s) {
-        return s.find_first_not_of("tmv") == std::string::npos && !s.empty() ? std::string() : "only t, m and v";
+        return s.find_first_not_of("tmvw") == std::string::npos && !s.empty() ? std::string() : "only t, m, v and w";
       });
   app.add_option("--trans-floor", trans_floor, "floor for non-zero transition probabilities")
       ->capture_default_str()
@@ -74,6 +74,7 @@ UpdateOptions UpdateSwitches::options() const {
   o.means = update.find('m') != std::string::npos;
   o.variances = update.find('v') != std::string::npos;
   o.transitions = update.find('t') != std::string::npos;
+  o.weights = update.find('w') != std::string::npos;
   o.min_variance = min_variance;
   o.trans_floor = trans_floor;
   o.min_examples = min_examples;

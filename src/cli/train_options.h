@@ -34,7 +34,7 @@ struct DataOptions {
 struct UpdateSwitches {
   double min_variance = 0;
   int min_examples = 3;
-  std::string update = "tmv";
+  std::string update = "tmvw";
   double trans_floor = 0;
   double min_occupancy = 0;
 

@@ -12,14 +12,25 @@ namespace glossa::hmm {
 
 Accumulators::Accumulators(const ModelSet& set) : dim(static_cast<std::size_t>(set.vecsize())) {
   occ.assign(set.states.size(), 0.0);
-  sum.assign(set.states.size() * dim, 0.0);
-  sq.assign(set.states.size() * dim, 0.0);
+  bool single = true;
+  first.push_back(0);
+  at.push_back(0);
+  for (const State& s : set.states) {
+    single = single && s.is_single_gaussian();
+    for (const Stream& st : s.streams)
+      for (const Component& c : st.components) at.push_back(at.back() + static_cast<std::size_t>(c.pdf.size()));
+    first.push_back(at.size() - 1);
+  }
+  if (!single) gaussian_occ.assign(first.back(), 0.0);
+  sum.assign(at.back(), 0.0);
+  sq.assign(at.back(), 0.0);
   for (const Transitions& t : set.transitions) trans.emplace_back(t.a.size(), 0.0);
   examples.assign(set.models.size(), 0.0);
 }
 
 void Accumulators::clear() {
   std::fill(occ.begin(), occ.end(), 0.0);
+  std::fill(gaussian_occ.begin(), gaussian_occ.end(), 0.0);
   std::fill(sum.begin(), sum.end(), 0.0);
   std::fill(sq.begin(), sq.end(), 0.0);
   for (auto& t : trans) std::fill(t.begin(), t.end(), 0.0);
@@ -32,7 +43,9 @@ void Accumulators::add(const Accumulators& o) {
   if (o.occ.size() != occ.size() || o.trans.size() != trans.size() || o.examples.size() != examples.size())
     throw Error("accumulators are for different model sets");
   if (o.dim != dim) throw Error("accumulators have different vector sizes");
+  if (o.at != at || o.first != first) throw Error("accumulators are for different mixtures");
   for (std::size_t i = 0; i < occ.size(); ++i) occ[i] += o.occ[i];
+  for (std::size_t i = 0; i < gaussian_occ.size(); ++i) gaussian_occ[i] += o.gaussian_occ[i];
   for (std::size_t i = 0; i < sum.size(); ++i) {
     sum[i] += o.sum[i];
     sq[i] += o.sq[i];
@@ -51,6 +64,8 @@ void Accumulators::add(const Accumulators& o) {
 namespace {
 
 constexpr char kMagic[8] = {'G', 'L', 'O', 'S', 'A', 'C', 'C', '1'};
+// of a set with mixtures or streams: the Gaussians' count in the header, each's occupancy and sums
+constexpr char kMagicMixtures[8] = {'G', 'L', 'O', 'S', 'A', 'C', 'C', '2'};
 
 void put(std::string& out, const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
 
@@ -102,11 +117,15 @@ void write_accumulators(const std::string& path, const std::vector<const Accumul
 namespace {
 
 void append_accumulators(std::string& out, const Accumulators& acc) {
-  put(out, kMagic, sizeof kMagic);
+  put(out, acc.single_gaussians() ? kMagic : kMagicMixtures, sizeof kMagic);
   auto u64 = [&](std::uint64_t v) { put(out, &v, 8); };
   auto f64 = [&](double v) { put(out, &v, 8); };
   u64(acc.states());
   u64(acc.states() == 0 ? 0 : acc.dim);
+  if (!acc.single_gaussians()) {
+    u64(acc.gaussian_occ.size());
+    u64(acc.sum.size());
+  }
   u64(acc.trans.size());
   u64(acc.examples.size());
   for (const auto& t : acc.trans) u64(t.size());
@@ -116,8 +135,11 @@ void append_accumulators(std::string& out, const Accumulators& acc) {
   u64(static_cast<std::uint64_t>(acc.failed));
   for (std::size_t s = 0; s < acc.states(); ++s) {
     f64(acc.occ[s]);
-    for (std::size_t d = 0; d < acc.dim; ++d) f64(acc.sum_of(s)[d]);
-    for (std::size_t d = 0; d < acc.dim; ++d) f64(acc.sq_of(s)[d]);
+    for (std::size_t g = acc.first[s]; g < acc.first[s + 1]; ++g) {
+      if (!acc.single_gaussians()) f64(acc.gaussian_occ[g]);
+      for (std::size_t d = acc.at[g]; d < acc.at[g + 1]; ++d) f64(acc.sum[d]);
+      for (std::size_t d = acc.at[g]; d < acc.at[g + 1]; ++d) f64(acc.sq[d]);
+    }
   }
   for (const auto& t : acc.trans)
     for (double v : t) f64(v);
@@ -136,10 +158,13 @@ Accumulators read_accumulators(const std::string& path, const ModelSet& set) {
 std::vector<Accumulators> read_accumulator_chunks(const std::string& path, const ModelSet& set) {
   Reader r(read_file(path), path);
   std::vector<Accumulators> out;
+  const char* magic = Accumulators(set).single_gaussians() ? kMagic : kMagicMixtures;
   do {
-    if (r.bytes().compare(r.pos(), sizeof kMagic, kMagic, sizeof kMagic) != 0)
+    if (r.bytes().compare(r.pos(), sizeof kMagic, magic, sizeof kMagic) != 0)
       throw Error(path, at_byte(static_cast<long long>(r.pos())),
-                  out.empty() ? "not a glossa accumulator file" : "expected another chunk of accumulators");
+                  out.empty() ? (r.bytes().compare(0, 7, kMagic, 7) == 0 ? "accumulators of another kind of model set (mixtures or not)"
+                                                                         : "not a glossa accumulator file")
+                              : "expected another chunk of accumulators");
     r.skip(sizeof kMagic);
     out.push_back(read_one(r, set));
   } while (!r.done());
@@ -152,6 +177,10 @@ Accumulators read_one(Reader& r, const ModelSet& set) {
   Accumulators acc(set);
   r.expect(acc.states(), "states");
   r.expect(static_cast<std::uint64_t>(set.vecsize()), "vector size");
+  if (!acc.single_gaussians()) {
+    r.expect(acc.gaussian_occ.size(), "Gaussians");
+    r.expect(acc.sum.size(), "Gaussian dimensions");
+  }
   r.expect(acc.trans.size(), "transition matrices");
   r.expect(acc.examples.size(), "models");
   for (const auto& t : acc.trans) r.expect(t.size(), "transition matrix entries");
@@ -161,8 +190,11 @@ Accumulators read_one(Reader& r, const ModelSet& set) {
   acc.failed = static_cast<long long>(r.get<std::uint64_t>());
   for (std::size_t s = 0; s < acc.states(); ++s) {
     acc.occ[s] = r.get<double>();
-    for (std::size_t d = 0; d < acc.dim; ++d) acc.sum_of(s)[d] = r.get<double>();
-    for (std::size_t d = 0; d < acc.dim; ++d) acc.sq_of(s)[d] = r.get<double>();
+    for (std::size_t g = acc.first[s]; g < acc.first[s + 1]; ++g) {
+      if (!acc.single_gaussians()) acc.gaussian_occ[g] = r.get<double>();
+      for (std::size_t d = acc.at[g]; d < acc.at[g + 1]; ++d) acc.sum[d] = r.get<double>();
+      for (std::size_t d = acc.at[g]; d < acc.at[g + 1]; ++d) acc.sq[d] = r.get<double>();
+    }
   }
   for (auto& t : acc.trans)
     for (double& v : t) v = r.get<double>();

@@ -13,6 +13,7 @@ namespace glossa::hmm {
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+const double kMinComponentOccupancy = std::exp(-10.0);
 
 double safe_log(double p) { return p > 0 ? std::log(p) : kNegInf; }
 
@@ -38,14 +39,79 @@ ForwardBackward::LogTransitions::LogTransitions(const Transitions& t) : n(t.n), 
 
 ForwardBackward::ForwardBackward(const ModelSet& set, BeamKind kind) : set_(set), kind_(kind) {
   for (const Transitions& t : set.transitions) log_trans_.emplace_back(t);
-  set.require_single_gaussian("embedded re-estimation");
+  set.require_positive_variances("embedded re-estimation");
+  const GlobalOptions& o = set.options;
+  for (const State& s : set.states)
+    for (const Stream& st : s.streams)
+      for (const Component& c : st.components)
+        if (!st.macro.empty() || !c.pdf.macro.empty() || !c.pdf.mean_macro.empty() || !c.pdf.var_macro.empty())
+          throw Error("embedded re-estimation of streams or Gaussians tied below the state (~p, ~m, ~u, ~v) is not supported: " +
+                      (!st.macro.empty() ? "~p \"" + st.macro + "\"" : "a Gaussian tied by macro"));
   for (const State& s : set.states) {
-    const Gaussian& g = s.gaussian();
-    gconst_.push_back(g.gconst());
-    std::vector<double> iv(g.var.size());
-    for (std::size_t d = 0; d < iv.size(); ++d) iv[d] = 1.0 / g.var[d];
-    inv_var_.push_back(std::move(iv));
+    if (s.is_single_gaussian() && !o.is_msd(0)) {
+      const Gaussian& g = s.gaussian();
+      gconst_.push_back(g.gconst());
+      std::vector<double> iv(g.var.size());
+      for (std::size_t d = 0; d < iv.size(); ++d) iv[d] = 1.0 / g.var[d];
+      inv_var_.push_back(std::move(iv));
+      first_stream_.push_back(-1);
+      continue;
+    }
+    gconst_.push_back(0);
+    inv_var_.emplace_back();
+    first_stream_.push_back(static_cast<int>(streams_.size()));
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < s.streams.size(); ++k) {
+      const int sk = static_cast<int>(k);
+      const Stream& st = s.streams[k];
+      streams_.push_back({static_cast<int>(terms_.size()), static_cast<int>(st.components.size()), o.stream_offset(sk), o.stream_width(sk),
+                          o.is_msd(sk), s.stream_weights.empty() ? 1.0 : s.stream_weights[k]});
+      for (const Component& c : st.components) {
+        Term t{c.pdf.mean.data(),
+               {},
+               c.pdf.gconst(),
+               c.weight > 1e-5 ? std::log(c.weight) : -std::numeric_limits<double>::infinity(),
+               c.pdf.size()};
+        for (double v : c.pdf.var) t.ivar.push_back(1.0 / v);
+        terms_.push_back(std::move(t));
+      }
+      n += st.components.size();
+    }
+    widest_state_ = std::max(widest_state_, n);
   }
+}
+
+double ForwardBackward::mixture_log_output(std::size_t state, const float* x, double* logs, double* stream_logs) const {
+  const State& s = set_.states[state];
+  double total = 0;
+  std::size_t g = 0;
+  for (std::size_t k = 0; k < s.streams.size(); ++k) {
+    const StreamTerms& st = streams_[static_cast<std::size_t>(first_stream_[state]) + k];
+    const float* xs = x + st.offset;
+    int space = st.width;
+    if (st.msd)
+      while (space > 0 && xs[space - 1] == kMsdIgnoreValue) --space;
+    double b = kNegInf;
+    for (int c = st.first; c < st.first + st.count; ++c, ++g) {
+      const Term& t = terms_[static_cast<std::size_t>(c)];
+      const bool alone = st.count == 1 && !st.msd;  // HTK: one Gaussian's density, its weight aside
+      if ((!alone && t.log_weight == kNegInf) || (st.msd && t.size != space)) {
+        logs[g] = kNegInf;
+        continue;
+      }
+      double q = t.gconst;
+      for (int d = 0; d < t.size; ++d) {
+        const double e = xs[d] - t.mean[d];
+        q += e * e * t.ivar[static_cast<std::size_t>(d)];
+      }
+      const double l = (alone ? 0.0 : t.log_weight) + (t.size == 0 ? 0.0 : -0.5 * q);
+      logs[g] = l;
+      b = b == kNegInf ? l : std::max(b, l) + std::log1p(std::exp(-std::abs(b - l)));
+    }
+    stream_logs[k] = b;
+    total += st.weight * b;
+  }
+  return total;
 }
 
 namespace {
@@ -201,6 +267,33 @@ bool beta_band(const std::vector<ModelSpan>& seg, std::size_t T, std::size_t S, 
 
 }  // namespace
 
+// A frame's occupancy gamma of a state of mixtures or streams, shared among each stream's
+// Gaussians in proportion to their weighted densities (HERest's component occupancies)
+void ForwardBackward::accumulate_mixtures(std::size_t state, const float* x, double gamma, Accumulators& acc, double* logs,
+                                          double* stream_logs) const {
+  mixture_log_output(state, x, logs, stream_logs);
+  const State& s = set_.states[state];
+  std::size_t g = 0;
+  for (std::size_t k = 0; k < s.streams.size(); ++k) {
+    const StreamTerms& st = streams_[static_cast<std::size_t>(first_stream_[state]) + k];
+    const float* xs = x + st.offset;
+    for (int c = 0; c < st.count; ++c, ++g) {
+      if (logs[g] == kNegInf || stream_logs[k] == kNegInf) continue;
+      const double share = gamma * std::exp(logs[g] - stream_logs[k]);
+      if (share < kMinComponentOccupancy) continue;  // HERest's MINFORPROB: below e^-10 a frame adds nothing
+      const std::size_t gi = acc.first[state] + g;
+      acc.gaussian_occ[gi] += share;
+      double* sum = acc.sum.data() + acc.at[gi];
+      double* sq = acc.sq.data() + acc.at[gi];
+      const std::size_t n = acc.at[gi + 1] - acc.at[gi];
+      for (std::size_t d = 0; d < n; ++d) {
+        sum[d] += share * xs[d];
+        sq[d] += share * xs[d] * xs[d];
+      }
+    }
+  }
+}
+
 std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last,
                                                   const std::vector<int>& models, double beam, Accumulators& acc) const {
   return accumulate(feats, first, last, models, beam, acc, {});
@@ -213,10 +306,12 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   const std::size_t T = last - first, Q = models.size();
   const std::size_t D = static_cast<std::size_t>(set_.vecsize());
   // With a beam, HERest's: the backward pass chooses the band, the forward runs inside it
-  // unpruned; or (BeamKind::forward) the forward pass prunes at the beam. Without one, the
-  // forward pass prunes at kDeepestPath below each frame's best.
-  const bool backward_beam = beam > 0 && kind_ == BeamKind::backward;
-  const double width = backward_beam ? std::numeric_limits<double>::infinity() : beam > 0 ? std::min(beam, kDeepestPath) : kDeepestPath;
+  // unpruned; or (BeamKind::forward) the forward pass prunes at the beam, at most
+  // kDeepestPath. Without one, as HERest without -t: every path, a band of infinite width.
+  const bool exact = !(beam > 0);
+  const bool backward_beam = exact || kind_ == BeamKind::backward;
+  const double band = exact ? std::numeric_limits<double>::infinity() : beam;
+  const double width = backward_beam ? std::numeric_limits<double>::infinity() : std::min(beam, kDeepestPath);
 
   // The composite model: model q's emitting states occupy [offset, offset + n).
   std::vector<ModelSpan> seg(Q);
@@ -231,9 +326,11 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
     widest = std::max(widest, m.states.size());
   }
   std::vector<double> terms(widest + 1);
+  std::vector<double> gaussian_logs(widest_state_), stream_logs(set_.options.num_streams());
   auto log_density = [&](std::size_t t, std::size_t s) {
     const std::size_t p = static_cast<std::size_t>(pool_of[s]);
     const float* x = feats.frame(first + t);
+    if (first_stream_[p] >= 0) return mixture_log_output(p, x, gaussian_logs.data(), stream_logs.data());
     const double* mean = set_.states[p].streams[0].components[0].pdf.mean.data();  // one Gaussian: the constructor saw to it
     const double* iv = inv_var_[p].data();
     double q = 0;
@@ -259,7 +356,7 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
   if (backward_beam) {
     blo.resize(T);
     bhi.resize(T);
-    if (!beta_band(seg, T, S, beam, log_density, logb, blo, bhi, terms)) return std::nullopt;
+    if (!beta_band(seg, T, S, band, log_density, logb, blo, bhi, terms)) return std::nullopt;
   }
   auto entry = [&](std::size_t t, std::size_t q) { return q >= elo[t] && q <= ehi[t] ? ent[t * (Q + 1) + q] : kNegInf; };
   // before frame 0: model 0's entry, and past the tees after it
@@ -413,6 +510,10 @@ std::optional<double> ForwardBackward::accumulate(const io::ParamFile& feats, st
         const std::size_t pool = static_cast<std::size_t>(pool_of[si]);
         acc.occ[pool] += gamma;
         if (observe) observe(first + t, static_cast<int>(pool), gamma);
+        if (first_stream_[pool] >= 0) {
+          accumulate_mixtures(pool, x, gamma, acc, gaussian_logs.data(), stream_logs.data());
+          continue;
+        }
         double* sum = acc.sum_of(pool);
         double* sq = acc.sq_of(pool);
         for (std::size_t d = 0; d < D; ++d) {

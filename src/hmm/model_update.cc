@@ -7,6 +7,75 @@
 
 namespace glossa::hmm {
 
+namespace {
+
+constexpr double kMinMix = 1e-5;  // HTK's MINMIX
+
+// FloorMixes: weights at or below the floor are raised to it, the others scaled to sum to one
+void floor_weights(Stream& st, double floor) {
+  double sum = 0, fsum = 0;
+  for (Component& c : st.components) {
+    if (c.weight > floor) {
+      sum += c.weight;
+    } else {
+      fsum += floor;
+      c.weight = floor;
+    }
+  }
+  if (fsum == 0 || sum == 0 || fsum > 1) return;  // HERest stops on the last two; glossa's -w is checked before
+  const double scale = (1.0 - fsum) / sum;
+  for (Component& c : st.components)
+    if (c.weight > floor) c.weight *= scale;
+}
+
+// A state of mixtures or streams: HERest's UpdateWeights, then each Gaussian of weight above
+// MINMIX (UpdateVars, UpdateMeans) from its own occupancy and sums
+void update_mixture_state(ModelSet& set, std::size_t s, const Accumulators& acc, const UpdateOptions& o, bool mixtures, UpdateReport& r) {
+  State& state = set.states[s];
+  std::size_t g = acc.first[s];
+  for (std::size_t k = 0; k < state.streams.size(); ++k) {
+    Stream& st = state.streams[k];
+    const std::size_t g0 = g;
+    if (mixtures && o.weights && st.components.size() > 1) {
+      double occ = 0;
+      for (std::size_t c = 0; c < st.components.size(); ++c) occ += acc.gaussian_occ[g0 + c];
+      if (occ > 0) {
+        for (std::size_t c = 0; c < st.components.size(); ++c) {
+          const double w = std::min(acc.gaussian_occ[g0 + c] / occ, 1.0);
+          st.components[c].weight = w > kMinMix ? w : 0.0;
+        }
+        if (o.weight_floor > 0) floor_weights(st, o.weight_floor);
+      }
+    }
+    const std::vector<double>* vfloor = set.variance_floor(static_cast<int>(k));
+    for (Component& c : st.components) {
+      const std::size_t gi = g++;
+      Gaussian& p = c.pdf;
+      const double occ = acc.gaussian_occ[gi];
+      if (!(c.weight > kMinMix) || !(occ > 0) || p.size() == 0) continue;
+      const double* sum = acc.sum.data() + acc.at[gi];
+      const double* sq = acc.sq.data() + acc.at[gi];
+      std::vector<double> mean = p.mean;
+      const std::size_t D = p.mean.size();
+      if (o.means)
+        for (std::size_t d = 0; d < D; ++d) mean[d] = sum[d] / occ;
+      if (o.variances)
+        for (std::size_t d = 0; d < D; ++d) {
+          double v = sq[d] / occ - 2 * mean[d] * sum[d] / occ + mean[d] * mean[d];
+          const double floor = vfloor && d < vfloor->size() ? (*vfloor)[d] : o.min_variance;
+          if (!(v > floor)) {
+            v = floor > 0 ? floor : p.var[d];
+            ++r.floored;
+          }
+          p.var[d] = v;
+        }
+      p.mean = std::move(mean);
+    }
+  }
+}
+
+}  // namespace
+
 UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateOptions& o) {
   UpdateReport r;
   const std::size_t D = static_cast<std::size_t>(set.vecsize());
@@ -32,6 +101,9 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
     if (enough) trans_ok[m.trans] = 1;
   }
   const std::vector<double>* vfloor = set.variance_floor();
+  bool mixtures = false;  // HERest updates weights only in a set with more than one Gaussian to a stream
+  for (const State& st : set.states)
+    for (const Stream& x : st.streams) mixtures = mixtures || x.components.size() > 1;
   for (std::size_t s = 0; s < set.states.size(); ++s) {
     if (!state_ok[s]) continue;
     const double occ = acc.occ[s];
@@ -42,6 +114,11 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
       std::snprintf(buf, sizeof buf, "%s%s kept: occupancy %.3g", state_owner[s].c_str(),
                     set.states[s].macro.empty() ? "" : (" (~s \"" + set.states[s].macro + "\")").c_str(), occ);
       r.kept.emplace_back(buf);
+      continue;
+    }
+    if (!acc.single_gaussians() && !(set.states[s].is_single_gaussian() && !set.options.is_msd(0))) {
+      update_mixture_state(set, s, acc, o, mixtures, r);
+      ++r.states_updated;
       continue;
     }
     Gaussian& st = set.states[s].gaussian();

@@ -12,8 +12,10 @@
 // whose best state's log beta lies within `beam` of the frame's best (cut from the run's edges,
 // inside what the models' shortest durations allow), and the forward pass and the statistics
 // follow every path inside it. BeamKind::forward is glossa's other beam: states whose forward
-// probability falls more than `beam` below the frame's best are dropped. Without a beam, the
-// forward pass drops what falls more than kDeepestPath below.
+// probability falls more than `beam` (at most kDeepestPath) below the frame's best are dropped:
+// fast, and safe where no path that falls that far behind is later the only one left (a
+// variance-floored silence in 78 dimensions breaks that). Without a beam every path is
+// followed, as HERest does without -t.
 #pragma once
 
 #include <functional>
@@ -33,13 +35,13 @@ class ForwardBackward {
  public:
   explicit ForwardBackward(const ModelSet& set, BeamKind kind = BeamKind::backward);
 
-  // The beam when none is given: far below the paths that matter, and it keeps the work on
-  // the likely alignments rather than on every state the label sequence could reach.
+  // The widest forward beam: far below the paths that matter on the paper's data, and it keeps
+  // the work on the likely alignments rather than on every state the label sequence could reach.
   static constexpr double kDeepestPath = 2000;
 
   // Adds the statistics of frames [first, last) aligned to `models` (indices into the set)
   // to acc and returns the log likelihood; nullopt (acc untouched) if no path survives.
-  // beam <= 0: kDeepestPath. Throws glossa::Error if the occupancies of the frames do not sum
+  // beam <= 0: no pruning. Throws glossa::Error if the occupancies of the frames do not sum
   // to their number (arithmetic gone wrong; acc is then not to be used).
   std::optional<double> accumulate(const io::ParamFile& feats, std::size_t first, std::size_t last, const std::vector<int>& models,
                                    double beam, Accumulators& acc) const;
@@ -66,11 +68,32 @@ class ForwardBackward {
   };
 
  private:
+  // A state of mixtures or streams: its Gaussians ready for many frames, stream by stream.
+  struct Term {
+    const double* mean;
+    std::vector<double> ivar;
+    double gconst, log_weight;  // log_weight -inf: at most HTK's MINMIX, no part in the sum
+    int size;
+  };
+  struct StreamTerms {
+    int first, count, offset, width;
+    bool msd;
+    double weight;
+  };
+  // log b(x) of such a state, as log_output computes it; each Gaussian's log weighted density
+  // (-inf: not of the frame's space) into logs, each stream's log b into stream_logs
+  double mixture_log_output(std::size_t state, const float* x, double* logs, double* stream_logs) const;
+  void accumulate_mixtures(std::size_t state, const float* x, double gamma, Accumulators& acc, double* logs, double* stream_logs) const;
+
   const ModelSet& set_;
   BeamKind kind_;
   std::vector<LogTransitions> log_trans_;
-  std::vector<double> gconst_;
-  std::vector<std::vector<double>> inv_var_;
+  std::vector<double> gconst_;                // one Gaussian per state: its gconst and 1/variances
+  std::vector<std::vector<double>> inv_var_;  // (empty for the others)
+  std::vector<int> first_stream_;             // per state: its first in streams_, -1 for one Gaussian
+  std::vector<StreamTerms> streams_;
+  std::vector<Term> terms_;
+  std::size_t widest_state_ = 0;  // the most Gaussians of a state
 };
 
 }  // namespace glossa::hmm

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Maximum-likelihood update of a model set from accumulated statistics, with HTK's safeguards:
-// variance floors (the ~v "varFloor1" macro and/or an absolute floor, -v), a transition floor,
+// variance floors (the ~v "varFloor<stream>" macros and/or an absolute floor, -v), a mixture
+// weight floor (-w) applied as HERest's FloorMixes applies it, a transition floor,
 // a minimum number of examples per model (-m) and a minimum state occupancy. Whatever has too
 // little data keeps its previous parameters, and the report says so.
 #pragma once
@@ -15,6 +16,8 @@ namespace glossa::hmm {
 
 struct UpdateOptions {
   bool means = true, variances = true, transitions = true;  // HERest's -u m v t
+  bool weights = true;                                      // and w: mixture weights
+  double weight_floor = 0;                                  // HERest's -w f: f x 1e-5; weights below it are raised to it
   double min_variance = 0;                                  // -v: the floor where the set has no varFloor1 macro (HTK)
   double trans_floor = 0;                                   // non-zero transition probabilities are kept at least this
   int min_examples = 3;                                     // -m: models with fewer examples are not updated
