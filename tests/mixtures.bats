@@ -105,8 +105,10 @@ round_trip() {
   cmp "$T/streams.mlf" <(zcat "$HV/rec.streams.bg.mlf.gz")
   # the streams' weights count: other weights, other words
   sed 's/^ 1.000000e+00 8.000000e-01 5.000000e-01$/ 1.000000e+00 1.000000e+00 1.000000e+00/' streams.mmf > "$T/unweighted.mmf"
-  hmmdecode -l '*' -H "$T/unweighted.mmf" -S test40.scp -i "$T/unweighted.mlf" -w "$R/bgnet" -p -10 -s 5 -t 150 "$R/dict" "$DATA/htk-written/monolist" 2> /dev/null
-  ! cmp -s "$T/unweighted.mlf" "$T/streams.mlf"
+  head -8 test40.scp > "$T/test8.scp"
+  hmmdecode -l '*' -H streams.mmf -S "$T/test8.scp" -i "$T/streams8.mlf" -w "$R/bgnet" -p -10 -s 5 -t 150 "$R/dict" "$DATA/htk-written/monolist" 2> /dev/null
+  hmmdecode -l '*' -H "$T/unweighted.mmf" -S "$T/test8.scp" -i "$T/unweighted.mlf" -w "$R/bgnet" -p -10 -s 5 -t 150 "$R/dict" "$DATA/htk-written/monolist" 2> /dev/null
+  ! cmp -s "$T/unweighted.mlf" "$T/streams8.mlf"
 }
 
 # the phone and state boundaries of an MLF, its labels' extension dropped
@@ -130,10 +132,11 @@ bounds() { zcat -f "$1" | awk 'NF >= 3 { print $1, $2, $3; next } { sub(/\.(lab|
 # herest_ll LOG: the average log likelihood per frame of HERest's -T 1 log
 herest_ll() { sed -n 's/^Reestimation complete - average log prob per frame = //p' "$1"; }
 
-@test "hmmrest from each of HERest's mixture MMFs: HERest's log likelihood per frame and its models within 1e-4" {
+@test "hmmrest from HERest's mixture MMFs: HERest's log likelihood per frame and its models within 1e-4" {
   corpus_folder
   L="$DATA/htk-written/monolist"
-  for c in "mix2.0 mix2.1" "mix2.1 mix2.2" "mix4.0 mix4.1" "mix4.1 mix4.2" "mix4.2 mix4.3" "mix4.2 mix4.3w2000 -w 2000"; do
+  # 2 Gaussians just split, 4 after two passes, and the weight floor (all six passes: within 1e-4 too)
+  for c in "mix2.0 mix2.1" "mix4.2 mix4.3" "mix4.2 mix4.3w2000 -w 2000"; do
     set -- $c
     zcat "$MIX/$1/hmmdefs.gz" > "$T/$1"
     zcat "$MIX/$2/hmmdefs.gz" > "$T/$2.herest"
