@@ -21,6 +21,13 @@ w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
 /usr/bin/python3 "$shared/tools/make_train_bench.py" "$w/c" --seed 360 > /dev/null
 cd "$w/c"
+# row PASS OURS THEIRS MMF REFERENCE: a table row, the differences as mmfcmp finds them
+row() {
+  { mmfcmp "$4" "$5" || true; } | awk -v p="$1" -v o="$2" -v h="$(printf '%.6f' "$3")" '{
+    gsub(",", ""); for (i = 1; i <= NF; i++) { if ($i == "mean") m = $(i + 2); if ($i == "var") v = $(i + 2)
+      if ($i == "trans") t = $(i + 2); if ($i == "weight") g = $(i + 2) }
+    printf "| %s | %s | %s | %s | %s | %s | %s |\n", p, o, h, m, v, g, t }'
+}
 echo "| pass | log likelihood per frame | HERest's | means | variances | weights | transitions |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
 for c in "mix2.0 mix2.1" "mix2.1 mix2.2" "mix4.0 mix4.1" "mix4.1 mix4.2" "mix4.2 mix4.3" "mix4.2 mix4.3w2000 -w 2000"; do
@@ -31,10 +38,7 @@ for c in "mix2.0 mix2.1" "mix2.1 mix2.2" "mix4.0 mix4.1" "mix4.1 mix4.2" "mix4.2
   ours=$(hmmrest -j 2 "${@:3}" -H "$w/$1" -S train.scp -I mono.mlf -M "$w/out.$2" "$shared/data/htk-written/monolist" 2>&1 |
          sed -n 's/.*log likelihood per frame \([-0-9.]*\) over.*/\1/p')
   theirs=$(sed -n 's/^Reestimation complete - average log prob per frame = //p' "$mix/$2/log")
-  { mmfcmp "$w/out.$2/$1" "$w/$2.herest" || true; } | awk -v p="$1 -> $2${3:+ $3 $4}" -v o="$ours" -v h="$(printf '%.6f' "$theirs")" '{
-    gsub(",", ""); for (i = 1; i <= NF; i++) { if ($i == "mean") m = $(i + 2); if ($i == "var") v = $(i + 2)
-      if ($i == "trans") t = $(i + 2); if ($i == "weight") g = $(i + 2) }
-    printf "| %s | %s | %s | %s | %s | %s | %s |\n", p, o, h, m, v, g, t }'
+  row "$1 -> $2${3:+ $3 $4}" "$ours" "$theirs" "$w/out.$2/$1" "$w/$2.herest"
 done
 msd=$shared/data/htk-written/hts-msd
 [ -d "$msd/cmp" ] || exit 0
@@ -52,9 +56,6 @@ for c in "mono.mmf.gz mono1" "mono1/mono.mmf.gz mono2"; do
   ours=$(hmmrest -j 2 -C "$msd/trn.cnf" -m 1 -u tmvw -w 5000 -H "$w/in.mmf" -S "$w/msd.scp" -I "$msd/mono.mlf" -M "$w/msd.$2" "$msd/monolist" 2>&1 |
          sed -n 's/.*log likelihood per frame \([-0-9.]*\) over.*/\1/p')
   theirs=$(sed -n 's/^Reestimation complete - average log prob per frame = //p' "$msd/$2/log")
-  { mmfcmp "$w/msd.$2/in.mmf" "$w/$2.hts" || true; } | awk -v p="${1%.mmf.gz} -> $2" -v o="$ours" -v h="$(printf '%.6f' "$theirs")" '{
-    gsub(",", ""); for (i = 1; i <= NF; i++) { if ($i == "mean") m = $(i + 2); if ($i == "var") v = $(i + 2)
-      if ($i == "trans") t = $(i + 2); if ($i == "weight") g = $(i + 2) }
-    printf "| %s | %s | %s | %s | %s | %s | %s |\n", p, o, h, m, v, g, t }'
+  row "${1%.mmf.gz} -> $2" "$ours" "$theirs" "$w/msd.$2/in.mmf" "$w/$2.hts"
 done
 # SPDX-License-Identifier: GPL-3.0-or-later

@@ -48,7 +48,7 @@ ForwardBackward::ForwardBackward(const ModelSet& set, BeamKind kind) : set_(set)
           throw Error("embedded re-estimation of streams or Gaussians tied below the state (~p, ~m, ~u, ~v) is not supported: " +
                       (!st.macro.empty() ? "~p \"" + st.macro + "\"" : "a Gaussian tied by macro"));
   for (const State& s : set.states) {
-    if (s.is_single_gaussian() && !o.is_msd(0)) {
+    if (is_plain_gaussian(s, o)) {
       const Gaussian& g = s.gaussian();
       gconst_.push_back(g.gconst());
       std::vector<double> iv(g.var.size());
@@ -70,7 +70,7 @@ ForwardBackward::ForwardBackward(const ModelSet& set, BeamKind kind) : set_(set)
         Term t{c.pdf.mean.data(),
                {},
                c.pdf.gconst(),
-               c.weight > 1e-5 ? std::log(c.weight) : -std::numeric_limits<double>::infinity(),
+               c.weight > kMinMix ? std::log(c.weight) : -std::numeric_limits<double>::infinity(),
                c.pdf.size()};
         for (double v : c.pdf.var) t.ivar.push_back(1.0 / v);
         terms_.push_back(std::move(t));
@@ -88,9 +88,7 @@ double ForwardBackward::mixture_log_output(std::size_t state, const float* x, do
   for (std::size_t k = 0; k < s.streams.size(); ++k) {
     const StreamTerms& st = streams_[static_cast<std::size_t>(first_stream_[state]) + k];
     const float* xs = x + st.offset;
-    int space = st.width;
-    if (st.msd)
-      while (space > 0 && xs[space - 1] == kMsdIgnoreValue) --space;
+    const int space = st.msd ? msd_space(xs, st.width) : st.width;
     double b = kNegInf;
     for (int c = st.first; c < st.first + st.count; ++c, ++g) {
       const Term& t = terms_[static_cast<std::size_t>(c)];

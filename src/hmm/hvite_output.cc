@@ -8,7 +8,6 @@
 namespace glossa::hmm {
 
 namespace {
-constexpr float kMinMix = 1.0e-5f;              // MINMIX
 constexpr float kLMinMix = -11.5129254649702f;  // LMINMIX = log(MINMIX)
 }  // namespace
 
@@ -50,9 +49,7 @@ float HviteOutput::gaussian(const FloatGaussian& g, const float* x) const {  // 
 float HviteOutput::stream(const FloatStream& s, const float* frame) const {  // cSOutP
   const float* x = frame + s.offset;
   if (s.count == 1 && !s.msd) return gaussian(gaussians_[static_cast<std::size_t>(s.first)], x);
-  int space = s.width;  // HTS's SpaceOrder: the frame's values less the trailing ignored ones
-  if (s.msd)
-    while (space > 0 && x[space - 1] == kMsdIgnoreValue) --space;
+  const int space = s.msd ? msd_space(x, s.width) : s.width;
   float bx = static_cast<float>(htk::kLZero);
   for (int m = s.first; m < s.first + s.count; ++m) {
     const float wt = log_weight_[static_cast<std::size_t>(m)];

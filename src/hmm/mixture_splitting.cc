@@ -9,8 +9,6 @@
 namespace glossa::hmm {
 namespace {
 
-constexpr float kMinMix = 1.0e-5f;  // MINMIX
-
 // A component as HHEd holds it while it splits: float values, its split count (HHEd's hook)
 struct Work {
   float weight;

@@ -202,15 +202,19 @@ class Parser {
       fail(at, "stream " + std::to_string(k) + " of a set of " + std::to_string(set_.options.num_streams()) + " streams");
     return k - 1;
   }
+  bool peek_macro(char kind) const { return peek().kind == Token::macro && peek().text[0] == kind; }
+  // A reference ~kind "name" (peek_macro(kind) said it comes): what `defined` holds for the name
+  template <class Map>
+  const typename Map::mapped_type& reference(const Map& defined, char kind, const char* what, std::string* name = nullptr) {
+    take();
+    const Token at = peek();
+    const std::string n = word(what);
+    auto it = defined.find(n);
+    if (it == defined.end()) fail(at, std::string("~") + kind + " \"" + n + "\" is used before it is defined");
+    if (name) *name = n;
+    return it->second;
+  }
   std::vector<double> stream_weights() {
-    if (peek().kind == Token::macro && peek().text == "w") {
-      take();
-      const Token at = peek();
-      const std::string m = word("a stream weights macro name");
-      auto it = weights_.find(m);
-      if (it == weights_.end()) fail(at, "~w \"" + m + "\" is used before it is defined");
-      return it->second;
-    }
     expect_tag("SWEIGHTS");
     const Token t = peek();
     const int n = count("a number of stream weights");
@@ -287,35 +291,23 @@ class Parser {
   // A Gaussian (HTK's MixPDF): ~m, or <MEAN> (or ~u), <VARIANCE> (or ~v), <GCONST>. Its size is
   // the stream's `width`, or at most that in an MSD stream.
   Gaussian mix_pdf(int width, bool up_to) {
-    if (peek().kind == Token::macro && peek().text == "m") {
-      take();
+    if (peek_macro('m')) {
       const Token at = peek();
-      const std::string m = word("a mixture macro name");
-      auto it = pdfs_.find(m);
-      if (it == pdfs_.end()) fail(at, "~m \"" + m + "\" is used before it is defined");
-      if (width && (up_to ? it->second.size() > width : it->second.size() != width))
-        fail(at, "~m \"" + m + "\" has " + std::to_string(it->second.size()) + " dimensions where " + std::to_string(width) + " fit");
-      return it->second;
+      const Gaussian& g = reference(pdfs_, 'm', "a mixture macro name");
+      if (width && (up_to ? g.size() > width : g.size() != width))
+        fail(at, "~m \"" + g.macro + "\" has " + std::to_string(g.size()) + " dimensions where " + std::to_string(width) + " fit");
+      return g;
     }
     Gaussian g;
-    if (peek().kind == Token::macro && peek().text == "u") {
-      take();
-      const Token at = peek();
-      g.mean_macro = word("a mean macro name");
-      auto it = means_.find(g.mean_macro);
-      if (it == means_.end()) fail(at, "~u \"" + g.mean_macro + "\" is used before it is defined");
-      g.mean = it->second;
+    if (peek_macro('u')) {
+      g.mean = reference(means_, 'u', "a mean macro name", &g.mean_macro);
     } else {
       expect_tag("MEAN");
       g.mean = vector(width, up_to);
     }
     const Token vt = peek();
-    if (peek().kind == Token::macro && peek().text == "v") {
-      take();
-      g.var_macro = word("a variance macro name");
-      auto it = set_.variance_floors.find(g.var_macro);
-      if (it == set_.variance_floors.end()) fail(vt, "~v \"" + g.var_macro + "\" is used before it is defined");
-      g.var = it->second;
+    if (peek_macro('v')) {
+      g.var = reference(set_.variance_floors, 'v', "a variance macro name", &g.var_macro);
     } else {
       if (peek().kind == Token::tag && (peek().text == "INVCOVAR" || peek().text == "LLTCOVAR" || peek().text == "XFORM"))
         fail(vt, "only diagonal covariances (<VARIANCE>) are supported, found <" + peek().text + ">");
@@ -382,18 +374,10 @@ class Parser {
       for (int& m : mixes) m = count("a number of mixture components");
     }
     State s;
-    if (peek_tag("SWEIGHTS") || (peek().kind == Token::macro && peek().text == "w")) {
-      if (peek().kind == Token::macro) {
-        take();
-        const Token at = peek();
-        s.weights_macro = word("a stream weights macro name");
-        auto it = weights_.find(s.weights_macro);
-        if (it == weights_.end()) fail(at, "~w \"" + s.weights_macro + "\" is used before it is defined");
-        s.stream_weights = it->second;
-      } else {
-        s.stream_weights = stream_weights();
-      }
-    }
+    if (peek_macro('w'))
+      s.stream_weights = reference(weights_, 'w', "a stream weights macro name", &s.weights_macro);
+    else if (peek_tag("SWEIGHTS"))
+      s.stream_weights = stream_weights();
     s.streams.resize(static_cast<std::size_t>(S));
     std::vector<bool> given(static_cast<std::size_t>(S));
     bool first = true;
@@ -409,23 +393,19 @@ class Parser {
       first = false;
       if (given[static_cast<std::size_t>(k)]) fail(at, "stream " + std::to_string(k + 1) + " is given twice");
       given[static_cast<std::size_t>(k)] = true;
-      if (peek().kind == Token::macro && peek().text == "p") {
-        take();
+      if (peek_macro('p')) {
         const Token pt = peek();
-        const std::string m = word("a stream macro name");
-        auto it = streams_.find(m);
-        if (it == streams_.end()) fail(pt, "~p \"" + m + "\" is used before it is defined");
-        if (it->second.first != k)
-          fail(pt, "~p \"" + m + "\" is of stream " + std::to_string(it->second.first + 1) + ", used for stream " + std::to_string(k + 1));
-        s.streams[static_cast<std::size_t>(k)] = it->second.second;
+        const auto& [stream, st] = reference(streams_, 'p', "a stream macro name");
+        if (stream != k)
+          fail(pt, "~p \"" + st.macro + "\" is of stream " + std::to_string(stream + 1) + ", used for stream " + std::to_string(k + 1));
+        s.streams[static_cast<std::size_t>(k)] = st;
       } else {
         s.streams[static_cast<std::size_t>(k)] = stream_body(k, at, mixes[static_cast<std::size_t>(k)]);
       }
     }
     for (int k = 0; k < S; ++k)
       if (!given[static_cast<std::size_t>(k)]) fail(peek(), "the state has no stream " + std::to_string(k + 1));
-    if (peek_tag("DURATION") || (peek().kind == Token::macro && peek().text == "d"))
-      fail(peek(), "state duration models (<DURATION>) are not supported");
+    if (peek_tag("DURATION") || peek_macro('d')) fail(peek(), "state duration models (<DURATION>) are not supported");
     return s;
   }
 
@@ -482,12 +462,8 @@ class Parser {
         fail(st, "state " + std::to_string(i) + " is not an emitting state of a " + std::to_string(n) + "-state model");
       if (m.states[i - 2] >= 0) fail(st, "state " + std::to_string(i) + " is defined twice");
       int idx;
-      if (peek().kind == Token::macro && peek().text == "s") {
-        take();
-        std::string sm = word("a state macro name");
-        auto it = state_macros_.find(sm);
-        if (it == state_macros_.end()) fail(st, "~s \"" + sm + "\" is used before it is defined");
-        idx = it->second;
+      if (peek_macro('s')) {
+        idx = reference(state_macros_, 's', "a state macro name");
       } else {
         set_.states.push_back(state_body());
         idx = static_cast<int>(set_.states.size() - 1);
@@ -496,12 +472,8 @@ class Parser {
     }
     for (std::size_t k = 0; k < m.states.size(); ++k)
       if (m.states[k] < 0) fail(peek(), "model \"" + m.name + "\" has no state " + std::to_string(k + 2));
-    if (peek().kind == Token::macro && peek().text == "t") {
-      take();
-      std::string tm = word("a transition macro name");
-      auto it = trans_macros_.find(tm);
-      if (it == trans_macros_.end()) fail(peek(), "~t \"" + tm + "\" is used before it is defined");
-      m.trans = it->second;
+    if (peek_macro('t')) {
+      m.trans = reference(trans_macros_, 't', "a transition macro name");
     } else {
       set_.transitions.push_back(trans_body());
       m.trans = static_cast<int>(set_.transitions.size() - 1);

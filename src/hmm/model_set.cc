@@ -68,7 +68,6 @@ bool GlobalOptions::any_msd() const {
 }
 
 namespace {
-constexpr double kMinMix = 1e-5;  // HTK's MINMIX: a lighter component takes no part
 double log_add(double a, double b) {
   if (a < b) std::swap(a, b);
   if (b == -std::numeric_limits<double>::infinity()) return a;
@@ -86,9 +85,7 @@ double log_output(const State& s, const GlobalOptions& o, const float* x) {
     if (!o.is_msd(k) && st.components.size() == 1) {
       b = st.components[0].pdf.log_density(xs);
     } else {
-      int space = o.stream_width(k);
-      if (o.is_msd(k))
-        while (space > 0 && xs[space - 1] == kMsdIgnoreValue) --space;
+      const int space = o.is_msd(k) ? msd_space(xs, o.stream_width(k)) : o.stream_width(k);
       b = -std::numeric_limits<double>::infinity();
       for (const Component& c : st.components) {
         if (!(c.weight > kMinMix) || (o.is_msd(k) && c.pdf.size() != space)) continue;

@@ -9,8 +9,6 @@ namespace glossa::hmm {
 
 namespace {
 
-constexpr double kMinMix = 1e-5;  // HTK's MINMIX
-
 // FloorMixes: weights at or below the floor are raised to it, the others scaled to sum to one
 void floor_weights(Stream& st, double floor) {
   double sum = 0, fsum = 0;
@@ -116,7 +114,7 @@ UpdateReport update_models(ModelSet& set, const Accumulators& acc, const UpdateO
       r.kept.emplace_back(buf);
       continue;
     }
-    if (!acc.single_gaussians() && !(set.states[s].is_single_gaussian() && !set.options.is_msd(0))) {
+    if (!acc.single_gaussians() && !is_plain_gaussian(set.states[s], set.options)) {
       update_mixture_state(set, s, acc, o, mixtures, r);
       ++r.states_updated;
       continue;

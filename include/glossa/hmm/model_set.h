@@ -97,8 +97,19 @@ struct GlobalOptions {
 };
 
 // HTS's value for "no observation here" in an MSD stream (an unvoiced frame's log F0): a
-// frame's space in that stream is the width less its trailing values equal to it.
+// frame's space in that stream (HTS's SpaceOrder) is the width less its trailing values equal to it.
 constexpr float kMsdIgnoreValue = -1.0e10f;
+inline int msd_space(const float* x, int width) {
+  while (width > 0 && x[width - 1] == kMsdIgnoreValue) --width;
+  return width;
+}
+
+// HTK's MINMIX: a mixture component of no more weight is defunct, no part of any sum.
+constexpr double kMinMix = 1e-5;
+
+// A state whose output probability is one Gaussian's density: one component in a stream that
+// is not MSD (the paper's models; the fast paths of training and alignment).
+inline bool is_plain_gaussian(const State& s, const GlobalOptions& o) { return s.is_single_gaussian() && !o.is_msd(0); }
 
 // log b(x), the state's output probability of frame x (vecsize floats), as HTK's POutP and
 // HTS's SOutP compute it: per stream the log of the weighted sum of its components (those of

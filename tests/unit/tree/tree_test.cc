@@ -28,10 +28,10 @@ TEST(ItemList, PatternsAndTargets) {
   EXPECT_EQ(d.states, std::vector<int>{2});
   EXPECT_EQ(d.streams, (std::vector<int>{2, 3, 4}));
   EXPECT_FALSE(d.mixtures);
-  ItemList e = parse_item_list("{*.state[2-6].mix}", "x");
-  EXPECT_EQ(e.states, (std::vector<int>{2, 3, 4, 5, 6}));
-  EXPECT_TRUE(e.streams.empty());
-  EXPECT_TRUE(e.mixtures);
+  ItemList mix = parse_item_list("{*.state[2-6].mix}", "x");
+  EXPECT_EQ(mix.states, (std::vector<int>{2, 3, 4, 5, 6}));
+  EXPECT_TRUE(mix.streams.empty());
+  EXPECT_TRUE(mix.mixtures);
   EXPECT_TRUE(parse_item_list("{a.state[3].stream[1].mix}", "x").mixtures);
   EXPECT_GLOSSA_ERROR(parse_item_list("{a.state[2].mix[1-2]}", "x"), "single mixture components (.mix[1-2]) are not taken");
   EXPECT_GLOSSA_ERROR(parse_item_list("{a.state[2].stream[0]}", "x"), "bad stream index '0'");
